@@ -7,4 +7,5 @@
 
 pub mod algebra;
 pub mod elliptic;
+pub mod rod;
 pub mod tolerances;

@@ -1,0 +1,2 @@
+//! The physical model: rod parameters, the first-principles equations, the twist profiles,
+//! residuals along the rod, the ODE witness and parameter maps.
