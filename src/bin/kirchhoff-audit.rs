@@ -5,7 +5,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "kirchhoff-audit", version, about = "Audit of a derivation in Kirchhoff rod theory")]
+#[command(
+    name = "kirchhoff-audit",
+    version,
+    about = "Audit of a derivation in Kirchhoff rod theory"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -14,6 +18,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {}
 
+#[allow(unreachable_code, unused_variables)] // until the first subcommand lands
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {}

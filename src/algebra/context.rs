@@ -1,0 +1,329 @@
+//! The declarations an expression is read against: which symbols are constants, which are
+//! functions of the arc length s (with jets `phi_s`, `phi_ss`, …), which is the angle whose
+//! sine and cosine appear, the side relations `x² = r` (sin²φ + cos²φ = 1, m'² + m² = 1,
+//! w² = (1 − a)/b for a declared square root), the factors declared nonzero, and each
+//! symbol's dimension (a power of length).
+
+use super::error::AlgebraError;
+use super::expr::{Expr, NonZero};
+use super::poly::Poly;
+use super::print;
+use super::symbol::Sym;
+use std::collections::{BTreeSet, HashMap};
+
+/// What a symbol is.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Kind {
+    /// Independent of s.
+    Constant,
+    /// A function of s; its jets are named `<name>_s`, `<name>_ss`, ….
+    Function,
+    /// The `order`-th derivative of the function `base`.
+    Jet {
+        /// The function.
+        base: Sym,
+        /// How many derivatives.
+        order: u32,
+    },
+    /// A symbol whose derivative along s is given by a rule (sin φ, cos φ, sn, …).
+    Ruled,
+}
+
+/// A square root declared by name: `name² = radicand`.
+#[derive(Clone, Debug)]
+pub struct Root {
+    /// The symbol standing for the root.
+    pub sym: Sym,
+    /// What it is the root of.
+    pub radicand: Expr,
+}
+
+/// Declarations for reading, reducing and differentiating expressions.
+#[derive(Clone, Debug, Default)]
+pub struct Context {
+    kinds: HashMap<Sym, Kind>,
+    /// Quantities that may be divided by.
+    pub nonzero: NonZero,
+    relations: Vec<(Sym, Expr)>,
+    rules: HashMap<Sym, Expr>,
+    dims: HashMap<Sym, i32>,
+    angles: HashMap<Sym, (Sym, Sym)>,
+    angle_aliases: HashMap<Sym, (i64, Sym)>,
+    roots: Vec<Root>,
+    aliases: HashMap<Sym, Sym>,
+}
+
+fn jet_name(base: &str, order: u32) -> String {
+    if order == 0 {
+        base.to_string()
+    } else {
+        format!("{base}_{}", "s".repeat(order as usize))
+    }
+}
+
+impl Context {
+    /// An empty context.
+    pub fn new() -> Context {
+        Context::default()
+    }
+
+    /// Declare a constant of dimension length^`dim`.
+    pub fn constant(&mut self, name: &str, dim: i32) -> Sym {
+        let s = Sym::new(name);
+        self.kinds.insert(s, Kind::Constant);
+        self.dims.insert(s, dim);
+        s
+    }
+
+    /// Declare a function of s of dimension length^`dim` (its jets lose one power each).
+    pub fn function(&mut self, name: &str, dim: i32) -> Sym {
+        let s = Sym::new(name);
+        self.kinds.insert(s, Kind::Function);
+        self.dims.insert(s, dim);
+        s
+    }
+
+    /// Declare the angle `name` (a dimensionless function of s) with its sine and cosine,
+    /// the relation cos² = 1 − sin², and d sin/ds = cos·φ_s, d cos/ds = −sin·φ_s.
+    pub fn angle(&mut self, name: &str) -> Sym {
+        let phi = self.function(name, 0);
+        let sin = Sym::new(&format!("sin({name})"));
+        let cos = Sym::new(&format!("cos({name})"));
+        let phi_s = Expr::symbol(self.jet(phi, 1));
+        for (sym, rule) in [
+            (sin, Expr::symbol(cos).mul(&phi_s)),
+            (cos, Expr::symbol(sin).mul(&phi_s).neg()),
+        ] {
+            self.kinds.insert(sym, Kind::Ruled);
+            self.dims.insert(sym, 0);
+            self.rules.insert(sym, rule);
+        }
+        self.relations
+            .push((cos, Expr::int(1).sub(&Expr::symbol(sin).pow(2))));
+        self.angles.insert(phi, (sin, cos));
+        phi
+    }
+
+    /// Declare `alias = multiple·angle` (the paper's u = 2φ).
+    pub fn angle_alias(&mut self, alias: &str, multiple: i64, angle: Sym) -> Sym {
+        let s = Sym::new(alias);
+        self.angle_aliases.insert(s, (multiple, angle));
+        s
+    }
+
+    /// Declare `alias` as another spelling of `target` (the paper's κ₀ and k₀).
+    pub fn alias(&mut self, alias: &str, target: Sym) {
+        self.aliases.insert(Sym::new(alias), target);
+    }
+
+    /// The symbol `alias` stands for, if it is an alias.
+    pub fn resolve_alias(&self, s: Sym) -> Sym {
+        self.aliases.get(&s).copied().unwrap_or(s)
+    }
+
+    /// `Some((n, angle))` if `s` was declared as `n·angle`.
+    pub fn angle_alias_of(&self, s: Sym) -> Option<(i64, Sym)> {
+        self.angle_aliases.get(&s).copied()
+    }
+
+    /// The sine and cosine symbols of a declared angle.
+    pub fn sin_cos(&self, angle: Sym) -> Option<(Sym, Sym)> {
+        self.angles.get(&angle).copied()
+    }
+
+    /// The declared angles.
+    pub fn angles(&self) -> impl Iterator<Item = Sym> + '_ {
+        self.angles.keys().copied()
+    }
+
+    /// Declare a symbol with a derivative rule (for closed-form profiles: sn, cn, dn, …).
+    pub fn ruled(&mut self, name: &str, dim: i32, derivative: Expr) -> Sym {
+        let s = Sym::new(name);
+        self.kinds.insert(s, Kind::Ruled);
+        self.dims.insert(s, dim);
+        self.rules.insert(s, derivative);
+        s
+    }
+
+    /// Replace the derivative rule of an already declared ruled symbol.
+    pub fn set_rule(&mut self, s: Sym, derivative: Expr) {
+        self.rules.insert(s, derivative);
+    }
+
+    /// Declare the side relation `sym² = rhs` (rhs free of `sym`).
+    pub fn relation(&mut self, sym: Sym, rhs: Expr) {
+        self.relations.retain(|(s, _)| *s != sym);
+        self.relations.push((sym, rhs));
+    }
+
+    /// Declare the constant `name = sqrt(radicand)` (nonzero: the radicand must be a
+    /// product of declared nonzero factors) with the relation `name² = radicand`.
+    pub fn sqrt(&mut self, name: &str, radicand: Expr, dim: i32) -> Sym {
+        let s = self.constant(name, dim);
+        self.relation(s, radicand.clone());
+        self.roots.push(Root { sym: s, radicand });
+        s
+    }
+
+    /// The declared square roots.
+    pub fn roots(&self) -> &[Root] {
+        &self.roots
+    }
+
+    /// Declare a quantity nonzero, so that it may be divided by.
+    pub fn declare_nonzero(&mut self, p: &Poly) {
+        self.nonzero.declare(p);
+    }
+
+    /// The `order`-th jet of function `base`.
+    pub fn jet(&self, base: Sym, order: u32) -> Sym {
+        Sym::new(&jet_name(base.name(), order))
+    }
+
+    /// What `s` is, if declared (jets of declared functions are recognised by name).
+    pub fn kind(&self, s: Sym) -> Option<Kind> {
+        if let Some(k) = self.kinds.get(&s) {
+            return Some(k.clone());
+        }
+        let name = s.name();
+        let i = name.rfind('_')?;
+        let (base, suffix) = (&name[..i], &name[i + 1..]);
+        if suffix.is_empty() || !suffix.chars().all(|c| c == 's') {
+            return None;
+        }
+        let b = Sym::new(base);
+        match self.kinds.get(&b) {
+            Some(Kind::Function) => Some(Kind::Jet {
+                base: b,
+                order: suffix.len() as u32,
+            }),
+            _ => None,
+        }
+    }
+
+    /// Whether `s` is declared (directly or as a jet).
+    pub fn is_known(&self, s: Sym) -> bool {
+        self.kind(s).is_some()
+    }
+
+    /// The dimension (power of length) of a symbol.
+    pub fn dimension(&self, s: Sym) -> Option<i32> {
+        match self.kind(s)? {
+            Kind::Jet { base, order } => Some(self.dims.get(&base)? - order as i32),
+            _ => self.dims.get(&s).copied(),
+        }
+    }
+
+    /// d/ds of one symbol.
+    pub fn d_symbol(&self, s: Sym) -> Result<Expr, AlgebraError> {
+        match self.kind(s) {
+            Some(Kind::Constant) => Ok(Expr::zero()),
+            Some(Kind::Function) => Ok(Expr::symbol(self.jet(s, 1))),
+            Some(Kind::Jet { base, order }) => Ok(Expr::symbol(self.jet(base, order + 1))),
+            Some(Kind::Ruled) => {
+                self.rules
+                    .get(&s)
+                    .cloned()
+                    .ok_or_else(|| AlgebraError::NoDerivative {
+                        name: s.name().to_string(),
+                    })
+            }
+            None => Err(AlgebraError::NoDerivative {
+                name: s.name().to_string(),
+            }),
+        }
+    }
+
+    /// The total derivative along the rod, by the chain rule, reduced.
+    pub fn d_ds(&self, e: &Expr) -> Result<Expr, AlgebraError> {
+        let num = e.numerator();
+        let mut dnum = Expr::zero();
+        for s in num.symbols() {
+            let ds = self.d_symbol(s)?;
+            if ds.is_zero() {
+                continue;
+            }
+            dnum = dnum.add(&Expr::from_poly(num.partial(s)).mul(&ds));
+        }
+        let den = e.denominator_poly();
+        let mut dden = Expr::zero();
+        for s in den.symbols() {
+            let ds = self.d_symbol(s)?;
+            if ds.is_zero() {
+                continue;
+            }
+            dden = dden.add(&Expr::from_poly(den.partial(s)).mul(&ds));
+        }
+        let inv_den = Expr::from_parts(Poly::int(1), e.denominator().clone());
+        let mut out = dnum.mul(&inv_den);
+        if !dden.is_zero() {
+            // (N/D)' = N'/D − N D'/D²
+            out = out.sub(&Expr::from_poly(num.clone()).mul(&dden).mul(&inv_den.pow(2)));
+        }
+        Ok(self.reduce(&out))
+    }
+
+    /// The canonical form modulo the side relations: every relation symbol to degree ≤ 1.
+    pub fn reduce(&self, e: &Expr) -> Expr {
+        let mut cur = e.clone();
+        loop {
+            let mut changed = false;
+            for (x, rhs) in &self.relations {
+                if cur.numerator().degree_in(*x) >= 2 {
+                    cur = cur.substitute_power(*x, 2, rhs);
+                    changed = true;
+                }
+            }
+            if !changed {
+                return cur;
+            }
+        }
+    }
+
+    /// Symbols of `e` that are not declared.
+    pub fn undeclared(&self, e: &Expr) -> BTreeSet<Sym> {
+        e.symbols()
+            .into_iter()
+            .filter(|s| !self.is_known(*s))
+            .collect()
+    }
+
+    /// The set of dimensions of the terms of `e` (one element: homogeneous). Factors of the
+    /// denominator count with their own (single) dimension.
+    pub fn term_dimensions(&self, e: &Expr) -> Result<BTreeSet<i32>, AlgebraError> {
+        let mono_dim = |m: &Vec<(Sym, u32)>| -> Result<i32, AlgebraError> {
+            let mut d = 0;
+            for &(s, k) in m {
+                let ds = self
+                    .dimension(s)
+                    .ok_or_else(|| AlgebraError::UnknownSymbol {
+                        name: s.name().to_string(),
+                    })?;
+                d += ds * k as i32;
+            }
+            Ok(d)
+        };
+        let mut den_dim = 0;
+        for (f, k) in e.denominator() {
+            let fp = f.poly();
+            let dims: BTreeSet<i32> = fp
+                .terms()
+                .map(|(m, _)| mono_dim(m))
+                .collect::<Result<_, _>>()?;
+            if dims.len() != 1 {
+                return Err(AlgebraError::WrongShape {
+                    operation: "assign a dimension".into(),
+                    needed: format!(
+                        "a denominator with homogeneous factors, not {}",
+                        print::poly_plain(&fp)
+                    ),
+                });
+            }
+            den_dim += dims.iter().next().copied().unwrap_or(0) * *k as i32;
+        }
+        e.numerator()
+            .terms()
+            .map(|(m, _)| mono_dim(m).map(|d| d - den_dim))
+            .collect()
+    }
+}

@@ -1,0 +1,681 @@
+//! The plain-text transcription syntax: a tokenizer and a recursive-descent parser into a
+//! small syntax tree (kept so that the paper's printed form can be shown as written), and
+//! the evaluation of that tree into an exact [`Expr`] against a [`Context`].
+//!
+//! Grammar: `equation := expr ('=' expr)*`, `expr := term (('+'|'-') term)*`,
+//! `term := unary (('*'|'/') unary)*`, `unary := '-' unary | power`,
+//! `power := atom ('^' ['-'] integer)?`, `atom := number | name | name '(' args ')' |
+//! '(' expr ')' | '[' expr ']'`. Multiplication is always written with `*`.
+
+use super::context::Context;
+use super::error::AlgebraError;
+use super::expr::Expr;
+use super::poly::Q;
+use super::print;
+use super::symbol::{Sym, latex_name};
+use super::trig;
+use num_bigint::BigInt;
+use num_traits::Zero;
+use std::fmt;
+
+/// A position in the source: 1-based line and column.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Pos {
+    /// Line, from 1.
+    pub line: usize,
+    /// Column, from 1.
+    pub col: usize,
+}
+
+/// What went wrong while reading a transcription.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ParseErrorKind {
+    /// A character the syntax does not use.
+    UnexpectedChar(char),
+    /// A token where something else was needed.
+    Unexpected {
+        /// What was found.
+        found: String,
+        /// What would have been accepted.
+        expected: String,
+    },
+    /// A bracket opened at `open` and never closed (or closed by the wrong bracket).
+    Unbalanced {
+        /// The opening bracket.
+        bracket: char,
+        /// Where it was opened.
+        open: Pos,
+    },
+    /// `^` followed by something other than an integer.
+    NonIntegerPower(String),
+    /// A name no declaration introduces.
+    UnknownSymbol(String),
+    /// A function the syntax does not know (or that is only allowed in a profile).
+    UnknownFunction(String),
+    /// A division by something not declared nonzero.
+    NotInvertible(String),
+    /// A function applied to an argument it cannot take.
+    BadArgument {
+        /// The function.
+        function: String,
+        /// What the argument must be.
+        needed: String,
+    },
+}
+
+/// A parse error with its position.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParseError {
+    /// Where.
+    pub pos: Pos,
+    /// What.
+    pub kind: ParseErrorKind,
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {}, column {}: ", self.pos.line, self.pos.col)?;
+        match &self.kind {
+            ParseErrorKind::UnexpectedChar(c) => write!(
+                f,
+                "unexpected character `{c}`; expected a number, a name, an operator (+ - * / ^ =) or a bracket"
+            ),
+            ParseErrorKind::Unexpected { found, expected } => {
+                write!(f, "found {found}, expected {expected}")
+            }
+            ParseErrorKind::Unbalanced { bracket, open } => write!(
+                f,
+                "unbalanced `{bracket}` opened at line {}, column {}: it is never closed by its partner",
+                open.line, open.col
+            ),
+            ParseErrorKind::NonIntegerPower(p) => write!(
+                f,
+                "non-integer power `{p}`: only integer exponents are allowed (write sqrt(…) for a declared root)"
+            ),
+            ParseErrorKind::UnknownSymbol(s) => write!(
+                f,
+                "unknown symbol `{s}`: declare it (constant, function, angle) before using it"
+            ),
+            ParseErrorKind::UnknownFunction(s) => write!(
+                f,
+                "unknown function `{s}`: expressions allow sin, cos, sqrt, K, E (arccos, arctan, sn, exp only in a profile)"
+            ),
+            ParseErrorKind::NotInvertible(d) => write!(
+                f,
+                "division by `{d}`, which is not a product of quantities declared nonzero"
+            ),
+            ParseErrorKind::BadArgument { function, needed } => {
+                write!(f, "bad argument of {function}: it must be {needed}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+/// A node of the syntax tree.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Node {
+    /// A number as written.
+    Num(Q, String),
+    /// A name.
+    Name(String, Pos),
+    /// `-x`.
+    Neg(Box<Node>),
+    /// `x + y`.
+    Add(Box<Node>, Box<Node>),
+    /// `x - y`.
+    Sub(Box<Node>, Box<Node>),
+    /// `x * y`.
+    Mul(Box<Node>, Box<Node>),
+    /// `x / y`, with the position of `/`.
+    Div(Box<Node>, Box<Node>, Pos),
+    /// `x ^ n`.
+    Pow(Box<Node>, i64, Pos),
+    /// `f(args)`.
+    Call(String, Vec<Node>, Pos),
+    /// `( x )` or `[ x ]`.
+    Group(Box<Node>, char),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    Num(String),
+    Name(String),
+    Op(char),
+}
+
+struct Lexer {
+    toks: Vec<(Tok, Pos)>,
+}
+
+fn lex(src: &str, start: Pos) -> Result<Lexer, ParseError> {
+    let mut toks = Vec::new();
+    let chars: Vec<char> = src.chars().collect();
+    let (mut line, mut col) = (start.line, start.col);
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        let pos = Pos { line, col };
+        if c == '\n' {
+            line += 1;
+            col = 1;
+            i += 1;
+            continue;
+        }
+        if c.is_whitespace() {
+            i += 1;
+            col += 1;
+            continue;
+        }
+        if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
+        {
+            let st = i;
+            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
+                i += 1;
+            }
+            let text: String = chars[st..i].iter().collect();
+            col += i - st;
+            toks.push((Tok::Num(text), pos));
+            continue;
+        }
+        if c.is_alphabetic() || c == '_' {
+            let st = i;
+            while i < chars.len()
+                && (chars[i].is_alphanumeric() || chars[i] == '_' || chars[i] == '\'')
+            {
+                i += 1;
+            }
+            let text: String = chars[st..i].iter().collect();
+            col += i - st;
+            toks.push((Tok::Name(text), pos));
+            continue;
+        }
+        if "+-*/^()[],=".contains(c) {
+            toks.push((Tok::Op(c), pos));
+            i += 1;
+            col += 1;
+            continue;
+        }
+        return Err(ParseError {
+            pos,
+            kind: ParseErrorKind::UnexpectedChar(c),
+        });
+    }
+    Ok(Lexer { toks })
+}
+
+struct Parser {
+    toks: Vec<(Tok, Pos)>,
+    at: usize,
+    end: Pos,
+}
+
+fn describe(t: &Tok) -> String {
+    match t {
+        Tok::Num(n) => format!("the number `{n}`"),
+        Tok::Name(n) => format!("the name `{n}`"),
+        Tok::Op(c) => format!("`{c}`"),
+    }
+}
+
+impl Parser {
+    fn peek(&self) -> Option<&Tok> {
+        self.toks.get(self.at).map(|(t, _)| t)
+    }
+    fn pos(&self) -> Pos {
+        self.toks.get(self.at).map(|(_, p)| *p).unwrap_or(self.end)
+    }
+    fn eat(&mut self, c: char) -> bool {
+        if self.peek() == Some(&Tok::Op(c)) {
+            self.at += 1;
+            true
+        } else {
+            false
+        }
+    }
+    fn unexpected(&self, expected: &str) -> ParseError {
+        ParseError {
+            pos: self.pos(),
+            kind: ParseErrorKind::Unexpected {
+                found: self
+                    .peek()
+                    .map(describe)
+                    .unwrap_or_else(|| "the end of the expression".into()),
+                expected: expected.into(),
+            },
+        }
+    }
+
+    fn expr(&mut self) -> Result<Node, ParseError> {
+        let mut lhs = self.term()?;
+        loop {
+            if self.eat('+') {
+                lhs = Node::Add(Box::new(lhs), Box::new(self.term()?));
+            } else if self.eat('-') {
+                lhs = Node::Sub(Box::new(lhs), Box::new(self.term()?));
+            } else {
+                return Ok(lhs);
+            }
+        }
+    }
+
+    fn term(&mut self) -> Result<Node, ParseError> {
+        let mut lhs = self.unary()?;
+        loop {
+            if self.eat('*') {
+                lhs = Node::Mul(Box::new(lhs), Box::new(self.unary()?));
+            } else if self.peek() == Some(&Tok::Op('/')) {
+                let p = self.pos();
+                self.at += 1;
+                lhs = Node::Div(Box::new(lhs), Box::new(self.unary()?), p);
+            } else {
+                return Ok(lhs);
+            }
+        }
+    }
+
+    fn unary(&mut self) -> Result<Node, ParseError> {
+        if self.eat('-') {
+            return Ok(Node::Neg(Box::new(self.unary()?)));
+        }
+        self.power()
+    }
+
+    fn power(&mut self) -> Result<Node, ParseError> {
+        let base = self.atom()?;
+        if self.peek() == Some(&Tok::Op('^')) {
+            let p = self.pos();
+            self.at += 1;
+            let neg = self.eat('-');
+            let tpos = self.pos();
+            match self.peek().cloned() {
+                Some(Tok::Num(n)) if n.chars().all(|c| c.is_ascii_digit()) => {
+                    self.at += 1;
+                    let v: i64 = n.parse().map_err(|_| ParseError {
+                        pos: tpos,
+                        kind: ParseErrorKind::NonIntegerPower(n.clone()),
+                    })?;
+                    return Ok(Node::Pow(Box::new(base), if neg { -v } else { v }, p));
+                }
+                Some(t) => {
+                    let text = match t {
+                        Tok::Num(n) => n,
+                        Tok::Name(n) => n,
+                        Tok::Op(c) => c.to_string(),
+                    };
+                    return Err(ParseError {
+                        pos: tpos,
+                        kind: ParseErrorKind::NonIntegerPower(text),
+                    });
+                }
+                None => return Err(self.unexpected("an integer exponent")),
+            }
+        }
+        Ok(base)
+    }
+
+    fn atom(&mut self) -> Result<Node, ParseError> {
+        let p = self.pos();
+        match self.peek().cloned() {
+            Some(Tok::Num(n)) => {
+                self.at += 1;
+                let q = parse_decimal(&n).ok_or(ParseError {
+                    pos: p,
+                    kind: ParseErrorKind::Unexpected {
+                        found: format!("the number `{n}`"),
+                        expected: "a number such as 3 or 0.25".into(),
+                    },
+                })?;
+                Ok(Node::Num(q, n))
+            }
+            Some(Tok::Name(name)) => {
+                self.at += 1;
+                if self.peek() == Some(&Tok::Op('(')) {
+                    self.at += 1;
+                    let mut args = vec![self.expr()?];
+                    while self.eat(',') {
+                        args.push(self.expr()?);
+                    }
+                    if !self.eat(')') {
+                        return Err(self.close_error('(', p));
+                    }
+                    Ok(Node::Call(name, args, p))
+                } else {
+                    Ok(Node::Name(name, p))
+                }
+            }
+            Some(Tok::Op(c @ ('(' | '['))) => {
+                self.at += 1;
+                let inner = self.expr()?;
+                let close = if c == '(' { ')' } else { ']' };
+                if !self.eat(close) {
+                    return Err(self.close_error(c, p));
+                }
+                Ok(Node::Group(Box::new(inner), c))
+            }
+            _ => Err(self.unexpected("a number, a name or an opening bracket")),
+        }
+    }
+
+    fn close_error(&self, bracket: char, open: Pos) -> ParseError {
+        match self.peek() {
+            None | Some(Tok::Op(')' | ']' | '=')) => ParseError {
+                pos: self.pos(),
+                kind: ParseErrorKind::Unbalanced { bracket, open },
+            },
+            Some(_) => self.unexpected(&format!(
+                "an operator or the `{}` closing the bracket opened at line {}, column {}",
+                if bracket == '(' { ')' } else { ']' },
+                open.line,
+                open.col
+            )),
+        }
+    }
+}
+
+fn parse_decimal(s: &str) -> Option<Q> {
+    match s.split_once('.') {
+        None => s.parse::<BigInt>().ok().map(Q::from_integer),
+        Some((i, f)) => {
+            if f.contains('.') {
+                return None;
+            }
+            let digits = format!("{i}{f}");
+            let n: BigInt = digits.parse().ok()?;
+            let d = num_traits::pow(BigInt::from(10), f.len());
+            Some(Q::new(n, d))
+        }
+    }
+}
+
+/// Parse one expression (no `=`).
+pub fn parse_expr(src: &str, start: Pos) -> Result<Node, ParseError> {
+    let sides = parse_equation(src, start)?;
+    if sides.len() != 1 {
+        return Err(ParseError {
+            pos: start,
+            kind: ParseErrorKind::Unexpected {
+                found: "`=`".into(),
+                expected: "a single expression".into(),
+            },
+        });
+    }
+    Ok(sides.into_iter().next().expect("one side"))
+}
+
+/// Parse `e1 = e2 = …` into its sides (one side: an expression, read as `= 0`).
+pub fn parse_equation(src: &str, start: Pos) -> Result<Vec<Node>, ParseError> {
+    let lexer = lex(src, start)?;
+    let end = {
+        let mut p = start;
+        for c in src.chars() {
+            if c == '\n' {
+                p.line += 1;
+                p.col = 1;
+            } else {
+                p.col += 1;
+            }
+        }
+        p
+    };
+    let mut p = Parser {
+        toks: lexer.toks,
+        at: 0,
+        end,
+    };
+    let mut sides = vec![p.expr()?];
+    while p.eat('=') {
+        sides.push(p.expr()?);
+    }
+    if p.at < p.toks.len() {
+        if let Some(Tok::Op(c @ (')' | ']'))) = p.peek() {
+            return Err(ParseError {
+                pos: p.pos(),
+                kind: ParseErrorKind::Unexpected {
+                    found: format!("`{c}`"),
+                    expected: "no closing bracket here: it has no opening partner".into(),
+                },
+            });
+        }
+        return Err(p.unexpected("an operator (+ - * / ^ =) or the end of the expression"));
+    }
+    Ok(sides)
+}
+
+impl Node {
+    /// Evaluate into an exact expression, reduced modulo the context's relations.
+    pub fn eval(&self, ctx: &Context) -> Result<Expr, ParseError> {
+        Ok(ctx.reduce(&self.eval_raw(ctx)?))
+    }
+
+    fn eval_raw(&self, ctx: &Context) -> Result<Expr, ParseError> {
+        Ok(match self {
+            Node::Num(q, _) => Expr::rational(q.clone()),
+            Node::Name(n, p) => eval_name(n, *p, ctx)?,
+            Node::Neg(x) => x.eval_raw(ctx)?.neg(),
+            Node::Add(a, b) => a.eval_raw(ctx)?.add(&b.eval_raw(ctx)?),
+            Node::Sub(a, b) => a.eval_raw(ctx)?.sub(&b.eval_raw(ctx)?),
+            Node::Mul(a, b) => a.eval_raw(ctx)?.mul(&b.eval_raw(ctx)?),
+            Node::Div(a, b, p) => {
+                let d = ctx.reduce(&b.eval_raw(ctx)?);
+                let inv = d.inverse(&ctx.nonzero).map_err(|_| ParseError {
+                    pos: *p,
+                    kind: ParseErrorKind::NotInvertible(print::plain(&d)),
+                })?;
+                a.eval_raw(ctx)?.mul(&inv)
+            }
+            Node::Pow(b, n, p) => {
+                let base = b.eval_raw(ctx)?;
+                if *n >= 0 {
+                    base.pow(*n as u32)
+                } else {
+                    let base = ctx.reduce(&base);
+                    base.inverse(&ctx.nonzero)
+                        .map_err(|_| ParseError {
+                            pos: *p,
+                            kind: ParseErrorKind::NotInvertible(print::plain(&base)),
+                        })?
+                        .pow(n.unsigned_abs() as u32)
+                }
+            }
+            Node::Group(x, _) => x.eval_raw(ctx)?,
+            Node::Call(f, args, p) => eval_call(f, args, *p, ctx)?,
+        })
+    }
+
+    /// LaTeX of the tree as written.
+    pub fn latex(&self) -> String {
+        match self {
+            Node::Num(_, text) => text.clone(),
+            Node::Name(n, _) => latex_name(n),
+            Node::Neg(x) => format!("-{}", x.latex()),
+            Node::Add(a, b) => format!("{} + {}", a.latex(), b.latex()),
+            Node::Sub(a, b) => format!("{} - {}", a.latex(), b.latex()),
+            Node::Mul(a, b) => {
+                let (l, r) = (a.latex(), b.latex());
+                let needs_dot = matches!(**b, Node::Num(..)) || r.starts_with('-');
+                if needs_dot {
+                    format!("{l} \\cdot {r}")
+                } else {
+                    format!("{l}\\, {r}")
+                }
+            }
+            Node::Div(a, b, _) => format!(
+                "\\frac{{{}}}{{{}}}",
+                strip_group(a).latex(),
+                strip_group(b).latex()
+            ),
+            Node::Pow(b, n, _) => match &**b {
+                Node::Call(f, args, _) if f == "sin" || f == "cos" => {
+                    format!("\\{f}^{{{n}}} {}", trig_arg_latex(&args[0]))
+                }
+                Node::Name(..) | Node::Num(..) | Node::Group(..) | Node::Call(..) => {
+                    let t = b.latex();
+                    if t.contains('_') || t.contains('\'') {
+                        format!("{{{t}}}^{{{n}}}")
+                    } else {
+                        format!("{t}^{{{n}}}")
+                    }
+                }
+                _ => format!("\\left({}\\right)^{{{n}}}", b.latex()),
+            },
+            Node::Call(f, args, _) => {
+                let inner: Vec<String> = args.iter().map(|a| a.latex()).collect();
+                match f.as_str() {
+                    "sin" | "cos" => format!("\\{f} {}", trig_arg_latex(&args[0])),
+                    "sqrt" => format!("\\sqrt{{{}}}", strip_group(&args[0]).latex()),
+                    "exp" => format!("e^{{{}}}", inner.join(", ")),
+                    "arccos" | "arctan" => format!("\\{f}\\left[{}\\right]", inner.join(", ")),
+                    "K" | "E" => format!("{f}({})", inner.join(", ")),
+                    _ => format!("\\operatorname{{{f}}}\\left({}\\right)", inner.join(", ")),
+                }
+            }
+            Node::Group(x, '[') => format!("\\left[{}\\right]", x.latex()),
+            Node::Group(x, _) => format!("\\left({}\\right)", x.latex()),
+        }
+    }
+}
+
+fn strip_group(n: &Node) -> &Node {
+    match n {
+        Node::Group(x, _) => x,
+        other => other,
+    }
+}
+
+fn trig_arg_latex(arg: &Node) -> String {
+    match arg {
+        Node::Name(..) | Node::Mul(..) => arg.latex().replace("\\, ", ""),
+        _ => format!("\\left({}\\right)", arg.latex()),
+    }
+}
+
+fn eval_name(n: &str, p: Pos, ctx: &Context) -> Result<Expr, ParseError> {
+    let s = ctx.resolve_alias(Sym::new(n));
+    if let Some((k, angle)) = ctx.angle_alias_of(s) {
+        return Ok(Expr::symbol(angle).scale(&Q::from_integer(BigInt::from(k))));
+    }
+    // jets of an angle alias: u_ss = 2·phi_ss
+    if let Some(i) = n.rfind('_') {
+        let (base, suffix) = (&n[..i], &n[i + 1..]);
+        if !suffix.is_empty()
+            && suffix.chars().all(|c| c == 's')
+            && let Some((k, angle)) = ctx.angle_alias_of(Sym::new(base))
+        {
+            let jet = ctx.jet(angle, suffix.len() as u32);
+            return Ok(Expr::symbol(jet).scale(&Q::from_integer(BigInt::from(k))));
+        }
+        // jets of an alias: kappa0 → k0 has no jets; F_1,s style names are not aliased.
+    }
+    if !ctx.is_known(s) {
+        return Err(ParseError {
+            pos: p,
+            kind: ParseErrorKind::UnknownSymbol(n.to_string()),
+        });
+    }
+    Ok(Expr::symbol(s))
+}
+
+fn eval_call(f: &str, args: &[Node], p: Pos, ctx: &Context) -> Result<Expr, ParseError> {
+    let bad = |needed: &str| ParseError {
+        pos: p,
+        kind: ParseErrorKind::BadArgument {
+            function: f.to_string(),
+            needed: needed.to_string(),
+        },
+    };
+    if args.len() != 1 {
+        return Err(bad("a single argument"));
+    }
+    match f {
+        "sin" | "cos" => {
+            let arg = ctx.reduce(&args[0].eval_raw(ctx)?);
+            let (n, angle) = trig::as_angle_multiple(&arg, ctx)
+                .ok_or_else(|| bad("an integer multiple of a declared angle, such as 2*phi"))?;
+            Ok(if f == "sin" {
+                trig::sin_multiple(n, angle, ctx)
+            } else {
+                trig::cos_multiple(n, angle, ctx)
+            })
+        }
+        "sqrt" => {
+            let arg = ctx.reduce(&args[0].eval_raw(ctx)?);
+            for root in ctx.roots() {
+                if ctx.reduce(&arg.sub(&root.radicand)).is_zero() {
+                    return Ok(Expr::symbol(root.sym));
+                }
+                // sqrt(1/r) = w / r
+                if let Ok(inv) = root.radicand.inverse(&ctx.nonzero)
+                    && ctx.reduce(&arg.sub(&inv)).is_zero()
+                {
+                    return Ok(Expr::symbol(root.sym).mul(&inv));
+                }
+            }
+            if let Some(c) = arg.as_constant()
+                && let Some(r) = rational_sqrt(&c)
+            {
+                return Ok(Expr::rational(r));
+            }
+            Err(bad(
+                "a declared radicand (or its reciprocal), or a perfect rational square",
+            ))
+        }
+        "K" | "E" => {
+            let s = Sym::new(f);
+            if !ctx.is_known(s) {
+                return Err(ParseError {
+                    pos: p,
+                    kind: ParseErrorKind::UnknownSymbol(f.to_string()),
+                });
+            }
+            match &args[0] {
+                Node::Name(..) => Ok(Expr::symbol(s)),
+                _ => Err(bad("the name of the modulus")),
+            }
+        }
+        _ => Err(ParseError {
+            pos: p,
+            kind: ParseErrorKind::UnknownFunction(f.to_string()),
+        }),
+    }
+}
+
+fn rational_sqrt(c: &Q) -> Option<Q> {
+    if c < &Q::zero() {
+        return None;
+    }
+    let n = c.numer().sqrt();
+    let d = c.denom().sqrt();
+    let r = Q::new(n, d);
+    if &(&r * &r) == c { Some(r) } else { None }
+}
+
+/// Parse and evaluate `lhs = rhs` (or a lone expression) into `lhs − rhs`, with a chained
+/// `a = b = c` giving `[a − b, b − c]`.
+pub fn parse_equations(
+    src: &str,
+    start: Pos,
+    ctx: &Context,
+) -> Result<(Vec<Node>, Vec<Expr>), AlgebraError> {
+    let sides = parse_equation(src, start)?;
+    let values: Vec<Expr> = sides
+        .iter()
+        .map(|s| s.eval(ctx))
+        .collect::<Result<_, _>>()?;
+    let eqs = if values.len() == 1 {
+        values
+    } else {
+        values
+            .windows(2)
+            .map(|w| ctx.reduce(&w[0].sub(&w[1])))
+            .collect()
+    };
+    Ok((sides, eqs))
+}
+
+/// Parse a lone expression and evaluate it.
+pub fn parse(src: &str, ctx: &Context) -> Result<Expr, AlgebraError> {
+    Ok(parse_expr(src, Pos { line: 1, col: 1 })?.eval(ctx)?)
+}

@@ -1,0 +1,311 @@
+//! Deterministic printers: plain text that the parser reads back to the same expression,
+//! and LaTeX for the Markdown report. Terms are ordered by total degree (highest first),
+//! then by the names of their symbols, so output never depends on interning order.
+
+use super::context::{Context, Kind};
+use super::expr::{Expr, Factor};
+use super::poly::{Monomial, Poly, Q};
+use super::symbol::latex_name;
+use num_traits::{One, Signed};
+use std::collections::BTreeMap;
+
+fn sorted_terms(p: &Poly) -> Vec<(Monomial, Q)> {
+    let mut terms: Vec<(Monomial, Q)> = p.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
+    let key = |m: &Monomial| {
+        let mut named: Vec<(&'static str, u32)> = m.iter().map(|&(s, e)| (s.name(), e)).collect();
+        named.sort();
+        let deg: u32 = m.iter().map(|&(_, e)| e).sum();
+        (std::cmp::Reverse(deg), named)
+    };
+    terms.sort_by(|a, b| key(&a.0).cmp(&key(&b.0)));
+    terms
+}
+
+fn monomial_plain(m: &Monomial) -> String {
+    let mut named: Vec<(&'static str, u32)> = m.iter().map(|&(s, e)| (s.name(), e)).collect();
+    named.sort();
+    named
+        .iter()
+        .map(|&(n, e)| {
+            if e == 1 {
+                n.to_string()
+            } else {
+                format!("{n}^{e}")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("*")
+}
+
+fn monomial_latex(m: &Monomial) -> String {
+    let mut named: Vec<(&'static str, u32)> = m.iter().map(|&(s, e)| (s.name(), e)).collect();
+    named.sort();
+    named
+        .iter()
+        .map(|&(n, e)| {
+            let t = latex_name(n);
+            if e == 1 {
+                t
+            } else if n.starts_with("sin(") || n.starts_with("cos(") {
+                // \sin^2\phi
+                let (f, arg) = t.split_at(4);
+                format!("{f}^{{{e}}}{arg}")
+            } else if t.contains('_') || t.contains('\'') {
+                format!("{{{t}}}^{{{e}}}")
+            } else {
+                format!("{t}^{{{e}}}")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Plain text of a polynomial (`0` for zero).
+pub fn poly_plain(p: &Poly) -> String {
+    if p.is_zero() {
+        return "0".to_string();
+    }
+    let mut out = String::new();
+    for (i, (m, c)) in sorted_terms(p).iter().enumerate() {
+        let neg = c.is_negative();
+        let a = c.abs();
+        if i == 0 {
+            if neg {
+                out.push('-');
+            }
+        } else {
+            out.push_str(if neg { " - " } else { " + " });
+        }
+        let mono = monomial_plain(m);
+        if mono.is_empty() {
+            out.push_str(&a.to_string());
+        } else if a.is_one() {
+            out.push_str(&mono);
+        } else {
+            out.push_str(&format!("{a}*{mono}"));
+        }
+    }
+    out
+}
+
+fn den_plain(den: &BTreeMap<Factor, u32>) -> String {
+    let mut parts: Vec<String> = den
+        .iter()
+        .map(|(f, e)| {
+            let fp = f.poly();
+            let s = poly_plain(&fp);
+            let s = if fp.len() > 1 { format!("({s})") } else { s };
+            if *e == 1 { s } else { format!("{s}^{e}") }
+        })
+        .collect();
+    parts.sort();
+    parts.join("*")
+}
+
+/// Plain text of an expression; the parser reads it back to an equal expression.
+pub fn plain(e: &Expr) -> String {
+    let num = poly_plain(e.numerator());
+    if e.denominator().is_empty() {
+        return num;
+    }
+    let num = if e.numerator().len() > 1 {
+        format!("({num})")
+    } else {
+        num
+    };
+    let den = den_plain(e.denominator());
+    if e.denominator().len() == 1 && !den.contains('^') && !den.contains('*') {
+        format!("{num}/{den}")
+    } else {
+        format!("{num}/({den})")
+    }
+}
+
+fn rational_latex(a: &Q) -> String {
+    if a.denom().is_one() {
+        a.numer().to_string()
+    } else {
+        format!("\\frac{{{}}}{{{}}}", a.numer(), a.denom())
+    }
+}
+
+/// LaTeX of a polynomial, flat.
+pub fn poly_latex(p: &Poly) -> String {
+    if p.is_zero() {
+        return "0".to_string();
+    }
+    let mut out = String::new();
+    for (i, (m, c)) in sorted_terms(p).iter().enumerate() {
+        let neg = c.is_negative();
+        let a = c.abs();
+        if i == 0 {
+            if neg {
+                out.push('-');
+            }
+        } else {
+            out.push_str(if neg { " - " } else { " + " });
+        }
+        let mono = monomial_latex(m);
+        if mono.is_empty() {
+            out.push_str(&rational_latex(&a));
+        } else if a.is_one() {
+            out.push_str(&mono);
+        } else {
+            out.push_str(&format!("{} {mono}", rational_latex(&a)));
+        }
+    }
+    out
+}
+
+fn factor_latex(p: &Poly) -> String {
+    // Print a declared factor the way the paper does: 1 − a rather than a − 1.
+    let flipped = p.neg();
+    let s = if p.len() > 1 {
+        let pos = poly_latex(p);
+        let neg = poly_latex(&flipped);
+        if neg.starts_with('-') { pos } else { neg }
+    } else {
+        poly_latex(p)
+    };
+    if p.len() > 1 { format!("({s})") } else { s }
+}
+
+fn sign_of_factor_print(p: &Poly) -> bool {
+    // true if factor_latex printed −p instead of p
+    p.len() > 1 && !poly_latex(&p.neg()).starts_with('-')
+}
+
+/// LaTeX of an expression, flat.
+pub fn latex(e: &Expr) -> String {
+    let num = poly_latex(e.numerator());
+    if e.denominator().is_empty() {
+        return num;
+    }
+    let mut sign_flips = 0;
+    let den: Vec<String> = e
+        .denominator()
+        .iter()
+        .map(|(f, k)| {
+            let fp = f.poly();
+            if sign_of_factor_print(&fp) {
+                sign_flips += *k;
+            }
+            let s = factor_latex(&fp);
+            if *k == 1 { s } else { format!("{s}^{{{k}}}") }
+        })
+        .collect();
+    let num = if sign_flips % 2 == 1 {
+        poly_latex(&e.numerator().neg())
+    } else {
+        num
+    };
+    format!("\\frac{{{num}}}{{{}}}", den.join(" "))
+}
+
+/// LaTeX grouped by the s-dependent symbols (jets, sines and cosines, forces), with each
+/// coefficient written as a rational times powers of declared-nonzero factors times the
+/// rest: `-9 (1 - a)^{2} k_{0}^{4} \cos^{2}…` instead of the expanded polynomial.
+pub fn latex_grouped(e: &Expr, ctx: &Context) -> String {
+    if e.is_zero() {
+        return "0".to_string();
+    }
+    let num = e.numerator();
+    let is_main = |s: super::symbol::Sym| !matches!(ctx.kind(s), Some(Kind::Constant) | None);
+    let mut groups: BTreeMap<Monomial, Poly> = BTreeMap::new();
+    for (m, c) in num.terms() {
+        let main: Monomial = m.iter().copied().filter(|&(s, _)| is_main(s)).collect();
+        let rest: Monomial = m.iter().copied().filter(|&(s, _)| !is_main(s)).collect();
+        let slot = groups.entry(main).or_default();
+        *slot = slot.add(&Poly::monomial(rest, c.clone()));
+    }
+    let mut keys: Vec<Monomial> = groups.keys().cloned().collect();
+    let key = |m: &Monomial| {
+        let mut named: Vec<(&'static str, u32)> = m.iter().map(|&(s, e)| (s.name(), e)).collect();
+        named.sort();
+        let deg: u32 = m.iter().map(|&(_, e)| e).sum();
+        (std::cmp::Reverse(deg), named)
+    };
+    keys.sort_by(|a, b| key(a).cmp(&key(b)));
+    let mut out = String::new();
+    for (i, main) in keys.iter().enumerate() {
+        let coeff = &groups[main];
+        let (text, negative) = coefficient_latex(coeff, ctx);
+        if i == 0 {
+            if negative {
+                out.push('-');
+            }
+        } else {
+            out.push_str(if negative { " - " } else { " + " });
+        }
+        let mono = monomial_latex(main);
+        match (text.as_str(), mono.is_empty()) {
+            ("1", true) => out.push('1'),
+            ("1", false) => out.push_str(&mono),
+            (_, true) => out.push_str(&text),
+            (_, false) => out.push_str(&format!("{text}\\, {mono}")),
+        }
+    }
+    if e.denominator().is_empty() {
+        return out;
+    }
+    let den = latex(&Expr::from_parts(Poly::int(1), e.denominator().clone()));
+    // den is \frac{±1}{…}: reuse its denominator.
+    let d = den
+        .strip_prefix("\\frac{1}{")
+        .or_else(|| den.strip_prefix("\\frac{-1}{"))
+        .and_then(|r| r.strip_suffix('}'))
+        .unwrap_or("1")
+        .to_string();
+    let flip = den.starts_with("\\frac{-1}");
+    if flip {
+        format!("-\\frac{{1}}{{{d}}}\\left[{out}\\right]")
+    } else {
+        format!("\\frac{{1}}{{{d}}}\\left[{out}\\right]")
+    }
+}
+
+/// A coefficient as `c · Π fᵢ^eᵢ · (rest)` and whether its sign is negative.
+fn coefficient_latex(p: &Poly, ctx: &Context) -> (String, bool) {
+    let (rest, exps) = ctx.nonzero.strip(p);
+    let mut rest = rest;
+    let mut parts = Vec::new();
+    let mut negative = false;
+    for (f, k) in &exps {
+        let fp = f.poly();
+        if sign_of_factor_print(&fp) && k % 2 == 1 {
+            negative = !negative;
+        }
+        let s = factor_latex(&fp);
+        parts.push(if *k == 1 { s } else { format!("{s}^{{{k}}}") });
+    }
+    let c = rest.content();
+    if rest.len() == 1 || rest.as_constant().is_some() {
+        // a single term: put its sign in front
+        if let Some((_, lc)) = rest.leading_term()
+            && lc.is_negative()
+        {
+            negative = !negative;
+            rest = rest.neg();
+        }
+    } else if c.is_negative() {
+        negative = !negative;
+        rest = rest.neg();
+    }
+    let rest_text = poly_latex(&rest);
+    let mut text = String::new();
+    if rest.len() > 1 {
+        text.push_str(&format!("\\left({rest_text}\\right)"));
+    } else if rest_text != "1" || parts.is_empty() {
+        text.push_str(&rest_text);
+    }
+    for p in parts {
+        if !text.is_empty() {
+            text.push(' ');
+        }
+        text.push_str(&p);
+    }
+    if text.is_empty() {
+        text = "1".into();
+    }
+    (text, negative)
+}
