@@ -186,6 +186,14 @@ impl Context {
             return Some(k.clone());
         }
         let name = s.name();
+        if let Some(pair) = name
+            .strip_prefix("cross(")
+            .and_then(|r| r.strip_suffix(')'))
+        {
+            let (u, v) = pair.split_once(',')?;
+            return (self.is_known(Sym::new(u)) && self.is_known(Sym::new(v)))
+                .then_some(Kind::Constant);
+        }
         let i = name.rfind('_')?;
         let (base, suffix) = (&name[..i], &name[i + 1..]);
         if suffix.is_empty() || !suffix.chars().all(|c| c == 's') {
@@ -208,6 +216,14 @@ impl Context {
 
     /// The dimension (power of length) of a symbol.
     pub fn dimension(&self, s: Sym) -> Option<i32> {
+        if let Some(pair) = s
+            .name()
+            .strip_prefix("cross(")
+            .and_then(|r| r.strip_suffix(')'))
+        {
+            let (u, v) = pair.split_once(',')?;
+            return Some(self.dimension(Sym::new(u))? + self.dimension(Sym::new(v))?);
+        }
         match self.kind(s)? {
             Kind::Jet { base, order } => Some(self.dims.get(&base)? - order as i32),
             _ => self.dims.get(&s).copied(),

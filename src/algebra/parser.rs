@@ -586,6 +586,23 @@ fn eval_call(f: &str, args: &[Node], p: Pos, ctx: &Context) -> Result<Expr, Pars
             needed: needed.to_string(),
         },
     };
+    if f == "cross" {
+        // cross(u, v) of two declared vector names, kept as one symbol `cross(u,v)`.
+        return match args {
+            [Node::Name(u, pu), Node::Name(v, pv)] => {
+                for (n, p) in [(u, pu), (v, pv)] {
+                    if !ctx.is_known(Sym::new(n)) {
+                        return Err(ParseError {
+                            pos: *p,
+                            kind: ParseErrorKind::UnknownSymbol(n.clone()),
+                        });
+                    }
+                }
+                Ok(Expr::symbol(Sym::new(&format!("cross({u},{v})"))))
+            }
+            _ => Err(bad("two vector names, as in cross(d3, F)")),
+        };
+    }
     if args.len() != 1 {
         return Err(bad("a single argument"));
     }
@@ -653,7 +670,7 @@ fn rational_sqrt(c: &Q) -> Option<Q> {
 }
 
 /// Parse and evaluate `lhs = rhs` (or a lone expression) into `lhs − rhs`, with a chained
-/// `a = b = c` giving `[a − b, b − c]`.
+/// `a = b = c` giving `[a − b, a − c]` (every side equal to the first).
 pub fn parse_equations(
     src: &str,
     start: Pos,

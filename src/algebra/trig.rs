@@ -36,6 +36,12 @@ pub fn as_angle_multiple(e: &Expr, ctx: &Context) -> Option<(i64, Sym)> {
 
 fn de_moivre(n: u32, angle: Sym, ctx: &Context, want_sin: bool) -> Expr {
     let (s, c) = ctx.sin_cos(angle).expect("declared angle");
+    de_moivre_in(n, s, c, ctx, want_sin)
+}
+
+/// sin nθ (`want_sin`) or cos nθ as a polynomial in the symbols `s` = sin θ, `c` = cos θ
+/// (n ≥ 0), reduced modulo the context's relations.
+pub fn de_moivre_in(n: u32, s: Sym, c: Sym, ctx: &Context, want_sin: bool) -> Expr {
     let mut p = Poly::zero();
     for k in 0..=n {
         let odd = k % 2 == 1;

@@ -1,2 +1,4 @@
 //! The physical model: rod parameters, the first-principles equations, the twist profiles,
 //! residuals along the rod, the ODE witness and parameter maps.
+
+pub mod first_principles;
