@@ -1,2 +1,46 @@
 //! Jacobi elliptic functions and complete elliptic integrals in double precision, with
 //! measured error against a high-precision reference.
+//!
+//! Convention: **parameter m = k²** in every name (DLMF §19.2, §22.1 write the modulus k);
+//! `_m1` variants take the complementary parameter m1 = 1 - m exactly, and [`Parameter`]
+//! carries both. Modulus constructors: [`Parameter::from_modulus`],
+//! [`JacobiFixedM::from_modulus`].
+//!
+//! One file per function family:
+//!
+//! | file | contents |
+//! |------|----------|
+//! | `complete.rs` | K(m), E(m) from m or m1 (nome + piecewise polynomials) |
+//! | `jacobi.rs` | sn, cn, dn for all real m; [`JacobiFixedM`] |
+//! | `amplitude.rs` | am, the smooth lift |
+//! | `complex.rs` | sn, cn, dn of a complex argument |
+//! | `theta.rs` | the theta-quotient engine and the argument reduction |
+//! | `landen.rs` | classic baselines: AGM for K, E; descending Landen for sn, cn, dn |
+//! | `budget.rs` | the ulp budgets, one table |
+//! | `ulp.rs` | the error measure |
+//! | `reference.rs` | the embedded reference data |
+//! | `hp.rs` | an independent double-double path, for tests |
+//! | `report.rs` | `elliptic-report`: error and speed, ELLIPTIC.md and JSON |
+//! | `cli.rs` | batch evaluation (`eval jacobi`, `eval complete`) |
+//! | `dd.rs`, `kernels.rs`, `poly.rs`, `tables.rs` | double-double, trig kernels, generated tables |
+
+pub mod amplitude;
+pub mod complete;
+pub mod dd;
+pub mod error;
+pub mod jacobi;
+mod kernels;
+pub mod parameter;
+mod poly;
+mod tables;
+mod theta;
+
+pub use amplitude::{jacobi_am, jacobi_am_m1, jacobi_am_param};
+pub use complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
+pub use error::EllipticError;
+pub use jacobi::{JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_m1, jacobi_sn_cn_dn_param};
+pub use parameter::Parameter;
+pub mod budget;
+pub mod cli;
+pub mod reference;
+pub mod ulp;

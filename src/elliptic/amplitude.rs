@@ -1,0 +1,83 @@
+//! The Jacobi amplitude am(u | m), parameter m = k², as the smooth lift: for 0 <= m < 1 it is
+//! the continuous, unbounded, increasing function with sin am = sn, cos am = cn, am(0) = 0,
+//! am(u + 2K) = am(u) + π (DLMF 22.16.1, 22.16.2); for m = 1 it is the Gudermannian
+//! gd(u) = atan(sinh u) (DLMF 22.16.3 limit).
+//!
+//! # Method
+//!
+//! The theta engine of `theta.rs` reduces v = πu/(2K) by the quarter period to v = M P + d,
+//! |d| <= P/2, and then am(u) = M π/2 + sign(d) atan(t) with t = sc(|d|) for even M and
+//! t = k' sc(|d|) for odd M (from am(K - r) = π/2 - atan(k' sc r), DLMF 22.4.3); t is formed
+//! as one theta quotient and rounded once, M π/2 is added in double-double. No branch of
+//! atan2 is involved, so there are no jumps.
+//!
+//! Other m: for m < 0 (dn > 0, am still increasing) am = atan2(sn, cn) lifted by the nearest
+//! multiple of 2π to πu/(2K(m)); for m > 1 am is periodic and bounded, am = asin(sn) =
+//! atan2(sn, cn) (cn > 0) (DLMF 22.16.1 with k > 1). NaN in → NaN; am(±inf | m <= 1) = ±inf
+//! except m = 1, where am(±inf) = ±π/2.
+//!
+//! Accuracy: budget `AM_ULP` in `budget.rs`, measured on the reference set.
+
+use super::complete::complete_k_from_m1;
+use super::dd::DD;
+use super::jacobi::{sn_cn_dn_param, split};
+use super::parameter::Parameter;
+use super::theta::Core;
+
+/// am for a [`Parameter`]; see [`jacobi_am`].
+pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
+    let (m, m1) = (p.m(), p.m1());
+    if u.is_nan() || m.is_nan() || m1.is_nan() {
+        return f64::NAN;
+    }
+    if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) {
+        if u.is_infinite() {
+            return if m1 == 0.0 {
+                std::f64::consts::FRAC_PI_2.copysign(u)
+            } else {
+                u
+            };
+        }
+        let (kind, x) = split(p);
+        let ua = DD::from_f64(u.abs());
+        let core = Core::new(kind, x, false);
+        let a = if core.needs_reduction(ua.mul(core.omega)) {
+            Core::new(kind, x, true).am(ua)
+        } else {
+            core.am(ua)
+        };
+        return if u.is_sign_negative() { -a } else { a };
+    }
+    if u.is_infinite() || m.is_infinite() || m1.is_infinite() {
+        return f64::NAN;
+    }
+    let (sn, cn, _) = sn_cn_dn_param(u, p);
+    let base = sn.atan2(cn);
+    if m > 1.0 {
+        return base;
+    }
+    // m < 0: lift to the linear part π u /(2 K(m))
+    let k = complete_k_from_m1(m1);
+    let lin = std::f64::consts::FRAC_PI_2 * u / k;
+    let j = ((lin - base) / std::f64::consts::TAU).round();
+    base + std::f64::consts::TAU * j
+}
+
+/// Jacobi amplitude am(u | m), parameter m = k²: the smooth lift with sin am = sn(u|m),
+/// cos am = cn(u|m), am(u + 2K) = am(u) + π (DLMF 22.16.1–2).
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{complete_k, jacobi_am};
+/// let k = complete_k(0.9);
+/// assert!((jacobi_am(2.0 * k, 0.9) - std::f64::consts::PI).abs() < 1e-15);
+/// assert!((jacobi_am(100.0 * k, 0.9) - 50.0 * std::f64::consts::PI).abs() < 1e-13);
+/// assert_eq!(jacobi_am(0.3, 0.0), 0.3);
+/// ```
+pub fn jacobi_am(u: f64, m: f64) -> f64 {
+    jacobi_am_param(u, Parameter::from_m_unchecked(m))
+}
+
+/// am(u | m) with the parameter given as m1 = 1 - m (exact near m = 1).
+pub fn jacobi_am_m1(u: f64, m1: f64) -> f64 {
+    jacobi_am_param(u, Parameter::from_m1_unchecked(m1))
+}

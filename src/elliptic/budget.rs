@@ -1,0 +1,71 @@
+//! The accuracy promise of the elliptic module, in one table (after libm's `precision.rs`).
+//!
+//! Errors are in ulps of the true value, or in ulps of 1 where the true value is within
+//! 1e-8 of zero (`ulp.rs`). Each budget is checked by `tests/elliptic_reference.rs` on every
+//! row of the reference data in `tests/data/` (random bulk and hard cases together); the
+//! "measured" column is the maximum found when the budget was set, regenerated in
+//! `ELLIPTIC.md` by `kirchhoff-audit elliptic-report`.
+
+/// One routine's promise.
+#[derive(Clone, Copy, Debug)]
+pub struct Budget {
+    /// Routine name as used in the report.
+    pub routine: &'static str,
+    /// Maximum error allowed on the reference set, in ulps.
+    pub max_ulp: f64,
+    /// The target of issue 3.
+    pub target_ulp: f64,
+}
+
+/// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 1.37.
+pub const SN_ULP: f64 = 2.0;
+/// cn(u|m). Measured 1.48.
+pub const CN_ULP: f64 = 2.0;
+/// dn(u|m). Measured 0.95.
+pub const DN_ULP: f64 = 2.0;
+/// am(u|m), the smooth lift. Measured 1.86.
+pub const AM_ULP: f64 = 2.0;
+/// K(m) from m and from m1 (m < 0 rows included). Measured 0.62.
+pub const K_ULP: f64 = 1.0;
+/// E(m) from m and from m1 (m < 0 rows included). Measured 0.62.
+pub const E_ULP: f64 = 1.0;
+
+/// The baselines of `landen.rs` are measured, not promised: this only guards against
+/// regressions that would make the comparison meaningless.
+pub const BASELINE_SN_CN_DN_ULP: f64 = 1e6;
+/// AGM baseline for K and E.
+pub const BASELINE_K_E_ULP: f64 = 64.0;
+
+/// The whole table, for the report.
+pub const BUDGETS: [Budget; 6] = [
+    Budget {
+        routine: "sn",
+        max_ulp: SN_ULP,
+        target_ulp: 2.0,
+    },
+    Budget {
+        routine: "cn",
+        max_ulp: CN_ULP,
+        target_ulp: 2.0,
+    },
+    Budget {
+        routine: "dn",
+        max_ulp: DN_ULP,
+        target_ulp: 2.0,
+    },
+    Budget {
+        routine: "am",
+        max_ulp: AM_ULP,
+        target_ulp: 2.0,
+    },
+    Budget {
+        routine: "K",
+        max_ulp: K_ULP,
+        target_ulp: 1.0,
+    },
+    Budget {
+        routine: "E",
+        max_ulp: E_ULP,
+        target_ulp: 1.0,
+    },
+];

@@ -1,0 +1,185 @@
+//! Complete elliptic integrals K(m) and E(m), parameter m = k² (DLMF 19.2.8), from m or
+//! from the complementary parameter m1 = 1 - m.
+//!
+//! # Method
+//!
+//! With x = m for m <= 1/2 and x = m1 otherwise (x <= 1/2, nome q = q(x) <= 0.0432):
+//!
+//! * K, m <= 1/2: K = (π/2) θ3(0, q)² (DLMF 20.9.2), q from the generated table 16q/x
+//!   (`gen_tables.py`, Chebyshev fits on 16 intervals, fit error 2^-64), θ3 summed in
+//!   double-double. A rounding error in q moves K by 4q times as much: 0.17 at most.
+//! * K, m > 1/2: K(m) = K(m1) ln(1/q1)/π = θ3(0, q1)² ln(1/q1)/2 (DLMF 19.2.9, 20.9.2 with
+//!   the nome of m1), ln(1/q1) = 4 ln 2 - ln m1 - ln(16 q1/m1) with ln m1 split as
+//!   e ln 2 + ln f, so m1 = 1e-300 is as accurate as m1 = 0.3.
+//! * E, m <= 1/2: the generated table of E itself (`ECOMP`).
+//! * E, m > 1/2: E = 1 + m1 (C(m1) ln(1/k') + D(m1)) with k' = sqrt(m1), the logarithmic
+//!   expansion DLMF 19.12.2 split into its two analytic factors C, D (generated tables
+//!   `ELOG_C`, `ELOG_D`).
+//! * m < 0: K(m) = K(μ)/sqrt(1 - m), E(m) = sqrt(1 - m) E(μ), μ = -m/(1 - m), μ1 = 1/(1 - m)
+//!   (DLMF 19.7.5, imaginary-modulus transformation).
+//!
+//! This is the piecewise-polynomial approach of T. Fukushima, "Precise and fast computation of
+//! complete elliptic integrals by piecewise minimax rational function approximation",
+//! J. Comput. Appl. Math. 282 (2015) 71-76, and "Fast computation of complete elliptic
+//! integrals and Jacobian elliptic functions", Celest. Mech. Dyn. Astron. 105 (2009) 305-328,
+//! with polynomial fits of our own and K taken from the nome (so K shares its table with sn,
+//! cn, dn). The AGM baseline is in `landen.rs`.
+//!
+//! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and
+//! for NaN; K(-inf) = 0, E(-inf) = +inf.
+//!
+//! Accuracy: see `budget.rs` (measured against `tests/data/elliptic_complete.csv`).
+
+use super::dd::{DD, frexp};
+use super::poly;
+use super::tables::{ECOMP, ELOG_C, ELOG_D};
+use super::theta::{Kind, ln_inv_q, qhat};
+
+#[inline(always)]
+fn theta3_zero(q: f64) -> DD {
+    let q4 = (q * q) * (q * q);
+    let q9 = q4 * q4 * q;
+    DD::new_fast(1.0, 2.0 * (q + q4 + q9))
+}
+
+/// K with table variable x in [0, 1/2] in the given case.
+#[inline(always)]
+fn k_core(kind: Kind, x: f64) -> f64 {
+    let qh = qhat(x, false);
+    let q = qh.hi * x * 0.0625;
+    let t3sq = theta3_zero(q).sqr();
+    match kind {
+        Kind::Real => t3sq.mul(DD::FRAC_PI_2).to_f64(),
+        Kind::Imag => {
+            if x == 0.0 {
+                return f64::INFINITY;
+            }
+            t3sq.mul(ln_inv_q(x)).mul_f64(0.5).to_f64()
+        }
+    }
+}
+
+/// E with table variable x in [0, 1/2].
+#[inline(always)]
+fn e_core(kind: Kind, x: f64) -> f64 {
+    match kind {
+        Kind::Real => poly::eval(&ECOMP, x).to_f64(),
+        Kind::Imag => {
+            if x == 0.0 {
+                return 1.0;
+            }
+            let c = poly::eval(&ELOG_C, x);
+            let d = poly::eval(&ELOG_D, x);
+            // ln(1/k') = -ln(x)/2
+            let (f, e) = frexp(x);
+            let l = DD::LN_2.mul_f64(e as f64).add_f64(f.ln()).mul_f64(-0.5);
+            let t = c.mul(l).add(d).mul_f64(x);
+            t.add_f64(1.0).to_f64()
+        }
+    }
+}
+
+/// Complete elliptic integral of the first kind K(m) = ∫₀^{π/2} dθ / sqrt(1 - m sin²θ),
+/// parameter m = k² (DLMF 19.2.8).
+///
+/// Domain m <= 1; K(1) = +inf; NaN for m > 1 or NaN. For m near 1 prefer
+/// [`complete_k_from_m1`], which takes m1 = 1 - m exactly.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::complete_k;
+/// assert_eq!(complete_k(0.0), std::f64::consts::FRAC_PI_2);
+/// assert!((complete_k(0.5) - 1.8540746773013719).abs() < 1e-15);
+/// ```
+///
+/// Method and accuracy: module documentation of `complete.rs`; DLMF 19.2.8, 20.9.2.
+pub fn complete_k(m: f64) -> f64 {
+    if m <= 0.5 {
+        if m >= 0.0 {
+            return k_core(Kind::Real, m);
+        }
+        return k_negative(m, 1.0 - m);
+    }
+    if m <= 1.0 {
+        return k_core(Kind::Imag, 1.0 - m);
+    }
+    f64::NAN
+}
+
+/// K as a function of the complementary parameter m1 = 1 - m (m1 >= 0); K(m1 = 0) = +inf.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::complete_k_from_m1;
+/// // m1 = 1e-300: K = ln(4/sqrt(m1)) + O(m1 ln m1) = 346.77405831022674...
+/// assert!((complete_k_from_m1(1e-300) - 346.77405831022674).abs() < 1e-13);
+/// ```
+pub fn complete_k_from_m1(m1: f64) -> f64 {
+    if m1 < 0.5 {
+        if m1 >= 0.0 {
+            return k_core(Kind::Imag, m1);
+        }
+        return f64::NAN;
+    }
+    if m1 <= 1.0 {
+        return k_core(Kind::Real, 1.0 - m1);
+    }
+    if m1 > 1.0 {
+        return k_negative(1.0 - m1, m1);
+    }
+    f64::NAN
+}
+
+/// Complete elliptic integral of the second kind E(m) = ∫₀^{π/2} sqrt(1 - m sin²θ) dθ,
+/// parameter m = k² (DLMF 19.2.8). Domain m <= 1; E(1) = 1; NaN for m > 1 or NaN.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::complete_e;
+/// assert_eq!(complete_e(1.0), 1.0);
+/// assert!((complete_e(0.5) - 1.3506438810476755).abs() < 1e-15);
+/// ```
+pub fn complete_e(m: f64) -> f64 {
+    if m <= 0.5 {
+        if m >= 0.0 {
+            return e_core(Kind::Real, m);
+        }
+        return e_negative(m, 1.0 - m);
+    }
+    if m <= 1.0 {
+        return e_core(Kind::Imag, 1.0 - m);
+    }
+    f64::NAN
+}
+
+/// E as a function of the complementary parameter m1 = 1 - m (m1 >= 0); E(m1 = 0) = 1.
+pub fn complete_e_from_m1(m1: f64) -> f64 {
+    if m1 < 0.5 {
+        if m1 >= 0.0 {
+            return e_core(Kind::Imag, m1);
+        }
+        return f64::NAN;
+    }
+    if m1 <= 1.0 {
+        return e_core(Kind::Real, 1.0 - m1);
+    }
+    if m1 > 1.0 {
+        return e_negative(1.0 - m1, m1);
+    }
+    f64::NAN
+}
+
+/// K(m) for m < 0 (`m1` = 1 - m > 1): K(μ)/sqrt(m1) with μ1 = 1/m1 (DLMF 19.7.5).
+fn k_negative(m: f64, m1: f64) -> f64 {
+    if m1.is_infinite() {
+        return 0.0;
+    }
+    let _ = m;
+    complete_k_from_m1(1.0 / m1) / m1.sqrt()
+}
+
+/// E(m) for m < 0: sqrt(m1) E(μ), μ1 = 1/m1 (DLMF 19.7.5).
+fn e_negative(m: f64, m1: f64) -> f64 {
+    if m1.is_infinite() {
+        return f64::INFINITY;
+    }
+    let _ = m;
+    complete_e_from_m1(1.0 / m1) * m1.sqrt()
+}

@@ -1,0 +1,217 @@
+//! Jacobi elliptic functions sn, cn, dn (computed together) for real argument u and every
+//! real parameter m = k², and the precomputed form [`JacobiFixedM`] for one m and many u.
+//!
+//! # Method
+//!
+//! * 0 <= m <= 1: the theta-quotient engine of `theta.rs` (nome from a generated table,
+//!   argument reduced by the quarter period in double-double, quarter-shift formulas
+//!   DLMF 22.4.3 near the zeros, one rounding per result).
+//! * m < 0: DLMF 22.17.2 (A&S 16.10): with μ = -m/(1 - m), μ1 = 1/(1 - m), v = u sqrt(1 - m):
+//!   sn(u|m) = sd(v|μ)/sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
+//! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, v = u sqrt(m):
+//!   sn(u|m) = sn(v|μ)/sqrt(m), cn(u|m) = dn(v|μ), dn(u|m) = cn(v|μ).
+//!   (v is formed in double-double; μ is rounded once, which is not in the error budget.)
+//! * Special cases: m = 0 gives sin, cos, 1; m = 1 (or m1 = 0) gives tanh, sech, sech;
+//!   u = ±0 gives (±0, 1, 1); NaN in u or m gives NaN; u = ±inf gives NaN except for m = 1
+//!   (±1, 0, 0).
+//!
+//! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
+//! 0 <= m <= 1 (random bulk plus hard cases) within the budgets `SN_CN_DN_ULP`; the bound holds
+//! for |u| <= 2^25 ≈ 3.3e7 (see `theta.rs`).
+
+use super::dd::DD;
+use super::error::EllipticError;
+use super::parameter::Parameter;
+use super::theta::{Core, Kind};
+
+/// The case split for 0 <= m <= 1: (kind, x) with x = m or x = m1, x <= 1/2.
+#[inline(always)]
+pub(crate) fn split(p: Parameter) -> (Kind, f64) {
+    if p.m() <= 0.5 {
+        (Kind::Real, p.m())
+    } else {
+        (Kind::Imag, p.m1())
+    }
+}
+
+/// sn, cn, dn at u >= 0 given as double-double, 0 <= m <= 1, fresh parameter.
+#[inline(always)]
+fn unit_range(u: DD, p: Parameter) -> (f64, f64, f64) {
+    let (kind, x) = split(p);
+    let core = Core::new(kind, x, false);
+    let v = u.mul(core.omega);
+    if core.needs_reduction(v) {
+        Core::new(kind, x, true).sn_cn_dn(u)
+    } else {
+        core.sn_cn_dn(u)
+    }
+}
+
+/// sn, cn, dn for any real parameter; u >= 0 as double-double, sign handled by caller.
+fn any_parameter(u: DD, p: Parameter) -> (f64, f64, f64) {
+    let (m, m1) = (p.m(), p.m1());
+    if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) {
+        return unit_range(u, p);
+    }
+    if m < 0.0 {
+        // μ1 = 1/(1 - m), v = u sqrt(1 - m)
+        let s = DD::from_f64(m1).sqrt();
+        let mu1 = DD::ONE.div(DD::from_f64(m1));
+        let mu = Parameter::from_m1_unchecked(mu1.hi);
+        let (sn, cn, dn) = unit_range(u.mul(s), mu);
+        let sd = sn / dn;
+        return (sd / s.hi, cn / dn, 1.0 / dn);
+    }
+    // m > 1: μ = 1/m, μ1 = (m - 1)/m = -m1/m
+    let s = DD::from_f64(m).sqrt();
+    let mu = Parameter::from_m_unchecked(1.0 / m);
+    let mu = if mu.m() > 0.5 {
+        Parameter::from_m1_unchecked(-m1 / m)
+    } else {
+        mu
+    };
+    let (sn, cn, dn) = unit_range(u.mul(s), mu);
+    (sn / s.hi, dn, cn)
+}
+
+/// Entry for all public real-argument functions.
+#[inline(always)]
+pub(crate) fn sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
+    if u.is_nan() || p.m().is_nan() || p.m1().is_nan() {
+        return (f64::NAN, f64::NAN, f64::NAN);
+    }
+    if u.is_infinite() {
+        if p.m1() == 0.0 {
+            return (1f64.copysign(u), 0.0, 0.0);
+        }
+        return (f64::NAN, f64::NAN, f64::NAN);
+    }
+    if p.m().is_infinite() || p.m1().is_infinite() {
+        return (f64::NAN, f64::NAN, f64::NAN);
+    }
+    let (sn, cn, dn) = any_parameter(DD::from_f64(u.abs()), p);
+    // sn is odd in u, cn and dn are even
+    (if u.is_sign_negative() { -sn } else { sn }, cn, dn)
+}
+
+/// Jacobi elliptic functions (sn, cn, dn)(u | m), parameter m = k² (DLMF 22.2.4–6).
+///
+/// Defined for all real u and m: for 0 <= m <= 1 by the theta quotients, for m < 0 and
+/// m > 1 by DLMF 22.17.1–2. sn is odd in u, cn and dn are even; period 4K(m) (sn, cn),
+/// 2K(m) (dn). For m close to 1 use [`jacobi_sn_cn_dn_m1`], which takes m1 = 1 - m exactly.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn(0.5, 0.3);
+/// assert!((sn * sn + cn * cn - 1.0).abs() < 1e-15);
+/// assert!((dn * dn + 0.3 * sn * sn - 1.0).abs() < 1e-15);
+/// assert_eq!(jacobi_sn_cn_dn(1.0, 0.0).0, 1f64.sin());
+/// ```
+///
+/// References: DLMF §22.2, §22.4, §22.6, §22.17; method in `theta.rs`.
+pub fn jacobi_sn_cn_dn(u: f64, m: f64) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, Parameter::from_m_unchecked(m))
+}
+
+/// (sn, cn, dn)(u | m) with the parameter given as the complementary m1 = 1 - m.
+///
+/// m1 is used as given, so m = 1 - 1e-300 is exact: at m1 = 1e-300, sn(u) differs from
+/// tanh(u) by about m1 e^{2u}/16 and the difference is resolved.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_m1;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_m1(2.0, 0.0);
+/// assert!((sn - 2f64.tanh()).abs() < 1e-16 && (cn - 1.0 / 2f64.cosh()).abs() < 1e-16);
+/// assert_eq!(cn, dn);
+/// ```
+pub fn jacobi_sn_cn_dn_m1(u: f64, m1: f64) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
+}
+
+/// (sn, cn, dn) for a [`Parameter`].
+pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, p)
+}
+
+/// Jacobi functions for one parameter 0 <= m <= 1 and many arguments: the nome, the theta
+/// constants, π/(2K) and the quarter period are computed once, in double-double.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{JacobiFixedM, jacobi_sn_cn_dn};
+/// let j = JacobiFixedM::new(0.7).unwrap();
+/// assert_eq!(j.sn_cn_dn(1.25), jacobi_sn_cn_dn(1.25, 0.7));
+/// assert!((j.am(2.0 * j.quarter_period()) - std::f64::consts::PI).abs() < 1e-15);
+/// ```
+#[derive(Clone, Debug)]
+pub struct JacobiFixedM {
+    param: Parameter,
+    core: Core,
+    k: f64,
+}
+
+impl JacobiFixedM {
+    /// For the parameter m = k², 0 <= m <= 1.
+    pub fn new(m: f64) -> Result<Self, EllipticError> {
+        Self::from_parameter(Parameter::from_m(m)?)
+    }
+
+    /// For the complementary parameter m1 = 1 - m, 0 <= m1 <= 1 (exact near m = 1).
+    pub fn from_m1(m1: f64) -> Result<Self, EllipticError> {
+        Self::from_parameter(Parameter::from_m1(m1)?)
+    }
+
+    /// For the modulus k, |k| <= 1 (m = k²).
+    pub fn from_modulus(k: f64) -> Result<Self, EllipticError> {
+        Self::from_parameter(Parameter::from_modulus(k)?)
+    }
+
+    /// For the complementary modulus k', |k'| <= 1 (m1 = k'²).
+    pub fn from_complementary_modulus(kp: f64) -> Result<Self, EllipticError> {
+        Self::from_parameter(Parameter::from_complementary_modulus(kp)?)
+    }
+
+    /// For a [`Parameter`] with 0 <= m <= 1.
+    pub fn from_parameter(p: Parameter) -> Result<Self, EllipticError> {
+        if !(0.0..=1.0).contains(&p.m()) || !(0.0..=1.0).contains(&p.m1()) {
+            return Err(EllipticError::ParameterOutOfRange {
+                name: "m",
+                value: p.m(),
+                range: "0 <= m <= 1 (use jacobi_sn_cn_dn for other m)",
+            });
+        }
+        let (kind, x) = split(p);
+        let core = Core::new(kind, x, true);
+        let k = core.quarter_period();
+        Ok(JacobiFixedM { param: p, core, k })
+    }
+
+    /// The parameter.
+    pub fn parameter(&self) -> Parameter {
+        self.param
+    }
+
+    /// (sn, cn, dn)(u | m); same values as [`jacobi_sn_cn_dn`].
+    #[inline]
+    pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
+        if !u.is_finite() {
+            return sn_cn_dn_param(u, self.param);
+        }
+        let (sn, cn, dn) = self.core.sn_cn_dn(DD::from_f64(u.abs()));
+        (if u.is_sign_negative() { -sn } else { sn }, cn, dn)
+    }
+
+    /// am(u | m), the smooth lift (see [`jacobi_am`](super::jacobi_am)).
+    #[inline]
+    pub fn am(&self, u: f64) -> f64 {
+        if !u.is_finite() {
+            return super::amplitude::jacobi_am_param(u, self.param);
+        }
+        let a = self.core.am(DD::from_f64(u.abs()));
+        if u.is_sign_negative() { -a } else { a }
+    }
+
+    /// The quarter period K(m).
+    pub fn quarter_period(&self) -> f64 {
+        self.k
+    }
+}
