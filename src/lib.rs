@@ -6,6 +6,7 @@
 //! Dependencies point one way: `report → audit → rod → {algebra, elliptic}`.
 
 pub mod algebra;
+pub mod audit;
 pub mod elliptic;
 pub mod rod;
 pub mod tolerances;

@@ -296,6 +296,74 @@ impl Context {
         }
     }
 
+    /// `e / d` when `d` divides `e` exactly modulo the relations. `d` must be a rational
+    /// times a monomial times declared-nonzero factors (e.g. `-2*sin(2*phi)`). Dividing by
+    /// a relation symbol x with x² = r uses (P₀ + x P₁)/x = P₁ + x P₀/r.
+    pub fn divide_exact(&self, e: &Expr, d: &Expr) -> Option<Expr> {
+        let d = self.reduce(d);
+        let (rest, exps) = self.nonzero.strip(d.numerator());
+        if rest.len() != 1 {
+            return None;
+        }
+        let (mono, c) = rest.terms().next().map(|(m, c)| (m.clone(), c.clone()))?;
+        // e / (c · Π f^k / den(d)) = e · den(d) / c / Π f^k / monomial
+        let mut cur = self.reduce(
+            &e.mul(
+                &Expr::from_parts(Poly::int(1), d.denominator().clone())
+                    .inverse(&self.nonzero)
+                    .ok()?,
+            ),
+        );
+        cur = cur.scale(&(super::poly::Q::from_integer(1.into()) / c));
+        cur = cur.mul(&Expr::from_parts(Poly::int(1), exps));
+        for (x, k) in mono {
+            for _ in 0..k {
+                cur = self.divide_by_symbol(&cur, x)?;
+            }
+        }
+        Some(self.reduce(&cur))
+    }
+
+    fn divide_by_symbol(&self, e: &Expr, x: Sym) -> Option<Expr> {
+        let e = self.reduce(e);
+        let den = Expr::from_parts(Poly::int(1), e.denominator().clone());
+        let num = e.numerator();
+        match self.relations.iter().find(|(s, _)| *s == x) {
+            None => {
+                let q = num.div_exact(&Poly::symbol(x))?;
+                Some(Expr::from_poly(q).mul(&den))
+            }
+            Some((_, r)) => {
+                let parts = num.coefficients_in(x);
+                let p0 = parts.first().cloned().unwrap_or_default();
+                let p1 = parts.get(1).cloned().unwrap_or_default();
+                // P0 / r = P0 · den(r) / num(r)
+                let p0_over_r = p0.div_exact(r.numerator())?;
+                let p0_over_r =
+                    Expr::from_poly(p0_over_r).mul(&Expr::from_poly(r.denominator_poly()));
+                let q = Expr::from_poly(p1).add(&p0_over_r.mul(&Expr::symbol(x)));
+                Some(q.mul(&den))
+            }
+        }
+    }
+
+    /// `1/e`, also when `e` contains a declared root r (r² = R): 1/e = r/(e·r) when e·r
+    /// is invertible.
+    pub fn invert(&self, e: &Expr) -> Option<Expr> {
+        let e = self.reduce(e);
+        if let Ok(inv) = e.inverse(&self.nonzero) {
+            return Some(inv);
+        }
+        for root in &self.roots {
+            let r = Expr::symbol(root.sym);
+            let er = self.reduce(&e.mul(&r));
+            if let Ok(inv) = er.inverse(&self.nonzero) {
+                return Some(self.reduce(&r.mul(&inv)));
+            }
+        }
+        None
+    }
+
     /// Symbols of `e` that are not declared.
     pub fn undeclared(&self, e: &Expr) -> BTreeSet<Sym> {
         e.symbols()

@@ -684,9 +684,9 @@ pub fn parse_equations(
     let eqs = if values.len() == 1 {
         values
     } else {
-        values
-            .windows(2)
-            .map(|w| ctx.reduce(&w[0].sub(&w[1])))
+        values[1..]
+            .iter()
+            .map(|v| ctx.reduce(&values[0].sub(v)))
             .collect()
     };
     Ok((sides, eqs))

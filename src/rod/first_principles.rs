@@ -7,6 +7,9 @@
 //!
 //! Nothing here is read from the paper: the ledger's printed forms are compared against it.
 
+// Index loops over the three frame vectors read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 use crate::algebra::{AlgebraError, Context, Expr, Poly, Sym};
 
 /// The names the model uses; a ledger declares the same names.

@@ -1,0 +1,468 @@
+//! The central question, decided by the algebra: which twist profiles are compatible with
+//! all six scalar balance equations? The forces are eliminated from first principles —
+//! F₁, F₂ from the moment balance, F₃ from the combination of the first two force
+//! equations in which its coefficient is κ² — leaving three residuals: the F₃-free force
+//! combination R₁, the third force equation R₂ with F₃ substituted, and the twist
+//! equation R₃. A profile is compatible exactly when all three vanish along it.
+
+use super::ops::{Mode, Value};
+use crate::algebra::{Context, Expr, Kind, Poly, Sym, equivalence, print, q, resultant, trig};
+use crate::rod::closed_form::ClosedForm;
+use crate::rod::first_principles::{self, Frame, names};
+use std::collections::BTreeMap;
+
+fn sym(n: &str) -> Expr {
+    Expr::symbol(Sym::new(n))
+}
+
+/// The three residuals after eliminating the forces.
+pub struct Residuals {
+    /// The F₃-free combination of the first two force equations.
+    pub r1: Expr,
+    /// The third force equation with F₃ eliminated.
+    pub r2: Expr,
+    /// The twist equation (third moment component).
+    pub r3: Expr,
+}
+
+fn subst_jets(e: &Expr, x: Sym, v: &Expr, ctx: &Context) -> Result<Expr, String> {
+    let mut max_order = 0;
+    for s in e.symbols() {
+        if let Some(Kind::Jet { base, order }) = ctx.kind(s)
+            && base == x
+        {
+            max_order = max_order.max(order);
+        }
+    }
+    let mut vals = vec![v.clone()];
+    for _ in 0..max_order {
+        vals.push(
+            ctx.d_ds(vals.last().expect("nonempty"))
+                .map_err(|e| e.to_string())?,
+        );
+    }
+    let mut out = e.clone();
+    for (k, val) in vals.iter().enumerate().rev() {
+        let t = if k == 0 { x } else { ctx.jet(x, k as u32) };
+        out = out
+            .substitute(t, val, &ctx.nonzero)
+            .map_err(|_| "division".to_string())?;
+    }
+    Ok(ctx.reduce(&out))
+}
+
+fn solve_linear_in(e: &Expr, x: Sym, ctx: &Context) -> Option<Expr> {
+    let c = e.coefficients_in(x);
+    if c.len() != 2 {
+        return None;
+    }
+    let inv = ctx.invert(&c[1])?;
+    Some(ctx.reduce(&c[0].mul(&inv).neg()))
+}
+
+/// Eliminate the forces from the model's six equations on `frame`, after the
+/// substitutions `subs` (constant curvature and torsion).
+pub fn residuals(frame: &Frame, subs: &[(Sym, Expr)], ctx: &Context) -> Result<Residuals, String> {
+    let bal = first_principles::balance(frame, ctx).map_err(|e| e.to_string())?;
+    let apply = |e: &Expr| -> Result<Expr, String> {
+        let mut x = e.clone();
+        for (s, v) in subs {
+            x = subst_jets(&x, *s, v, ctx)?;
+        }
+        Ok(x)
+    };
+    let force: Vec<Expr> = bal.force.iter().map(apply).collect::<Result<_, _>>()?;
+    let moment: Vec<Expr> = bal.moment.iter().map(apply).collect::<Result<_, _>>()?;
+    let (f1, f2, f3) = (
+        Sym::new(names::F[0]),
+        Sym::new(names::F[1]),
+        Sym::new(names::F[2]),
+    );
+    let mut force = force;
+    for f in [f1, f2] {
+        let v = moment[..2]
+            .iter()
+            .find_map(|m| solve_linear_in(m, f, ctx))
+            .ok_or(format!(
+                "the moment balance does not determine {}",
+                f.name()
+            ))?;
+        force = force
+            .iter()
+            .map(|e| subst_jets(e, f, &v, ctx))
+            .collect::<Result<_, _>>()?;
+    }
+    let c0 = force[0]
+        .coefficients_in(f3)
+        .get(1)
+        .cloned()
+        .unwrap_or_else(Expr::zero);
+    let c1 = force[1]
+        .coefficients_in(f3)
+        .get(1)
+        .cloned()
+        .unwrap_or_else(Expr::zero);
+    let with_f3 = ctx.reduce(&c0.mul(&force[0]).add(&c1.mul(&force[1])));
+    let r1 = ctx.reduce(&c0.mul(&force[1]).sub(&c1.mul(&force[0])));
+    let f3_value = solve_linear_in(&with_f3, f3, ctx)
+        .ok_or("F3 is not determined by the first two force equations")?;
+    let r2 = subst_jets(&force[2], f3, &f3_value, ctx)?;
+    Ok(Residuals {
+        r1,
+        r2,
+        r3: moment[2].clone(),
+    })
+}
+
+fn frame_and_subs(
+    spec: &str,
+    values: &BTreeMap<String, Value>,
+    ctx: &Context,
+) -> Result<(Frame, Vec<(Sym, Expr)>), String> {
+    let (frame_label, subs) = match spec.split_once(" with ") {
+        Some((f, s)) => (f.trim(), s.trim()),
+        None => (spec.trim(), ""),
+    };
+    let Some(Value::Frame(frame)) = values.get(frame_label) else {
+        return Err(format!("{frame_label} is not a frame"));
+    };
+    let mut out = Vec::new();
+    for item in subs.split(',').filter(|s| !s.trim().is_empty()) {
+        let (l, r) = item
+            .split_once('=')
+            .ok_or("substitutions read `X = value`")?;
+        out.push((
+            Sym::new(l.trim()),
+            crate::algebra::parse(r.trim(), ctx).map_err(|e| e.to_string())?,
+        ));
+    }
+    Ok(((**frame).clone(), out))
+}
+
+fn vanish_along(
+    r: &Residuals,
+    family: &str,
+    values: &BTreeMap<String, Value>,
+    ctx: &Context,
+    angle: Sym,
+) -> Result<(bool, String), String> {
+    let (s, c) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let jets: Vec<Sym> = (1..=3).map(|k| ctx.jet(angle, k)).collect();
+    let family = family.trim();
+    let check = |exprs: [&Expr; 3],
+                 f: &dyn Fn(&Expr) -> Result<Expr, String>|
+     -> Result<Vec<Expr>, String> { exprs.iter().map(|e| f(e)).collect() };
+    let all = [&r.r1, &r.r2, &r.r3];
+    let describe = |res: &[Expr]| -> String {
+        let names = [
+            "R1 (force combination free of F3)",
+            "R2 (third force equation)",
+            "R3 (twist equation)",
+        ];
+        let bad: Vec<String> = res
+            .iter()
+            .zip(names)
+            .filter(|(e, _)| !e.is_zero())
+            .map(|(e, n)| {
+                let t = print::plain(e);
+                let t = if t.len() > 160 {
+                    format!("{}…", &t[..160])
+                } else {
+                    t
+                };
+                format!("{n} = {t}")
+            })
+            .collect();
+        if bad.is_empty() {
+            "all six equations hold".into()
+        } else {
+            format!("nonzero residuals: {}", bad.join("; "))
+        }
+    };
+    match family {
+        "constant" => {
+            let mut lines = Vec::new();
+            let mut ok = true;
+            for (sv, cv, name) in [(0, 1, "phi = 0"), (1, 0, "phi = pi/2")] {
+                let res = check(all, &|e| {
+                    let mut x = e.clone();
+                    for j in &jets {
+                        x = x
+                            .substitute(*j, &Expr::zero(), &ctx.nonzero)
+                            .map_err(|_| "division".to_string())?;
+                    }
+                    x = x
+                        .substitute(s, &Expr::int(sv), &ctx.nonzero)
+                        .map_err(|_| "division".to_string())?;
+                    x = x
+                        .substitute(c, &Expr::int(cv), &ctx.nonzero)
+                        .map_err(|_| "division".to_string())?;
+                    Ok(ctx.reduce(&x))
+                })?;
+                ok &= res.iter().all(Expr::is_zero);
+                lines.push(format!("{name}: {}", describe(&res)));
+            }
+            Ok((ok, lines.join("; ")))
+        }
+        "linear a=1" => {
+            let res = check(all, &|e| {
+                let mut x = e
+                    .substitute(Sym::new(names::A), &Expr::int(1), &ctx.nonzero)
+                    .map_err(|_| "division".to_string())?;
+                for j in &jets[1..] {
+                    x = x
+                        .substitute(*j, &Expr::zero(), &ctx.nonzero)
+                        .map_err(|_| "division".to_string())?;
+                }
+                Ok(ctx.reduce(&x))
+            })?;
+            let ok = res.iter().all(Expr::is_zero);
+            Ok((
+                ok,
+                format!("a = 1, phi = phi_s·s + const: {}", describe(&res)),
+            ))
+        }
+        label => {
+            let Some(Value::Profile(cf, _)) = values.get(label) else {
+                return Err(format!("{label} is not a profile"));
+            };
+            let res = check(all, &|e| profile_residual(cf, e, ctx, angle))?;
+            let ok = res.iter().all(Expr::is_zero);
+            Ok((
+                ok,
+                format!("along {label} ({}): {}", cf.plain(angle), describe(&res)),
+            ))
+        }
+    }
+}
+
+fn profile_residual(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Result<Expr, String> {
+    cf.substitute(e, ctx, angle).map_err(|e| e.to_string())
+}
+
+/// `compatible A and B … on FRAME with kappa = k0, tau = tau0`.
+pub fn compatible_claim(
+    rest: &[&str],
+    values: &BTreeMap<String, Value>,
+    ctx: &Context,
+    angle: Sym,
+    _mode: Mode,
+) -> Result<Value, String> {
+    let text = rest.join(" ");
+    let (families, spec) = text
+        .split_once(" on ")
+        .ok_or("write `compatible FAMILY [and FAMILY] on FRAME with …`")?;
+    let (frame, subs) = frame_and_subs(spec, values, ctx)?;
+    let r = residuals(&frame, &subs, ctx)?;
+    let mut ok = true;
+    let mut details = Vec::new();
+    for fam in families.split(" and ") {
+        let (v, d) = vanish_along(&r, fam, values, ctx, angle)?;
+        ok &= v;
+        details.push(d);
+    }
+    Ok(Value::Claim {
+        truth: ok,
+        detail: details.join(" | "),
+    })
+}
+
+/// Whether C0(k0, τ0) = α τ0² + β k0² with α, β > 0 for a < 1, b > 0 (so C0 = 0 forces
+/// k0 = τ0 = 0): each coefficient, written in ā = 1 − a and b, has only positive terms.
+pub fn positive_definite_claim(value: &Expr, ctx: &Context) -> Result<Value, String> {
+    let (k0, tau0) = (Sym::new("k0"), Sym::new("tau0"));
+    let num = value.numerator();
+    let mut coeffs = Vec::new();
+    for (m, _) in num.terms() {
+        let ek = m.iter().find(|x| x.0 == k0).map(|x| x.1).unwrap_or(0);
+        let et = m.iter().find(|x| x.0 == tau0).map(|x| x.1).unwrap_or(0);
+        if !((ek == 2 && et == 0) || (ek == 0 && et == 2)) {
+            return Ok(Value::Claim {
+                truth: false,
+                detail: format!("{} is not a sum of k0² and τ0² terms", print::plain(value)),
+            });
+        }
+    }
+    let mut tmp = ctx.clone();
+    let abar = tmp.constant("abar", 0);
+    let a_is = Expr::int(1).sub(&Expr::symbol(abar));
+    for x in [k0, tau0] {
+        let c = Expr::from_poly(num.clone())
+            .coefficients_in(x)
+            .get(2)
+            .cloned()
+            .unwrap_or_else(Expr::zero);
+        let c = c.coefficients_in(if x == k0 { tau0 } else { k0 })[0].clone();
+        let in_abar = c
+            .substitute(Sym::new(names::A), &a_is, &tmp.nonzero)
+            .map_err(|_| "division".to_string())?;
+        let positive = !in_abar.is_zero()
+            && in_abar
+                .numerator()
+                .terms()
+                .all(|(_, q)| q > &crate::algebra::Q::from_integer(0.into()));
+        coeffs.push((x, in_abar, positive));
+    }
+    let truth = coeffs.iter().all(|c| c.2);
+    let detail = coeffs
+        .iter()
+        .map(|(x, c, p)| {
+            format!(
+                "coefficient of {}² = {} in ā = 1 − a: {}",
+                x.name(),
+                print::plain(c),
+                if *p {
+                    "positive"
+                } else {
+                    "not positive for all ā, b > 0"
+                }
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    let _ = tmp.angles().count();
+    Ok(Value::Claim {
+        truth,
+        detail: if truth {
+            format!("C0 = 0 forces k0 = τ0 = 0 ({detail})")
+        } else {
+            detail
+        },
+    })
+}
+
+/// `inequality …`: evaluated numerically at sample parameters.
+pub fn inequality_claim(
+    _rest: &[&str],
+    entry: &super::ledger::Entry,
+    _values: &BTreeMap<String, Value>,
+    ctx: &Context,
+    _angle: Sym,
+) -> Result<Value, String> {
+    let (src, line) = entry.printed.clone().ok_or("no printed inequality")?;
+    let (lhs, rhs) = src
+        .split_once("<=")
+        .ok_or("an inequality reads `lhs <= rhs`")?;
+    let l = crate::algebra::parser::parse_expr(lhs, crate::algebra::Pos { line, col: 1 })
+        .map_err(|e| e.to_string())?
+        .eval(ctx)
+        .map_err(|e| e.to_string())?;
+    let r = crate::algebra::parser::parse_expr(
+        rhs.trim_end_matches("< 0").trim_end_matches('<'),
+        crate::algebra::Pos { line, col: 1 },
+    )
+    .map_err(|e| e.to_string())?
+    .eval(ctx)
+    .map_err(|e| e.to_string())?;
+    let diff = ctx.reduce(&l.sub(&r));
+    // sample points: (a, b, k0, tau0, m) with m the modulus; K, E at parameter m².
+    for (a, b, k0, tau0, m) in [
+        (0.5, 1.0, 1.0, 0.1, 0.9),
+        (0.2, 2.0, 0.5, 0.05, 0.5),
+        (0.0, 1.0, 1.0, 0.0, 0.99),
+    ] {
+        let m1 = 1.0 - m * m;
+        let kk = crate::elliptic::complete_k(m * m);
+        let ee = crate::elliptic::complete_e(m * m);
+        let w = ((1.0_f64 - a) / b).sqrt();
+        let d = 4.0 * m * kk / (k0 * w);
+        let mut vals = std::collections::HashMap::new();
+        for (n, v) in [
+            ("a", a),
+            ("b", b),
+            ("k0", k0),
+            ("tau0", tau0),
+            ("m", m),
+            ("mp", m1.sqrt()),
+            ("K", kk),
+            ("E", ee),
+            ("w", w),
+            ("pi", std::f64::consts::PI),
+            ("d", d),
+            ("dphi", -2.0 * std::f64::consts::PI),
+        ] {
+            vals.insert(Sym::new(n), v);
+        }
+        let Some(v) = diff.eval_f64(&vals) else {
+            return Err("the inequality has symbols without sample values".into());
+        };
+        if v > 0.0 {
+            return Ok(Value::Claim {
+                truth: false,
+                detail: format!(
+                    "at a = {a}, b = {b}, k0 = {k0}, tau0 = {tau0}, m = {m} (dphi = −2π) the left side exceeds the right by {v:.6}"
+                ),
+            });
+        }
+    }
+    Ok(Value::Claim {
+        truth: true,
+        detail: "holds at every sample point".into(),
+    })
+}
+
+/// The central answer, from the model: along the corrected lattice R₁ ≠ 0, and eliminating
+/// φ_s between R₁ (with φ_ss from R₃, divided by sin 2φ) and the first integral of R₃
+/// leaves a polynomial in cos 2φ whose leading coefficient is a product of nonzero
+/// factors — so cos 2φ must be constant.
+pub fn central_answer(ctx: &Context, values: &BTreeMap<String, Value>, angle: Sym) -> String {
+    obstruction(ctx, values, angle)
+        .unwrap_or_else(|e| format!("The obstruction could not be computed: {e}"))
+}
+
+fn obstruction(
+    ctx: &Context,
+    values: &BTreeMap<String, Value>,
+    angle: Sym,
+) -> Result<String, String> {
+    let frame = values
+        .values()
+        .find_map(|v| match v {
+            Value::Frame(f) if f.facts(ctx).is_ok_and(|x| x.orientation == Expr::int(1)) => {
+                Some(f.clone())
+            }
+            _ => None,
+        })
+        .ok_or("no right-handed frame")?;
+    let subs = vec![
+        (Sym::new(names::KAPPA), sym("k0")),
+        (Sym::new(names::TAU), sym("tau0")),
+    ];
+    let r = residuals(&frame, &subs, ctx)?;
+    let phi_ss = ctx.jet(angle, 2);
+    let phi_s = ctx.jet(angle, 1);
+    let pss = solve_linear_in(&r.r3, phi_ss, ctx).ok_or("the twist equation does not give φ_ss")?;
+    let r1 = subst_jets(&r.r1, phi_ss, &pss, ctx)?;
+    let two_sc = trig::sin_multiple(2, angle, ctx);
+    let q1 = ctx
+        .divide_exact(&r1, &two_sc)
+        .ok_or("R1 is not a multiple of sin 2φ")?;
+    // first integral of the twist equation, constant C
+    let (s, _) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let mut tmp = ctx.clone();
+    tmp.constant("C", -2);
+    let c0 = r.r3.coefficients_in(phi_ss);
+    let (f, alpha) = (&c0[0], &c0[1]);
+    let fi = alpha
+        .mul(&Expr::symbol(phi_s).pow(2))
+        .scale(&q(1, 2))
+        .add(&trig::integrate_dangle(f, angle, ctx))
+        .sub(&sym("C"));
+    let res = resultant(&q1, &fi, phi_s, &tmp).map_err(|e| e.to_string())?;
+    let coeffs = trig::in_cos_2angle(&res, angle, ctx).map_err(|e| e.to_string())?;
+    let lead = coeffs.last().cloned().ok_or("empty")?;
+    let deg = coeffs.len() - 1;
+    let invertible = ctx.nonzero.factorize(lead.numerator()).is_some();
+    let _ = (s, equivalence::equivalent(&lead, &lead, ctx), Poly::zero());
+    if deg >= 1 && invertible {
+        Ok(format!(
+            "No: with constant curvature k0 ≠ 0 and a ≠ 1, eliminating the forces and φ_s leaves a polynomial of degree {deg} in cos 2φ whose leading coefficient {} is a product of nonzero factors, so cos 2φ is constant along any compatible twist; the only compatible profiles are φ = nπ/2, and the soliton lattice is not an equilibrium of the rod.",
+            print::plain(&lead)
+        ))
+    } else {
+        Ok(format!(
+            "The eliminant has degree {deg} in cos 2φ with leading coefficient {}.",
+            print::plain(&lead)
+        ))
+    }
+}

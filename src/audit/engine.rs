@@ -1,0 +1,629 @@
+//! The audit engine: builds the context from a ledger's declarations, interprets each
+//! entry's step twice — *local* on the paper's printed predecessors (the corrected form
+//! where a predecessor is a typo the paper itself did not propagate), *global* on the true
+//! predecessors chained from first principles — and compares each result with the
+//! printed form, trying the entry's declared conventions where the plain reading fails.
+
+use super::ledger::{Entry, Ledger, LedgerError};
+use super::ops::{self, Mode, Value};
+use super::verdict::Verdict;
+use crate::algebra::{Context, Expr, Sym, print};
+use crate::rod::first_principles;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The outcome of comparing a printed form with a derived one.
+#[derive(Clone, Debug)]
+pub struct Comparison {
+    /// Whether they agree (up to a nonzero factor).
+    pub agrees: bool,
+    /// printed = factor · derived, where they agree and a factor is meaningful.
+    pub factor: Option<String>,
+    /// printed − derived (normalised to the printed form's leading coefficient), exact.
+    pub difference: Option<Expr>,
+    /// A one-line account.
+    pub note: String,
+}
+
+/// One audited entry: everything the report shows.
+#[derive(Clone, Debug)]
+pub struct AuditedEntry {
+    /// The label.
+    pub label: String,
+    /// The ledger line of the entry.
+    pub line: usize,
+    /// The printed form as written (LaTeX), or the claim.
+    pub printed_latex: String,
+    /// The printed form in the ledger's syntax.
+    pub printed_plain: String,
+    /// The form derived on the true predecessors (LaTeX), where there is one.
+    pub derived_latex: Option<String>,
+    /// The same in the ledger's syntax.
+    pub derived_plain: Option<String>,
+    /// Local verdict.
+    pub local: Verdict,
+    /// Global verdict.
+    pub global: Verdict,
+    /// Conventions needed for the local / global verdict.
+    pub local_conventions: Vec<String>,
+    /// Conventions needed for the global verdict.
+    pub global_conventions: Vec<String>,
+    /// printed − derived (global), LaTeX, where they differ.
+    pub difference_latex: Option<String>,
+    /// The same in plain syntax.
+    pub difference_plain: Option<String>,
+    /// The factor relating printed to derived where they agree.
+    pub factor: Option<String>,
+    /// One-line explanation (computed).
+    pub note: String,
+    /// Why the printed form is dimensionally inhomogeneous, if it is.
+    pub dimension_issue: Option<String>,
+    /// The ledger's expected verdicts.
+    pub expect: Option<(Verdict, Verdict)>,
+    /// The ledger's remark.
+    pub remark: Option<String>,
+    /// The step as written in the ledger.
+    pub step: String,
+    /// Local-side note (what went wrong locally).
+    pub local_note: String,
+    /// The form derived on the printed predecessors, plain syntax.
+    pub derived_local_plain: Option<String>,
+}
+
+/// A finished audit.
+#[derive(Clone, Debug)]
+pub struct Audit {
+    /// The ledger's title.
+    pub title: String,
+    /// Entries in ledger order.
+    pub entries: Vec<AuditedEntry>,
+    /// Conventions (name, meaning).
+    pub conventions: Vec<(String, String)>,
+    /// The answer to the central question, computed.
+    pub central_answer: String,
+}
+
+struct State<'a> {
+    ledger: &'a Ledger,
+    ctx: Context,
+    /// value for local use (printed, or corrected if typo)
+    local_values: BTreeMap<String, Value>,
+    /// true values
+    global_values: BTreeMap<String, Value>,
+    /// corrected values of failing entries, for typo detection
+    corrected: BTreeMap<String, Value>,
+    results: BTreeMap<String, AuditedEntry>,
+    angle: Sym,
+    /// predecessors that already have a successor audited
+    successors_seen: BTreeSet<String>,
+}
+
+fn lerr(entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
+    LedgerError {
+        line,
+        entry: Some(entry.label.clone()),
+        message: message.into(),
+    }
+}
+
+/// Build the context: the model's base declarations extended by the ledger's.
+pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
+    let mut ctx = first_principles::base_context();
+    for d in &ledger.declarations {
+        let e = |m: &str| LedgerError {
+            line: d.line,
+            entry: None,
+            message: format!("declaration `{}`: {m}", d.text),
+        };
+        let w: Vec<&str> = d.words.iter().map(String::as_str).collect();
+        let dim = |s: &str| {
+            s.parse::<i32>()
+                .map_err(|_| e("the dimension is a whole power of length, as in -1"))
+        };
+        match w.as_slice() {
+            ["constant", names @ .., last] if last.parse::<i32>().is_ok() => {
+                for n in names {
+                    ctx.constant(n, dim(last)?);
+                }
+            }
+            ["function", names @ .., last] if last.parse::<i32>().is_ok() => {
+                for n in names {
+                    ctx.function(n, dim(last)?);
+                }
+            }
+            ["arclength", name] => {
+                ctx.ruled(name, 1, Expr::int(1));
+            }
+            ["angle", name] => {
+                ctx.angle(name);
+            }
+            ["alias", alias, target] => ctx.alias(alias, Sym::new(target)),
+            ["angle-alias", alias, n, angle] => {
+                let n: i64 = n.parse().map_err(|_| e("the multiple is an integer"))?;
+                ctx.angle_alias(alias, n, Sym::new(angle));
+            }
+            ["nonzero", ..] => {
+                let src = d.text.trim_start_matches("nonzero").trim();
+                let p = crate::algebra::parse(src, &ctx).map_err(|x| e(&x.to_string()))?;
+                if !p.denominator().is_empty() {
+                    return Err(e("a nonzero quantity must be a polynomial"));
+                }
+                ctx.declare_nonzero(p.numerator());
+            }
+            ["relation", ..] | ["sqrt", ..] => {
+                let is_sqrt = w[0] == "sqrt";
+                let body = d.text[w[0].len()..].trim();
+                let (lhs, rhs) = body
+                    .split_once('=')
+                    .ok_or_else(|| e("write `relation x^2 = …` or `sqrt w = …`"))?;
+                let name = lhs.trim().trim_end_matches("^2").trim();
+                let (rhs, dim_txt) = match rhs.split_once(" dim ") {
+                    Some((r, dd)) => (r, Some(dd.trim())),
+                    None => (rhs, None),
+                };
+                let value =
+                    crate::algebra::parse(rhs.trim(), &ctx).map_err(|x| e(&x.to_string()))?;
+                if is_sqrt {
+                    let dd = match dim_txt {
+                        Some(t) => dim(t)?,
+                        None => 0,
+                    };
+                    ctx.sqrt(name, value, dd);
+                } else {
+                    if !ctx.is_known(Sym::new(name)) {
+                        return Err(e("declare the symbol before its relation"));
+                    }
+                    ctx.relation(Sym::new(name), value);
+                }
+            }
+            _ => {
+                return Err(e(
+                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, nonzero, relation or sqrt",
+                ));
+            }
+        }
+    }
+    Ok(ctx)
+}
+
+/// Labels an entry's steps refer to.
+pub fn references(
+    entry: &Entry,
+    labels: &BTreeSet<String>,
+    definitions: &[(String, String, usize)],
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut texts: Vec<String> = entry.steps.iter().map(|s| s.1.clone()).collect();
+    for (name, body, _) in definitions {
+        if entry
+            .steps
+            .iter()
+            .any(|s| s.1.starts_with(&format!("on {name}:")))
+        {
+            texts.push(body.clone());
+        }
+    }
+    for step in &texts {
+        for tok in step.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
+            let t = tok.split('#').next().unwrap_or("");
+            if labels.contains(t) && !out.contains(&t.to_string()) {
+                out.push(t.to_string());
+            }
+        }
+    }
+    out
+}
+
+fn order(ledger: &Ledger) -> Result<Vec<usize>, LedgerError> {
+    let labels: BTreeSet<String> = ledger.entries.iter().map(|e| e.label.clone()).collect();
+    let index: BTreeMap<&str, usize> = ledger
+        .entries
+        .iter()
+        .enumerate()
+        .map(|(i, e)| (e.label.as_str(), i))
+        .collect();
+    // every token that looks like a label must exist
+    for e in &ledger.entries {
+        for (_, step, line) in &e.steps {
+            for tok in step.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
+                let t = tok.split('#').next().unwrap_or("");
+                if t.starts_with("eq:") && !labels.contains(t) {
+                    return Err(lerr(
+                        e,
+                        *line,
+                        format!("refers to `{t}`, which no entry has"),
+                    ));
+                }
+            }
+        }
+    }
+    let mut state = vec![0u8; ledger.entries.len()];
+    let mut out = Vec::new();
+    fn visit(
+        i: usize,
+        ledger: &Ledger,
+        index: &BTreeMap<&str, usize>,
+        labels: &BTreeSet<String>,
+        state: &mut [u8],
+        out: &mut Vec<usize>,
+        path: &mut Vec<String>,
+    ) -> Result<(), LedgerError> {
+        let e = &ledger.entries[i];
+        match state[i] {
+            2 => return Ok(()),
+            1 => {
+                path.push(e.label.clone());
+                return Err(lerr(
+                    e,
+                    e.line,
+                    format!("its steps form a cycle: {}", path.join(" → ")),
+                ));
+            }
+            _ => {}
+        }
+        state[i] = 1;
+        path.push(e.label.clone());
+        for r in references(e, labels, &ledger.definitions) {
+            if r == e.label {
+                return Err(lerr(e, e.line, "a step refers to its own entry"));
+            }
+            visit(index[r.as_str()], ledger, index, labels, state, out, path)?;
+        }
+        path.pop();
+        state[i] = 2;
+        out.push(i);
+        Ok(())
+    }
+    for i in 0..ledger.entries.len() {
+        visit(
+            i,
+            ledger,
+            &index,
+            &labels,
+            &mut state,
+            &mut out,
+            &mut Vec::new(),
+        )?;
+    }
+    Ok(out)
+}
+
+/// Audit a ledger.
+pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
+    let ctx = build_context(ledger)?;
+    let angle = Sym::new(first_principles::names::PHI);
+    let mut st = State {
+        ledger,
+        ctx,
+        local_values: BTreeMap::new(),
+        global_values: BTreeMap::new(),
+        corrected: BTreeMap::new(),
+        results: BTreeMap::new(),
+        angle,
+        successors_seen: BTreeSet::new(),
+    };
+    for i in order(ledger)? {
+        audit_entry(&mut st, &ledger.entries[i])?;
+    }
+    let entries: Vec<AuditedEntry> = ledger
+        .entries
+        .iter()
+        .map(|e| st.results.remove(&e.label).expect("every entry audited"))
+        .collect();
+    let central_answer = ops::central_answer(&st.ctx, &st.global_values, angle);
+    Ok(Audit {
+        title: ledger.title.clone(),
+        entries,
+        conventions: ledger
+            .conventions
+            .iter()
+            .map(|c| (c.name.clone(), c.meaning.clone()))
+            .collect(),
+        central_answer,
+    })
+}
+
+fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
+    let labels: BTreeSet<String> = st.ledger.entries.iter().map(|e| e.label.clone()).collect();
+    let refs = references(entry, &labels, &st.ledger.definitions);
+    let printed = ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
+        lerr(
+            entry,
+            entry.printed.as_ref().map(|p| p.1).unwrap_or(entry.line),
+            m,
+        )
+    })?;
+    let printed_values: BTreeMap<String, Value> = st
+        .ledger
+        .entries
+        .iter()
+        .filter_map(|e| {
+            ops::read_printed(e, &st.ctx, st.angle)
+                .ok()
+                .map(|v| (e.label.clone(), v))
+        })
+        .collect();
+    let attempt = |mode: Mode, values: &BTreeMap<String, Value>| -> Judged {
+        judge(entry, &printed, mode, values, &printed_values, st)
+    };
+
+    let (g_verdict, g_conv, g_cmp, derived_global) = attempt(Mode::Global, &st.global_values);
+    let derived_global = derived_global.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
+    let (mut l_verdict, mut l_conv, mut l_cmp, mut derived_local) =
+        attempt(Mode::Local, &st.local_values);
+    derived_local = derived_local.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
+    let mut typo_of: Option<String> = None;
+    if l_verdict == Verdict::Fails {
+        for r in &refs {
+            // only the paper's next step after r can show that r is a typo
+            if st.successors_seen.contains(r) {
+                continue;
+            }
+            let Some(fix) = st.corrected.get(r) else {
+                continue;
+            };
+            let mut alt = st.local_values.clone();
+            alt.insert(r.clone(), fix.clone());
+            let (v, c, cmp, d) = attempt(Mode::Local, &alt);
+            if v < Verdict::Typo {
+                l_verdict = v;
+                l_conv = c;
+                l_cmp = cmp;
+                derived_local = d.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
+                typo_of = Some(r.clone());
+                break;
+            }
+        }
+    }
+    if let Some(r) = &typo_of {
+        if let Some(prev) = st.results.get_mut(r) {
+            if prev.global == Verdict::Fails {
+                prev.global = Verdict::Typo;
+            }
+            if prev.local == Verdict::Fails {
+                prev.local = Verdict::Typo;
+            }
+            prev.note = format!(
+                "{} The paper's next step ({}) uses the corrected form.",
+                prev.note, entry.label
+            );
+        }
+        let fix = st.corrected[r].clone();
+        st.local_values.insert(r.clone(), fix);
+    }
+
+    st.successors_seen.extend(refs.iter().cloned());
+    // values for successors
+    let local_value = match &printed {
+        Value::Pattern(_) => derived_local.clone().unwrap_or(printed.clone()),
+        _ => printed.clone(),
+    };
+    let global_value = match (&printed, g_verdict) {
+        (Value::Pattern(_), _) => derived_global.clone().unwrap_or(printed.clone()),
+        (_, Verdict::Holds) => printed.clone(),
+        _ => derived_global.clone().unwrap_or(printed.clone()),
+    };
+    if g_verdict != Verdict::Holds
+        && let Some(d) = &derived_global
+    {
+        st.corrected.insert(entry.label.clone(), d.clone());
+    }
+    st.local_values.insert(entry.label.clone(), local_value);
+    st.global_values.insert(entry.label.clone(), global_value);
+
+    let (printed_latex, printed_plain) = ops::printed_texts(entry, &st.ctx);
+    let derived_shown = derived_global.as_ref().or(derived_local.as_ref());
+    let (derived_latex, derived_plain) = match derived_shown {
+        Some(v) => {
+            let (l, p) = ops::value_texts(v, &st.ctx, st.angle);
+            (Some(l), Some(p))
+        }
+        None => (None, None),
+    };
+    let dimension_issue = ops::dimension_issue(&printed, &st.ctx);
+    let mut note = g_cmp.note.clone();
+    if let Some(r) = &typo_of {
+        note = format!("{note} Locally it follows from the corrected {r}.");
+    }
+    let step_text = entry
+        .steps
+        .iter()
+        .map(|(k, s, _)| match k {
+            Some(k) => format!("({k}) {s}"),
+            None => s.clone(),
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    st.results.insert(
+        entry.label.clone(),
+        AuditedEntry {
+            label: entry.label.clone(),
+            line: entry.line,
+            printed_latex,
+            printed_plain,
+            derived_latex,
+            derived_plain,
+            local: l_verdict,
+            global: g_verdict,
+            local_conventions: l_conv,
+            global_conventions: g_conv,
+            difference_latex: g_cmp
+                .difference
+                .as_ref()
+                .map(|d| print::latex_grouped(d, &st.ctx)),
+            difference_plain: g_cmp.difference.as_ref().map(print::plain),
+            factor: g_cmp.factor.clone(),
+            note,
+            dimension_issue,
+            expect: entry.expect,
+            remark: entry.remark.clone(),
+            step: step_text,
+            local_note: l_cmp.note,
+            derived_local_plain: derived_local
+                .as_ref()
+                .map(|v| ops::value_texts(v, &st.ctx, st.angle).1),
+        },
+    );
+    Ok(())
+}
+
+type Judged = (Verdict, Vec<String>, Comparison, Option<Value>);
+
+fn failed(msg: String) -> Judged {
+    (
+        Verdict::Fails,
+        vec![],
+        Comparison {
+            agrees: false,
+            factor: None,
+            difference: None,
+            note: format!("The step cannot be carried out: {msg}."),
+        },
+        None,
+    )
+}
+
+/// Evaluate and compare, plainly and then under the entry's conventions (a convention
+/// that re-reads a closed form also re-reads the printed predecessors in local mode).
+fn judge(
+    entry: &Entry,
+    printed: &Value,
+    mode: Mode,
+    values: &BTreeMap<String, Value>,
+    printed_values: &BTreeMap<String, Value>,
+    st: &State,
+) -> Judged {
+    let eval = |vals: &BTreeMap<String, Value>| {
+        ops::evaluate(
+            entry,
+            printed,
+            mode,
+            vals,
+            printed_values,
+            &st.ledger.definitions,
+            &st.ctx,
+            st.angle,
+        )
+    };
+    let plain_result = eval(values);
+    let plain_cmp = match &plain_result {
+        Ok(d) => Some(ops::compare_derived(printed, d, &st.ctx, st.angle)),
+        Err(_) => None,
+    };
+    if let (Some(c), Ok(d)) = (&plain_cmp, &plain_result)
+        && c.agrees
+    {
+        return (Verdict::Holds, vec![], c.clone(), Some(d.value.clone()));
+    }
+    let names = &entry.conventions;
+    let mut tries: Vec<Vec<String>> = names.iter().map(|n| vec![n.clone()]).collect();
+    if names.len() > 1 {
+        tries.push(names.clone());
+    }
+    for t in tries {
+        let convs: Vec<&super::ledger::Convention> = t
+            .iter()
+            .filter_map(|n| st.ledger.conventions.iter().find(|c| &c.name == n))
+            .collect();
+        let Ok(read) = ops::apply_conventions(printed, &convs, &st.ctx, st.angle) else {
+            continue;
+        };
+        let reread: Vec<&super::ledger::Convention> = convs
+            .iter()
+            .copied()
+            .filter(|c| c.action.starts_with("halve-profile"))
+            .collect();
+        let vals: BTreeMap<String, Value> = if mode == Mode::Local && !reread.is_empty() {
+            values
+                .iter()
+                .map(|(k, v)| {
+                    let v2 = match v {
+                        Value::Profile(..) => ops::apply_conventions(v, &reread, &st.ctx, st.angle)
+                            .unwrap_or(v.clone()),
+                        other => other.clone(),
+                    };
+                    (k.clone(), v2)
+                })
+                .collect()
+        } else {
+            values.clone()
+        };
+        let Ok(d) = ops::evaluate(
+            entry,
+            &read,
+            mode,
+            &vals,
+            printed_values,
+            &st.ledger.definitions,
+            &st.ctx,
+            st.angle,
+        ) else {
+            continue;
+        };
+        let c = ops::compare_derived(&read, &d, &st.ctx, st.angle);
+        if c.agrees {
+            let base = plain_cmp
+                .as_ref()
+                .map(|p| p.note.clone())
+                .unwrap_or_default();
+            let note = format!(
+                "{} Holds when read under the convention{} {}.",
+                base,
+                if t.len() > 1 { "s" } else { "" },
+                t.join(" and ")
+            );
+            return (
+                Verdict::Convention,
+                t,
+                Comparison {
+                    note: note.trim().to_string(),
+                    ..c
+                },
+                Some(d.value),
+            );
+        }
+    }
+    if let Ok(d) = &plain_result {
+        let convs: Vec<&super::ledger::Convention> = names
+            .iter()
+            .filter_map(|n| st.ledger.conventions.iter().find(|c| &c.name == n))
+            .collect();
+        if let Some(used) = ops::per_equation(printed, &d.value, &convs, &st.ctx, st.angle)
+            && !used.is_empty()
+        {
+            let base = plain_cmp
+                .as_ref()
+                .map(|p| p.note.clone())
+                .unwrap_or_default();
+            let note = format!(
+                "{base} Each equation holds, some only when read under {}.",
+                used.join(" and ")
+            );
+            return (
+                Verdict::Convention,
+                used,
+                Comparison {
+                    agrees: true,
+                    factor: None,
+                    difference: None,
+                    note,
+                },
+                Some(d.value.clone()),
+            );
+        }
+    }
+    match (plain_result, plain_cmp) {
+        (Ok(d), Some(c)) => (Verdict::Fails, vec![], c, Some(d.value)),
+        (Err(m), _) => failed(m),
+        (Ok(d), None) => (
+            Verdict::Fails,
+            vec![],
+            Comparison {
+                agrees: false,
+                factor: None,
+                difference: None,
+                note: String::new(),
+            },
+            Some(d.value),
+        ),
+    }
+}

@@ -1,0 +1,292 @@
+//! The ledger: a plain-text transcription of a paper's equations, each entry keyed by the
+//! paper's label, with how the paper obtained it (a step in the step language), the
+//! conventions under which it may be read, and the verdicts the audit is expected to
+//! compute. This file reads it into declarations and entries, with errors that name the
+//! line and the entry.
+
+use super::verdict::Verdict;
+use std::fmt;
+
+/// One declaration line (`declare …`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Declaration {
+    /// The line it is on.
+    pub line: usize,
+    /// The words after `declare`.
+    pub words: Vec<String>,
+    /// The text after `declare`.
+    pub text: String,
+}
+
+/// A named convention the paper changes silently.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Convention {
+    /// Its name, as entries refer to it.
+    pub name: String,
+    /// What it does: `substitute C0 = C0/b` or `halve-profile` or `swap d1 d2`.
+    pub action: String,
+    /// What it means, for the report.
+    pub meaning: String,
+    /// The line it is on.
+    pub line: usize,
+}
+
+/// One entry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    /// The paper's label (or a stable name for an unlabelled claim).
+    pub label: String,
+    /// The line of `entry …`.
+    pub line: usize,
+    /// The printed form, transcribed, and its line.
+    pub printed: Option<(String, usize)>,
+    /// For claims: the claim in words (LaTeX allowed).
+    pub claim: Option<String>,
+    /// The step, and per-equation steps (`step 2: …`), with their lines.
+    pub steps: Vec<(Option<usize>, String, usize)>,
+    /// Conventions under which the printed form may be read.
+    pub conventions: Vec<String>,
+    /// A corrected form proposed for a definition (verified, not trusted).
+    pub correction: Option<(String, usize)>,
+    /// Context for the reader.
+    pub remark: Option<String>,
+    /// Expected (local, global) verdicts.
+    pub expect: Option<(Verdict, Verdict)>,
+}
+
+/// A parsed ledger.
+#[derive(Clone, Debug, Default)]
+pub struct Ledger {
+    /// Title line (`title: …`).
+    pub title: String,
+    /// Declarations in order.
+    pub declarations: Vec<Declaration>,
+    /// Named substitution sets (`define NAME = …`).
+    pub definitions: Vec<(String, String, usize)>,
+    /// Conventions.
+    pub conventions: Vec<Convention>,
+    /// Entries in order.
+    pub entries: Vec<Entry>,
+}
+
+/// A ledger that cannot be read or audited: which entry, which line, what is wrong.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LedgerError {
+    /// The line (1-based; 0 when not tied to a line).
+    pub line: usize,
+    /// The entry, if any.
+    pub entry: Option<String>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for LedgerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (&self.entry, self.line) {
+            (Some(e), 0) => write!(f, "ledger entry {e}: {}", self.message),
+            (Some(e), l) => write!(f, "ledger line {l}, entry {e}: {}", self.message),
+            (None, 0) => write!(f, "ledger: {}", self.message),
+            (None, l) => write!(f, "ledger line {l}: {}", self.message),
+        }
+    }
+}
+
+impl std::error::Error for LedgerError {}
+
+fn err(line: usize, entry: Option<&str>, message: impl Into<String>) -> LedgerError {
+    LedgerError {
+        line,
+        entry: entry.map(str::to_string),
+        message: message.into(),
+    }
+}
+
+/// Read a ledger.
+pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
+    let mut ledger = Ledger::default();
+    let mut current: Option<Entry> = None;
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let trimmed = raw.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            continue;
+        }
+        if let Some(rest) = trimmed.strip_prefix("entry ") {
+            if let Some(e) = current.take() {
+                ledger.entries.push(e);
+            }
+            let label = rest.trim().to_string();
+            if label.is_empty() || label.contains(char::is_whitespace) {
+                return Err(err(
+                    line,
+                    None,
+                    "an entry needs one label without spaces, as in `entry eq:comb-3`",
+                ));
+            }
+            if ledger.entries.iter().any(|e| e.label == label) {
+                return Err(err(
+                    line,
+                    Some(&label),
+                    "this label is already used by an earlier entry",
+                ));
+            }
+            current = Some(Entry {
+                label,
+                line,
+                printed: None,
+                claim: None,
+                steps: Vec::new(),
+                conventions: Vec::new(),
+                correction: None,
+                remark: None,
+                expect: None,
+            });
+            continue;
+        }
+        if current.is_none() {
+            if let Some(rest) = trimmed.strip_prefix("title:") {
+                ledger.title = rest.trim().to_string();
+            } else if let Some(rest) = trimmed.strip_prefix("declare ") {
+                ledger.declarations.push(Declaration {
+                    line,
+                    words: rest.split_whitespace().map(str::to_string).collect(),
+                    text: rest.trim().to_string(),
+                });
+            } else if let Some(rest) = trimmed.strip_prefix("define ") {
+                let (name, body) = rest.split_once('=').ok_or_else(|| {
+                    err(
+                        line,
+                        None,
+                        "a definition reads `define NAME = substitutions`",
+                    )
+                })?;
+                ledger
+                    .definitions
+                    .push((name.trim().to_string(), body.trim().to_string(), line));
+            } else if let Some(rest) = trimmed.strip_prefix("convention ") {
+                let (head, meaning) = rest.split_once('|').ok_or_else(|| {
+                    err(
+                        line,
+                        None,
+                        "a convention reads `convention NAME ACTION | meaning`",
+                    )
+                })?;
+                let mut words = head.trim().splitn(2, ' ');
+                let name = words.next().unwrap_or_default().to_string();
+                let action = words.next().unwrap_or_default().trim().to_string();
+                if name.is_empty() || action.is_empty() {
+                    return Err(err(line, None, "a convention needs a name and an action"));
+                }
+                ledger.conventions.push(Convention {
+                    name,
+                    action,
+                    meaning: meaning.trim().to_string(),
+                    line,
+                });
+            } else {
+                return Err(err(
+                    line,
+                    None,
+                    format!(
+                        "expected `title:`, `declare`, `define`, `convention` or `entry`, found `{trimmed}`"
+                    ),
+                ));
+            }
+            continue;
+        }
+        let entry = current.as_mut().expect("checked");
+        let label = entry.label.clone();
+        let (key, value) = trimmed.split_once(':').ok_or_else(|| {
+            err(line, Some(&label), format!("expected `key: value` (printed, claim, step, conventions, correction, remark, expect), found `{trimmed}`"))
+        })?;
+        let value = value.trim().to_string();
+        let key = key.trim();
+        match key {
+            "printed" => entry.printed = Some((value, line)),
+            "claim" => entry.claim = Some(value),
+            "step" => entry.steps.push((None, value, line)),
+            "conventions" => {
+                entry.conventions = value
+                    .split(',')
+                    .map(|s| s.trim().to_string())
+                    .filter(|s| !s.is_empty())
+                    .collect()
+            }
+            "correction" => entry.correction = Some((value, line)),
+            "remark" => entry.remark = Some(value),
+            "expect" => {
+                let words: Vec<&str> = value.split_whitespace().collect();
+                let [l, g] = words.as_slice() else {
+                    return Err(err(
+                        line,
+                        Some(&label),
+                        "expect takes two verdicts: local then global, as in `expect: holds fails`",
+                    ));
+                };
+                let parse = |w: &str| {
+                    Verdict::parse(w).ok_or_else(|| {
+                        err(
+                            line,
+                            Some(&label),
+                            format!("unknown verdict `{w}`: use holds, convention, typo or fails"),
+                        )
+                    })
+                };
+                entry.expect = Some((parse(l)?, parse(g)?));
+            }
+            k if k.starts_with("step ") => {
+                let n: usize = k[5..].trim().parse().map_err(|_| {
+                    err(
+                        line,
+                        Some(&label),
+                        format!("`{k}`: a per-equation step is written `step 2: …`"),
+                    )
+                })?;
+                if n == 0 {
+                    return Err(err(line, Some(&label), "equations are numbered from 1"));
+                }
+                entry.steps.push((Some(n), value, line));
+            }
+            other => {
+                return Err(err(
+                    line,
+                    Some(&label),
+                    format!(
+                        "unknown key `{other}`: use printed, claim, step, conventions, correction, remark or expect"
+                    ),
+                ));
+            }
+        }
+    }
+    if let Some(e) = current.take() {
+        ledger.entries.push(e);
+    }
+    for e in &ledger.entries {
+        if e.steps.is_empty() {
+            return Err(err(
+                e.line,
+                Some(&e.label),
+                "every entry needs a `step:` saying how the paper obtained it",
+            ));
+        }
+        if e.printed.is_none() && e.claim.is_none() {
+            return Err(err(
+                e.line,
+                Some(&e.label),
+                "every entry needs a `printed:` form or a `claim:`",
+            ));
+        }
+        for c in &e.conventions {
+            if !ledger.conventions.iter().any(|k| &k.name == c) {
+                return Err(err(
+                    e.line,
+                    Some(&e.label),
+                    format!(
+                        "unknown convention `{c}`: declare it with `convention {c} ACTION | meaning`"
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(ledger)
+}

@@ -1,0 +1,11 @@
+//! The ledger, the step language and the two verdicts.
+
+pub mod compat;
+pub mod engine;
+pub mod ledger;
+pub mod ops;
+pub mod verdict;
+
+pub use engine::{Audit, AuditedEntry, run};
+pub use ledger::{Ledger, LedgerError, parse_ledger};
+pub use verdict::Verdict;
