@@ -8,5 +8,6 @@
 pub mod algebra;
 pub mod audit;
 pub mod elliptic;
+pub mod report;
 pub mod rod;
 pub mod tolerances;

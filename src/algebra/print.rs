@@ -157,22 +157,117 @@ pub fn poly_latex(p: &Poly) -> String {
     out
 }
 
+/// Whether a declared factor reads better negated: `a − 1` is printed as `1 − a`, the way
+/// the paper writes it (a positive constant term first).
+fn prefers_negation(p: &Poly) -> bool {
+    p.len() > 1
+        && p.as_constant().is_none()
+        && p.terms().any(|(m, c)| m.is_empty() && c.is_negative())
+}
+
+fn constant_first_latex(p: &Poly) -> String {
+    // constant term first, then the rest: 1 - a
+    let c = p
+        .terms()
+        .find(|(m, _)| m.is_empty())
+        .map(|(_, c)| c.clone());
+    let rest = match &c {
+        Some(c) => p.sub(&Poly::constant(c.clone())),
+        None => p.clone(),
+    };
+    let rest_tex = poly_latex(&rest);
+    match c {
+        Some(c) => {
+            let r = rest_tex
+                .strip_prefix('-')
+                .map(|r| format!(" - {r}"))
+                .unwrap_or(format!(" + {rest_tex}"));
+            format!("{}{r}", rational_latex(&c))
+        }
+        None => rest_tex,
+    }
+}
+
+fn constant_first_plain(p: &Poly) -> String {
+    let c = p
+        .terms()
+        .find(|(m, _)| m.is_empty())
+        .map(|(_, c)| c.clone());
+    let rest = match &c {
+        Some(c) => p.sub(&Poly::constant(c.clone())),
+        None => p.clone(),
+    };
+    let rest_text = poly_plain(&rest);
+    match c {
+        Some(c) => {
+            let r = rest_text
+                .strip_prefix('-')
+                .map(|r| format!(" - {r}"))
+                .unwrap_or(format!(" + {rest_text}"));
+            format!("{c}{r}")
+        }
+        None => rest_text,
+    }
+}
+
 fn factor_latex(p: &Poly) -> String {
-    // Print a declared factor the way the paper does: 1 − a rather than a − 1.
-    let flipped = p.neg();
-    let s = if p.len() > 1 {
-        let pos = poly_latex(p);
-        let neg = poly_latex(&flipped);
-        if neg.starts_with('-') { pos } else { neg }
+    if p.len() <= 1 {
+        return poly_latex(p);
+    }
+    let s = if prefers_negation(p) {
+        constant_first_latex(&p.neg())
     } else {
         poly_latex(p)
     };
-    if p.len() > 1 { format!("({s})") } else { s }
+    format!("({s})")
 }
 
 fn sign_of_factor_print(p: &Poly) -> bool {
     // true if factor_latex printed −p instead of p
-    p.len() > 1 && !poly_latex(&p.neg()).starts_with('-')
+    prefers_negation(p)
+}
+
+/// Plain text of an expression with its declared-nonzero factors pulled out:
+/// `9/16*b^2*k0^8*(1 - a)^4` rather than the expanded polynomial.
+pub fn factored_plain(e: &Expr, ctx: &Context) -> String {
+    let (rest, exps) = ctx.nonzero.strip(e.numerator());
+    let mut sign = false;
+    let mut parts = Vec::new();
+    for (f, k) in &exps {
+        let fp = f.poly();
+        let (text, flip) = if prefers_negation(&fp) {
+            (constant_first_plain(&fp.neg()), true)
+        } else {
+            (poly_plain(&fp), false)
+        };
+        if flip && k % 2 == 1 {
+            sign = !sign;
+        }
+        let text = if fp.len() > 1 {
+            format!("({text})")
+        } else {
+            text
+        };
+        parts.push(if *k == 1 { text } else { format!("{text}^{k}") });
+    }
+    let rest = if sign { rest.neg() } else { rest };
+    let head = poly_plain(&rest);
+    let head = if rest.len() > 1 {
+        format!("({head})")
+    } else {
+        head
+    };
+    let mut out = if head == "1" && !parts.is_empty() {
+        parts.join("*")
+    } else if parts.is_empty() {
+        head
+    } else {
+        format!("{head}*{}", parts.join("*"))
+    };
+    if !e.denominator().is_empty() {
+        out = format!("{out}/({})", den_plain(e.denominator()));
+    }
+    out
 }
 
 /// LaTeX of an expression, flat.

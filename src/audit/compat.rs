@@ -6,7 +6,7 @@
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
 use super::ops::{Mode, Value};
-use crate::algebra::{Context, Expr, Kind, Poly, Sym, equivalence, print, q, resultant, trig};
+use crate::algebra::{Context, Expr, Kind, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, names};
 use std::collections::BTreeMap;
@@ -320,7 +320,6 @@ pub fn positive_definite_claim(value: &Expr, ctx: &Context) -> Result<Value, Str
         })
         .collect::<Vec<_>>()
         .join("; ");
-    let _ = tmp.angles().count();
     Ok(Value::Claim {
         truth,
         detail: if truth {
@@ -438,7 +437,6 @@ fn obstruction(
         .divide_exact(&r1, &two_sc)
         .ok_or("R1 is not a multiple of sin 2φ")?;
     // first integral of the twist equation, constant C
-    let (s, _) = ctx.sin_cos(angle).ok_or("no angle")?;
     let mut tmp = ctx.clone();
     tmp.constant("C", -2);
     let c0 = r.r3.coefficients_in(phi_ss);
@@ -453,11 +451,10 @@ fn obstruction(
     let lead = coeffs.last().cloned().ok_or("empty")?;
     let deg = coeffs.len() - 1;
     let invertible = ctx.nonzero.factorize(lead.numerator()).is_some();
-    let _ = (s, equivalence::equivalent(&lead, &lead, ctx), Poly::zero());
     if deg >= 1 && invertible {
         Ok(format!(
             "No: with constant curvature k0 ≠ 0 and a ≠ 1, eliminating the forces and φ_s leaves a polynomial of degree {deg} in cos 2φ whose leading coefficient {} is a product of nonzero factors, so cos 2φ is constant along any compatible twist; the only compatible profiles are φ = nπ/2, and the soliton lattice is not an equilibrium of the rod.",
-            print::plain(&lead)
+            print::factored_plain(&lead, ctx)
         ))
     } else {
         Ok(format!(

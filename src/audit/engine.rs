@@ -325,6 +325,9 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
 fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
     let labels: BTreeSet<String> = st.ledger.entries.iter().map(|e| e.label.clone()).collect();
     let refs = references(entry, &labels, &st.ledger.definitions);
+    for (_, step, line) in &entry.steps {
+        ops::check_step_syntax(step).map_err(|m| lerr(entry, *line, m))?;
+    }
     let printed = ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
         lerr(
             entry,

@@ -446,6 +446,69 @@ fn run_step(
     Ok(d)
 }
 
+const FIRST_OPS: [&str; 20] = [
+    "given",
+    "model",
+    "twist",
+    "project",
+    "substitute",
+    "combine",
+    "same",
+    "from",
+    "first-integral",
+    "coefficients",
+    "vanish",
+    "eliminate",
+    "solves",
+    "period",
+    "constant",
+    "solve",
+    "integrate",
+    "positive-root",
+    "compatible",
+    "positive-definite",
+];
+const THEN_OPS: [&str; 7] = [
+    "substitute",
+    "divide",
+    "square",
+    "solve",
+    "fit",
+    "clear",
+    "eliminate",
+];
+
+/// Check that every operation of a step is one the language knows (before running it), so
+/// that a misspelt step is a ledger error rather than a failing verdict.
+pub fn check_step_syntax(step: &str) -> Result<(), String> {
+    let (_, body) = strip_on(step);
+    for (i, op) in body.split(" then ").enumerate() {
+        let head = op.split_whitespace().next().unwrap_or("");
+        let known = if i == 0 {
+            FIRST_OPS.contains(&head) || head == "inequality"
+        } else {
+            THEN_OPS.contains(&head)
+        };
+        if !known {
+            let list = if i == 0 {
+                FIRST_OPS.join(", ")
+            } else {
+                THEN_OPS.join(", ")
+            };
+            return Err(format!(
+                "unknown operation `{}`: a step {} with one of {list}",
+                op.trim(),
+                if i == 0 {
+                    "starts"
+                } else {
+                    "continues after `then`"
+                }
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn plain(value: Value) -> Result<Derived, String> {
     Ok(Derived {
         value,
@@ -467,6 +530,8 @@ fn first(
     let ctx = env.ctx;
     let w = words(op);
     match w.as_slice() {
+        // an axiom of the ledger: the printed form is taken as true
+        ["given"] => plain(printed.clone()),
         ["model", "frenet"] => plain(Value::Eqs(first_principles::laws::frenet(ctx))),
         ["model", "torque"] => plain(Value::Eqs(vec![first_principles::laws::torque(ctx)])),
         ["model", "balance"] => plain(Value::Eqs(first_principles::laws::balance_laws(ctx))),
@@ -1305,32 +1370,16 @@ pub fn apply_conventions(
 }
 
 fn normalised_difference(p: &Expr, d: &Expr, ctx: &Context) -> Expr {
-    // scale d so that its coefficient on p's leading monomial matches p's
-    if let Some((pm, pc)) = p.numerator().leading_term() {
-        let dd = ctx.reduce(
-            &d.mul(&Expr::from_parts(Poly::int(1), p.denominator().clone()))
-                .mul(&Expr::from_poly(d.denominator_poly())),
-        );
-        let _ = dd;
-        for (m, c) in d.numerator().terms() {
-            if m == pm && !c.is_zero() {
-                let mu = Expr::from_parts(Poly::constant(pc / c), BTreeMap::new());
-                let scaled = d
-                    .mul(&mu)
-                    .mul(&Expr::from_poly(d.denominator_poly()))
-                    .mul(&Expr::from_parts(Poly::int(1), p.denominator().clone()));
-                let _ = scaled;
-                return ctx.reduce(
-                    &p.sub(
-                        &d.mul(&Expr::rational(pc / c))
-                            .mul(&Expr::from_poly(d.denominator_poly()))
-                            .mul(&Expr::from_parts(Poly::int(1), p.denominator().clone())),
-                    ),
-                );
-            }
-        }
-    }
-    ctx.reduce(&p.sub(d))
+    // scale d to p's normalisation where a common term has proportional coefficients
+    let scaled = match normalise_to(
+        &Value::Eqs(vec![p.clone()]),
+        &Value::Eqs(vec![d.clone()]),
+        ctx,
+    ) {
+        Value::Eqs(mut v) => v.remove(0),
+        _ => d.clone(),
+    };
+    ctx.reduce(&p.sub(&scaled))
 }
 
 /// Compare a printed value with a derived one (after applying the derived side's reading

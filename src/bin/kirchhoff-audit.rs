@@ -19,6 +19,19 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Audit the seed paper (embedded) or another ledger: writes REPORT.md, prints a summary.
+    Report {
+        /// Print the report as JSON on standard output instead of the summary.
+        #[arg(long)]
+        json: bool,
+        /// Audit the ledger in this directory (its `ledger.txt`) instead of the seed paper's.
+        #[arg(long, value_name = "DIR")]
+        ledger: Option<std::path::PathBuf>,
+        /// Where to write the Markdown report (default: the ledger's directory, or
+        /// derivations/dandoloff-grahovski/ for the embedded seed ledger when it exists).
+        #[arg(long, value_name = "FILE")]
+        out: Option<std::path::PathBuf>,
+    },
     /// Batch evaluation of elliptic functions: CSV on stdin, CSV on stdout.
     Eval {
         #[command(subcommand)]
@@ -34,10 +47,55 @@ enum EvalWhat {
     Complete,
 }
 
-#[allow(unreachable_code, unused_variables)] // until the first subcommand lands
+fn report(
+    json: bool,
+    ledger: Option<std::path::PathBuf>,
+    out: Option<std::path::PathBuf>,
+) -> Result<(), String> {
+    use kirchhoff_audit::report;
+    let (text, default_out) = match &ledger {
+        Some(dir) => {
+            let path = dir.join("ledger.txt");
+            let text = std::fs::read_to_string(&path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            (text, dir.join("REPORT.md"))
+        }
+        None => {
+            let seed_dir = std::path::Path::new(report::SEED_REPORT_PATH)
+                .parent()
+                .map(|p| p.to_path_buf())
+                .unwrap_or_default();
+            let out = if seed_dir.is_dir() {
+                std::path::PathBuf::from(report::SEED_REPORT_PATH)
+            } else {
+                std::path::PathBuf::from("REPORT.md")
+            };
+            (report::SEED_LEDGER.to_string(), out)
+        }
+    };
+    let parsed = kirchhoff_audit::audit::parse_ledger(&text).map_err(|e| e.to_string())?;
+    let audit = kirchhoff_audit::audit::run(&parsed).map_err(|e| e.to_string())?;
+    let out_path = out.unwrap_or(default_out);
+    let md = report::markdown::render(&audit, &report::numerical_section(ledger.is_none()));
+    std::fs::write(&out_path, md)
+        .map_err(|e| format!("cannot write {}: {e}", out_path.display()))?;
+    if json {
+        let v = report::json::to_json(&audit, None);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+        );
+    } else {
+        print!("{}", report::summary(&audit));
+        println!("Report written to {}", out_path.display());
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Report { json, ledger, out } => report(json, ledger, out),
         Command::Eval { what } => {
             let stdin = std::io::stdin().lock();
             let stdout = std::io::stdout().lock();
@@ -45,6 +103,7 @@ fn main() -> ExitCode {
                 EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
                 EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
             }
+            .map_err(|e| e.to_string())
         }
     };
     match result {

@@ -1,0 +1,176 @@
+//! The step language on small hand-made derivations whose answers are known: each
+//! operation gives `holds` where it should, and `fails`, `typo` and `convention` where the
+//! printed form was built to be wrong in that way; bad ledgers get errors naming the entry
+//! and the line.
+
+use kirchhoff_audit::audit::{Verdict, parse_ledger, run};
+
+const TOY: &str = "\
+title: toy derivation
+declare constant c 0
+declare constant C0 -2
+declare nonzero c
+convention half substitute c = c/2 | the constant is written doubled
+entry e1
+printed: phi_ss = c*sin(phi)*cos(phi)
+step: given
+entry e2
+printed: phi_s^2 = c*sin(phi)^2 + C0
+step: first-integral of e1
+entry e3
+printed: phi_s^2 = 2*c*sin(phi)^2 + C0
+step: first-integral of e1
+entry e4
+printed: 2*phi_ss = c*sin(phi)
+step: combine 2 e1
+entry e5
+printed: 2*phi_ss = c*sin(2*phi)
+step: same as e4
+entry e6
+printed: phi_ss = 2*c*sin(phi)*cos(phi)
+step: same as e1
+conventions: half
+entry e7
+printed: phi_ss*cos(phi) = c*sin(phi)*cos(phi)^2
+step: from e1 then divide by 1/cos(phi)
+entry e8
+printed: phi_s = c
+step: from e2 then square phi_s
+entry e9
+printed: phi_s^2 = c
+step: from e1 then substitute phi_ss = c*sin(phi)*cos(phi)
+";
+
+fn verdicts(text: &str) -> Vec<(String, Verdict, Verdict, String)> {
+    let ledger = parse_ledger(text).unwrap_or_else(|e| panic!("{e}"));
+    run(&ledger)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .entries
+        .into_iter()
+        .map(|e| (e.label, e.local, e.global, e.note))
+        .collect()
+}
+
+fn get(v: &[(String, Verdict, Verdict, String)], label: &str) -> (Verdict, Verdict) {
+    let e = v
+        .iter()
+        .find(|e| e.0 == label)
+        .unwrap_or_else(|| panic!("no {label}"));
+    (e.1, e.2)
+}
+
+#[test]
+fn a_given_equation_holds() {
+    assert_eq!(get(&verdicts(TOY), "e1"), (Verdict::Holds, Verdict::Holds));
+}
+
+#[test]
+fn a_true_first_integral_holds_and_a_wrong_one_fails() {
+    let v = verdicts(TOY);
+    assert_eq!(get(&v, "e2"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "e3"), (Verdict::Fails, Verdict::Fails));
+}
+
+#[test]
+fn a_wrong_form_the_next_step_corrects_is_a_typo() {
+    let v = verdicts(TOY);
+    assert_eq!(get(&v, "e4"), (Verdict::Typo, Verdict::Typo));
+    assert_eq!(get(&v, "e5"), (Verdict::Holds, Verdict::Holds));
+}
+
+#[test]
+fn a_form_that_holds_only_under_a_declared_convention_says_so() {
+    assert_eq!(
+        get(&verdicts(TOY), "e6"),
+        (Verdict::Convention, Verdict::Convention)
+    );
+}
+
+#[test]
+fn division_by_a_trigonometric_factor_is_exact() {
+    // e1 / (1/cos) = e1 * cos: dividing by 1/cos(phi) is refused (not a monomial), so the
+    // step cannot be carried out and the verdict is fails, not a silent pass
+    assert_eq!(get(&verdicts(TOY), "e7"), (Verdict::Fails, Verdict::Fails));
+    let text = TOY.replace("divide by 1/cos(phi)", "divide by 1");
+    let v = verdicts(&text);
+    // phi_ss cos = c sin cos^2 is e1 times cos: not a nonzero-constant multiple of e1
+    assert_eq!(get(&v, "e7"), (Verdict::Fails, Verdict::Fails));
+}
+
+#[test]
+fn squaring_and_substitution_are_checked_not_assumed() {
+    let v = verdicts(TOY);
+    // squaring phi_s^2 - c sin^2 - C0 in phi_s gives (0)^2 - (...)^2: not phi_s = c
+    assert_eq!(get(&v, "e8"), (Verdict::Fails, Verdict::Fails));
+    // substituting phi_ss by its own value leaves 0 = 0, which is not phi_s^2 = c
+    assert_eq!(get(&v, "e9"), (Verdict::Fails, Verdict::Fails));
+}
+
+fn ledger_error(text: &str) -> String {
+    match parse_ledger(text) {
+        Err(e) => e.to_string(),
+        Ok(l) => match run(&l) {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("expected an error"),
+        },
+    }
+}
+
+#[test]
+fn a_reference_to_a_missing_entry_names_the_entry_and_line() {
+    let e = ledger_error("entry x\nprinted: phi_s = 0\nstep: same as eq:nothing\n");
+    assert!(
+        e.contains("line 3") && e.contains("entry x") && e.contains("eq:nothing"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_cycle_is_reported_with_its_path() {
+    let e = ledger_error(
+        "entry x\nprinted: phi_s = 0\nstep: same as y\nentry y\nprinted: phi_s = 0\nstep: same as x\n",
+    );
+    assert!(
+        e.contains("cycle") && e.contains("x → y → x") || e.contains("y → x → y"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_parse_error_in_a_printed_form_gives_line_and_column() {
+    let e = ledger_error("entry x\nprinted: phi_s = (phi_ss\nstep: given\n");
+    assert!(
+        e.contains("entry x") && e.contains("line 2") && e.contains("unbalanced"),
+        "{e}"
+    );
+}
+
+#[test]
+fn malformed_entries_are_refused_with_a_reason() {
+    assert!(ledger_error("entry x\nprinted: phi_s = 0\n").contains("needs a `step:`"));
+    assert!(ledger_error("entry x\nstep: given\n").contains("`printed:` form or a `claim:`"));
+    assert!(
+        ledger_error("entry x\nprinted: 0\nstep: given\nentry x\nprinted: 0\nstep: given\n")
+            .contains("already used")
+    );
+    assert!(
+        ledger_error("entry x\nprinted: 0\nstep: given\nexpect: holds maybe\n")
+            .contains("unknown verdict `maybe`")
+    );
+    assert!(
+        ledger_error("entry x\nprinted: 0\nstep: given\nconventions: nope\n")
+            .contains("unknown convention `nope`")
+    );
+    assert!(
+        ledger_error("entry x\nprinted: 0\nstep: given\ncolour: red\n")
+            .contains("unknown key `colour`")
+    );
+    assert!(ledger_error("declare constant q x\n").contains("declaration"));
+    assert!(
+        ledger_error("entry x\nprinted: zeta = 0\nstep: given\n").contains("unknown symbol `zeta`")
+    );
+    assert!(
+        ledger_error("entry x\nprinted: 0 = 0\nstep: frobnicate it\n")
+            .contains("unknown operation")
+    );
+}
