@@ -834,7 +834,7 @@ ev('eq:E-periodic', '(a,b,k0,tau0,m)=(0.4,1.3,1.1,0.7,0.8): quadrature of h over
 row('eq:E-periodic', 'fails', 'fails',
     dimflag(ll * (b * tau0**2 + a * k0**2), 2 * tau0, k0 / m * sp.sqrt((1 - a) / b) * Ec),
     'E = l(b tau0^2 + a k0^2) + b tau0 [phi(l)-phi(-l)] + (2 k0 sqrt(b(1-a))/m) (2E(m) - m\'^2 K(m)), '
-    'with l = 2mK(m) sqrt(b/(1-a))/k0 and phi(l)-phi(-l) = -+2 pi (K, E of modulus m); the paper has 2 tau0 '
+    'with l = 2mK(m) sqrt(b/(1-a))/k0 and phi(l)-phi(-l) = -2 pi for pi/2 - am (+2 pi for the mirror pi/2 + am), K, E of modulus m; the paper has 2 tau0 '
     'for b tau0 and (k0/m)sqrt((1-a)/b)(E - m\'^2 K/3) for the elliptic part')
 row('helix3', 'holds (over length 2l = d)', 'holds', dimflag(ll * (b * tau0**2 + a * k0**2)),
     'the text says "for length l": l(b tau0^2 + a k0^2) is the energy of length 2l = d (phi = 0)')
@@ -984,6 +984,25 @@ C0 is the constant of eq:phi_s (b phi_s^2 = (1-a) k0^2 sin^2 phi + C0) unless st
 Dimension column: 'ok [L^n]' means all terms ~ L^n (F ~ 1/L^2 in units of the bending stiffness).
 """
 
+LEAD = """\
+**Against the lead engineer's reading.** Confirmed: the left-handed eq:localbas, with eq:kappa_0 and
+the six equations holding in the right-handed d1<->d2 frame; the comb-1 typo (F1 belongs in the second
+bracket); 2b for 4b in comb-3; k0^2 for 2k0^2 in comb-4; (b+2a-2)k0^2 in comb-5; B and C wrong and A
+right; eq:periodic solving for u = 2phi; C0(dens) = C0(phi_s)/b; compat-cond needing A = B = C = 0;
+C = A + 3(m'/m)^2 for compat-cond2; the quartic not following; phi = n pi/2 as the only survivors.
+Refinements:
+(i) The printed frame is not wrong physics. It is the paper's model with phi -> phi + pi/2. The six
+printed equations also hold literally in it if k -> -k, and eq:sg then changes sign.
+(ii) compat-cond3 splits in two. The first equality is a convention slip (it equates C0(phi_s) with
+C0(dens)); the second follows locally. With the corrected B it would read C0 = b tau0^2/12 + (b+1-a) k0^2/4.
+(iii) The paper never imposes f3s. After eliminating F3 this equation gives a second, independent
+obstruction, R2. The direct argument (d G1/ds ~ sin2phi (3phi_s + tau0)) does not need the division
+by sin 2phi or the squaring step. phi = n pi/2 are genuine equilibria.
+(iv) Extra failures the lead did not list: the kink must be 2 arctan e^{s/s0}, and the two s0 values
+disagree. eq:E-periodic is wrong (exact value in the table). The energy inequality is false because
+E - m'^2 K/3 > 0. The printed quartic can have no real root at all (a = 9/10, b = 1/10).
+"""
+
 
 def main():
     out = []
@@ -1007,6 +1026,7 @@ def main():
         out.append('MISSING ROWS: %s' % missing)
     out.append('')
     out.append(CENTRAL)
+    out.append(LEAD)
     out.append('## Evidence (sympy / mpmath output)')
     out.append('')
     for lab, txt in EVID:
