@@ -24,6 +24,15 @@ enum Command {
         #[command(subcommand)]
         what: EvalWhat,
     },
+    /// Measures error and speed of the elliptic routines; writes ELLIPTIC.md and ELLIPTIC.svg.
+    EllipticReport {
+        /// Print the figures as JSON on stdout instead of writing the files.
+        #[arg(long)]
+        json: bool,
+        /// Directory for ELLIPTIC.md and ELLIPTIC.svg.
+        #[arg(long, default_value = ".")]
+        out: std::path::PathBuf,
+    },
 }
 
 #[derive(Subcommand)]
@@ -44,6 +53,9 @@ fn main() -> ExitCode {
                 EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
                 EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
             }
+        }
+        Command::EllipticReport { json, out } => {
+            elliptic::report::run(json, &out, std::io::stdout().lock()).map(|_| ())
         }
     };
     match result {

@@ -26,10 +26,12 @@
 
 pub mod amplitude;
 pub mod complete;
+pub mod complex;
 pub mod dd;
 pub mod error;
 pub mod jacobi;
 mod kernels;
+pub mod landen;
 pub mod parameter;
 mod poly;
 mod tables;
@@ -37,10 +39,12 @@ mod theta;
 
 pub use amplitude::{jacobi_am, jacobi_am_m1, jacobi_am_param};
 pub use complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
+pub use complex::{jacobi_sn_cn_dn_complex, jacobi_sn_cn_dn_complex_param};
 pub use error::EllipticError;
 pub use jacobi::{JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_m1, jacobi_sn_cn_dn_param};
 pub use parameter::Parameter;
 pub mod budget;
 pub mod cli;
 pub mod reference;
+pub mod report;
 pub mod ulp;

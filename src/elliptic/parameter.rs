@@ -88,4 +88,13 @@ impl Parameter {
     pub fn m1(&self) -> f64 {
         self.m1
     }
+
+    /// The complementary parameter (m1, m): the parameter of the imaginary transformation.
+    #[inline(always)]
+    pub fn complementary(&self) -> Parameter {
+        Parameter {
+            m: self.m1,
+            m1: self.m,
+        }
+    }
 }

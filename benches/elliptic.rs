@@ -1,0 +1,84 @@
+//! Cost of every elliptic routine next to `f64::sin` in the same run, so the cost can be read
+//! in sin-equivalents (robust on a shared, noisy machine). Inputs: 512 pseudo-random points
+//! like the reference bulk (u log-uniform in [1e-3, 30]; m uniform in [0, 1), half of the
+//! points with 1 - m log-uniform in [1e-12, 1]). `kirchhoff-audit elliptic-report` prints
+//! the same comparison with the ratios computed.
+
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
+use kirchhoff_audit::elliptic::report::bench_inputs;
+use kirchhoff_audit::elliptic::*;
+
+fn benches(c: &mut Criterion) {
+    let pts = bench_inputs(512);
+    let fixed = JacobiFixedM::new(0.7).expect("0.7 is a parameter");
+    let mut g = c.benchmark_group("elliptic (512 calls per iteration)");
+    g.bench_function("f64::sin (baseline)", |b| {
+        b.iter(|| pts.iter().map(|p| black_box(p.u).sin()).sum::<f64>())
+    });
+    g.bench_function("jacobi_sn_cn_dn (fresh m)", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| {
+                    let (s, c, d) = jacobi_sn_cn_dn_param(black_box(p.u), p.param);
+                    s + c + d
+                })
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("JacobiFixedM::sn_cn_dn (m = 0.7)", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| {
+                    let (s, c, d) = fixed.sn_cn_dn(black_box(p.u));
+                    s + c + d
+                })
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("jacobi_am (fresh m)", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| jacobi_am_param(black_box(p.u), p.param))
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("complete_k", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| complete_k(black_box(p.param.m())))
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("complete_e", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| complete_e(black_box(p.param.m())))
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("baseline: AGM K and E", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| {
+                    let (k, e) = agm_complete_k_e(black_box(p.param));
+                    k + e
+                })
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("baseline: descending Landen sn, cn, dn, am", |b| {
+        b.iter(|| {
+            pts.iter()
+                .map(|p| {
+                    let (s, c, d, a) = landen_sn_cn_dn_am(black_box(p.u), p.param);
+                    s + c + d + a
+                })
+                .sum::<f64>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(elliptic, benches);
+criterion_main!(elliptic);
