@@ -40,12 +40,7 @@ pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
         }
         let (kind, x) = split(p);
         let ua = DD::from_f64(u.abs());
-        let core = Core::new(kind, x, false);
-        let a = if core.needs_reduction(ua.mul(core.omega)) {
-            Core::new(kind, x, true).am(ua)
-        } else {
-            core.am(ua)
-        };
+        let a = Core::for_argument(kind, x, ua.hi).am(ua);
         return if u.is_sign_negative() { -a } else { a };
     }
     if u.is_infinite() || m.is_infinite() || m1.is_infinite() {

@@ -28,13 +28,137 @@ pub fn fast_two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, e)
 }
 
-/// `a * b` exactly as `(p, e)` with one FMA.
+/// `a * b` exactly as `(p, e)`: one FMA where the target has it, otherwise Dekker's
+/// product with Veltkamp's split (Dekker 1971; exact barring overflow of the split for
+/// |a|, |b| > 2^996, far outside the values used here).
 #[inline(always)]
 pub fn two_prod(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
-    let e = a.mul_add(b, -p);
-    (p, e)
+    #[cfg(target_feature = "fma")]
+    {
+        (p, a.mul_add(b, -p))
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        let (ah, al) = split(a);
+        let (bh, bl) = split(b);
+        let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+        (p, e)
+    }
 }
+
+/// Veltkamp's split of `a` into two 26-bit halves.
+#[cfg(not(target_feature = "fma"))]
+#[inline(always)]
+fn split(a: f64) -> (f64, f64) {
+    const C: f64 = 134217729.0; // 2^27 + 1
+    let t = C * a;
+    let h = t - (t - a);
+    (h, a - h)
+}
+
+/// `a * b + c`, fused where the target has an FMA instruction, else two roundings (used only
+/// where the extra rounding is harmless: polynomial tails and corrections).
+#[inline(always)]
+pub fn mad(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(target_feature = "fma")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        a * b + c
+    }
+}
+
+/// 1/(2k+1) for k = 0..21 in double-double (for the atanh series of `ln_f64`).
+const ODD_RECIPROCALS: [DD; 22] = [
+    DD { hi: 1.0, lo: 0.0 }, // 1/1
+    DD {
+        hi: 0.3333333333333333,
+        lo: 1.850371707708594e-17,
+    }, // 1/3
+    DD {
+        hi: 0.2,
+        lo: -1.1102230246251566e-17,
+    }, // 1/5
+    DD {
+        hi: 0.14285714285714285,
+        lo: 7.93016446160826e-18,
+    }, // 1/7
+    DD {
+        hi: 0.1111111111111111,
+        lo: 6.1679056923619804e-18,
+    }, // 1/9
+    DD {
+        hi: 0.09090909090909091,
+        lo: -2.523234146875356e-18,
+    }, // 1/11
+    DD {
+        hi: 0.07692307692307693,
+        lo: -4.270088556250602e-18,
+    }, // 1/13
+    DD {
+        hi: 0.06666666666666667,
+        lo: 9.251858538542971e-19,
+    }, // 1/15
+    DD {
+        hi: 0.058823529411764705,
+        lo: 8.163404592832033e-19,
+    }, // 1/17
+    DD {
+        hi: 0.05263157894736842,
+        lo: 2.921639538487254e-18,
+    }, // 1/19
+    DD {
+        hi: 0.047619047619047616,
+        lo: 2.64338815386942e-18,
+    }, // 1/21
+    DD {
+        hi: 0.043478260869565216,
+        lo: 1.206764157201257e-18,
+    }, // 1/23
+    DD {
+        hi: 0.04,
+        lo: -8.326672684688674e-19,
+    }, // 1/25
+    DD {
+        hi: 0.037037037037037035,
+        lo: 2.05596856412066e-18,
+    }, // 1/27
+    DD {
+        hi: 0.034482758620689655,
+        lo: 4.785444071660157e-19,
+    }, // 1/29
+    DD {
+        hi: 0.03225806451612903,
+        lo: 8.953411488912552e-19,
+    }, // 1/31
+    DD {
+        hi: 0.030303030303030304,
+        lo: -8.410780489584519e-19,
+    }, // 1/33
+    DD {
+        hi: 0.02857142857142857,
+        lo: 8.921435019309293e-19,
+    }, // 1/35
+    DD {
+        hi: 0.02702702702702703,
+        lo: -1.50030138462859e-18,
+    }, // 1/37
+    DD {
+        hi: 0.02564102564102564,
+        lo: 8.896017825522087e-19,
+    }, // 1/39
+    DD {
+        hi: 0.024390243902439025,
+        lo: -8.46206573647223e-19,
+    }, // 1/41
+    DD {
+        hi: 0.023255813953488372,
+        lo: 3.2273925134452225e-19,
+    }, // 1/43
+];
 
 /// A double-double number `hi + lo`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -146,7 +270,7 @@ impl DD {
     #[inline(always)]
     pub fn mul_f64(self, b: f64) -> DD {
         let (p, e) = two_prod(self.hi, b);
-        let e = self.lo.mul_add(b, e);
+        let e = mad(self.lo, b, e);
         let (p, e) = fast_two_sum(p, e);
         DD { hi: p, lo: e }
     }
@@ -160,16 +284,22 @@ impl DD {
         DD { hi: p, lo: e }
     }
 
-    /// `self / b` (one Newton correction of the double quotient, algorithm 17).
+    /// `self / b`: the quotient of the leading parts and one correction from the exact
+    /// remainder (Hida, Li & Bailey's "sloppy" division with one reciprocal), relative error
+    /// about 2^-103.
     #[inline(always)]
     pub fn div(self, b: DD) -> DD {
-        let q1 = self.hi / b.hi;
+        let inv = 1.0 / b.hi;
+        let q1 = self.hi * inv;
         let r = self.sub(b.mul_f64(q1));
-        let q2 = r.hi / b.hi;
+        let q2 = r.hi * inv;
         let r = r.sub(b.mul_f64(q2));
-        let q3 = r.hi / b.hi;
+        let q3 = r.hi * inv;
         let (q1, q2) = fast_two_sum(q1, q2);
-        DD { hi: q1, lo: q2 }.add_f64(q3)
+        DD {
+            hi: q1,
+            lo: q2 + q3,
+        }
     }
 
     /// `1 / self`.
@@ -206,7 +336,8 @@ impl DD {
 
     /// `ln(x)` for a positive normal double, to about 2^-100 relative: `x = 2^e f` with
     /// `f` in `[1/sqrt 2, sqrt 2)`, `ln f = 2 atanh(s)`, `s = (f - 1)/(f + 1)`, the atanh
-    /// series summed in double-double (|s| <= 0.172, 21 terms for 2^-106).
+    /// series summed in double-double for the first 11 terms and in double for the next 11
+    /// (|s| <= 0.172, 2^-104 overall).
     pub fn ln_f64(x: f64) -> DD {
         if x.is_nan() || x <= 0.0 || x.is_infinite() {
             return DD::from_f64(x.ln());
@@ -221,11 +352,21 @@ impl DD {
         let den = DD::new(f, 1.0);
         let s = num.div(den);
         let s2 = s.sqr();
-        let mut acc = DD::from_f64(1.0 / 43.0);
-        let mut k = 41;
-        while k >= 1 {
-            acc = acc.mul(s2).add(DD::ONE.div(DD::from_f64(k as f64)));
-            k -= 2;
+        // terms s^(2k+1)/(2k+1): k >= 11 in double (s^22 < 2^-55), k <= 10 in double-double
+        let x2 = s2.hi;
+        let mut tail = 0.0;
+        let mut k = 21;
+        while k >= 11 {
+            tail = mad(tail, x2, ODD_RECIPROCALS[k].hi);
+            k -= 1;
+        }
+        let mut acc = DD::from_f64(tail);
+        loop {
+            acc = acc.mul(s2).add(ODD_RECIPROCALS[k]);
+            if k == 0 {
+                break;
+            }
+            k -= 1;
         }
         let lnf = acc.mul(s).mul_f64(2.0);
         DD::LN_2.mul_f64(e as f64).add(lnf)

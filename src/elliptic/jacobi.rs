@@ -38,13 +38,7 @@ pub(crate) fn split(p: Parameter) -> (Kind, f64) {
 #[inline(always)]
 fn unit_range(u: DD, p: Parameter) -> (f64, f64, f64) {
     let (kind, x) = split(p);
-    let core = Core::new(kind, x, false);
-    let v = u.mul(core.omega);
-    if core.needs_reduction(v) {
-        Core::new(kind, x, true).sn_cn_dn(u)
-    } else {
-        core.sn_cn_dn(u)
-    }
+    Core::for_argument(kind, x, u.hi).sn_cn_dn(u)
 }
 
 /// sn, cn, dn for any real parameter; u >= 0 as double-double, sign handled by caller.

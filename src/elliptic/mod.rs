@@ -45,6 +45,7 @@ pub use jacobi::{JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_m1, jacobi_sn_cn
 pub use parameter::Parameter;
 pub mod budget;
 pub mod cli;
+pub mod hp;
 pub mod reference;
 pub mod report;
 pub mod ulp;

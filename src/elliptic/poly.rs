@@ -6,7 +6,7 @@
 //! constant term added as a double-double and the sum's rounding error kept: the result
 //! `(hi, lo)` carries about 2^-56 relative accuracy (truncation error of the fit: 2^-64).
 
-use super::dd::{DD, fast_two_sum};
+use super::dd::{DD, fast_two_sum, mad};
 
 /// Index of the interval holding x (x in [0, 1/2]; 1/2 itself goes to the last one).
 #[inline(always)]
@@ -25,9 +25,9 @@ pub fn eval<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
     let mut j = N - 1;
     while j > 1 {
         j -= 1;
-        p = p.mul_add(t, c[j][0]);
+        p = mad(p, t, c[j][0]);
     }
-    let tail = p.mul_add(t, c[0][1]);
+    let tail = mad(p, t, c[0][1]);
     let (hi, lo) = fast_two_sum(c[0][0], tail);
     DD { hi, lo }
 }

@@ -38,7 +38,7 @@
 //! |u| 2^-104 / K, so the relative bound holds for |sn|, |cn| >= 1e-8 while |u| <= 2^25
 //! (about 3.3e7); beyond that the error near the zeros grows in proportion to |u|.
 
-use super::dd::{DD, frexp};
+use super::dd::{DD, frexp, mad};
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
 use super::tables::QHAT;
@@ -74,6 +74,8 @@ pub(crate) struct Core {
     pub omega: DD,
     /// Quarter period in the working variable: π/2 or ln(1/q)/2 (+inf for q = 0).
     pub period: DD,
+    /// 1/period (0 for an infinite period).
+    inv_period: f64,
     /// θ3(0).
     pub t3: DD,
     /// Result constants, indexed by SN, CN, ...
@@ -83,51 +85,107 @@ pub(crate) struct Core {
 }
 
 /// Theta constants at zero from q: (θ3(0), θ4(0), Σ_{n>=0} q^{n(n+1)}), in double-double.
+/// Terms to q^25 (θ3, θ4) and q^30 (Σ q^{n(n+1)}); at q = e^-π, q^36 < 2^-160. Powers up to
+/// q^9 are carried in double-double, the higher ones (below 2^-54 relative) in double.
 fn theta_zero(q: DD) -> (DD, DD, DD) {
-    // Terms to q^25 (θ3, θ4) and q^30 (Σ q^{n(n+1)}): at q = e^-π, q^36 < 2^-160.
     let q2 = q.sqr();
     let q4 = q2.sqr();
     let q6 = q4.mul(q2);
     let q9 = q6.mul(q2).mul(q);
-    let q12 = q6.sqr();
-    let q16 = q12.mul(q4);
-    let q20 = q16.mul(q4);
-    let q25 = q16.mul(q9);
-    let q30 = q20.mul(q9).mul(q);
-    let a = q.add(q4).add(q9).add(q16).add(q25).mul_f64(2.0);
-    let b = q4.sub(q).sub(q9).add(q16).sub(q25).mul_f64(2.0);
+    let qd = q.hi;
+    let q12 = q6.hi * q6.hi;
+    let q16 = q12 * q4.hi;
+    let q20 = q16 * q4.hi;
+    let q25 = q16 * q9.hi;
+    let q30 = q20 * q9.hi * qd;
+    let a = q.add(q4).add(q9).add_f64(q16 + q25).mul_f64(2.0);
+    let b = q4.sub(q).sub(q9).add_f64(q16 - q25).mul_f64(2.0);
     let t3 = a.add_f64(1.0);
     let t4 = b.add_f64(1.0);
-    let s2 = q2.add(q6).add(q12).add(q20).add(q30).add_f64(1.0);
+    let s2 = q2.add(q6).add_f64(q12 + q20 + q30).add_f64(1.0);
     (t3, t4, s2)
+}
+
+/// Nearest integer to x (ties away from zero not guaranteed; any near integer will do for
+/// the reduction), without a libm call.
+#[inline(always)]
+fn nearest_integer(x: f64) -> f64 {
+    const SHIFTER: f64 = 6755399441055744.0; // 1.5 * 2^52
+    if x.abs() < 4.0e15 {
+        (x + SHIFTER) - SHIFTER
+    } else {
+        x.round()
+    }
 }
 
 /// 16 q(x)/x from the table, optionally refined by one Newton step to double-double.
 pub(crate) fn qhat(x: f64, refine: bool) -> DD {
-    let mut qh = poly::eval(&QHAT, x);
-    if refine && x > 0.0 {
-        // F(Q) = Q - (θ3/S2)^4 with q = x Q / 16; F'(Q) = 1 - G'(Q), G' in double.
-        let q = qh.mul_f64(x * 0.0625);
-        let (t3, _t4, s2) = theta_zero(q);
-        let r = t3.div(s2);
-        let g = r.sqr().sqr();
-        let qd = q.hi;
-        let dt3 = 2.0 + 8.0 * qd * qd * qd;
-        let ds2 = 2.0 * qd + 6.0 * qd.powi(5);
-        let dg = x * 0.0625 * 4.0 * g.hi * (dt3 / t3.hi - ds2 / s2.hi);
-        let f = qh.sub(g);
-        qh = qh.sub(DD::from_f64(f.hi / (1.0 - dg)));
+    let qh = poly::eval(&QHAT, x);
+    if refine { refine_qhat(x, qh).0 } else { qh }
+}
+
+/// One Newton step on F(Q) = Q - (θ3/S2)^4, q = x Q/16 (F' = 1 - G' with G' in double):
+/// from the table's 2^-56 to about 2^-104. Also returns θ3, θ4, S2 at the refined q
+/// (updated to first order in the Newton correction, whose square is below 2^-110).
+fn refine_qhat(x: f64, qh: DD) -> (DD, (DD, DD, DD)) {
+    let q = qh.mul_f64(x * 0.0625);
+    let (t3, t4, s2) = theta_zero(q);
+    if x <= 0.0 {
+        return (qh, (t3, t4, s2));
     }
-    qh
+    let r = t3.div(s2);
+    let g = r.sqr().sqr();
+    let qd = q.hi;
+    let q3 = qd * qd * qd;
+    let dt3 = 2.0 + 8.0 * q3;
+    let dt4 = -2.0 + 8.0 * q3;
+    let ds2 = 2.0 * qd + 6.0 * q3 * qd * qd;
+    let dg = x * 0.0625 * 4.0 * g.hi * (dt3 / t3.hi - ds2 / s2.hi);
+    let f = qh.sub(g);
+    let dqh = -f.hi / (1.0 - dg);
+    let dq = dqh * x * 0.0625;
+    (
+        qh.add_f64(dqh),
+        (
+            t3.add_f64(dt3 * dq),
+            t4.add_f64(dt4 * dq),
+            s2.add_f64(ds2 * dq),
+        ),
+    )
 }
 
 impl Core {
     /// The parameter-only data for table variable `x` in [0, 1/2] (`x` is m1 for `Imag`).
     /// `refine`: nome and quarter period to double-double (required for reduction).
     pub fn new(kind: Kind, x: f64, refine: bool) -> Core {
-        let qh = qhat(x, refine);
+        Core::with_qhat(kind, x, qhat(x, false), refine)
+    }
+
+    /// The cheapest core that serves argument `u` (>= 0): refined only if `u` lies beyond
+    /// the first half quarter-period, where the reduction needs the double-double nome.
+    #[inline(always)]
+    pub fn for_argument(kind: Kind, x: f64, u: f64) -> Core {
+        let qh = qhat(x, false);
+        let q = qh.hi * x * 0.0625;
+        let t3 = 1.0 + 2.0 * q;
+        let v = u / (t3 * t3);
+        let half = match kind {
+            Kind::Real => 0.25 * std::f64::consts::PI,
+            Kind::Imag if x == 0.0 => f64::INFINITY,
+            Kind::Imag => 0.25 * (4.0 * std::f64::consts::LN_2 - x.ln() - qh.hi.ln()),
+        };
+        Core::with_qhat(kind, x, qh, v > half * (1.0 - 1e-6))
+    }
+
+    /// As [`Core::new`] with the table value 16q/x already read.
+    #[inline(always)]
+    pub fn with_qhat(kind: Kind, x: f64, qh: DD, refine: bool) -> Core {
+        let (qh, (t3, t4, s2)) = if refine {
+            refine_qhat(x, qh)
+        } else {
+            (qh, theta_zero(qh.mul_f64(x * 0.0625)))
+        };
         let q = qh.mul_f64(x * 0.0625);
-        let (t3, t4, s2) = theta_zero(q);
         let omega = t3.sqr().recip();
         let period = match kind {
             Kind::Real => DD::FRAC_PI_2,
@@ -135,10 +193,15 @@ impl Core {
                 if x == 0.0 {
                     DD::from_f64(f64::INFINITY)
                 } else if refine {
-                    // ln(1/q)/2 = (4 ln 2 - ln x - ln Q)/2
-                    let lx = DD::ln_f64(x);
-                    let lq = DD::ln_f64(qh.hi).add_f64(qh.lo / qh.hi);
-                    DD::LN_2.mul_f64(4.0).sub(lx).sub(lq).mul_f64(0.5)
+                    // ln(1/q)/2 with q = x Q/16, scaled by 2^600 when q would be subnormal
+                    let (scale, shift) = if x < 1e-290 {
+                        (2f64.powi(600), 600.0)
+                    } else {
+                        (1.0, 0.0)
+                    };
+                    let qs = qh.mul_f64(x * scale * 0.0625);
+                    let lq = DD::ln_f64(qs.hi).add_f64(qs.lo / qs.hi);
+                    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
                 } else {
                     DD::from_f64(0.5 * (4.0 * std::f64::consts::LN_2 - x.ln() - qh.hi.ln()))
                 }
@@ -146,18 +209,20 @@ impl Core {
         };
         let consts = match kind {
             Kind::Real => {
-                let sn = t3.div(s2);
-                let cn = t4.div(s2);
-                let dn = t4.div(t3);
-                [sn, cn, dn, sn, cn, dn, t3.div(t4), dn]
+                let (i3, i4, is2) = (t3.recip(), t4.recip(), s2.recip());
+                let sn = t3.mul(is2);
+                let cn = t4.mul(is2);
+                let dn = t4.mul(i3);
+                [sn, cn, dn, sn, cn, dn, t3.mul(i4), dn]
             }
             Kind::Imag => {
+                let (i3, i4, is2) = (t3.recip(), t4.recip(), s2.recip());
                 let k1 = DD::from_f64(x).sqrt(); // k' = sqrt(m1)
-                let sn = t3.div(t4);
-                let cn = s2.div(t4);
-                let dn = s2.div(t3);
-                let sc = t3.div(s2);
-                let ksd = k1.mul(t3).mul(sc).div(t4);
+                let sn = t3.mul(i4);
+                let cn = s2.mul(i4);
+                let dn = s2.mul(i3);
+                let sc = t3.mul(is2);
+                let ksd = k1.mul(sc).mul(sn);
                 let knd = k1.mul(sc);
                 [sn, cn, dn, sn, ksd, knd, sc, knd]
             }
@@ -168,6 +233,7 @@ impl Core {
             q,
             omega,
             period,
+            inv_period: 1.0 / period.hi,
             t3,
             consts,
             refined: refine,
@@ -231,7 +297,7 @@ impl Core {
         if !self.needs_reduction(v) {
             return self.am_part(v, false);
         }
-        let m = v.div(self.period).round();
+        let m = nearest_integer(v.hi * self.inv_period);
         let d = v.sub(self.period.mul_f64(m));
         let odd = (m as i64) & 1 == 1;
         let part = self.am_part(if d.hi < 0.0 { d.neg() } else { d }, odd);
@@ -242,9 +308,10 @@ impl Core {
     /// Octant j (0..8) and reduced |d| <= P/2 with v = M P + d.
     #[inline(always)]
     fn reduce(&self, v: DD) -> (u32, DD) {
-        let m = v.div(self.period).round();
+        // any integer near v/P will do: |d| exceeds P/2 by at most a few ulps
+        let m = nearest_integer(v.hi * self.inv_period);
         let d = v.sub(self.period.mul_f64(m));
-        let mm = (m.rem_euclid(4.0)) as u32;
+        let mm = ((m as i64).rem_euclid(4)) as u32;
         if d.hi >= 0.0 {
             ((2 * mm) % 8, d)
         } else {
@@ -259,10 +326,11 @@ impl Core {
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
+                let i4 = 1.0 / (1.0 + s.e4);
                 (
-                    finish(c[SN], s.sin, s.e1, s.e4),
-                    finish(c[CN], s.cos, s.e2, s.e4),
-                    finish(c[DN], DD::ONE, s.e3, s.e4),
+                    finish(c[SN], s.sin, s.e1, s.e4, i4),
+                    finish(c[CN], s.cos, s.e2, s.e4, i4),
+                    finish(c[DN], DD::ONE, s.e3, s.e4, i4),
                 )
             }
             Kind::Imag => {
@@ -270,10 +338,11 @@ impl Core {
                 let inv = h.one_plus_e.recip();
                 let tanh = h.one_minus_e.mul(inv);
                 let sech = h.h.mul(inv).mul_f64(2.0);
+                let id = 1.0 / (1.0 + h.d1);
                 (
-                    finish(c[SN], tanh, h.n1, h.d1),
-                    finish(c[CN], sech, h.e4, h.d1),
-                    finish(c[DN], sech, h.e3, h.d1),
+                    finish(c[SN], tanh, h.n1, h.d1, id),
+                    finish(c[CN], sech, h.e4, h.d1, id),
+                    finish(c[DN], sech, h.e3, h.d1, id),
                 )
             }
         }
@@ -286,10 +355,11 @@ impl Core {
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
+                let i3 = 1.0 / (1.0 + s.e3);
                 (
-                    finish(c[CD], s.cos, s.e2, s.e3),
-                    finish(c[KSD], s.sin, s.e1, s.e3),
-                    finish(c[KND], DD::ONE, s.e4, s.e3),
+                    finish(c[CD], s.cos, s.e2, s.e3, i3),
+                    finish(c[KSD], s.sin, s.e1, s.e3, i3),
+                    finish(c[KND], DD::ONE, s.e4, s.e3, i3),
                 )
             }
             Kind::Imag => {
@@ -297,10 +367,11 @@ impl Core {
                 let inv2h = h.h.mul_f64(2.0).recip();
                 let sinh = h.one_minus_e.mul(inv2h);
                 let cosh = h.one_plus_e.mul(inv2h);
+                let i3 = 1.0 / (1.0 + h.e3);
                 (
-                    finish(c[CD], DD::ONE, h.e4, h.e3),
-                    finish(c[KSD], sinh, h.n1, h.e3),
-                    finish(c[KND], cosh, h.d1, h.e3),
+                    finish(c[CD], DD::ONE, h.e4, h.e3, i3),
+                    finish(c[KSD], sinh, h.n1, h.e3, i3),
+                    finish(c[KND], cosh, h.d1, h.e3, i3),
                 )
             }
         }
@@ -318,7 +389,7 @@ impl Core {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
                 let tan = s.sin.div(s.cos);
-                finish(c, tan, s.e1, s.e2)
+                finish(c, tan, s.e1, s.e2, 1.0 / (1.0 + s.e2))
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
@@ -326,7 +397,7 @@ impl Core {
                     return std::f64::consts::FRAC_PI_2;
                 }
                 let sinh = h.one_minus_e.div(h.h.mul_f64(2.0));
-                finish(c, sinh, h.n1, h.e4)
+                finish(c, sinh, h.n1, h.e4, 1.0 / (1.0 + h.e4))
             }
         };
         sc.atan()
@@ -342,12 +413,12 @@ pub(crate) fn ln_inv_q(x: f64) -> DD {
     DD::LN_2.mul_f64(4.0).sub(lx).add_f64(-lq)
 }
 
-/// c · lead · (1 + a)/(1 + b), one final rounding.
+/// c · lead · (1 + a)/(1 + b), one final rounding; `inv` = 1/(1 + b).
 #[inline(always)]
-fn finish(c: DD, lead: DD, a: f64, b: f64) -> f64 {
-    let delta = (a - b) / (1.0 + b);
+fn finish(c: DD, lead: DD, a: f64, b: f64, inv: f64) -> f64 {
+    let delta = (a - b) * inv;
     let cl = c.mul(lead);
-    cl.hi + cl.hi.mul_add(delta, cl.lo)
+    cl.hi + mad(cl.hi, delta, cl.lo)
 }
 
 /// Trigonometric sums at r in [0, π/4]: sin r, cos r (double-double) and the corrections

@@ -1,0 +1,114 @@
+//! The batch command line, run as a binary: `eval jacobi`, `eval complete`,
+//! `elliptic-report --json`.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn run(args: &[&str], stdin: &str) -> (bool, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kirchhoff-audit"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    child
+        .stdin
+        .take()
+        .expect("stdin")
+        .write_all(stdin.as_bytes())
+        .expect("write stdin");
+    let out = child.wait_with_output().expect("the binary finishes");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn eval_jacobi_writes_one_row_per_input_with_17_digits() {
+    let (ok, out, _) = run(
+        &["eval", "jacobi"],
+        "u,m\n0.5,0.3\n1e-300,0\nnan,0.5\ninf,1\n",
+    );
+    assert!(ok);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "sn,cn,dn,am");
+    assert_eq!(lines.len(), 5);
+    let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
+    let (sn, cn, dn) = kirchhoff_audit::elliptic::jacobi_sn_cn_dn(0.5, 0.3);
+    assert_eq!(first[..3], [sn, cn, dn]);
+    // 17 significant digits: d.dddddddddddddddde±x
+    let mantissa = lines[1]
+        .split(',')
+        .next()
+        .unwrap()
+        .split('e')
+        .next()
+        .unwrap();
+    assert_eq!(mantissa.chars().filter(|c| c.is_ascii_digit()).count(), 17);
+    assert_eq!(lines[3], "NaN,NaN,NaN,NaN");
+    assert!(lines[4].starts_with("1.0000000000000000e0,0.0000000000000000e0,"));
+}
+
+#[test]
+fn eval_jacobi_takes_the_complementary_parameter() {
+    let (ok, out, _) = run(&["eval", "jacobi"], "u,m1\n2.0,1e-300\n");
+    assert!(ok);
+    let row: Vec<f64> = out
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let (sn, cn, dn) = kirchhoff_audit::elliptic::jacobi_sn_cn_dn_m1(2.0, 1e-300);
+    assert_eq!(row[..3], [sn, cn, dn]);
+}
+
+#[test]
+fn eval_complete_spells_infinity() {
+    let (ok, out, _) = run(&["eval", "complete"], "m\n0\n1\n2\n");
+    assert!(ok);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "K,E");
+    assert_eq!(lines[1], "1.5707963267948966e0,1.5707963267948966e0");
+    assert_eq!(lines[2], "inf,1.0000000000000000e0");
+    assert_eq!(lines[3], "NaN,NaN");
+    let (ok, out, _) = run(&["eval", "complete"], "m1\n1e-300\n");
+    assert!(ok && out.lines().nth(1).unwrap().starts_with("3.4677405831022"));
+}
+
+#[test]
+fn malformed_row_fails_naming_row_and_column_and_writes_nothing() {
+    let (ok, out, err) = run(&["eval", "jacobi"], "u,m\n0.5,0.3\n0.7,zero\n0.9,0.1\n");
+    assert!(!ok);
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(err.contains("row 3") && err.contains("column m"), "{err}");
+    let (ok, out, err) = run(&["eval", "complete"], "m\n0.5\n0.2,0.3\n");
+    assert!(!ok && out.is_empty());
+    assert!(err.contains("row 3"), "{err}");
+    let (ok, out, err) = run(&["eval", "complete"], "k\n0.5\n");
+    assert!(!ok && out.is_empty() && err.contains("header"), "{err}");
+}
+
+#[test]
+fn elliptic_report_json_has_every_routine_with_its_figures() {
+    let (ok, out, _) = run(&["elliptic-report", "--json"], "");
+    assert!(ok);
+    let v: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
+    let routines = v["routines"].as_array().expect("routines");
+    assert!(routines.len() >= 8);
+    for r in routines {
+        for key in ["ns_per_call", "sin_equivalents", "median_ulp"] {
+            assert!(r[key].is_number(), "{key} in {r}");
+        }
+        assert!(r.get("max_ulp").is_some());
+    }
+    let fast = routines
+        .iter()
+        .find(|r| r["routine"] == "jacobi_sn_cn_dn (fresh m)")
+        .unwrap();
+    assert!(fast["max_ulp"].as_f64().unwrap() <= 2.0);
+}
