@@ -37,6 +37,15 @@ enum Command {
         #[command(subcommand)]
         what: EvalWhat,
     },
+    /// Measures error and speed of the elliptic routines; writes ELLIPTIC.md and ELLIPTIC.svg.
+    EllipticReport {
+        /// Print the figures as JSON on stdout instead of writing the files.
+        #[arg(long)]
+        json: bool,
+        /// Directory for ELLIPTIC.md and ELLIPTIC.svg.
+        #[arg(long, default_value = ".")]
+        out: std::path::PathBuf,
+    },
 }
 
 #[derive(Subcommand)]
@@ -104,6 +113,9 @@ fn main() -> ExitCode {
                 EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
             }
             .map_err(|e| e.to_string())
+        }
+        Command::EllipticReport { json, out } => {
+            elliptic::report::run(json, &out, std::io::stdout().lock()).map(|_| ())
         }
     };
     match result {
