@@ -115,7 +115,9 @@ fn main() -> ExitCode {
             .map_err(|e| e.to_string())
         }
         Command::EllipticReport { json, out } => {
-            elliptic::report::run(json, &out, std::io::stdout().lock()).map(|_| ())
+            elliptic::report::run(json, &out, std::io::stdout().lock())
+                .map(|_| ())
+                .map_err(|e| e.to_string())
         }
     };
     match result {
