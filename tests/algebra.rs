@@ -379,3 +379,41 @@ proptest! {
         prop_assert_eq!(rh.eval_exact(&vals).unwrap() == Q::from_integer(0.into()), share);
     }
 }
+
+#[test]
+fn huge_exponents_and_multiples_are_refused_not_computed() {
+    assert!(matches!(
+        parse_err("a^999999999"),
+        ParseErrorKind::BadArgument { .. }
+    ));
+    assert!(matches!(
+        parse_err("sin(100000*phi)"),
+        ParseErrorKind::BadArgument { .. }
+    ));
+    assert!(matches!(parse_err("1/0"), ParseErrorKind::NotInvertible(_)));
+}
+
+#[test]
+fn latex_uses_the_papers_notation_and_is_deterministic() {
+    let c = ctx();
+    let e = p("-9*(1 - a)^2*k0^4*cos(phi)^2/b + tau0*phi_s");
+    let t1 = print::latex_grouped(&e, &c);
+    let t2 = print::latex_grouped(&p("tau0*phi_s - 9*(1 - a)^2*k0^4*cos(phi)^2/b"), &c);
+    assert_eq!(t1, t2);
+    assert!(t1.contains("(1 - a)^{2}"), "{t1}");
+    assert!(t1.contains("\\tau_{0}") && t1.contains("\\phi_{s}"), "{t1}");
+    assert_eq!(
+        print::factored_plain(&p("-9*(1 - a)^2*k0^4"), &c),
+        "-9*(1 - a)^2*k0^4"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn arbitrary_text_gets_a_result_never_a_panic(src in "[a-z0-9_+*/^()\\[\\] .=,$-]{0,40}") {
+        let _ = parse(&src, &ctx());
+        let _ = parser::parse_equation(&src, Pos { line: 1, col: 1 });
+    }
+}

@@ -18,6 +18,10 @@ use num_bigint::BigInt;
 use num_traits::Zero;
 use std::fmt;
 
+/// The largest exponent (and multiple of an angle) a transcription may use: the paper needs
+/// a handful; the bound keeps a typo like `x^99999999` from hanging the audit.
+pub const MAX_EXPONENT: u64 = 64;
+
 /// A position in the source: 1-based line and column.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct Pos {
@@ -467,6 +471,15 @@ impl Node {
                 a.eval_raw(ctx)?.mul(&inv)
             }
             Node::Pow(b, n, p) => {
+                if n.unsigned_abs() > MAX_EXPONENT {
+                    return Err(ParseError {
+                        pos: *p,
+                        kind: ParseErrorKind::BadArgument {
+                            function: "^".into(),
+                            needed: format!("an exponent of at most {MAX_EXPONENT} in size"),
+                        },
+                    });
+                }
                 let base = b.eval_raw(ctx)?;
                 if *n >= 0 {
                     base.pow(*n as u32)
@@ -610,7 +623,10 @@ fn eval_call(f: &str, args: &[Node], p: Pos, ctx: &Context) -> Result<Expr, Pars
         "sin" | "cos" => {
             let arg = ctx.reduce(&args[0].eval_raw(ctx)?);
             let (n, angle) = trig::as_angle_multiple(&arg, ctx)
-                .ok_or_else(|| bad("an integer multiple of a declared angle, such as 2*phi"))?;
+                .filter(|(n, _)| n.unsigned_abs() <= MAX_EXPONENT)
+                .ok_or_else(|| {
+                    bad("an integer multiple (at most 64) of a declared angle, such as 2*phi")
+                })?;
             Ok(if f == "sin" {
                 trig::sin_multiple(n, angle, ctx)
             } else {

@@ -446,8 +446,9 @@ fn run_step(
     Ok(d)
 }
 
-const FIRST_OPS: [&str; 20] = [
+const FIRST_OPS: [&str; 21] = [
     "given",
+    "euler-lagrange",
     "model",
     "twist",
     "project",
@@ -532,6 +533,12 @@ fn first(
     match w.as_slice() {
         // an axiom of the ledger: the printed form is taken as true
         ["given"] => plain(printed.clone()),
+        ["euler-lagrange", "of", label] => {
+            let eqs = eqs_of(&env.value(label)?)?;
+            let h = solve_from(&eqs, Sym::new("h"), 1, ctx)
+                .ok_or(format!("{label} does not give the density h"))?;
+            plain(Value::Eqs(vec![euler_lagrange(&h, env.angle, ctx)?]))
+        }
         ["model", "frenet"] => plain(Value::Eqs(first_principles::laws::frenet(ctx))),
         ["model", "torque"] => plain(Value::Eqs(vec![first_principles::laws::torque(ctx)])),
         ["model", "balance"] => plain(Value::Eqs(first_principles::laws::balance_laws(ctx))),
@@ -1001,6 +1008,25 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
         )),
         _ => Err(format!("unknown operation `{op}`")),
     }
+}
+
+/// ∂h/∂φ − d/ds ∂h/∂φ_s for a density h(sin φ, cos φ, φ_s), with
+/// ∂/∂φ = cos φ ∂/∂(sin φ) − sin φ ∂/∂(cos φ).
+fn euler_lagrange(h: &Expr, angle: Sym, ctx: &Context) -> Result<Expr, String> {
+    let (s, c) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let phi_s = ctx.jet(angle, 1);
+    for x in [s, c, phi_s] {
+        if h.denominator().keys().any(|f| f.poly().contains(x)) {
+            return Err("the density's denominator must not depend on the angle".into());
+        }
+    }
+    let part = |x: Sym| Expr::from_parts(h.numerator().partial(x), h.denominator().clone());
+    let d_phi = Expr::symbol(c)
+        .mul(&part(s))
+        .sub(&Expr::symbol(s).mul(&part(c)));
+    let momentum = part(phi_s);
+    let d_mom = ctx.d_ds(&momentum).map_err(|e| e.to_string())?;
+    Ok(ctx.reduce(&d_phi.sub(&d_mom)))
 }
 
 /// H with dH/ds = φ_s · source for `source` = α φ_ss + f(φ) (α free of the angle).
