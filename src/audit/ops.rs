@@ -1205,12 +1205,13 @@ fn energy_over_period(
         let trig_free = !ck.contains(s) && !ck.contains(c);
         match k {
             0 if trig_free => constant = constant.add(ck),
+            // the twist does not turn uniformly: every φ-dependent term is integrated
+            // along the profile, none is replaced by its average over φ; the terms free
+            // of φ give 2l times themselves
             0 => {
-                // split off the φ-free part of the trigonometric coefficient
-                let f = trig::to_fourier(ck, angle, ctx);
-                let c0 = f.get(&(0, false)).cloned().unwrap_or_else(Expr::zero);
-                constant = constant.add(&c0);
-                oscillating = oscillating.add(&ctx.reduce(&ck.sub(&c0)));
+                let free = ck.coefficients_in(s)[0].coefficients_in(c)[0].clone();
+                constant = constant.add(&free);
+                oscillating = oscillating.add(&ctx.reduce(&ck.sub(&free)));
             }
             1 if trig_free => linear = linear.add(ck),
             _ => oscillating = oscillating.add(&term),
