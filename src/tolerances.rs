@@ -4,3 +4,13 @@
 /// Exact evaluation of an algebra expression at rationals versus its f64 evaluation:
 /// relative agreement required (a few dozen roundings in a polynomial of moderate size).
 pub const EXACT_VS_F64_REL: f64 = 1e-9;
+
+/// Scaled residual (residual divided by the running magnitude of its terms, see
+/// `rod::residuals`) below which an equation counts as satisfied to rounding. The
+/// evaluations take at most a few hundred roundings on inputs accurate to a few ulps;
+/// measured levels are around 1e-16 (see the report), this leaves two orders of margin.
+pub const RESIDUAL_ROUNDING_BOUND: f64 = 1e-13;
+
+/// Scaled residual above which an equation counts as failing: a failing form shows an O(1)
+/// fraction of its own size somewhere along the sampled rod.
+pub const RESIDUAL_FAILURE_FLOOR: f64 = 1e-3;

@@ -5,7 +5,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "kirchhoff-audit", version, about = "Audit of a derivation in Kirchhoff rod theory")]
+#[command(
+    name = "kirchhoff-audit",
+    version,
+    about = "Audit of a derivation in Kirchhoff rod theory"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

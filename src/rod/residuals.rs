@@ -1,0 +1,387 @@
+//! Residuals of the paper's equations along a twist profile.
+//!
+//! Method: the profile gives φ and its first three derivatives in closed form; the twist
+//! vector `k = (k0 sin φ, k0 cos φ, tau0 + φ_s)` (paper `eq:kappa_0`) and everything built
+//! from it are carried as derivative jets with running magnitudes ([`super::jet`]).
+//!
+//! Forces: `F1`, `F2` are *defined* by `eq:Krichhoff-helix-f1`, `-f2` (so those two
+//! residuals vanish by construction and are reported as such); `F3` is defined by the
+//! combination `cos φ·(f1s) − sin φ·(f2s)`, which is free of φ-derivatives of `F3`:
+//! `k0 F3 = k3 (F1 sin φ + F2 cos φ) − (F1_s cos φ − F2_s sin φ)`. For `k0 = 0` this
+//! combination is void and `F3` is taken as the constant 0 (any constant solves `f3s`
+//! there). The test of a profile is then what is left: the other combination of `f1s`,
+//! `f2s` (so both, individually), `f3s` and `f3`.
+//!
+//! Scaling: each residual is divided by the sum of the magnitudes of every product that
+//! went into it (the jet's running magnitude), so for a form that holds exactly the
+//! scaled residual is a rounding error, below [`crate::tolerances::RESIDUAL_ROUNDING_BOUND`],
+//! and a form that fails shows an O(1) fraction of its own size.
+
+use super::jet::Jet;
+use super::params::RodParams;
+use super::profiles::{TwistProfile, TwistState};
+
+/// An equation whose residual is evaluated, keyed by the paper's label.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Equation {
+    /// `F1_s + k2 F3 − k3 F2 = 0`.
+    F1s,
+    /// `F2_s + k3 F1 − k1 F3 = 0`.
+    F2s,
+    /// `F3_s + k1 F2 − k2 F1 = 0`.
+    F3s,
+    /// `F1 = −a k2_s + (b−1) k1 k3` (defines F1: zero by construction).
+    F1,
+    /// `F2 = k1_s + (b−a) k2 k3` (defines F2: zero by construction).
+    F2,
+    /// `b k3_s + (a−1) k1 k2 = 0`.
+    F3,
+    /// `u_ss + ((a−1)/b) k0² sin u = 0` with `u = 2φ` (`eq:Krichhoff-helix-sg`).
+    SineGordon,
+    /// `b φ_s² = (1−a) k0² sin²φ + C0` (`eq:phi_s`) with the paper's C0 of `eq:dens`,
+    /// `C0 = ((1−a)/b) k0² (μ'/μ)²`.
+    FirstIntegralPaperC0,
+    /// `eq:phi_s` with the C0 that belongs to the corrected lattice in that normalisation:
+    /// `C0 = (1−a) k0² (μ'/μ)²` for `a < 1`, `(a−1) k0²/μ²` for `a > 1`.
+    FirstIntegralCorrectedC0,
+    /// `eq:phi_s` with C0 from `eq:compat-cond3`, `C0 = b tau0²/12 + ((1−a)/4 + b/2) k0²`.
+    FirstIntegralCompatC0,
+    /// `φ_s² = ((1−a)/b) k0² sin²φ + C0` with `C0 = ((1−a)/b) k0² (μ'/μ)²` (`eq:dens`).
+    Dens,
+}
+
+impl Equation {
+    /// The six scalar Kirchhoff equations, in the paper's order.
+    pub const KIRCHHOFF: [Equation; 6] = [
+        Equation::F1s,
+        Equation::F2s,
+        Equation::F3s,
+        Equation::F1,
+        Equation::F2,
+        Equation::F3,
+    ];
+
+    /// Every equation evaluated here.
+    pub const ALL: [Equation; 11] = [
+        Equation::F1s,
+        Equation::F2s,
+        Equation::F3s,
+        Equation::F1,
+        Equation::F2,
+        Equation::F3,
+        Equation::SineGordon,
+        Equation::FirstIntegralPaperC0,
+        Equation::FirstIntegralCorrectedC0,
+        Equation::FirstIntegralCompatC0,
+        Equation::Dens,
+    ];
+
+    /// The paper's label (with a suffix naming the C0 where one label has several forms).
+    pub fn label(&self) -> &'static str {
+        match self {
+            Equation::F1s => "eq:Krichhoff-helix-f1s",
+            Equation::F2s => "eq:Krichhoff-helix-f2s",
+            Equation::F3s => "eq:Krichhoff-helix-f3s",
+            Equation::F1 => "eq:Krichhoff-helix-f1",
+            Equation::F2 => "eq:Krichhoff-helix-f2",
+            Equation::F3 => "eq:Krichhoff-helix-f3",
+            Equation::SineGordon => "eq:Krichhoff-helix-sg",
+            Equation::FirstIntegralPaperC0 => "eq:phi_s",
+            Equation::FirstIntegralCorrectedC0 => "eq:phi_s[corrected C0]",
+            Equation::FirstIntegralCompatC0 => "eq:phi_s[C0 of eq:compat-cond3]",
+            Equation::Dens => "eq:dens",
+        }
+    }
+
+    /// True for `f1`, `f2`, which define F1 and F2 and so hold by construction.
+    pub fn holds_by_construction(&self) -> bool {
+        matches!(self, Equation::F1 | Equation::F2)
+    }
+
+    fn index(&self) -> usize {
+        Equation::ALL.iter().position(|e| e == self).unwrap_or(0)
+    }
+}
+
+/// The three values of C0 used with the first integral, for a modulus with parameter
+/// `m = μ²` and `m1 = 1 − μ²`. Non-lattice profiles use `m = 1, m1 = 0` (μ' = 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IntegrationConstants {
+    /// `eq:dens`: `((1−a)/b) k0² (μ'/μ)²`.
+    pub paper: f64,
+    /// The corrected lattice's constant in the normalisation of `eq:phi_s`.
+    pub corrected: f64,
+    /// `eq:compat-cond3`: `b tau0²/12 + ((1−a)/4 + b/2) k0²`.
+    pub compat: f64,
+}
+
+impl IntegrationConstants {
+    /// The constants for given parameters and `m`, `m1` (`m = 0` gives infinities, which
+    /// only a lattice with unbounded twist rate would need, and no profile has).
+    pub fn new(p: &RodParams, m: f64, m1: f64) -> IntegrationConstants {
+        let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
+        let k0sq = k0 * k0;
+        let paper = (1.0 - a) / b * k0sq * (m1 / m);
+        let corrected = if a <= 1.0 {
+            (1.0 - a) * k0sq * (m1 / m)
+        } else {
+            (a - 1.0) * k0sq / m
+        };
+        let compat = b * tau0 * tau0 / 12.0 + ((1.0 - a) / 4.0 + b / 2.0) * k0sq;
+        IntegrationConstants {
+            paper,
+            corrected,
+            compat,
+        }
+    }
+
+    /// The constants that go with a profile (its modulus, or μ = 1 without one).
+    pub fn for_profile(profile: &TwistProfile) -> IntegrationConstants {
+        let (m, m1) = match profile.modulus() {
+            Some(e) => (e.parameter(), e.complementary_parameter()),
+            None => (1.0, 0.0),
+        };
+        IntegrationConstants::new(profile.params(), m, m1)
+    }
+}
+
+/// The force components in the material frame at one point, with their first
+/// derivatives (`F1`, `F2` to second order).
+#[derive(Debug, Clone, Copy)]
+pub struct Forces {
+    pub f1: Jet,
+    pub f2: Jet,
+    pub f3: Jet,
+    pub k1: Jet,
+    pub k2: Jet,
+    pub k3: Jet,
+}
+
+/// Twist vector and forces at one state (see the module header for the definitions).
+pub fn forces(p: &RodParams, st: &TwistState) -> Forces {
+    let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
+    let phi = Jet::from_derivatives(&[st.phi, st.phi_s, st.phi_ss, st.phi_sss]);
+    let (sin, cos) = phi.sin_cos(st.sin_phi, st.cos_phi);
+    let k1 = sin.scale(k0);
+    let k2 = cos.scale(k0);
+    let k3 = Jet::constant(tau0) + phi.d();
+    let f1 = k2.d().scale(-a) + (k1 * k3).scale(b - 1.0);
+    let f2 = k1.d() + (k2 * k3).scale(b - a);
+    let f3 = if k0 != 0.0 {
+        (k3 * (f1 * sin + f2 * cos) - (f1.d() * cos - f2.d() * sin)).scale(1.0 / k0)
+    } else {
+        Jet::constant(0.0)
+    };
+    Forces {
+        f1,
+        f2,
+        f3,
+        k1,
+        k2,
+        k3,
+    }
+}
+
+/// Scaled residual `|r| / magnitude(r)` of a jet's value (0 when every term is 0).
+fn scaled(r: Jet) -> f64 {
+    if r.w[0] == 0.0 {
+        0.0
+    } else {
+        r.v[0].abs() / r.w[0]
+    }
+}
+
+/// Scaled residuals of every [`Equation`] at one state, in the order of [`Equation::ALL`].
+pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [f64; 11] {
+    let (a, b, k0) = (p.a(), p.b(), p.k0());
+    let f = forces(p, st);
+    let (k1, k2, k3) = (f.k1, f.k2, f.k3);
+    let phi = Jet::from_derivatives(&[st.phi, st.phi_s, st.phi_ss, st.phi_sss]);
+    let (sin, cos) = phi.sin_cos(st.sin_phi, st.cos_phi);
+    let phi_s = phi.d();
+    let sin_sq = sin * sin;
+    let k0sq = k0 * k0;
+
+    let f1s = f.f1.d() + k2 * f.f3 - k3 * f.f2;
+    let f2s = f.f2.d() + k3 * f.f1 - k1 * f.f3;
+    let f3s = f.f3.d() + k1 * f.f2 - k2 * f.f1;
+    let f1 = f.f1 - (k2.d().scale(-a) + (k1 * k3).scale(b - 1.0));
+    let f2 = f.f2 - (k1.d() + (k2 * k3).scale(b - a));
+    let f3 = k3.d().scale(b) + (k1 * k2).scale(a - 1.0);
+    let sg = phi.d().d().scale(2.0) + (sin * cos).scale(2.0 * (a - 1.0) / b * k0sq);
+    let first =
+        |c: f64| (phi_s * phi_s).scale(b) - sin_sq.scale((1.0 - a) * k0sq) - Jet::constant(c);
+    let dens = phi_s * phi_s - sin_sq.scale((1.0 - a) / b * k0sq) - Jet::constant(c0.paper);
+    [
+        scaled(f1s),
+        scaled(f2s),
+        scaled(f3s),
+        scaled(f1),
+        scaled(f2),
+        scaled(f3),
+        scaled(sg),
+        scaled(first(c0.paper)),
+        scaled(first(c0.corrected)),
+        scaled(first(c0.compat)),
+        scaled(dens),
+    ]
+}
+
+/// The largest scaled residual of one equation along the sampled rod, and where.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EquationResidual {
+    pub equation: Equation,
+    pub max_scaled: f64,
+    pub at_s: f64,
+}
+
+/// The largest scaled residual of each equation over the given arc lengths.
+pub fn max_residuals(profile: &TwistProfile, points: &[f64]) -> Vec<EquationResidual> {
+    let c0 = IntegrationConstants::for_profile(profile);
+    let mut out: Vec<EquationResidual> = Equation::ALL
+        .iter()
+        .map(|&equation| EquationResidual {
+            equation,
+            max_scaled: 0.0,
+            at_s: f64::NAN,
+        })
+        .collect();
+    for &s in points {
+        let r = point_residuals(profile.params(), &c0, &profile.state(s));
+        for (slot, value) in out.iter_mut().zip(r) {
+            // A NaN is recorded too, so that it cannot hide.
+            if value.is_nan() || value > slot.max_scaled || slot.at_s.is_nan() {
+                slot.max_scaled = value;
+                slot.at_s = s;
+            }
+        }
+    }
+    out
+}
+
+/// Looks one equation up in a [`max_residuals`] result.
+pub fn residual_of(results: &[EquationResidual], equation: Equation) -> f64 {
+    results[equation.index()].max_scaled
+}
+
+/// `per_length` evenly spaced arc lengths over `lengths` of the profile's length scale,
+/// starting off any symmetry point (at 0.137 of the scale, left of the origin for kinks
+/// so that the core is covered); the unit length where the profile has no scale.
+pub fn sample_points(profile: &TwistProfile, lengths: f64, per_length: usize) -> Vec<f64> {
+    let scale = profile.length_scale().unwrap_or(1.0);
+    let n = ((lengths * per_length as f64).ceil() as usize).max(1);
+    let start = match profile.kind() {
+        super::profiles::ProfileKind::KinkPrinted | super::profiles::ProfileKind::KinkCorrected => {
+            -0.5 * lengths * scale + 0.137 * scale
+        }
+        _ => 0.137 * scale,
+    };
+    (0..n)
+        .map(|i| start + scale * lengths * (i as f64) / (n as f64))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+
+    fn params(a: f64, tau0: f64) -> RodParams {
+        RodParams::new(a, 1.3, 0.8, tau0).unwrap()
+    }
+
+    #[test]
+    fn untwisted_helix_satisfies_all_six_equations() {
+        for (a, tau0) in [(0.5, 0.4), (1.7, -2.0), (1.0, 0.0)] {
+            let p = TwistProfile::constant(params(a, tau0));
+            let r = max_residuals(&p, &sample_points(&p, 5.0, 20));
+            for e in Equation::KIRCHHOFF {
+                assert!(
+                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
+                    "{} {r:?}",
+                    e.label()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn untwisted_helix_forces_are_the_closed_form() {
+        // φ ≡ 0: F1 = 0, F2 = (b−a) k0 tau0, F3 = (b−a) tau0².
+        let pr = params(0.5, 0.4);
+        let st = TwistProfile::constant(pr).state(1.0);
+        let f = forces(&pr, &st);
+        assert_eq!(f.f1.v[0], 0.0);
+        assert!((f.f2.v[0] - 0.8 * 0.8 * 0.4).abs() < 1e-15);
+        assert!((f.f3.v[0] - 0.8 * 0.16).abs() < 1e-15);
+    }
+
+    #[test]
+    fn corrected_kink_solves_the_twist_equation_but_not_the_force_balance() {
+        for a in [0.5, 1.7] {
+            let p = TwistProfile::kink_corrected(params(a, 0.4)).unwrap();
+            let r = max_residuals(&p, &sample_points(&p, 12.0, 40));
+            for e in [
+                Equation::F3,
+                Equation::SineGordon,
+                Equation::FirstIntegralCorrectedC0,
+            ] {
+                assert!(
+                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
+                    "a={a} {} {r:?}",
+                    e.label()
+                );
+            }
+            // The paper's C0 (μ = 1: C0 = 0) is the kink's constant only for a < 1; for
+            // a > 1 the turned kink has C0 = (a−1) k0² in the normalisation of eq:phi_s.
+            for e in [Equation::FirstIntegralPaperC0, Equation::Dens] {
+                let r = residual_of(&r, e);
+                if a < 1.0 {
+                    assert!(r <= RESIDUAL_ROUNDING_BOUND, "a={a} {} {r:?}", e.label());
+                } else {
+                    assert!(r >= RESIDUAL_FAILURE_FLOOR, "a={a} {} {r:?}", e.label());
+                }
+            }
+            for e in [Equation::F1s, Equation::F2s, Equation::F3s] {
+                assert!(
+                    residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
+                    "a={a} {} {r:?}",
+                    e.label()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn printed_kink_fails_the_twist_equation() {
+        let p = TwistProfile::kink_printed(params(0.5, 0.4)).unwrap();
+        let r = max_residuals(&p, &sample_points(&p, 12.0, 40));
+        for e in [
+            Equation::F3,
+            Equation::SineGordon,
+            Equation::FirstIntegralPaperC0,
+        ] {
+            assert!(
+                residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
+                "{} {r:?}",
+                e.label()
+            );
+        }
+    }
+
+    #[test]
+    fn defining_equations_vanish_exactly() {
+        let p = TwistProfile::kink_printed(params(0.5, 0.4)).unwrap();
+        let r = max_residuals(&p, &sample_points(&p, 4.0, 10));
+        assert_eq!(residual_of(&r, Equation::F1), 0.0);
+        assert_eq!(residual_of(&r, Equation::F2), 0.0);
+    }
+
+    #[test]
+    fn labels_are_unique() {
+        let mut l: Vec<_> = Equation::ALL.iter().map(|e| e.label()).collect();
+        l.sort();
+        l.dedup();
+        assert_eq!(l.len(), Equation::ALL.len());
+    }
+}
