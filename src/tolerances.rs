@@ -14,3 +14,14 @@ pub const RESIDUAL_ROUNDING_BOUND: f64 = 1e-13;
 /// Scaled residual above which an equation counts as failing: a failing form shows an O(1)
 /// fraction of its own size somewhere along the sampled rod.
 pub const RESIDUAL_FAILURE_FLOOR: f64 = 1e-3;
+
+/// An ODE witness agrees with a closed form when its drift is below this multiple of the
+/// integrator's estimated global error (difference between runs at tol and tol/100) plus
+/// [`WITNESS_CLOSED_FORM_FLOOR`]. The estimate is itself an estimate; the factor covers
+/// its uncertainty.
+pub const WITNESS_AGREEMENT_FACTOR: f64 = 10.0;
+
+/// The closed form's own rounding, relative to the size of the compared quantity (a lifted
+/// angle of size |φ| is known to about ε·|φ|; a few hundred roundings in the Jacobi
+/// functions and the argument reduction).
+pub const WITNESS_CLOSED_FORM_FLOOR: f64 = 1e-13;

@@ -2,6 +2,8 @@
 //! residuals along the rod, the ODE witness and parameter maps.
 
 pub mod jet;
+pub mod ode;
 pub mod params;
 pub mod profiles;
 pub mod residuals;
+pub mod witness;
