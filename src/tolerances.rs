@@ -25,3 +25,8 @@ pub const WITNESS_AGREEMENT_FACTOR: f64 = 10.0;
 /// angle of size |φ| is known to about ε·|φ|; a few hundred roundings in the Jacobi
 /// functions and the argument reduction).
 pub const WITNESS_CLOSED_FORM_FLOOR: f64 = 1e-13;
+
+/// Roots `k0²` of the paper's quartic from the `roots` crate versus 25-digit mpmath
+/// values: relative agreement (the quadratic formula loses a few digits when the roots
+/// are far apart).
+pub const QUARTIC_ROOT_REL: f64 = 1e-12;

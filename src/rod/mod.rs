@@ -2,6 +2,7 @@
 //! residuals along the rod, the ODE witness and parameter maps.
 
 pub mod jet;
+pub mod maps;
 pub mod ode;
 pub mod params;
 pub mod profiles;

@@ -1,0 +1,267 @@
+//! Parameter maps: where the paper's conditions hold over `(a, b)` and over the modulus.
+//!
+//! - `eq:compat-cond3`: `C0 = b tau0²/12 + ((1−a)/4 + b/2) k0²`; the paper says C0 must be
+//!   positive. Negative exactly where `a > 1 + 2b` and `k0²` is large enough.
+//! - The paper's quartic in `k0` (the unlabelled equation after `eq:compat-cond3`),
+//!   `(27/4)(b−a)(2b−a+1) k0⁴ + tau0² [4b(2b−a+1) + (9/4) b²(1−a)] k0² − (1/3) b² tau0⁴ = 0`,
+//!   is solved as a quadratic in `y = k0²` with `roots::find_roots_quadratic`, and
+//!   cross-checked as a quartic in `k0` with `roots::find_roots_quartic` (the squares of
+//!   its real roots are the non-negative `y`). The paper claims a positive `k0²` always
+//!   exists; the product of the roots is `−b² tau0⁴ / (3·(27/4)(b−a)(2b−a+1))`, so that
+//!   holds where `(b−a)(2b−a+1) > 0` and must be checked elsewhere.
+//!
+//! Sweeps run in parallel (rayon) and show an indicatif progress bar on a terminal once
+//! they have run for more than two seconds.
+
+use indicatif::{ProgressBar, ProgressDrawTarget};
+use rayon::prelude::*;
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+/// C0 of `eq:compat-cond3`.
+pub fn c0_compat(a: f64, b: f64, k0: f64, tau0: f64) -> f64 {
+    b * tau0 * tau0 / 12.0 + ((1.0 - a) / 4.0 + b / 2.0) * k0 * k0
+}
+
+/// Coefficients `(A, B, C)` of the paper's quartic as a quadratic `A y² + B y + C` in
+/// `y = k0²`.
+pub fn quartic_coefficients(a: f64, b: f64, tau0: f64) -> (f64, f64, f64) {
+    let t2 = tau0 * tau0;
+    let qa = 27.0 / 4.0 * (b - a) * (2.0 * b - a + 1.0);
+    let qb = t2 * (4.0 * b * (2.0 * b - a + 1.0) + 9.0 / 4.0 * b * b * (1.0 - a));
+    let qc = -b * b * t2 * t2 / 3.0;
+    (qa, qb, qc)
+}
+
+/// The real roots `y = k0²` of the paper's quartic.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuarticRoots {
+    /// Real roots in `y = k0²`, ascending.
+    pub k0_squared: Vec<f64>,
+    /// How many of them are positive (usable curvatures).
+    pub positive: usize,
+}
+
+/// Real roots of the quartic in `y = k0²` (via `roots::find_roots_quadratic`).
+pub fn quartic_roots(a: f64, b: f64, tau0: f64) -> QuarticRoots {
+    let (qa, qb, qc) = quartic_coefficients(a, b, tau0);
+    let mut y: Vec<f64> = roots::find_roots_quadratic(qa, qb, qc).as_ref().to_vec();
+    y.sort_by(f64::total_cmp);
+    let positive = y.iter().filter(|&&v| v > 0.0).count();
+    QuarticRoots {
+        k0_squared: y,
+        positive,
+    }
+}
+
+/// The same roots from the quartic in `k0` (`roots::find_roots_quartic`): the squares of
+/// its real roots, deduplicated (±k0 give one `k0²`), ascending.
+pub fn quartic_roots_in_k0(a: f64, b: f64, tau0: f64) -> Vec<f64> {
+    let (qa, qb, qc) = quartic_coefficients(a, b, tau0);
+    let mut y: Vec<f64> = roots::find_roots_quartic(qa, 0.0, qb, 0.0, qc)
+        .as_ref()
+        .iter()
+        .map(|k| k * k)
+        .collect();
+    y.sort_by(f64::total_cmp);
+    y.dedup_by(|p, q| (*p - *q).abs() <= 1e-9 * p.abs().max(q.abs()));
+    y
+}
+
+/// A sampled grid of values over `x` (columns) and `y` (rows), row-major.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Map<T> {
+    pub x_name: &'static str,
+    pub y_name: &'static str,
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+    /// `values[j * xs.len() + i]` is the value at `(xs[i], ys[j])`.
+    pub values: Vec<T>,
+}
+
+impl<T> Map<T> {
+    /// The value at column `i`, row `j`.
+    pub fn at(&self, i: usize, j: usize) -> &T {
+        &self.values[j * self.xs.len() + i]
+    }
+}
+
+/// `n` evenly spaced points from `lo` to `hi` inclusive (`n ≥ 2`), or `[lo]` for `n = 1`.
+pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    match n {
+        0 => Vec::new(),
+        1 => vec![lo],
+        _ => (0..n)
+            .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+            .collect(),
+    }
+}
+
+/// A progress bar that stays hidden unless stderr is a terminal and the sweep has run
+/// for more than two seconds.
+struct SweepProgress {
+    bar: ProgressBar,
+    shown: AtomicBool,
+    terminal: bool,
+}
+
+impl SweepProgress {
+    fn new(len: u64) -> SweepProgress {
+        let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::hidden());
+        SweepProgress {
+            bar,
+            shown: AtomicBool::new(false),
+            terminal: std::io::stderr().is_terminal(),
+        }
+    }
+    fn inc(&self) {
+        self.bar.inc(1);
+        if self.terminal
+            && self.bar.elapsed() > Duration::from_secs(2)
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+/// Evaluates `f(x, y)` on the grid `xs × ys` on every core.
+pub fn sweep<T, F>(
+    x_name: &'static str,
+    xs: Vec<f64>,
+    y_name: &'static str,
+    ys: Vec<f64>,
+    f: F,
+) -> Map<T>
+where
+    T: Send,
+    F: Fn(f64, f64) -> T + Sync,
+{
+    let nx = xs.len();
+    let progress = SweepProgress::new((nx * ys.len()) as u64);
+    let values: Vec<T> = (0..nx * ys.len())
+        .into_par_iter()
+        .map(|idx| {
+            let v = f(xs[idx % nx], ys[idx / nx]);
+            progress.inc();
+            v
+        })
+        .collect();
+    progress.finish();
+    Map {
+        x_name,
+        y_name,
+        xs,
+        ys,
+        values,
+    }
+}
+
+/// Sign of C0 of `eq:compat-cond3` over `(a, b)` for given `k0`, `tau0`: −1, 0 or +1.
+pub fn c0_sign_map(a_values: Vec<f64>, b_values: Vec<f64>, k0: f64, tau0: f64) -> Map<i8> {
+    sweep("a", a_values, "b", b_values, |a, b| {
+        let c0 = c0_compat(a, b, k0, tau0);
+        if c0 > 0.0 {
+            1
+        } else if c0 < 0.0 {
+            -1
+        } else {
+            0
+        }
+    })
+}
+
+/// Number of positive roots `k0²` of the quartic over `(a, b)` for given `tau0`.
+pub fn quartic_positive_root_map(a_values: Vec<f64>, b_values: Vec<f64>, tau0: f64) -> Map<u8> {
+    sweep("a", a_values, "b", b_values, |a, b| {
+        quartic_roots(a, b, tau0).positive as u8
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn c0_is_negative_only_beyond_a_equals_one_plus_two_b() {
+        // At k0 = 1, tau0 = 0: C0 = (1 − a)/4 + b/2, zero on a = 1 + 2b.
+        assert!(c0_compat(3.0 - 1e-9, 1.0, 1.0, 0.0) > 0.0);
+        assert!(c0_compat(3.0 + 1e-9, 1.0, 1.0, 0.0) < 0.0);
+        let m = c0_sign_map(linspace(0.1, 5.0, 50), linspace(0.1, 3.0, 30), 1.0, 0.0);
+        for (j, &b) in m.ys.iter().enumerate() {
+            for (i, &a) in m.xs.iter().enumerate() {
+                let want = if a > 1.0 + 2.0 * b { -1 } else { 1 };
+                if (a - 1.0 - 2.0 * b).abs() > 1e-12 {
+                    assert_eq!(*m.at(i, j), want, "a={a} b={b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn quartic_roots_satisfy_the_quartic() {
+        for (a, b, t) in [
+            (0.5, 1.0, 1.0),
+            (0.2, 0.1, 2.0),
+            (3.0, 0.5, 1.0),
+            (0.9, 5.0, 0.3),
+        ] {
+            let (qa, qb, qc) = quartic_coefficients(a, b, t);
+            for y in quartic_roots(a, b, t).k0_squared {
+                let scale = (qa * y * y).abs() + (qb * y).abs() + qc.abs();
+                assert!(
+                    (qa * y * y + qb * y + qc).abs() <= 1e-12 * scale,
+                    "a={a} b={b} y={y}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn quadratic_and_quartic_solvers_agree_on_positive_roots() {
+        for (a, b, t) in [
+            (0.5, 1.0, 1.0),
+            (0.2, 0.1, 2.0),
+            (3.0, 0.5, 1.0),
+            (0.9, 5.0, 0.3),
+        ] {
+            let pos: Vec<f64> = quartic_roots(a, b, t)
+                .k0_squared
+                .into_iter()
+                .filter(|&y| y > 0.0)
+                .collect();
+            let from_k0 = quartic_roots_in_k0(a, b, t);
+            assert_eq!(
+                pos.len(),
+                from_k0.len(),
+                "a={a} b={b}: {pos:?} vs {from_k0:?}"
+            );
+            for (p, q) in pos.iter().zip(&from_k0) {
+                assert!((p - q).abs() <= 1e-9 * p, "{p} vs {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn one_positive_root_where_the_leading_coefficient_is_positive() {
+        // (b − a)(2b − a + 1) > 0 and C < 0: the roots have opposite signs.
+        let m = quartic_positive_root_map(linspace(0.05, 0.95, 10), linspace(1.0, 4.0, 10), 1.0);
+        assert!(m.values.iter().all(|&n| n == 1));
+    }
+
+    #[test]
+    fn no_torsion_leaves_only_the_trivial_root() {
+        let r = quartic_roots(0.5, 1.0, 0.0);
+        assert_eq!(r.positive, 0);
+    }
+
+    #[test]
+    fn linspace_hits_both_ends() {
+        let v = linspace(-1.0, 2.0, 4);
+        assert_eq!(v, vec![-1.0, 0.0, 1.0, 2.0]);
+    }
+}
