@@ -7,5 +7,6 @@
 
 pub mod algebra;
 pub mod elliptic;
+pub mod report;
 pub mod rod;
 pub mod tolerances;
