@@ -1,7 +1,10 @@
 //! The command line: parses arguments, calls the library, prints. Each subcommand's work
 //! lives in the library; this file only dispatches and turns errors into exit codes.
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
+use kirchhoff_audit::rod::residuals::standard_residuals;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -16,9 +19,113 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Largest scaled residual along the rod of each of the paper's equations for one
+    /// twist profile.
+    Residuals(ResidualsArgs),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Profile {
+    /// The paper's eq:periodic as printed (lifted smoothly).
+    Printed,
+    /// The corrected soliton lattice φ = arccos sn (lifted).
+    Smooth,
+    /// The untwisted helix φ ≡ 0.
+    Constant,
+    /// The paper's kink as printed.
+    KinkPrinted,
+    /// The kink of the twist equation.
+    KinkCorrected,
+}
+
+#[derive(Args)]
+#[command(group = clap::ArgGroup::new("elliptic").args(["modulus", "parameter"]).multiple(false))]
+struct ResidualsArgs {
+    /// Asymmetry a of the cross section (a > 0).
+    #[arg(long = "a", allow_negative_numbers = true)]
+    a: f64,
+    /// Scaled torsional stiffness b (b > 0).
+    #[arg(long = "b", allow_negative_numbers = true)]
+    b: f64,
+    /// Curvature k0 of the centre line (k0 ≥ 0).
+    #[arg(long = "k0", allow_negative_numbers = true)]
+    k0: f64,
+    /// Torsion tau0 of the centre line.
+    #[arg(long = "tau0", allow_negative_numbers = true)]
+    tau0: f64,
+    /// Elliptic modulus (the paper's m), 0 ≤ modulus ≤ 1.
+    #[arg(long, allow_negative_numbers = true)]
+    modulus: Option<f64>,
+    /// Elliptic parameter m = modulus², instead of --modulus.
+    #[arg(long, allow_negative_numbers = true)]
+    parameter: Option<f64>,
+    /// Which twist profile.
+    #[arg(long, value_enum, default_value = "smooth")]
+    profile: Profile,
+    /// Write a JSON object keyed by the paper's labels instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn residuals(args: &ResidualsArgs) -> Result<String, String> {
+    let params = RodParams::new(args.a, args.b, args.k0, args.tau0).map_err(|e| e.to_string())?;
+    let modulus = match (args.modulus, args.parameter) {
+        (Some(mu), _) => Some(EllipticModulus::from_modulus(mu).map_err(|e| e.to_string())?),
+        (None, Some(m)) => Some(EllipticModulus::from_parameter(m).map_err(|e| e.to_string())?),
+        (None, None) => None,
+    };
+    let kind = match args.profile {
+        Profile::Printed => ProfileKind::Printed,
+        Profile::Smooth => ProfileKind::Smooth,
+        Profile::Constant => ProfileKind::Constant,
+        Profile::KinkPrinted => ProfileKind::KinkPrinted,
+        Profile::KinkCorrected => ProfileKind::KinkCorrected,
+    };
+    let profile = TwistProfile::new(kind, params, modulus).map_err(|e| e.to_string())?;
+    let rows = standard_residuals(&profile);
+    if args.json {
+        let obj: serde_json::Map<String, serde_json::Value> = rows
+            .iter()
+            .map(|r| {
+                (
+                    r.equation.label().to_owned(),
+                    serde_json::json!(r.max_scaled),
+                )
+            })
+            .collect();
+        return serde_json::to_string_pretty(&obj).map_err(|e| e.to_string());
+    }
+    let mut out = format!(
+        "profile: {}\n{:<36} {:>12}  verdict\n",
+        kind.name(),
+        "equation",
+        "max scaled"
+    );
+    for r in &rows {
+        out += &format!(
+            "{:<36} {:>12.3e}  {}\n",
+            r.equation.label(),
+            r.max_scaled,
+            r.verdict().word()
+        );
+    }
+    Ok(out)
+}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {}
+    let result = match &cli.command {
+        Command::Residuals(args) => residuals(args),
+    };
+    match result {
+        Ok(text) => {
+            println!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
 }

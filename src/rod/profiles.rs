@@ -56,6 +56,8 @@ impl ProfileKind {
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum ProfileError {
+    /// A lattice profile was asked for without an elliptic modulus.
+    NeedsModulus { kind: ProfileKind },
     /// The kink needs a nonlinear twist equation: `a ≠ 1` and `k0 > 0`.
     NoKink { a: f64, k0: f64 },
     /// Modulus 0 with a nonzero twist coefficient: the twist rate `k0 sqrt(|1−a|/b)/μ`
@@ -66,6 +68,12 @@ pub enum ProfileError {
 impl fmt::Display for ProfileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            ProfileError::NeedsModulus { kind } => write!(
+                f,
+                "the {} profile is a soliton lattice and needs an elliptic modulus \
+                 (give the modulus or the parameter m = modulus²)",
+                kind.name()
+            ),
             ProfileError::NoKink { a, k0 } => write!(
                 f,
                 "no kink for a = {a}, k0 = {k0}: a kink needs a ≠ 1 and k0 > 0 \
@@ -164,6 +172,23 @@ impl TwistProfile {
                 shifted: a > 1.0,
             },
         })
+    }
+
+    /// The profile of the given kind; lattices need `modulus`, the others ignore it.
+    pub fn new(
+        kind: ProfileKind,
+        params: RodParams,
+        modulus: Option<EllipticModulus>,
+    ) -> Result<TwistProfile, ProfileError> {
+        match kind {
+            ProfileKind::Constant => Ok(TwistProfile::constant(params)),
+            ProfileKind::KinkPrinted => TwistProfile::kink_printed(params),
+            ProfileKind::KinkCorrected => TwistProfile::kink_corrected(params),
+            ProfileKind::Printed | ProfileKind::Smooth => {
+                let _ = modulus.ok_or(ProfileError::NeedsModulus { kind })?;
+                Err(ProfileError::NeedsModulus { kind })
+            }
+        }
     }
 
     /// Which profile this is.

@@ -281,6 +281,62 @@ pub fn sample_points(profile: &TwistProfile, lengths: f64, per_length: usize) ->
         .collect()
 }
 
+/// Lengths of the profile's scale sampled by [`standard_residuals`].
+pub const STANDARD_LENGTHS: f64 = 4.0;
+/// Points per length in [`standard_residuals`].
+pub const STANDARD_POINTS_PER_LENGTH: usize = 256;
+
+/// The largest scaled residuals over [`STANDARD_LENGTHS`] of the profile's length scale
+/// (four periods of a lattice; four kink widths), [`STANDARD_POINTS_PER_LENGTH`] points
+/// each: what the command line and the report show.
+pub fn standard_residuals(profile: &TwistProfile) -> Vec<EquationResidual> {
+    max_residuals(
+        profile,
+        &sample_points(profile, STANDARD_LENGTHS, STANDARD_POINTS_PER_LENGTH),
+    )
+}
+
+/// Verdict on one residual against the named bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Below [`crate::tolerances::RESIDUAL_ROUNDING_BOUND`].
+    Holds,
+    /// Above [`crate::tolerances::RESIDUAL_FAILURE_FLOOR`].
+    Fails,
+    /// In between: neither rounding nor an O(1) failure.
+    Undecided,
+    /// `f1`, `f2`: they define F1, F2.
+    ByConstruction,
+}
+
+impl EquationResidual {
+    /// The verdict on this residual.
+    pub fn verdict(&self) -> Verdict {
+        use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+        if self.equation.holds_by_construction() {
+            Verdict::ByConstruction
+        } else if self.max_scaled <= RESIDUAL_ROUNDING_BOUND {
+            Verdict::Holds
+        } else if self.max_scaled >= RESIDUAL_FAILURE_FLOOR {
+            Verdict::Fails
+        } else {
+            Verdict::Undecided
+        }
+    }
+}
+
+impl Verdict {
+    /// A word for tables.
+    pub fn word(&self) -> &'static str {
+        match self {
+            Verdict::Holds => "holds",
+            Verdict::Fails => "FAILS",
+            Verdict::Undecided => "undecided",
+            Verdict::ByConstruction => "defines F",
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
