@@ -30,3 +30,12 @@ pub const WITNESS_CLOSED_FORM_FLOOR: f64 = 1e-13;
 /// values: relative agreement (the quadratic formula loses a few digits when the roots
 /// are far apart).
 pub const QUARTIC_ROOT_REL: f64 = 1e-12;
+
+/// Energy per period by the trapezoidal rule (512 points over one period of a smooth
+/// periodic integrand) versus the closed form: relative agreement.
+pub const ENERGY_QUADRATURE_REL: f64 = 1e-12;
+
+/// The lifted lattice angle against 40-digit mpmath values, in ulps of `1 + |φ|` (the
+/// phase is as accurate as `x = α s` itself: a few roundings in α, one in α s, one in the
+/// reduction, and the Jacobi functions' own error).
+pub const LATTICE_PHASE_ULPS: f64 = 64.0;

@@ -38,3 +38,37 @@ fn quartic_positive_roots_match_mpmath() {
         }
     }
 }
+
+#[test]
+fn lattice_profiles_match_mpmath() {
+    use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+    use kirchhoff_audit::rod::profiles::TwistProfile;
+    use kirchhoff_audit::tolerances::LATTICE_PHASE_ULPS;
+    let rows = data("lattice_profiles.csv");
+    assert!(rows.len() >= 40);
+    for row in rows {
+        let f = |i: usize| row[i].parse::<f64>().unwrap();
+        let p = RodParams::new(f(0), f(1), f(2), 0.0).unwrap();
+        let e = match row[3].as_str() {
+            "m" => EllipticModulus::from_parameter(f(4)).unwrap(),
+            _ => EllipticModulus::from_complementary_parameter(f(4)).unwrap(),
+        };
+        let s = f(5);
+        let smooth = TwistProfile::smooth_lattice(p, e).unwrap().state(s);
+        let printed = TwistProfile::printed(p, e).unwrap().state(s);
+        // The phase is known to a few ulps of x = α s; φ_s, φ_ss are then known to the
+        // same phase error times φ_ss, φ_sss (and to a few ulps of themselves).
+        let x_err = LATTICE_PHASE_ULPS * f64::EPSILON * (1.0 + smooth.phi.abs());
+        let check = |got: f64, want: f64, slope: f64, what: &str| {
+            let tol = x_err * (1.0 + slope.abs()) + LATTICE_PHASE_ULPS * f64::EPSILON * want.abs();
+            assert!(
+                (got - want).abs() <= tol,
+                "{what} at {row:?}: {got} vs {want} (tol {tol:e})"
+            );
+        };
+        check(smooth.phi, f(6), 0.0, "φ");
+        check(smooth.phi_s, f(7), smooth.phi_ss, "φ_s");
+        check(smooth.phi_ss, f(8), smooth.phi_sss, "φ_ss");
+        check(printed.phi, f(9), 0.0, "printed φ");
+    }
+}

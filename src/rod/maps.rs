@@ -10,9 +10,23 @@
 //!   exists; the product of the roots is `−b² tau0⁴ / (3·(27/4)(b−a)(2b−a+1))`, so that
 //!   holds where `(b−a)(2b−a+1) > 0` and must be checked elsewhere.
 //!
+//! - Energy per period of the smooth lattice ([`EnergyPoint`], see `rod::energy`): the
+//!   quadrature, the corrected closed form, the paper's `eq:E-periodic`, whether the twisted
+//!   state is lower than the untwisted one (`helix3`), and whether the paper's final
+//!   inequality holds.
+//! - [`paper_compatible_point`]: the parameters the paper's argument singles out: `k0²` a
+//!   positive root of the quartic, and the modulus from equating the two expressions for C0
+//!   in `eq:compat-cond3`, `((1−a)/b) k0² (μ'/μ)² = b tau0²/12 + ((1−a)/4 + b/2) k0²`.
+//!
 //! Sweeps run in parallel (rayon) and show an indicatif progress bar on a terminal once
 //! they have run for more than two seconds.
 
+use super::energy::{
+    energy_no_twist, energy_per_period_corrected, energy_per_period_paper,
+    energy_per_period_quadrature, paper_final_inequality,
+};
+use super::params::{EllipticModulus, RodParams};
+use super::profiles::TwistProfile;
 use indicatif::{ProgressBar, ProgressDrawTarget};
 use rayon::prelude::*;
 use std::io::IsTerminal;
@@ -182,6 +196,112 @@ pub fn quartic_positive_root_map(a_values: Vec<f64>, b_values: Vec<f64>, tau0: f
     })
 }
 
+/// Energies per period of the smooth lattice at one parameter point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnergyPoint {
+    /// Period `d = 2l` of φ mod 2π.
+    pub period: f64,
+    /// Trapezoidal quadrature of `helix1` over one period.
+    pub quadrature: f64,
+    /// Change of the quadrature when the number of points is halved.
+    pub quadrature_change: f64,
+    /// The corrected closed form.
+    pub corrected: f64,
+    /// The paper's `eq:E-periodic`; `None` for `a > 1`.
+    pub paper: Option<f64>,
+    /// `helix3` over the same length.
+    pub no_twist: f64,
+    /// The paper's final inequality: `(lhs, rhs)`; `None` for `a > 1`.
+    pub inequality: Option<(f64, f64)>,
+}
+
+impl EnergyPoint {
+    /// `E_twist < E_no-twist`, with E_twist from the quadrature.
+    pub fn twist_is_lower(&self) -> bool {
+        self.quadrature < self.no_twist
+    }
+    /// The paper's final claim `lhs ≤ rhs < 0`; `None` where it is not defined.
+    pub fn paper_inequality_holds(&self) -> Option<bool> {
+        self.inequality.map(|(l, r)| l <= r && r < 0.0)
+    }
+    /// Relative difference of the paper's energy from the quadrature.
+    pub fn paper_relative_error(&self) -> Option<f64> {
+        self.paper
+            .map(|e| (e - self.quadrature).abs() / self.quadrature.abs())
+    }
+}
+
+/// Quadrature points per period in [`energy_point`].
+pub const ENERGY_POINTS_PER_PERIOD: usize = 512;
+
+/// The energies of the smooth lattice at `(p, modulus)`; `None` when the lattice has no
+/// finite period (a = 1, k0 = 0, modulus 0 or 1).
+pub fn energy_point(p: &RodParams, modulus: &EllipticModulus) -> Option<EnergyPoint> {
+    let prof = TwistProfile::smooth_lattice(*p, *modulus).ok()?;
+    let q = energy_per_period_quadrature(&prof, ENERGY_POINTS_PER_PERIOD)?;
+    let d = prof.length_scale()?;
+    let delta_phi = -2.0 * std::f64::consts::PI;
+    Some(EnergyPoint {
+        period: d,
+        quadrature: q.value,
+        quadrature_change: q.change_from_half,
+        corrected: energy_per_period_corrected(p, modulus),
+        paper: energy_per_period_paper(p, modulus, d, delta_phi),
+        no_twist: energy_no_twist(p, d),
+        inequality: paper_final_inequality(p, modulus, d, delta_phi),
+    })
+}
+
+/// Energies over `(a, b)` at fixed `k0`, `tau0`, modulus (`None` where invalid).
+pub fn energy_map_ab(
+    a_values: Vec<f64>,
+    b_values: Vec<f64>,
+    k0: f64,
+    tau0: f64,
+    modulus: EllipticModulus,
+) -> Map<Option<EnergyPoint>> {
+    sweep("a", a_values, "b", b_values, |a, b| {
+        let p = RodParams::new(a, b, k0, tau0).ok()?;
+        energy_point(&p, &modulus)
+    })
+}
+
+/// Energies over the modulus at fixed rod parameters.
+pub fn energy_over_modulus(p: &RodParams, moduli: &[f64]) -> Vec<(f64, Option<EnergyPoint>)> {
+    moduli
+        .par_iter()
+        .map(|&mu| {
+            (
+                mu,
+                EllipticModulus::from_modulus(mu)
+                    .ok()
+                    .and_then(|m| energy_point(p, &m)),
+            )
+        })
+        .collect()
+}
+
+/// The point the paper's argument selects for given `(a, b, tau0)`: each positive root
+/// `k0²` of the quartic with the modulus that makes the two C0 of `eq:compat-cond3`
+/// equal, when that modulus is in (0, 1).
+pub fn paper_compatible_point(a: f64, b: f64, tau0: f64) -> Vec<(f64, EllipticModulus)> {
+    quartic_roots(a, b, tau0)
+        .k0_squared
+        .into_iter()
+        .filter(|&y| y > 0.0)
+        .filter_map(|y| {
+            let k0 = y.sqrt();
+            // (μ'/μ)² = 1/μ² − 1 = C0 b / ((1−a) k0²).
+            let ratio = c0_compat(a, b, k0, tau0) * b / ((1.0 - a) * y);
+            if !(ratio.is_finite() && ratio > 0.0) {
+                return None;
+            }
+            let m = 1.0 / (1.0 + ratio);
+            EllipticModulus::from_parameter(m).ok().map(|e| (k0, e))
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -257,6 +377,42 @@ mod tests {
     fn no_torsion_leaves_only_the_trivial_root() {
         let r = quartic_roots(0.5, 1.0, 0.0);
         assert_eq!(r.positive, 0);
+    }
+
+    #[test]
+    fn paper_compatible_point_satisfies_both_conditions() {
+        for (a, b, t) in [(0.5, 1.0, 1.0), (0.2, 0.1, 2.0), (0.9, 5.0, 0.3)] {
+            let pts = paper_compatible_point(a, b, t);
+            assert!(!pts.is_empty(), "a={a} b={b}");
+            for (k0, e) in pts {
+                let (qa, qb, qc) = quartic_coefficients(a, b, t);
+                let y = k0 * k0;
+                assert!((qa * y * y + qb * y + qc).abs() < 1e-12 * (qb * y).abs().max(qc.abs()));
+                let paper_c0 = (1.0 - a) / b * y * e.complementary_parameter() / e.parameter();
+                let c0 = c0_compat(a, b, k0, t);
+                assert!(
+                    (paper_c0 - c0).abs() < 1e-12 * c0.abs(),
+                    "{paper_c0} vs {c0}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn energy_map_has_the_undefined_region_for_a_above_one() {
+        let m = EllipticModulus::from_modulus(0.7).unwrap();
+        let map = energy_map_ab(linspace(0.2, 1.8, 5), linspace(0.5, 2.0, 3), 1.0, 0.5, m);
+        for (j, _) in map.ys.iter().enumerate() {
+            for (i, &a) in map.xs.iter().enumerate() {
+                // a = 1 (the middle column): no lattice, no period.
+                let Some(e) = map.at(i, j).as_ref() else {
+                    assert_eq!(a, 1.0);
+                    continue;
+                };
+                assert_eq!(e.paper.is_none(), a > 1.0);
+                assert!((e.quadrature - e.corrected).abs() < 1e-10 * e.corrected.abs());
+            }
+        }
     }
 
     #[test]

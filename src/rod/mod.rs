@@ -1,6 +1,8 @@
 //! The physical model: rod parameters, the first-principles equations, the twist profiles,
 //! residuals along the rod, the ODE witness and parameter maps.
 
+pub mod energy;
+pub mod jacobi_fallback;
 pub mod jet;
 pub mod maps;
 pub mod ode;

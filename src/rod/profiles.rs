@@ -15,13 +15,33 @@
 //! - [`ProfileKind::Printed`] and [`ProfileKind::Smooth`]: the soliton lattices, see the
 //!   lattice section below.
 //!
+//! Soliton lattices. With `α = (k0/μ) sqrt(|1 − a|/b)` and `x = α s` (the paper's
+//! argument; μ is the modulus, the Jacobi functions take the parameter `m = μ²`):
+//! - smooth (corrected): `φ = arccos sn(x, m)` lifted, i.e. `φ = π/2 − am(x, m)`
+//!   (`a < 1`), `φ = −am(x, m)` (`a > 1`); `φ_x = −dn`, `φ_xx = m sn cn`,
+//!   `φ_xxx = m dn (cn² − sn²)` (from `sn' = cn dn`, `cn' = −sn dn`, `dn' = −m sn cn`,
+//!   DLMF 22.13.1–3, and `am' = dn`, DLMF 22.16.1); it solves the twist equation and
+//!   `φ_s² = ((1−a)/b) k0² sin²φ + ((1−a)/b) k0² (μ'/μ)²` (`eq:dens`). Period of φ mod 2π:
+//!   `d = 4 μ K(m) sqrt(b/|1−a|)/k0`.
+//! - printed: the paper's `φ = 2 arccos sn(x, μ)` lifted, `φ = π − 2 am(x, m)`, which is
+//!   exactly twice the smooth profile (it solves the sine-Gordon equation for `u`, not
+//!   for `u = 2φ`); period `d/2`.
+//!
+//! Argument reduction: `x = r + 2K n` with `n = round(x/2K)` and `r = fma(−n, 2K, x)`
+//! (one rounding), `am(x) = am(r) + nπ`; `sn, cn, dn` at `x` are `(−1)^n` times, resp.
+//! equal to, their values at `r`. So `sin φ`, `cos φ` come from `sn(r)`, `cn(r)` exactly
+//! and the lifted φ has no branch jumps. The phase at `s` is known to the accuracy of
+//! `x = α s` itself, i.e. a few ulps of `x` (the parameters are doubles; that error is
+//! the conditioning of the closed form, not of the reduction).
+//!
 //! `a > 1`: `(1 − a)` is negative and the paper's square roots turn imaginary. The physics
 //! is the same equation with the stable orientation turned by π/2: `ψ = φ + π/2` satisfies
 //! `ψ_ss = (|c|/2) sin 2ψ`. Every profile with an `a < 1` form is used for `a > 1` in `ψ`,
 //! with `|1 − a|` in place of `1 − a`; nothing is ever NaN.
 
+use super::jacobi_fallback::JacobiFixedM;
 use super::params::{EllipticModulus, RodParams};
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
 
 /// Which twist profile.
@@ -58,6 +78,8 @@ impl ProfileKind {
 pub enum ProfileError {
     /// A lattice profile was asked for without an elliptic modulus.
     NeedsModulus { kind: ProfileKind },
+    /// The elliptic routines refused the parameter (their message).
+    Elliptic(String),
     /// The kink needs a nonlinear twist equation: `a ≠ 1` and `k0 > 0`.
     NoKink { a: f64, k0: f64 },
     /// Modulus 0 with a nonzero twist coefficient: the twist rate `k0 sqrt(|1−a|/b)/μ`
@@ -74,6 +96,7 @@ impl fmt::Display for ProfileError {
                  (give the modulus or the parameter m = modulus²)",
                 kind.name()
             ),
+            ProfileError::Elliptic(m) => write!(f, "elliptic functions: {m}"),
             ProfileError::NoKink { a, k0 } => write!(
                 f,
                 "no kink for a = {a}, k0 = {k0}: a kink needs a ≠ 1 and k0 > 0 \
@@ -103,9 +126,18 @@ pub struct TwistState {
     pub cos_phi: f64,
 }
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 enum Shape {
     Constant,
+    /// `φ = offset − am(α s) · (1 or 2)`; `shifted` for `a > 1`, `doubled` for printed.
+    Lattice {
+        alpha: f64,
+        m: f64,
+        two_k: f64,
+        jacobi: JacobiFixedM,
+        doubled: bool,
+        shifted: bool,
+    },
     /// `φ = offset + scale · θ(s/s0)` with `θ = arctan e^t` (printed) — stored as flags.
     Kink {
         s0: f64,
@@ -132,6 +164,64 @@ impl TwistProfile {
             modulus: None,
             shape: Shape::Constant,
         }
+    }
+
+    /// The paper's `eq:periodic` as printed, `φ = 2 arccos sn(x, μ)`, lifted smoothly to
+    /// `π − 2 am(x, m)` (and for `a > 1` continued as the physics requires, `−2 am(x, m)`
+    /// with `|1 − a|`).
+    pub fn printed(
+        params: RodParams,
+        modulus: EllipticModulus,
+    ) -> Result<TwistProfile, ProfileError> {
+        TwistProfile::lattice(ProfileKind::Printed, params, modulus)
+    }
+
+    /// The corrected soliton lattice `φ = arccos sn(x, μ)` lifted, `π/2 − am(x, m)`
+    /// (`a > 1`: `−am(x, m)`), which solves the twist equation.
+    pub fn smooth_lattice(
+        params: RodParams,
+        modulus: EllipticModulus,
+    ) -> Result<TwistProfile, ProfileError> {
+        TwistProfile::lattice(ProfileKind::Smooth, params, modulus)
+    }
+
+    fn lattice(
+        kind: ProfileKind,
+        params: RodParams,
+        modulus: EllipticModulus,
+    ) -> Result<TwistProfile, ProfileError> {
+        let (a, b, k0) = (params.a(), params.b(), params.k0());
+        let (m, m1) = (modulus.parameter(), modulus.complementary_parameter());
+        let rate = k0 * ((1.0 - a).abs() / b).sqrt();
+        let mu = modulus.modulus();
+        let alpha = if rate == 0.0 {
+            0.0
+        } else if mu == 0.0 {
+            return Err(ProfileError::UnboundedTwistRate { a, k0 });
+        } else {
+            rate / mu
+        };
+        // Near m = 1 the complementary parameter carries the digits.
+        let jacobi = if m1 < 0.5 {
+            JacobiFixedM::from_m1(m1)
+        } else {
+            JacobiFixedM::new(m)
+        }
+        .map_err(|e| ProfileError::Elliptic(format!("{e:?}")))?;
+        let two_k = 2.0 * jacobi.quarter_period();
+        Ok(TwistProfile {
+            kind,
+            params,
+            modulus: Some(modulus),
+            shape: Shape::Lattice {
+                alpha,
+                m,
+                two_k,
+                jacobi,
+                doubled: kind == ProfileKind::Printed,
+                shifted: a > 1.0,
+            },
+        })
     }
 
     /// The paper's kink exactly as printed: `φ = arctan e^{s/s0}`, `s0 = b/((1−a)k0)`
@@ -185,8 +275,12 @@ impl TwistProfile {
             ProfileKind::KinkPrinted => TwistProfile::kink_printed(params),
             ProfileKind::KinkCorrected => TwistProfile::kink_corrected(params),
             ProfileKind::Printed | ProfileKind::Smooth => {
-                let _ = modulus.ok_or(ProfileError::NeedsModulus { kind })?;
-                Err(ProfileError::NeedsModulus { kind })
+                let modulus = modulus.ok_or(ProfileError::NeedsModulus { kind })?;
+                if kind == ProfileKind::Printed {
+                    TwistProfile::printed(params, modulus)
+                } else {
+                    TwistProfile::smooth_lattice(params, modulus)
+                }
             }
         }
     }
@@ -207,15 +301,37 @@ impl TwistProfile {
     /// A length over which the profile does what it does: the period of φ mod 2π for a
     /// lattice, the kink width `|s0|` for a kink, `None` when there is no such length.
     pub fn length_scale(&self) -> Option<f64> {
-        match self.shape {
+        match &self.shape {
             Shape::Constant => None,
             Shape::Kink { s0, .. } => Some(s0.abs()),
+            Shape::Lattice {
+                alpha,
+                two_k,
+                doubled,
+                ..
+            } => {
+                // φ mod 2π repeats after 4K in x (smooth) or 2K (printed, twice the angle).
+                let d = if *doubled {
+                    two_k / alpha
+                } else {
+                    2.0 * two_k / alpha
+                };
+                (d.is_finite() && d > 0.0).then_some(d)
+            }
         }
     }
 
     /// φ, φ_s, φ_ss, φ_sss, sin φ, cos φ at arc length `s`.
     pub fn state(&self, s: f64) -> TwistState {
-        match self.shape {
+        match &self.shape {
+            Shape::Lattice {
+                alpha,
+                m,
+                two_k,
+                jacobi,
+                doubled,
+                shifted,
+            } => lattice_state(s, *alpha, *m, *two_k, jacobi, *doubled, *shifted),
             Shape::Constant => TwistState {
                 s,
                 phi: 0.0,
@@ -229,7 +345,62 @@ impl TwistProfile {
                 s0,
                 doubled,
                 shifted,
-            } => kink_state(s, s0, doubled, shifted),
+            } => kink_state(s, *s0, *doubled, *shifted),
+        }
+    }
+}
+
+/// The lattices (see the module header for the formulas and the reduction).
+fn lattice_state(
+    s: f64,
+    alpha: f64,
+    m: f64,
+    two_k: f64,
+    jacobi: &JacobiFixedM,
+    doubled: bool,
+    shifted: bool,
+) -> TwistState {
+    let x = alpha * s;
+    let (n, r) = if two_k.is_finite() && two_k > 0.0 {
+        let n = (x / two_k).round();
+        (n, (-n).mul_add(two_k, x))
+    } else {
+        (0.0, x)
+    };
+    let (sn, cn, dn) = jacobi.sn_cn_dn(r);
+    let am_r = jacobi.am(r);
+    let sign = if n.rem_euclid(2.0) == 0.0 { 1.0 } else { -1.0 };
+    // Smooth profile ψ: angle, sin, cos (sn(x) = sign·sn(r), cn(x) = sign·cn(r)).
+    let (psi, sin_psi, cos_psi) = if shifted {
+        // φ = −am(x): sin φ = −sn(x), cos φ = cn(x).
+        (-am_r - n * PI, -sign * sn, sign * cn)
+    } else {
+        // φ = π/2 − am(x): sin φ = cn(x), cos φ = sn(x).
+        (FRAC_PI_2 - am_r - n * PI, sign * cn, sign * sn)
+    };
+    let (sn_x, cn_x) = (sign * sn, sign * cn);
+    let psi_s = -alpha * dn;
+    let psi_ss = alpha * alpha * m * sn_x * cn_x;
+    let psi_sss = alpha * alpha * alpha * m * dn * (cn * cn - sn * sn);
+    if doubled {
+        TwistState {
+            s,
+            phi: 2.0 * psi,
+            phi_s: 2.0 * psi_s,
+            phi_ss: 2.0 * psi_ss,
+            phi_sss: 2.0 * psi_sss,
+            sin_phi: 2.0 * sin_psi * cos_psi,
+            cos_phi: (cos_psi - sin_psi) * (cos_psi + sin_psi),
+        }
+    } else {
+        TwistState {
+            s,
+            phi: psi,
+            phi_s: psi_s,
+            phi_ss: psi_ss,
+            phi_sss: psi_sss,
+            sin_phi: sin_psi,
+            cos_phi: cos_psi,
         }
     }
 }
@@ -309,8 +480,10 @@ mod tests {
             "φ_sss at {s}: {d3} vs {}",
             c.phi_sss
         );
-        assert!((c.sin_phi - c.phi.sin()).abs() < 1e-15);
-        assert!((c.cos_phi - c.phi.cos()).abs() < 1e-15);
+        // sin of the lifted angle itself is only good to ulps of |φ|.
+        let tol = 4.0 * f64::EPSILON * (1.0 + c.phi.abs());
+        assert!((c.sin_phi - c.phi.sin()).abs() < tol);
+        assert!((c.cos_phi - c.phi.cos()).abs() < tol);
     }
 
     #[test]
@@ -353,6 +526,164 @@ mod tests {
         let q = TwistProfile::kink_printed(params(0.5)).unwrap();
         assert!((q.state(1e6).phi - FRAC_PI_2).abs() < 1e-15);
         assert!(q.state(-1e6).phi.abs() < 1e-15);
+    }
+
+    fn modulus(mu: f64) -> EllipticModulus {
+        EllipticModulus::from_modulus(mu).unwrap()
+    }
+
+    #[test]
+    fn lattice_derivatives_are_consistent() {
+        for a in [0.5, 1.7] {
+            for p in [
+                TwistProfile::smooth_lattice(params(a), modulus(0.6)).unwrap(),
+                TwistProfile::printed(params(a), modulus(0.6)).unwrap(),
+                TwistProfile::smooth_lattice(params(a), modulus(0.999)).unwrap(),
+            ] {
+                let d = p.length_scale().unwrap();
+                for f in [0.0, 0.1, 0.26, 0.5, 0.77, 3.3] {
+                    derivatives_match_differences(&p, f * d, 1e-5, 1e-7);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn smooth_lattice_solves_the_twist_equation() {
+        for a in [0.2, 0.9, 1.1, 3.0] {
+            let pr = params(a);
+            let p = TwistProfile::smooth_lattice(pr, modulus(0.8)).unwrap();
+            let d = p.length_scale().unwrap();
+            for f in [-1.3, 0.0, 0.3, 0.61, 7.9] {
+                let st = p.state(f * d);
+                let rhs = pr.twist_coefficient() * st.sin_phi * st.cos_phi;
+                assert!(
+                    (st.phi_ss - rhs).abs() < 1e-14 * (1.0 + rhs.abs()),
+                    "a = {a}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn lattice_winds_by_minus_two_pi_per_period_over_millions_of_periods() {
+        for kind in [ProfileKind::Smooth, ProfileKind::Printed] {
+            let p = TwistProfile::new(kind, params(0.5), Some(modulus(0.6))).unwrap();
+            let d = p.length_scale().unwrap();
+            let s = 0.3 * d;
+            let phi0 = p.state(s).phi;
+            for n in [1.0, 1e3, 1e6, 3e6] {
+                let st = p.state(s + n * d);
+                let want = phi0 - 2.0 * PI * n;
+                // The phase is known to a few ulps of x = α s (module header).
+                let tol = 64.0 * f64::EPSILON * (1.0 + want.abs());
+                assert!(
+                    (st.phi - want).abs() <= tol,
+                    "{kind:?} n={n}: {} vs {want}",
+                    st.phi
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn lifted_angle_has_no_jumps_across_reduction_boundaries() {
+        let p = TwistProfile::smooth_lattice(params(0.5), modulus(0.9)).unwrap();
+        let d = p.length_scale().unwrap();
+        // Boundaries of the reduction sit at x = (2n+1) K, i.e. s = (2n+1) d/4.
+        for n in [0.0, 1.0, 2e6, 4e6 + 1.0] {
+            let sb = (2.0 * n + 1.0) * d / 4.0;
+            let h = 1e-6 * d;
+            let (l, r) = (p.state(sb - h), p.state(sb + h));
+            let slope = 0.5 * (l.phi_s + r.phi_s);
+            let tol = 1e-9 * d + 64.0 * f64::EPSILON * l.phi.abs();
+            assert!(((r.phi - l.phi) - 2.0 * h * slope).abs() <= tol, "n = {n}");
+            assert!((r.sin_phi - l.sin_phi).abs() < 1e-5 && (r.cos_phi - l.cos_phi).abs() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn printed_lattice_is_twice_the_smooth_one() {
+        let (s, p) = (
+            TwistProfile::smooth_lattice(params(0.5), modulus(0.6)).unwrap(),
+            TwistProfile::printed(params(0.5), modulus(0.6)).unwrap(),
+        );
+        for x in [0.1, 2.0, 17.0] {
+            let (a, b) = (s.state(x), p.state(x));
+            assert!((b.phi - 2.0 * a.phi).abs() < 1e-14 * (1.0 + a.phi.abs()));
+            assert!((b.phi_sss - 2.0 * a.phi_sss).abs() < 1e-14 * (1.0 + a.phi_sss.abs()));
+        }
+        assert!((p.length_scale().unwrap() - 0.5 * s.length_scale().unwrap()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn near_modulus_one_the_lattice_is_the_kink() {
+        // m1 = 1e-20: K ≈ 24.4; near s = 0, am(x, m) = gd(x) to O(m1), so the lattice is
+        // φ = π − 2 arctan e^{s/s0} = 2 arctan e^{−s/s0}, the corrected kink mirrored.
+        let pr = params(0.5);
+        let e = EllipticModulus::from_complementary_parameter(1e-20).unwrap();
+        let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+        let k = TwistProfile::kink_corrected(pr).unwrap();
+        let s0 = k.length_scale().unwrap();
+        for t in [-5.0, -1.0, 0.0, 0.5, 4.0] {
+            let (a, b) = (p.state(t * s0), k.state(-t * s0));
+            assert!(
+                (a.phi - b.phi).abs() < 1e-12,
+                "t={t}: {} vs {}",
+                a.phi,
+                b.phi
+            );
+            assert!(
+                (a.phi_s + b.phi_s).abs() < 1e-12,
+                "t={t}: {} vs {}",
+                a.phi_s,
+                b.phi_s
+            );
+        }
+        assert!(p.length_scale().unwrap() > 40.0 * s0);
+    }
+
+    #[test]
+    fn small_modulus_twists_almost_uniformly() {
+        // μ → 0: am(x) → x, φ → π/2 − α s with α = k0 sqrt(|1−a|/b)/μ.
+        let pr = params(0.5);
+        let mu = 1e-7;
+        let p = TwistProfile::smooth_lattice(pr, modulus(mu)).unwrap();
+        let alpha = 0.8 * (0.5f64 / 1.3).sqrt() / mu;
+        for s in [1e-9, 1e-6, 3e-3] {
+            let st = p.state(s);
+            let want = FRAC_PI_2 - alpha * s;
+            assert!((st.phi - want).abs() <= 1e-12 * (1.0 + want.abs()), "s={s}");
+            assert!((st.phi_s + alpha).abs() <= 1e-12 * alpha);
+        }
+        assert!(matches!(
+            TwistProfile::smooth_lattice(pr, modulus(0.0)),
+            Err(ProfileError::UnboundedTwistRate { .. })
+        ));
+    }
+
+    #[test]
+    fn symmetric_rod_and_straight_rod_have_constant_lattice() {
+        for pr in [
+            RodParams::new(1.0, 1.3, 0.8, 0.4).unwrap(),
+            RodParams::new(0.5, 1.3, 0.0, 0.4).unwrap(),
+        ] {
+            let p = TwistProfile::smooth_lattice(pr, modulus(0.6)).unwrap();
+            assert_eq!(p.length_scale(), None);
+            let st = p.state(123.0);
+            assert_eq!((st.phi, st.phi_s, st.phi_ss), (FRAC_PI_2, 0.0, 0.0));
+            // Even the modulus 0 is harmless here.
+            assert!(TwistProfile::smooth_lattice(pr, modulus(0.0)).is_ok());
+        }
+        // a → 1: the period grows like 1/sqrt(1 − a) (powers of two keep 1 − a exact).
+        let d = |a: f64| {
+            TwistProfile::smooth_lattice(params(a), modulus(0.6))
+                .unwrap()
+                .length_scale()
+                .unwrap()
+        };
+        let ratio = d(1.0 - 2f64.powi(-40)) / d(1.0 - 2f64.powi(-34));
+        assert!((ratio - 8.0).abs() < 1e-13, "{ratio}");
     }
 
     #[test]

@@ -340,6 +340,7 @@ impl Verdict {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::rod::profiles::ProfileKind;
     use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 
     fn params(a: f64, tau0: f64) -> RodParams {
@@ -431,6 +432,114 @@ mod tests {
         let r = max_residuals(&p, &sample_points(&p, 4.0, 10));
         assert_eq!(residual_of(&r, Equation::F1), 0.0);
         assert_eq!(residual_of(&r, Equation::F2), 0.0);
+    }
+
+    fn lattice(kind: ProfileKind, a: f64, tau0: f64, mu: f64) -> TwistProfile {
+        let e = crate::rod::params::EllipticModulus::from_modulus(mu).unwrap();
+        TwistProfile::new(kind, params(a, tau0), Some(e)).unwrap()
+    }
+
+    #[test]
+    fn smooth_lattice_solves_the_twist_equation_and_its_first_integral() {
+        for (a, tau0, mu) in [
+            (0.5, 0.4, 0.6),
+            (0.2, -1.0, 0.95),
+            (1.7, 0.4, 0.6),
+            (3.0, 0.0, 0.3),
+        ] {
+            let p = lattice(ProfileKind::Smooth, a, tau0, mu);
+            let r = max_residuals(&p, &sample_points(&p, 4.0, 200));
+            let mut holds = vec![
+                Equation::F3,
+                Equation::SineGordon,
+                Equation::FirstIntegralCorrectedC0,
+            ];
+            if a < 1.0 {
+                holds.push(Equation::Dens);
+            }
+            for e in holds {
+                assert!(
+                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
+                    "a={a} {} {r:?}",
+                    e.label()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn smooth_lattice_fails_the_force_balance() {
+        // The lead's algebra: no non-constant profile satisfies all six equations.
+        for (a, tau0, mu) in [
+            (0.5, 0.4, 0.6),
+            (0.2, -1.0, 0.95),
+            (1.7, 0.4, 0.6),
+            (0.5, 0.0, 0.3),
+        ] {
+            let p = lattice(ProfileKind::Smooth, a, tau0, mu);
+            let r = max_residuals(&p, &sample_points(&p, 4.0, 200));
+            for e in [Equation::F1s, Equation::F2s, Equation::F3s] {
+                assert!(
+                    residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
+                    "a={a} {} {r:?}",
+                    e.label()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn smooth_lattice_fails_even_where_the_paper_says_it_is_compatible() {
+        for (a, b, tau0) in [(0.5, 1.0, 1.0), (0.2, 0.1, 2.0)] {
+            for (k0, e) in crate::rod::maps::paper_compatible_point(a, b, tau0) {
+                let pr = RodParams::new(a, b, k0, tau0).unwrap();
+                let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+                let r = max_residuals(&p, &sample_points(&p, 2.0, 200));
+                // The paper's C0 and that of eq:compat-cond3 agree there by construction…
+                assert!(residual_of(&r, Equation::Dens) <= RESIDUAL_ROUNDING_BOUND);
+                // … and still the force balance fails.
+                assert!(
+                    residual_of(&r, Equation::F1s) >= RESIDUAL_FAILURE_FLOOR,
+                    "{r:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn printed_lattice_fails_the_twist_equation_and_the_sine_gordon_form() {
+        for a in [0.5, 1.7] {
+            let p = lattice(ProfileKind::Printed, a, 0.4, 0.6);
+            let r = max_residuals(&p, &sample_points(&p, 4.0, 200));
+            for e in [
+                Equation::F3,
+                Equation::SineGordon,
+                Equation::FirstIntegralPaperC0,
+                Equation::Dens,
+            ] {
+                assert!(
+                    residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
+                    "a={a} {} {r:?}",
+                    e.label()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn residual_levels_hold_over_a_million_periods() {
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
+        let d = p.length_scale().unwrap();
+        let pts: Vec<f64> = (0..200).map(|i| 1e6 * d + d * i as f64 / 50.0).collect();
+        let r = max_residuals(&p, &pts);
+        assert!(
+            residual_of(&r, Equation::F3) <= RESIDUAL_ROUNDING_BOUND,
+            "{r:?}"
+        );
+        assert!(
+            residual_of(&r, Equation::F1s) >= RESIDUAL_FAILURE_FLOOR,
+            "{r:?}"
+        );
     }
 
     #[test]

@@ -267,7 +267,8 @@ pub fn full_witness(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rod::params::RodParams;
+    use crate::rod::params::{EllipticModulus, RodParams};
+    use crate::rod::profiles::ProfileKind;
     use crate::tolerances::{WITNESS_AGREEMENT_FACTOR, WITNESS_CLOSED_FORM_FLOOR};
 
     fn agrees(drift: f64, estimate: f64, scale: f64) -> bool {
@@ -285,6 +286,47 @@ mod tests {
             );
             assert!(agrees(d.max_torsion_drift, d.error_estimate, 1.0), "{d:?}");
             assert!(d.frame_defect < 1e-9, "{d:?}");
+        }
+    }
+
+    fn lattice(kind: ProfileKind, a: f64, mu: f64) -> TwistProfile {
+        let e = EllipticModulus::from_modulus(mu).unwrap();
+        TwistProfile::new(kind, RodParams::new(a, 1.3, 0.8, 0.4).unwrap(), Some(e)).unwrap()
+    }
+
+    #[test]
+    fn smooth_lattice_is_reproduced_by_the_reduced_equation_over_many_periods() {
+        for a in [0.5, 1.7] {
+            let p = lattice(ProfileKind::Smooth, a, 0.9);
+            let d = p.length_scale().unwrap();
+            let w = reduced_witness(&p, 0.2 * d, 50.0 * d, 500, &Tolerances::default()).unwrap();
+            assert!(
+                agrees(w.max_phi_drift, w.error_estimate, w.max_abs_phi),
+                "a={a} {w:?}"
+            );
+            assert!(w.max_phi_drift < 1e-7, "a={a} {w:?}");
+        }
+    }
+
+    #[test]
+    fn printed_lattice_drifts_under_the_reduced_equation() {
+        let p = lattice(ProfileKind::Printed, 0.5, 0.9);
+        let d = p.length_scale().unwrap();
+        let w = reduced_witness(&p, 0.2 * d, 4.0 * d, 100, &Tolerances::default()).unwrap();
+        assert!(w.max_phi_drift > 1e-1, "{w:?}");
+    }
+
+    #[test]
+    fn smooth_lattice_does_not_keep_the_helix_under_the_full_system() {
+        for a in [0.5, 1.7] {
+            let p = lattice(ProfileKind::Smooth, a, 0.9);
+            let d = p.length_scale().unwrap();
+            let w = full_witness(&p, 0.2 * d, 4.0 * d, 100, &Tolerances::default()).unwrap();
+            let drift = w.max_curvature_drift.max(w.max_torsion_drift);
+            assert!(
+                drift > 1e-2 && !agrees(drift, w.error_estimate, 1.0),
+                "a={a} {w:?}"
+            );
         }
     }
 
