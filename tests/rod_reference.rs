@@ -72,3 +72,39 @@ fn lattice_profiles_match_mpmath() {
         check(printed.phi, f(9), 0.0, "printed φ");
     }
 }
+
+#[test]
+fn energy_per_period_matches_mpmath_quadrature() {
+    use kirchhoff_audit::rod::maps::energy_point;
+    use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+    use kirchhoff_audit::tolerances::ENERGY_QUADRATURE_REL;
+    let rows = data("energy_per_period.csv");
+    assert!(rows.len() >= 5);
+    for row in rows {
+        let f = |i: usize| row[i].parse::<f64>().unwrap();
+        let p = RodParams::new(f(0), f(1), f(2), f(3)).unwrap();
+        let e = EllipticModulus::from_modulus(f(4)).unwrap();
+        let got = energy_point(&p, &e).unwrap();
+        let rel = |x: f64, y: f64| (x - y).abs() / y.abs();
+        assert!(
+            rel(got.quadrature, f(5)) <= ENERGY_QUADRATURE_REL,
+            "{row:?}: {got:?}"
+        );
+        assert!(
+            rel(got.corrected, f(5)) <= ENERGY_QUADRATURE_REL,
+            "{row:?}: {got:?}"
+        );
+        assert!(
+            rel(got.no_twist, f(7)) <= ENERGY_QUADRATURE_REL,
+            "{row:?}: {got:?}"
+        );
+        match (got.paper, row[6].is_empty()) {
+            (None, true) => {}
+            (Some(paper), false) => assert!(rel(paper, f(6)) <= ENERGY_QUADRATURE_REL, "{row:?}"),
+            other => {
+                panic!("paper energy defined where it should not be (or not): {other:?} {row:?}")
+            }
+        }
+        assert_eq!(got.twist_is_lower(), f(5) < f(7), "{row:?}");
+    }
+}

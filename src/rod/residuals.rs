@@ -543,6 +543,78 @@ mod tests {
     }
 
     #[test]
+    fn hard_cases_keep_the_verdicts() {
+        use crate::rod::params::EllipticModulus;
+        // (a, b, k0, tau0, 1 − μ²): b small and large, tau0 = 0, k0 tiny, a near 1,
+        // a far above 1, μ near 1 and near 0.
+        let cases = [
+            (0.5, 0.01, 0.8, 0.4, 0.64),
+            (0.5, 100.0, 0.8, 0.4, 0.64),
+            (0.5, 1.3, 0.8, 0.0, 0.64),
+            (0.5, 1.3, 1e-8, 0.4, 0.64),
+            (1.0 - 1e-9, 1.3, 0.8, 0.4, 0.64),
+            (40.0, 1.3, 0.8, 0.4, 0.64),
+            (0.5, 1.3, 0.8, 0.4, 1e-14),
+            (0.5, 1.3, 0.8, 0.4, 1.0 - 1e-10),
+        ];
+        for (a, b, k0, tau0, m1) in cases {
+            let pr = RodParams::new(a, b, k0, tau0).unwrap();
+            let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+            let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+            let r = max_residuals(&p, &sample_points(&p, 2.0, 300));
+            let case = format!("a={a} b={b} k0={k0} tau0={tau0} m1={m1}");
+            for eq in [
+                Equation::F3,
+                Equation::SineGordon,
+                Equation::FirstIntegralCorrectedC0,
+            ] {
+                assert!(
+                    residual_of(&r, eq) <= RESIDUAL_ROUNDING_BOUND,
+                    "{case} {} {r:?}",
+                    eq.label()
+                );
+            }
+            // Near a = 1 the failure shrinks like |1 − a| (next test).
+            let floor = RESIDUAL_FAILURE_FLOOR * (1.0 - a).abs().min(1.0);
+            assert!(
+                [Equation::F1s, Equation::F2s, Equation::F3s]
+                    .iter()
+                    .any(|&eq| residual_of(&r, eq) >= floor),
+                "{case} {r:?}"
+            );
+            let c = TwistProfile::constant(pr);
+            let r = max_residuals(&c, &sample_points(&c, 2.0, 50));
+            for eq in Equation::KIRCHHOFF {
+                assert!(
+                    residual_of(&r, eq) <= RESIDUAL_ROUNDING_BOUND,
+                    "{case} {} {r:?}",
+                    eq.label()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn force_balance_failure_vanishes_linearly_as_the_rod_becomes_symmetric() {
+        let f1s = |one_minus_a: f64| {
+            let pr = RodParams::new(1.0 - one_minus_a, 1.3, 0.8, 0.4).unwrap();
+            let e = crate::rod::params::EllipticModulus::from_modulus(0.6).unwrap();
+            let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+            residual_of(
+                &max_residuals(&p, &sample_points(&p, 1.0, 400)),
+                Equation::F1s,
+            )
+        };
+        let ratio = f1s(2f64.powi(-30)) / f1s(2f64.powi(-20));
+        assert!(
+            (ratio * 1024.0 - 1.0).abs() < 0.05,
+            "ratio·2¹⁰ = {}",
+            ratio * 1024.0
+        );
+        assert!(f1s(2f64.powi(-30)) > 1e3 * RESIDUAL_ROUNDING_BOUND);
+    }
+
+    #[test]
     fn labels_are_unique() {
         let mut l: Vec<_> = Equation::ALL.iter().map(|e| e.label()).collect();
         l.sort();
