@@ -5,8 +5,15 @@
 //!   colour per category, with a legend.
 //! - [`line_plot_svg`]: curves `y(x)`, optionally on a log₁₀ scale in `y` (values ≤ 0
 //!   are dropped there).
+//! - [`numerical_figures`]: the figures of the numerical cross-check, by file name.
 
-use crate::rod::maps::Map;
+use crate::rod::maps::{
+    Map, c0_sign_map, energy_map_ab, energy_over_modulus, linspace, quartic_positive_root_map,
+};
+use crate::rod::ode::Tolerances;
+use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::profiles::TwistProfile;
+use crate::rod::witness::{full_drift_series, reduced_drift_series};
 use plotters::prelude::*;
 use std::fmt;
 
@@ -209,6 +216,165 @@ pub fn line_plot_svg(
     Ok(svg)
 }
 
+fn cat(label: &str, color: RGBColor) -> Category {
+    Category {
+        label: label.to_owned(),
+        color,
+    }
+}
+
+/// Where the paper's `eq:compat-cond3` gives C0 > 0, over (a, b).
+pub fn c0_sign_figure(k0: f64, tau0: f64) -> Result<String, PlotError> {
+    let m = c0_sign_map(linspace(0.05, 6.0, 120), linspace(0.05, 3.0, 60), k0, tau0);
+    let cats = [
+        cat("C0 < 0", RED),
+        cat("C0 = 0", BLACK),
+        cat("C0 > 0", BLUE),
+    ];
+    let title = format!("sign of C0 (eq:compat-cond3), k0 = {k0}, tau0 = {tau0}");
+    category_map_svg(&m, &title, &cats, |&v| (v + 1) as usize)
+}
+
+/// Number of positive roots k0² of the paper's quartic, over (a, b).
+pub fn quartic_roots_figure(tau0: f64) -> Result<String, PlotError> {
+    let m = quartic_positive_root_map(linspace(0.05, 6.0, 120), linspace(0.01, 3.0, 60), tau0);
+    let cats = [
+        cat("no positive k0²", RED),
+        cat("one", BLUE),
+        cat("two", GREEN),
+    ];
+    let title = format!("positive roots k0² of the quartic, tau0 = {tau0}");
+    category_map_svg(&m, &title, &cats, |&n| n as usize)
+}
+
+/// Over (a, b): is the twisted lattice lower in energy than the untwisted helix
+/// (quadrature), and does the paper's final inequality hold?
+pub fn energy_figure(k0: f64, tau0: f64, modulus: f64) -> Result<String, PlotError> {
+    let e =
+        EllipticModulus::from_modulus(modulus).map_err(|e| PlotError::Backend(e.to_string()))?;
+    let m = energy_map_ab(
+        linspace(0.02, 2.0, 60),
+        linspace(0.05, 3.0, 40),
+        k0,
+        tau0,
+        e,
+    );
+    let cats = [
+        cat("no lattice", BLACK),
+        cat("twist lower, paper's inequality holds", GREEN),
+        cat("twist lower, inequality fails", BLUE),
+        cat("twist higher, inequality holds", RED),
+        cat("twist higher, inequality fails", RGBColor(200, 200, 200)),
+        cat("twist lower, inequality undefined (a > 1)", CYAN),
+        cat("twist higher, inequality undefined (a > 1)", MAGENTA),
+    ];
+    let title = format!("energy per period, k0 = {k0}, tau0 = {tau0}, modulus = {modulus}");
+    category_map_svg(&m, &title, &cats, |v| match v {
+        None => 0,
+        Some(p) => match (p.twist_is_lower(), p.paper_inequality_holds()) {
+            (true, Some(true)) => 1,
+            (true, Some(false)) => 2,
+            (false, Some(true)) => 3,
+            (false, Some(false)) => 4,
+            (true, None) => 5,
+            (false, None) => 6,
+        },
+    })
+}
+
+/// Energy per period against the modulus: quadrature, the paper's `eq:E-periodic`, and
+/// the untwisted helix over the same length.
+pub fn energy_modulus_figure(p: &RodParams) -> Result<String, PlotError> {
+    let mus = linspace(0.05, 0.995, 120);
+    let pts = energy_over_modulus(p, &mus);
+    let pick = |f: &dyn Fn(&crate::rod::maps::EnergyPoint) -> Option<f64>| -> Vec<(f64, f64)> {
+        pts.iter()
+            .filter_map(|(mu, e)| e.as_ref().and_then(|e| f(e).map(|v| (*mu, v))))
+            .collect()
+    };
+    let series = [
+        Series {
+            label: "E_twist (quadrature)".into(),
+            points: pick(&|e| Some(e.quadrature)),
+        },
+        Series {
+            label: "E_twist (paper, eq:E-periodic)".into(),
+            points: pick(&|e| e.paper),
+        },
+        Series {
+            label: "E_no-twist (helix3)".into(),
+            points: pick(&|e| Some(e.no_twist)),
+        },
+    ];
+    let title = format!(
+        "energy per period, a = {}, b = {}, k0 = {}, tau0 = {}",
+        p.a(),
+        p.b(),
+        p.k0(),
+        p.tau0()
+    );
+    line_plot_svg(&title, "modulus", "energy per period", &series, false)
+}
+
+/// Drift of the two ODE witnesses from the smooth lattice, and of the full witness from
+/// the untwisted helix, over `periods` periods.
+pub fn witness_drift_figure(
+    p: &RodParams,
+    modulus: f64,
+    periods: f64,
+) -> Result<String, PlotError> {
+    let e =
+        EllipticModulus::from_modulus(modulus).map_err(|e| PlotError::Backend(e.to_string()))?;
+    let bad = |e: &dyn std::fmt::Display| PlotError::Backend(e.to_string());
+    let smooth = TwistProfile::smooth_lattice(*p, e).map_err(|e| bad(&e))?;
+    let d = smooth.length_scale().ok_or(PlotError::EmptyData)?;
+    let tol = Tolerances::default();
+    let n = (periods * 10.0) as usize;
+    let red = reduced_drift_series(&smooth, 0.0, periods * d, n, &tol).map_err(|e| bad(&e))?;
+    let full = full_drift_series(&smooth, 0.0, periods * d, n, &tol).map_err(|e| bad(&e))?;
+    let helix = full_drift_series(&TwistProfile::constant(*p), 0.0, periods * d, n, &tol)
+        .map_err(|e| bad(&e))?;
+    let per = |s: f64| s / d;
+    let series = [
+        Series {
+            label: "|Δφ| reduced equation, smooth lattice".into(),
+            points: red.iter().map(|&(s, v)| (per(s), v)).collect(),
+        },
+        Series {
+            label: "|Δκ| full system, smooth lattice".into(),
+            points: full.iter().map(|&(s, v, _)| (per(s), v)).collect(),
+        },
+        Series {
+            label: "|Δτ| full system, smooth lattice".into(),
+            points: full.iter().map(|&(s, _, v)| (per(s), v)).collect(),
+        },
+        Series {
+            label: "|Δκ| full system, untwisted helix".into(),
+            points: helix.iter().map(|&(s, v, _)| (per(s), v)).collect(),
+        },
+    ];
+    let title = format!(
+        "ODE witnesses (DP5(4), rtol {:e}), modulus {modulus}",
+        tol.rtol
+    );
+    line_plot_svg(&title, "periods", "drift", &series, true)
+}
+
+/// The figures of the numerical cross-check with their file names, for the report.
+pub fn numerical_figures() -> Result<Vec<(String, String)>, PlotError> {
+    let p = RodParams::new(0.5, 1.3, 0.8, 0.4).map_err(|e| PlotError::Backend(e.to_string()))?;
+    Ok(vec![
+        ("c0_sign.svg".into(), c0_sign_figure(1.0, 0.5)?),
+        ("quartic_roots.svg".into(), quartic_roots_figure(1.0)?),
+        ("energy_map.svg".into(), energy_figure(1.0, 0.5, 0.8)?),
+        ("energy_modulus.svg".into(), energy_modulus_figure(&p)?),
+        (
+            "witness_drift.svg".into(),
+            witness_drift_figure(&p, 0.9, 100.0)?,
+        ),
+    ])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -235,6 +401,14 @@ mod tests {
             "legend missing"
         );
         assert!(svg.matches("<rect").count() >= 24, "cells missing");
+    }
+
+    #[test]
+    fn quartic_figure_shows_every_root_count() {
+        let svg = quartic_roots_figure(1.0).unwrap();
+        for label in ["no positive k0²", "one", "two"] {
+            assert!(svg.contains(label), "{label}");
+        }
     }
 
     #[test]

@@ -264,6 +264,60 @@ pub fn full_witness(
     Ok(d)
 }
 
+/// `|φ_ode − φ_closed|` of the reduced witness at each output point (for plots).
+pub fn reduced_drift_series(
+    profile: &TwistProfile,
+    s_start: f64,
+    length: f64,
+    n_out: usize,
+    tol: &Tolerances,
+) -> Result<Vec<(f64, f64)>, OdeError> {
+    let sys = ReducedTwistEquation {
+        c: profile.params().twist_coefficient(),
+    };
+    let st = profile.state(s_start);
+    let sol = integrate(
+        &sys,
+        s_start,
+        &[st.phi, st.phi_s],
+        &outputs(s_start, length, n_out),
+        tol,
+    )?;
+    Ok(sol
+        .s
+        .iter()
+        .zip(&sol.y)
+        .map(|(&s, y)| (s, (y[0] - profile.state(s).phi).abs()))
+        .collect())
+}
+
+/// `(s, |κ − k0|, |τ − tau0|)` of the full witness at each output point (for plots).
+pub fn full_drift_series(
+    profile: &TwistProfile,
+    s_start: f64,
+    length: f64,
+    n_out: usize,
+    tol: &Tolerances,
+) -> Result<Vec<(f64, f64, f64)>, OdeError> {
+    let p = profile.params();
+    let sys = KirchhoffSystem { a: p.a(), b: p.b() };
+    let y0 = kirchhoff_initial_state(profile, s_start);
+    let sol = integrate(&sys, s_start, &y0, &outputs(s_start, length, n_out), tol)?;
+    Ok(sol
+        .s
+        .iter()
+        .zip(&sol.y)
+        .map(|(&s, y)| {
+            let c = sys.centre_line(y);
+            (
+                s,
+                (c.curvature - p.k0()).abs(),
+                (c.torsion - p.tau0()).abs(),
+            )
+        })
+        .collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
