@@ -1,28 +1,59 @@
-//! Prints the witness drifts and residual levels for a few profiles (used to choose and
-//! report the bounds in `tolerances.rs`).
+//! Prints the measured levels behind the bounds in `tolerances.rs`: the largest scaled
+//! residual of each equation for each profile, and the drift of both ODE witnesses with
+//! their error estimates, over `PERIODS` periods (argument 1, default 100).
 use kirchhoff_audit::rod::ode::Tolerances;
-use kirchhoff_audit::rod::params::RodParams;
-use kirchhoff_audit::rod::profiles::TwistProfile;
+use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
+use kirchhoff_audit::rod::residuals::{Equation, residual_of, standard_residuals};
 use kirchhoff_audit::rod::witness::{full_witness, reduced_witness};
 
-fn main() {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let periods: f64 = std::env::args()
+        .nth(1)
+        .map(|a| a.parse())
+        .transpose()?
+        .unwrap_or(100.0);
     let tol = Tolerances::default();
+    let e = EllipticModulus::from_modulus(0.9)?;
+    println!("| a | profile | f1s | f2s | f3s | f3 | sg | phi_s (corr. C0) |");
     for a in [0.5, 1.7] {
-        let pr = RodParams::new(a, 1.3, 0.8, 0.4).unwrap();
-        let c = TwistProfile::constant(pr);
-        println!(
-            "a={a} constant full {:?}",
-            full_witness(&c, 0.0, 200.0, 200, &tol).unwrap()
-        );
-        let k = TwistProfile::kink_corrected(pr).unwrap();
-        let s0 = k.length_scale().unwrap();
-        println!(
-            "a={a} kink reduced {:?}",
-            reduced_witness(&k, -8.0 * s0, 16.0 * s0, 100, &tol).unwrap()
-        );
-        println!(
-            "a={a} kink full {:?}",
-            full_witness(&k, -4.0 * s0, 8.0 * s0, 100, &tol).unwrap()
-        );
+        let pr = RodParams::new(a, 1.3, 0.8, 0.4)?;
+        for kind in [
+            ProfileKind::Smooth,
+            ProfileKind::Printed,
+            ProfileKind::Constant,
+            ProfileKind::KinkCorrected,
+            ProfileKind::KinkPrinted,
+        ] {
+            let p = TwistProfile::new(kind, pr, Some(e))?;
+            let r = standard_residuals(&p);
+            let v: Vec<String> = [
+                Equation::F1s,
+                Equation::F2s,
+                Equation::F3s,
+                Equation::F3,
+                Equation::SineGordon,
+                Equation::FirstIntegralCorrectedC0,
+            ]
+            .iter()
+            .map(|&q| format!("{:.1e}", residual_of(&r, q)))
+            .collect();
+            println!("| {a} | {} | {} |", kind.name(), v.join(" | "));
+        }
     }
+    for a in [0.5, 1.7] {
+        let pr = RodParams::new(a, 1.3, 0.8, 0.4)?;
+        let smooth = TwistProfile::smooth_lattice(pr, e)?;
+        let d = smooth.length_scale().ok_or("no period")?;
+        let n = (periods * 4.0) as usize;
+        let w = reduced_witness(&smooth, 0.0, periods * d, n, &tol)?;
+        println!("a={a} smooth, reduced, {periods} periods: {w:?}");
+        let w = reduced_witness(&TwistProfile::printed(pr, e)?, 0.0, periods * d, n, &tol)?;
+        println!("a={a} printed, reduced, {periods} periods: {w:?}");
+        let w = full_witness(&smooth, 0.0, periods * d, n, &tol)?;
+        println!("a={a} smooth, full, {periods} periods: {w:?}");
+        let w = full_witness(&TwistProfile::constant(pr), 0.0, periods * d, n, &tol)?;
+        println!("a={a} constant, full, {periods} periods: {w:?}");
+    }
+    Ok(())
 }

@@ -42,7 +42,8 @@ pub enum Equation {
     /// `C0 = ((1−a)/b) k0² (μ'/μ)²`.
     FirstIntegralPaperC0,
     /// `eq:phi_s` with the C0 that belongs to the corrected lattice in that normalisation:
-    /// `C0 = (1−a) k0² (μ'/μ)²` for `a < 1`, `(a−1) k0²/μ²` for `a > 1`.
+    /// `C0 = (1−a) k0² (μ'/μ)²` for `a < 1`, `(a−1) k0²/μ²` for `a > 1` (μ = 1 for the
+    /// kinks; 0 for the untwisted helix).
     FirstIntegralCorrectedC0,
     /// `eq:phi_s` with C0 from `eq:compat-cond3`, `C0 = b tau0²/12 + ((1−a)/4 + b/2) k0²`.
     FirstIntegralCompatC0,
@@ -135,13 +136,18 @@ impl IntegrationConstants {
         }
     }
 
-    /// The constants that go with a profile (its modulus, or μ = 1 without one).
+    /// The constants that go with a profile (its modulus, or μ = 1 for the kinks); the
+    /// untwisted helix φ ≡ 0 has `b φ_s² − (1−a) k0² sin²φ = 0`, so its corrected C0 is 0.
     pub fn for_profile(profile: &TwistProfile) -> IntegrationConstants {
         let (m, m1) = match profile.modulus() {
             Some(e) => (e.parameter(), e.complementary_parameter()),
             None => (1.0, 0.0),
         };
-        IntegrationConstants::new(profile.params(), m, m1)
+        let mut c = IntegrationConstants::new(profile.params(), m, m1);
+        if profile.kind() == super::profiles::ProfileKind::Constant {
+            c.corrected = 0.0;
+        }
+        c
     }
 }
 
