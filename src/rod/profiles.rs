@@ -128,7 +128,8 @@ pub struct TwistState {
 
 #[derive(Debug, Clone)]
 enum Shape {
-    Constant,
+    /// φ ≡ φ0 with the exact `sin φ0`, `cos φ0`.
+    Constant { phi0: f64, sin0: f64, cos0: f64 },
     /// `φ = offset − am(α s) · (1 or 2)`; `shifted` for `a > 1`, `doubled` for printed.
     Lattice {
         alpha: f64,
@@ -158,11 +159,18 @@ pub struct TwistProfile {
 impl TwistProfile {
     /// The untwisted helix, φ ≡ 0.
     pub fn constant(params: RodParams) -> TwistProfile {
+        TwistProfile::constant_at(params, 0.0, 0.0, 1.0)
+    }
+
+    /// A constant twist angle φ ≡ `phi0`, given with its sine and cosine (so that
+    /// `π/2` can be given exactly as `(1, 0)`). Only `φ0 = nπ/2` (or `a = 1`) solves the
+    /// twist equation; any other angle is a known failure.
+    pub fn constant_at(params: RodParams, phi0: f64, sin0: f64, cos0: f64) -> TwistProfile {
         TwistProfile {
             kind: ProfileKind::Constant,
             params,
             modulus: None,
-            shape: Shape::Constant,
+            shape: Shape::Constant { phi0, sin0, cos0 },
         }
     }
 
@@ -302,7 +310,7 @@ impl TwistProfile {
     /// lattice, the kink width `|s0|` for a kink, `None` when there is no such length.
     pub fn length_scale(&self) -> Option<f64> {
         match &self.shape {
-            Shape::Constant => None,
+            Shape::Constant { .. } => None,
             Shape::Kink { s0, .. } => Some(s0.abs()),
             Shape::Lattice {
                 alpha,
@@ -332,14 +340,14 @@ impl TwistProfile {
                 doubled,
                 shifted,
             } => lattice_state(s, *alpha, *m, *two_k, jacobi, *doubled, *shifted),
-            Shape::Constant => TwistState {
+            Shape::Constant { phi0, sin0, cos0 } => TwistState {
                 s,
-                phi: 0.0,
+                phi: *phi0,
                 phi_s: 0.0,
                 phi_ss: 0.0,
                 phi_sss: 0.0,
-                sin_phi: 0.0,
-                cos_phi: 1.0,
+                sin_phi: *sin0,
+                cos_phi: *cos0,
             },
             Shape::Kink {
                 s0,

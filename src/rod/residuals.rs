@@ -43,7 +43,7 @@ pub enum Equation {
     FirstIntegralPaperC0,
     /// `eq:phi_s` with the C0 that belongs to the corrected lattice in that normalisation:
     /// `C0 = (1−a) k0² (μ'/μ)²` for `a < 1`, `(a−1) k0²/μ²` for `a > 1` (μ = 1 for the
-    /// kinks; 0 for the untwisted helix).
+    /// kinks; `−(1−a) k0² sin²φ0` for a constant angle φ0).
     FirstIntegralCorrectedC0,
     /// `eq:phi_s` with C0 from `eq:compat-cond3`, `C0 = b tau0²/12 + ((1−a)/4 + b/2) k0²`.
     FirstIntegralCompatC0,
@@ -136,8 +136,8 @@ impl IntegrationConstants {
         }
     }
 
-    /// The constants that go with a profile (its modulus, or μ = 1 for the kinks); the
-    /// untwisted helix φ ≡ 0 has `b φ_s² − (1−a) k0² sin²φ = 0`, so its corrected C0 is 0.
+    /// The constants that go with a profile (its modulus, or μ = 1 for the kinks); a
+    /// constant angle φ0 has `C0 = b φ_s² − (1−a) k0² sin²φ0 = −(1−a) k0² sin²φ0`.
     pub fn for_profile(profile: &TwistProfile) -> IntegrationConstants {
         let (m, m1) = match profile.modulus() {
             Some(e) => (e.parameter(), e.complementary_parameter()),
@@ -145,7 +145,9 @@ impl IntegrationConstants {
         };
         let mut c = IntegrationConstants::new(profile.params(), m, m1);
         if profile.kind() == super::profiles::ProfileKind::Constant {
-            c.corrected = 0.0;
+            let st = profile.state(0.0);
+            let p = profile.params();
+            c.corrected = -(1.0 - p.a()) * p.k0() * p.k0() * st.sin_phi * st.sin_phi;
         }
         c
     }
@@ -618,6 +620,75 @@ mod tests {
             ratio * 1024.0
         );
         assert!(f1s(2f64.powi(-30)) > 1e3 * RESIDUAL_ROUNDING_BOUND);
+    }
+
+    #[test]
+    fn constant_twist_solves_all_six_only_at_multiples_of_a_right_angle() {
+        use std::f64::consts::FRAC_PI_4;
+        for a in [0.5, 1.7] {
+            let pr = params(a, 0.4);
+            // φ ≡ π/2: nonzero forces F1 = (b−1) k0 tau0, F3 = (b−1) tau0², all six hold.
+            let p = TwistProfile::constant_at(pr, std::f64::consts::FRAC_PI_2, 1.0, 0.0);
+            let f = forces(&pr, &p.state(0.0));
+            assert!(
+                (f.f1.v[0] - 0.3 * 0.8 * 0.4).abs() < 1e-15
+                    && (f.f3.v[0] - 0.3 * 0.16).abs() < 1e-15
+            );
+            let r = max_residuals(&p, &sample_points(&p, 2.0, 10));
+            for e in Equation::KIRCHHOFF {
+                assert!(
+                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
+                    "{} {r:?}",
+                    e.label()
+                );
+            }
+            // φ ≡ π/4 fails the twist equation.
+            let q = TwistProfile::constant_at(pr, FRAC_PI_4, FRAC_PI_4.sin(), FRAC_PI_4.cos());
+            let r = max_residuals(&q, &sample_points(&q, 2.0, 10));
+            assert!(
+                residual_of(&r, Equation::F3) >= RESIDUAL_FAILURE_FLOOR,
+                "{r:?}"
+            );
+        }
+        // The symmetric rod a = 1 takes any constant angle.
+        let q = TwistProfile::constant_at(
+            params(1.0, 0.4),
+            FRAC_PI_4,
+            FRAC_PI_4.sin(),
+            FRAC_PI_4.cos(),
+        );
+        let r = max_residuals(&q, &sample_points(&q, 2.0, 10));
+        for e in Equation::KIRCHHOFF {
+            assert!(
+                residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
+                "{} {r:?}",
+                e.label()
+            );
+        }
+    }
+
+    #[test]
+    fn force_derivatives_match_finite_differences() {
+        // F1_s, F2_s (Leibniz jets) against central differences of F1, F2, and F3_s
+        // against differences of F3, along the smooth lattice.
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.8);
+        let pr = *p.params();
+        let h = 1e-5;
+        for s in [0.3, 1.7, 4.4] {
+            let (m, c, q) = (
+                forces(&pr, &p.state(s - h)),
+                forces(&pr, &p.state(s)),
+                forces(&pr, &p.state(s + h)),
+            );
+            for (jm, jc, jq) in [(m.f1, c.f1, q.f1), (m.f2, c.f2, q.f2), (m.f3, c.f3, q.f3)] {
+                let fd = (jq.v[0] - jm.v[0]) / (2.0 * h);
+                assert!(
+                    (fd - jc.v[1]).abs() < 1e-8 * (1.0 + jc.w[1]),
+                    "s={s}: {fd} vs {}",
+                    jc.v[1]
+                );
+            }
+        }
     }
 
     #[test]
