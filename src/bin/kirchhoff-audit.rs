@@ -2,6 +2,7 @@
 //! lives in the library; this file only dispatches and turns errors into exit codes.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use kirchhoff_audit::elliptic;
 use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::standard_residuals;
@@ -20,9 +21,22 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Batch evaluation of elliptic functions: CSV on stdin, CSV on stdout.
+    Eval {
+        #[command(subcommand)]
+        what: EvalWhat,
+    },
     /// Largest scaled residual along the rod of each of the paper's equations for one
     /// twist profile.
     Residuals(ResidualsArgs),
+}
+
+#[derive(Subcommand)]
+enum EvalWhat {
+    /// Reads `u,m` or `u,m1` rows, writes `sn,cn,dn,am` (17 significant digits).
+    Jacobi,
+    /// Reads `m` or `m1` rows, writes `K,E` (17 significant digits).
+    Complete,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -113,9 +127,28 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     Ok(out)
 }
 
+fn eval(what: &EvalWhat) -> Result<(), String> {
+    let stdin = std::io::stdin().lock();
+    let stdout = std::io::stdout().lock();
+    match what {
+        EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
+        EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
+    }
+    .map_err(|e| format!("{e} (no output written)"))
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
+        Command::Eval { what } => {
+            return match eval(what) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("kirchhoff-audit: {e}");
+                    ExitCode::FAILURE
+                }
+            };
+        }
         Command::Residuals(args) => residuals(args),
     };
     match result {

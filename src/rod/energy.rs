@@ -20,9 +20,9 @@
 //! - [`paper_final_inequality`]: both sides of the paper's last display,
 //!   `2 tau0 Δφ + (k0/μ) sqrt((1−a)/b)(E − μ'² K/3) ≤ 4π tau0 − (1/3)(k0²/μ)((1−a)/b) d < 0`.
 
-use super::jacobi_fallback::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::params::{EllipticModulus, RodParams};
 use super::profiles::TwistProfile;
+use crate::elliptic::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use std::f64::consts::PI;
 
 /// `K(m)` and `E(m)`, from the complementary parameter near `m = 1`.

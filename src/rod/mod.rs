@@ -2,7 +2,6 @@
 //! residuals along the rod, the ODE witness and parameter maps.
 
 pub mod energy;
-pub mod jacobi_fallback;
 pub mod jet;
 pub mod maps;
 pub mod ode;

@@ -39,8 +39,8 @@
 //! `ψ_ss = (|c|/2) sin 2ψ`. Every profile with an `a < 1` form is used for `a > 1` in `ψ`,
 //! with `|1 − a|` in place of `1 − a`; nothing is ever NaN.
 
-use super::jacobi_fallback::JacobiFixedM;
 use super::params::{EllipticModulus, RodParams};
+use crate::elliptic::JacobiFixedM;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
 
@@ -135,7 +135,8 @@ enum Shape {
         alpha: f64,
         m: f64,
         two_k: f64,
-        jacobi: JacobiFixedM,
+        // Boxed: the fixed-m tables are much larger than the other variants.
+        jacobi: Box<JacobiFixedM>,
         doubled: bool,
         shifted: bool,
     },
@@ -215,7 +216,7 @@ impl TwistProfile {
         } else {
             JacobiFixedM::new(m)
         }
-        .map_err(|e| ProfileError::Elliptic(format!("{e:?}")))?;
+        .map_err(|e| ProfileError::Elliptic(e.to_string()))?;
         let two_k = 2.0 * jacobi.quarter_period();
         Ok(TwistProfile {
             kind,
@@ -225,7 +226,7 @@ impl TwistProfile {
                 alpha,
                 m,
                 two_k,
-                jacobi,
+                jacobi: Box::new(jacobi),
                 doubled: kind == ProfileKind::Printed,
                 shifted: a > 1.0,
             },
