@@ -8,7 +8,8 @@ pub const EXACT_VS_F64_REL: f64 = 1e-9;
 /// Scaled residual (residual divided by the running magnitude of its terms, see
 /// `rod::residuals`) below which an equation counts as satisfied to rounding. The
 /// evaluations take at most a few hundred roundings on inputs accurate to a few ulps;
-/// measured levels are around 1e-16 (see the report), this leaves two orders of margin.
+/// measured levels are at most 5.1e-16 (example `witness_levels`, every profile and
+/// equation that holds), so this leaves more than two orders of margin.
 pub const RESIDUAL_ROUNDING_BOUND: f64 = 1e-13;
 
 /// Scaled residual above which an equation counts as failing: a failing form shows an O(1)
@@ -37,5 +38,7 @@ pub const ENERGY_QUADRATURE_REL: f64 = 1e-12;
 
 /// The lifted lattice angle against 40-digit mpmath values, in ulps of `1 + |φ|` (the
 /// phase is as accurate as `x = α s` itself: a few roundings in α, one in α s, one in the
-/// reduction, and the Jacobi functions' own error).
-pub const LATTICE_PHASE_ULPS: f64 = 64.0;
+/// reduction, and the Jacobi functions' own error). Measured worst case on
+/// tests/data/lattice_profiles.csv (up to 3·10⁶ periods, m1 down to 1e-12): 2.7 for φ,
+/// 5.5 for the printed (doubled) φ, 1.0 for φ_s (example `lattice_ulps`).
+pub const LATTICE_PHASE_ULPS: f64 = 16.0;
