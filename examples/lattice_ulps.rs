@@ -21,7 +21,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let errs = [
             (st.phi - f(6)).abs() / unit,
             (st.phi_s - f(7)).abs() / (unit * (1.0 + st.phi_ss.abs()) + f64::EPSILON * f(7).abs()),
-            (st.phi_ss - f(8)).abs() / (unit * (1.0 + st.phi_sss.abs()) + f64::EPSILON * f(8).abs()),
+            (st.phi_ss - f(8)).abs()
+                / (unit * (1.0 + st.phi_sss.abs()) + f64::EPSILON * f(8).abs()),
             (pr.phi - f(9)).abs() / unit,
         ];
         for (w, e) in worst.iter_mut().zip(errs) {

@@ -1,6 +1,7 @@
 //! The physical model: rod parameters, the first-principles equations, the twist profiles,
 //! residuals along the rod, the ODE witness and parameter maps.
 
+pub mod crosscheck;
 pub mod energy;
 pub mod jet;
 pub mod maps;

@@ -1,0 +1,169 @@
+//! The numbers of the numerical cross-check, collected for the report (which renders
+//! them; nothing here formats Markdown): the largest scaled residual of every equation
+//! for every profile, and both ODE witnesses with their error estimates and verdicts.
+
+use super::ode::{OdeError, Tolerances};
+use super::params::{EllipticModulus, RodParams};
+use super::profiles::{ProfileError, ProfileKind, TwistProfile};
+use super::residuals::{Verdict, standard_residuals};
+use super::witness::{full_witness, reduced_witness};
+use crate::tolerances::{WITNESS_AGREEMENT_FACTOR, WITNESS_CLOSED_FORM_FLOOR};
+use serde::Serialize;
+
+/// One equation's largest scaled residual for one profile.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResidualRow {
+    pub profile: &'static str,
+    pub label: &'static str,
+    pub max_scaled: f64,
+    pub at_s: f64,
+    pub verdict: &'static str,
+}
+
+/// Every profile's residuals at `(p, modulus)` (profiles that do not exist there, such as
+/// a kink at `a = 1`, are skipped).
+pub fn residual_rows(p: &RodParams, modulus: &EllipticModulus) -> Vec<ResidualRow> {
+    let kinds = [
+        ProfileKind::Printed,
+        ProfileKind::Smooth,
+        ProfileKind::Constant,
+        ProfileKind::KinkPrinted,
+        ProfileKind::KinkCorrected,
+    ];
+    kinds
+        .iter()
+        .filter_map(|&k| TwistProfile::new(k, *p, Some(*modulus)).ok())
+        .flat_map(|prof| {
+            standard_residuals(&prof)
+                .into_iter()
+                .map(move |r| ResidualRow {
+                    profile: prof.kind().name(),
+                    label: r.equation.label(),
+                    max_scaled: r.max_scaled,
+                    at_s: r.at_s,
+                    verdict: r.verdict().word(),
+                })
+        })
+        .collect()
+}
+
+/// One witness run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WitnessRow {
+    pub profile: &'static str,
+    /// `"reduced"` (twist equation, drift of φ) or `"full"` (Kirchhoff system, drift of
+    /// curvature and torsion, the larger of the two).
+    pub witness: &'static str,
+    pub periods: f64,
+    pub drift: f64,
+    pub error_estimate: f64,
+    /// Drift within `WITNESS_AGREEMENT_FACTOR × estimate + WITNESS_CLOSED_FORM_FLOOR·(1+scale)`.
+    pub agrees: bool,
+    pub accepted_steps: usize,
+}
+
+/// Why a witness could not be run.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum CrossCheckError {
+    Profile(ProfileError),
+    Ode(OdeError),
+    /// The lattice has no finite period at these parameters.
+    NoPeriod,
+}
+
+impl std::fmt::Display for CrossCheckError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CrossCheckError::Profile(e) => write!(f, "{e}"),
+            CrossCheckError::Ode(e) => write!(f, "{e}"),
+            CrossCheckError::NoPeriod => write!(f, "the lattice has no finite period here"),
+        }
+    }
+}
+
+impl std::error::Error for CrossCheckError {}
+
+fn agrees(drift: f64, estimate: f64, scale: f64) -> bool {
+    drift <= WITNESS_AGREEMENT_FACTOR * estimate + WITNESS_CLOSED_FORM_FLOOR * (1.0 + scale)
+}
+
+/// Both witnesses for the smooth and the printed lattice (reduced) and for the smooth
+/// lattice and the untwisted helix (full), over `periods` periods of the smooth lattice.
+pub fn witness_rows(
+    p: &RodParams,
+    modulus: &EllipticModulus,
+    periods: f64,
+) -> Result<Vec<WitnessRow>, CrossCheckError> {
+    let tol = Tolerances::default();
+    let smooth = TwistProfile::smooth_lattice(*p, *modulus).map_err(CrossCheckError::Profile)?;
+    let printed = TwistProfile::printed(*p, *modulus).map_err(CrossCheckError::Profile)?;
+    let d = smooth.length_scale().ok_or(CrossCheckError::NoPeriod)?;
+    let n = ((periods * 4.0).ceil() as usize).max(1);
+    let mut rows = Vec::new();
+    for prof in [&smooth, &printed] {
+        let w = reduced_witness(prof, 0.0, periods * d, n, &tol).map_err(CrossCheckError::Ode)?;
+        rows.push(WitnessRow {
+            profile: prof.kind().name(),
+            witness: "reduced",
+            periods,
+            drift: w.max_phi_drift,
+            error_estimate: w.error_estimate,
+            agrees: agrees(w.max_phi_drift, w.error_estimate, w.max_abs_phi),
+            accepted_steps: w.accepted_steps,
+        });
+    }
+    for prof in [smooth.clone(), TwistProfile::constant(*p)] {
+        let w = full_witness(&prof, 0.0, periods * d, n, &tol).map_err(CrossCheckError::Ode)?;
+        let drift = w.max_curvature_drift.max(w.max_torsion_drift);
+        rows.push(WitnessRow {
+            profile: prof.kind().name(),
+            witness: "full",
+            periods,
+            drift,
+            error_estimate: w.error_estimate,
+            agrees: agrees(drift, w.error_estimate, p.k0().max(p.tau0().abs())),
+            accepted_steps: w.accepted_steps,
+        });
+    }
+    Ok(rows)
+}
+
+/// True when a verdict word means the equation holds (or defines a force).
+pub fn verdict_holds(word: &str) -> bool {
+    word == Verdict::Holds.word() || word == Verdict::ByConstruction.word()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn witness_rows_agree_only_where_the_closed_form_is_right() {
+        let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        let e = EllipticModulus::from_modulus(0.9).unwrap();
+        let rows = witness_rows(&p, &e, 10.0).unwrap();
+        let find = |prof: &str, w: &str| {
+            rows.iter()
+                .find(|r| r.profile == prof && r.witness == w)
+                .unwrap()
+        };
+        assert!(find("smooth", "reduced").agrees);
+        assert!(!find("printed", "reduced").agrees);
+        assert!(!find("smooth", "full").agrees);
+        assert!(find("constant", "full").agrees);
+        assert!(
+            serde_json::to_string(&rows)
+                .unwrap()
+                .contains("\"witness\":\"full\"")
+        );
+    }
+
+    #[test]
+    fn residual_rows_cover_every_profile_and_equation() {
+        let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        let e = EllipticModulus::from_modulus(0.6).unwrap();
+        let rows = residual_rows(&p, &e);
+        assert_eq!(rows.len(), 5 * crate::rod::residuals::Equation::ALL.len());
+    }
+}
