@@ -4,7 +4,9 @@
 //! the twist equation (eq:Krichhoff-helix-f3), its sine-Gordon form and the first
 //! integral with their own C0, and fail the force balance (f1s, f2s, f3s); the printed
 //! lattice and printed kink fail the twist equation; the untwisted helix satisfies all
-//! six. Parameters on both sides of a = 1.
+//! six; the printed steps eq:comb-1 … eq:comb-poll2 all fail on the lattice, and on the
+//! exact solution φ ≡ 0 comb-2 … comb-4 hold while comb-1 (misprint) and comb-5 (division
+//! by sin 2φ) do not. Parameters on both sides of a = 1.
 
 use kirchhoff_audit::rod::crosscheck::{residual_rows, verdict_holds};
 use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
@@ -31,6 +33,12 @@ fn expected(profile: &str, label: &str, a: f64) -> Option<bool> {
         "smooth" if label == "eq:dens" => Some(a < 1.0),
         "printed" | "kink-printed" if twist.contains(&label) => Some(false),
         "constant" if balance.contains(&label) || label == "eq:Krichhoff-helix-f3" => Some(true),
+        // On the exact solution φ ≡ 0: comb-2 (the combination) and the steps after it hold
+        // up to comb-4; comb-1 has a misprinted F2 and comb-5 divides by sin 2φ = 0.
+        "constant" if ["eq:comb-2", "eq:comb-3", "eq:comb-4"].contains(&label) => Some(true),
+        "constant" if ["eq:comb-1", "eq:comb-5"].contains(&label) => Some(false),
+        // Every step of the compatibility argument fails on the lattice.
+        "smooth" if label.starts_with("eq:comb-") => Some(false),
         _ => None,
     }
 }

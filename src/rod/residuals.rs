@@ -49,6 +49,23 @@ pub enum Equation {
     FirstIntegralCompatC0,
     /// `φ_s² = ((1−a)/b) k0² sin²φ + C0` with `C0 = ((1−a)/b) k0² (μ'/μ)²` (`eq:dens`).
     Dens,
+    /// `eq:comb-1` as printed: `[F1_s − k3 F2 + k0 F3 cos φ] sin φ +
+    /// [F2_s + k3 F2 − k0 F3 sin φ] cos φ = 0` (note `F2` in the second bracket).
+    Comb1,
+    /// `eq:comb-2`: `F1_s sin φ + F2_s cos φ + k3 [F1 cos φ − F2 sin φ] = 0`, which is
+    /// `sin φ·(f1s) + cos φ·(f2s)`: the combination the profile has to pass.
+    Comb2,
+    /// `eq:comb-3`: `[4b + 2(1−a) cos 2φ] φ_ss = (1−a)(2φ_s + tau0)² sin 2φ`.
+    Comb3,
+    /// `eq:comb-4`: `(1−a) k0² sin 4φ + 2b [2k0² − 4φ_s² − 4 tau0 φ_s − tau0²] sin 2φ = 0`.
+    Comb4,
+    /// `eq:comb-5`: `4b tau0 φ_s = 3(1−a) k0² cos 2φ + 2(b+a−1) k0² − 4 C0 − b tau0²`, with
+    /// the profile's own C0 in the normalisation of `eq:phi_s` (the corrected C0).
+    Comb5,
+    /// `eq:comb-poll` with `eq:comb-coeff`: `A cos² 2φ + B cos 2φ + C = 0` (corrected C0).
+    CombPoll,
+    /// `eq:comb-poll2`: `−A sin² 2φ − 2B sin²φ + A + B + C = 0` (corrected C0).
+    CombPoll2,
 }
 
 impl Equation {
@@ -63,7 +80,7 @@ impl Equation {
     ];
 
     /// Every equation evaluated here.
-    pub const ALL: [Equation; 11] = [
+    pub const ALL: [Equation; 18] = [
         Equation::F1s,
         Equation::F2s,
         Equation::F3s,
@@ -75,6 +92,13 @@ impl Equation {
         Equation::FirstIntegralCorrectedC0,
         Equation::FirstIntegralCompatC0,
         Equation::Dens,
+        Equation::Comb1,
+        Equation::Comb2,
+        Equation::Comb3,
+        Equation::Comb4,
+        Equation::Comb5,
+        Equation::CombPoll,
+        Equation::CombPoll2,
     ];
 
     /// The paper's label (with a suffix naming the C0 where one label has several forms).
@@ -91,6 +115,13 @@ impl Equation {
             Equation::FirstIntegralCorrectedC0 => "eq:phi_s[corrected C0]",
             Equation::FirstIntegralCompatC0 => "eq:phi_s[C0 of eq:compat-cond3]",
             Equation::Dens => "eq:dens",
+            Equation::Comb1 => "eq:comb-1",
+            Equation::Comb2 => "eq:comb-2",
+            Equation::Comb3 => "eq:comb-3",
+            Equation::Comb4 => "eq:comb-4",
+            Equation::Comb5 => "eq:comb-5",
+            Equation::CombPoll => "eq:comb-poll",
+            Equation::CombPoll2 => "eq:comb-poll2",
         }
     }
 
@@ -190,18 +221,21 @@ pub fn forces(p: &RodParams, st: &TwistState) -> Forces {
     }
 }
 
-/// Scaled residual `|r| / magnitude(r)` of a jet's value (0 when every term is 0).
-fn scaled(r: Jet) -> f64 {
-    if r.w[0] == 0.0 {
-        0.0
-    } else {
-        r.v[0].abs() / r.w[0]
-    }
+/// Value and magnitude of a jet's order-0 entry.
+fn scaled(r: Jet) -> (f64, f64) {
+    (r.v[0], r.w[0])
 }
 
 /// Scaled residuals of every [`Equation`] at one state, in the order of [`Equation::ALL`].
-pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [f64; 11] {
-    let (a, b, k0) = (p.a(), p.b(), p.k0());
+pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [f64; 18] {
+    point_values(p, c0, st).map(|(v, w)| if w == 0.0 { 0.0 } else { v.abs() / w })
+}
+
+/// Signed residual (left side minus right side, as written in [`Equation`]) and its
+/// running magnitude for every [`Equation`] at one state, in the order of
+/// [`Equation::ALL`].
+pub fn point_values(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [(f64, f64); 18] {
+    let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
     let f = forces(p, st);
     let (k1, k2, k3) = (f.k1, f.k2, f.k3);
     let phi = Jet::from_derivatives(&[st.phi, st.phi_s, st.phi_ss, st.phi_sss]);
@@ -220,6 +254,31 @@ pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState
     let first =
         |c: f64| (phi_s * phi_s).scale(b) - sin_sq.scale((1.0 - a) * k0sq) - Jet::constant(c);
     let dens = phi_s * phi_s - sin_sq.scale((1.0 - a) / b * k0sq) - Jet::constant(c0.paper);
+
+    // The paper's intermediate steps as printed.
+    let comb1 = (f.f1.d() - k3 * f.f2 + (f.f3 * cos).scale(k0)) * sin
+        + (f.f2.d() + k3 * f.f2 - (f.f3 * sin).scale(k0)) * cos;
+    let comb2 = f.f1.d() * sin + f.f2.d() * cos + k3 * (f.f1 * cos - f.f2 * sin);
+    let sin2 = (sin * cos).scale(2.0);
+    let cos2 = cos * cos - sin * sin;
+    let sin4 = (sin2 * cos2).scale(2.0);
+    let tau = Jet::constant(tau0);
+    let two_phi_s_tau = phi_s.scale(2.0) + tau;
+    let comb3 = (Jet::constant(4.0 * b) + cos2.scale(2.0 * (1.0 - a))) * phi_s.d()
+        - (two_phi_s_tau * two_phi_s_tau * sin2).scale(1.0 - a);
+    let bracket = Jet::constant(2.0 * k0sq - tau0 * tau0)
+        - (phi_s * phi_s).scale(4.0)
+        - phi_s.scale(4.0 * tau0);
+    let comb4 = sin4.scale((1.0 - a) * k0sq) + (bracket * sin2).scale(2.0 * b);
+    let cc = c0.corrected;
+    // G = 2(b+a−1) k0² − 4 C0 − b tau0², as in eq:comb-5 and eq:comb-coeff.
+    let g = 2.0 * (b + a - 1.0) * k0sq - 4.0 * cc - b * tau0 * tau0;
+    let comb5 = phi_s.scale(4.0 * b * tau0) - cos2.scale(3.0 * (1.0 - a) * k0sq) - Jet::constant(g);
+    let qa = -9.0 * (1.0 - a).powi(2) * k0sq * k0sq;
+    let qb = -8.0 * b * tau0 * tau0 * (1.0 - a) * k0sq - 6.0 * (1.0 - a) * k0sq * g;
+    let qc = 8.0 * b * tau0 * tau0 * ((1.0 - a) * k0sq + 2.0 * cc) - g * g;
+    let poll = (cos2 * cos2).scale(qa) + cos2.scale(qb) + Jet::constant(qc);
+    let poll2 = (sin2 * sin2).scale(-qa) - sin_sq.scale(2.0 * qb) + Jet::constant(qa + qb + qc);
     [
         scaled(f1s),
         scaled(f2s),
@@ -232,6 +291,13 @@ pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState
         scaled(first(c0.corrected)),
         scaled(first(c0.compat)),
         scaled(dens),
+        scaled(comb1),
+        scaled(comb2),
+        scaled(comb3),
+        scaled(comb4),
+        scaled(comb5),
+        scaled(poll),
+        scaled(poll2),
     ]
 }
 
@@ -689,6 +755,68 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn printed_steps_on_the_exact_solution_phi_zero() {
+        // φ ≡ 0 solves all six, so every correct consequence must vanish on it.
+        for a in [0.5, 1.7] {
+            let p = TwistProfile::constant(params(a, 0.4));
+            let r = max_residuals(&p, &sample_points(&p, 1.0, 10));
+            for e in [Equation::Comb2, Equation::Comb3, Equation::Comb4] {
+                assert!(
+                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
+                    "a={a} {}",
+                    e.label()
+                );
+            }
+            // eq:comb-1 has F2 where sin φ·(f1s) + cos φ·(f2s) has F1 in the second
+            // bracket: it fails on the exact solution.
+            assert!(residual_of(&r, Equation::Comb1) >= RESIDUAL_FAILURE_FLOOR);
+            // eq:comb-5 comes from dividing eq:comb-4 by sin 2φ, which vanishes here.
+            assert!(residual_of(&r, Equation::Comb5) >= RESIDUAL_FAILURE_FLOOR);
+        }
+    }
+
+    #[test]
+    fn comb4_is_4b_times_comb3_wherever_the_twist_equation_holds() {
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
+        let c0 = IntegrationConstants::for_profile(&p);
+        for s in [0.1, 0.5, 1.3, 2.2, 3.7] {
+            let v = point_values(p.params(), &c0, &p.state(s));
+            let (c3, c4) = (v[Equation::Comb3.index()], v[Equation::Comb4.index()]);
+            assert!(
+                (c4.0 - 4.0 * 1.3 * c3.0).abs() <= 1e-14 * (c4.1 + 5.2 * c3.1),
+                "s={s}"
+            );
+        }
+    }
+
+    #[test]
+    fn comb3_does_not_vanish_where_comb2_does() {
+        // If eq:comb-3 followed from eq:comb-2 with f1, f2, f3 substituted, it would vanish
+        // at a zero of eq:comb-2 along a profile that satisfies f3. Find such a zero on the
+        // smooth lattice by bisection and look at eq:comb-3 there.
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
+        let c0 = IntegrationConstants::for_profile(&p);
+        let val = |s: f64, e: Equation| point_values(p.params(), &c0, &p.state(s))[e.index()];
+        let (mut lo, mut hi) = (2.2, 3.7);
+        assert!(val(lo, Equation::Comb2).0 * val(hi, Equation::Comb2).0 < 0.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if val(mid, Equation::Comb2).0 * val(lo, Equation::Comb2).0 <= 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let (c2, w2) = val(lo, Equation::Comb2);
+        let (c3, w3) = val(lo, Equation::Comb3);
+        assert!(c2.abs() <= 1e-12 * w2, "not a zero of comb-2: {c2}");
+        assert!(
+            c3.abs() >= RESIDUAL_FAILURE_FLOOR * w3,
+            "comb-3 = {c3} (scale {w3}) at s = {lo}"
+        );
     }
 
     #[test]
