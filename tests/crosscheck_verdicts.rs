@@ -35,8 +35,22 @@ fn expected(profile: &str, label: &str, a: f64) -> Option<bool> {
         "constant" if balance.contains(&label) || label == "eq:Krichhoff-helix-f3" => Some(true),
         // On the exact solution φ ≡ 0: comb-2 (the combination) and the steps after it hold
         // up to comb-4; comb-1 has a misprinted F2 and comb-5 divides by sin 2φ = 0.
-        "constant" if ["eq:comb-2", "eq:comb-3", "eq:comb-4"].contains(&label) => Some(true),
-        "constant" if ["eq:comb-1", "eq:comb-5"].contains(&label) => Some(false),
+        "constant"
+            if [
+                "eq:comb-2",
+                "eq:comb-3",
+                "eq:comb-4",
+                "eq:comb-1[derived]",
+                "eq:comb-3[derived]",
+                "eq:comb-4[derived]",
+            ]
+            .contains(&label) =>
+        {
+            Some(true)
+        }
+        "constant" if ["eq:comb-1", "eq:comb-5", "eq:comb-5[derived]"].contains(&label) => {
+            Some(false)
+        }
         // Every step of the compatibility argument fails on the lattice.
         "smooth" if label.starts_with("eq:comb-") => Some(false),
         _ => None,

@@ -66,6 +66,17 @@ pub enum Equation {
     CombPoll,
     /// `eq:comb-poll2`: `−A sin² 2φ − 2B sin²φ + A + B + C = 0` (corrected C0).
     CombPoll2,
+    /// `eq:comb-1` derived: `F1` in the second bracket; identical to `eq:comb-2`.
+    Comb1Derived,
+    /// `eq:comb-3` derived from `eq:comb-2` with f1, f2 substituted:
+    /// `[2b + 2(1−a) cos 2φ] φ_ss − (1−a)(2φ_s + tau0)² sin 2φ = 0` (= `(2/k0)·comb-2`).
+    Comb3Derived,
+    /// `eq:comb-4` derived (f3 substituted):
+    /// `(1−a) k0² sin 4φ + 2b [k0² − (2φ_s + tau0)²] sin 2φ = 0`.
+    Comb4Derived,
+    /// `eq:comb-5` derived (divided by sin 2φ, first integral substituted):
+    /// `4b tau0 φ_s = 3(1−a) k0² cos 2φ + (b + 2a − 2) k0² − 4 C0 − b tau0²`.
+    Comb5Derived,
 }
 
 impl Equation {
@@ -80,7 +91,7 @@ impl Equation {
     ];
 
     /// Every equation evaluated here.
-    pub const ALL: [Equation; 18] = [
+    pub const ALL: [Equation; 22] = [
         Equation::F1s,
         Equation::F2s,
         Equation::F3s,
@@ -99,6 +110,10 @@ impl Equation {
         Equation::Comb5,
         Equation::CombPoll,
         Equation::CombPoll2,
+        Equation::Comb1Derived,
+        Equation::Comb3Derived,
+        Equation::Comb4Derived,
+        Equation::Comb5Derived,
     ];
 
     /// The paper's label (with a suffix naming the C0 where one label has several forms).
@@ -122,6 +137,10 @@ impl Equation {
             Equation::Comb5 => "eq:comb-5",
             Equation::CombPoll => "eq:comb-poll",
             Equation::CombPoll2 => "eq:comb-poll2",
+            Equation::Comb1Derived => "eq:comb-1[derived]",
+            Equation::Comb3Derived => "eq:comb-3[derived]",
+            Equation::Comb4Derived => "eq:comb-4[derived]",
+            Equation::Comb5Derived => "eq:comb-5[derived]",
         }
     }
 
@@ -227,14 +246,14 @@ fn scaled(r: Jet) -> (f64, f64) {
 }
 
 /// Scaled residuals of every [`Equation`] at one state, in the order of [`Equation::ALL`].
-pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [f64; 18] {
+pub fn point_residuals(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [f64; 22] {
     point_values(p, c0, st).map(|(v, w)| if w == 0.0 { 0.0 } else { v.abs() / w })
 }
 
 /// Signed residual (left side minus right side, as written in [`Equation`]) and its
 /// running magnitude for every [`Equation`] at one state, in the order of
 /// [`Equation::ALL`].
-pub fn point_values(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [(f64, f64); 18] {
+pub fn point_values(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -> [(f64, f64); 22] {
     let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
     let f = forces(p, st);
     let (k1, k2, k3) = (f.k1, f.k2, f.k3);
@@ -279,6 +298,17 @@ pub fn point_values(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -
     let qc = 8.0 * b * tau0 * tau0 * ((1.0 - a) * k0sq + 2.0 * cc) - g * g;
     let poll = (cos2 * cos2).scale(qa) + cos2.scale(qb) + Jet::constant(qc);
     let poll2 = (sin2 * sin2).scale(-qa) - sin_sq.scale(2.0 * qb) + Jet::constant(qa + qb + qc);
+
+    // The same steps as derived (see the variants' documentation).
+    let comb1_d = (f.f1.d() - k3 * f.f2 + (f.f3 * cos).scale(k0)) * sin
+        + (f.f2.d() + k3 * f.f1 - (f.f3 * sin).scale(k0)) * cos;
+    let comb3_d = (Jet::constant(2.0 * b) + cos2.scale(2.0 * (1.0 - a))) * phi_s.d()
+        - (two_phi_s_tau * two_phi_s_tau * sin2).scale(1.0 - a);
+    let comb4_d = sin4.scale((1.0 - a) * k0sq)
+        + ((Jet::constant(k0sq) - two_phi_s_tau * two_phi_s_tau) * sin2).scale(2.0 * b);
+    let g_d = (b + 2.0 * a - 2.0) * k0sq - 4.0 * cc - b * tau0 * tau0;
+    let comb5_d =
+        phi_s.scale(4.0 * b * tau0) - cos2.scale(3.0 * (1.0 - a) * k0sq) - Jet::constant(g_d);
     [
         scaled(f1s),
         scaled(f2s),
@@ -298,6 +328,10 @@ pub fn point_values(p: &RodParams, c0: &IntegrationConstants, st: &TwistState) -
         scaled(comb5),
         scaled(poll),
         scaled(poll2),
+        scaled(comb1_d),
+        scaled(comb3_d),
+        scaled(comb4_d),
+        scaled(comb5_d),
     ]
 }
 
@@ -817,6 +851,65 @@ mod tests {
             c3.abs() >= RESIDUAL_FAILURE_FLOOR * w3,
             "comb-3 = {c3} (scale {w3}) at s = {lo}"
         );
+    }
+
+    #[test]
+    fn derived_steps_are_multiples_of_the_combination() {
+        // comb-1[derived] ≡ comb-2 and comb-3[derived] ≡ (2/k0)·comb-2 pointwise on any
+        // profile (no equation needed), checked on the printed lattice, which solves none.
+        for kind in [ProfileKind::Printed, ProfileKind::Smooth] {
+            let p = lattice(kind, 0.5, 0.4, 0.6);
+            let c0 = IntegrationConstants::for_profile(&p);
+            for s in [0.1, 0.5, 1.3, 2.2, 3.7] {
+                let v = point_values(p.params(), &c0, &p.state(s));
+                let c2 = v[Equation::Comb2.index()];
+                let c1 = v[Equation::Comb1Derived.index()];
+                let c3 = v[Equation::Comb3Derived.index()];
+                let k0 = p.params().k0();
+                assert!(
+                    (c1.0 - c2.0).abs() <= 1e-14 * (c1.1 + c2.1),
+                    "{kind:?} s={s}"
+                );
+                assert!(
+                    (c3.0 - 2.0 / k0 * c2.0).abs() <= 1e-14 * (c3.1 + 2.0 / k0 * c2.1),
+                    "{kind:?} s={s}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn derived_steps_vanish_where_the_combination_does() {
+        // At a zero of comb-2 on the smooth lattice (twist equation and first integral
+        // hold), comb-4[derived] and comb-5[derived] vanish too; the printed ones do not.
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
+        let c0 = IntegrationConstants::for_profile(&p);
+        let val = |s: f64, e: Equation| point_values(p.params(), &c0, &p.state(s))[e.index()];
+        let (mut lo, mut hi) = (2.2, 3.7);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if val(mid, Equation::Comb2).0 * val(lo, Equation::Comb2).0 <= 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        for e in [
+            Equation::Comb3Derived,
+            Equation::Comb4Derived,
+            Equation::Comb5Derived,
+        ] {
+            let (v, w) = val(lo, e);
+            assert!(v.abs() <= 1e-12 * w, "{} = {v} (scale {w})", e.label());
+        }
+        for e in [Equation::Comb4, Equation::Comb5] {
+            let (v, w) = val(lo, e);
+            assert!(
+                v.abs() >= RESIDUAL_FAILURE_FLOOR * w,
+                "{} = {v} (scale {w})",
+                e.label()
+            );
+        }
     }
 
     #[test]
