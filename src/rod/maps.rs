@@ -83,6 +83,46 @@ pub fn quartic_roots_in_k0(a: f64, b: f64, tau0: f64) -> Vec<f64> {
     y
 }
 
+/// The coefficients `A`, `B`, `C` of `eq:comb-coeff` for a given C0 (normalisation of
+/// `eq:phi_s`).
+pub fn comb_coefficients(a: f64, b: f64, k0: f64, tau0: f64, c0: f64) -> (f64, f64, f64) {
+    let (k2, t2) = (k0 * k0, tau0 * tau0);
+    let g = 2.0 * (b + a - 1.0) * k2 - 4.0 * c0 - b * t2;
+    let qa = -9.0 * (1.0 - a).powi(2) * k2 * k2;
+    let qb = -8.0 * b * t2 * (1.0 - a) * k2 - 6.0 * (1.0 - a) * k2 * g;
+    let qc = 8.0 * b * t2 * ((1.0 - a) * k2 + 2.0 * c0) - g * g;
+    (qa, qb, qc)
+}
+
+/// Scaled residuals (|lhs − rhs| / (|lhs| + |rhs|)) of the paper's parameter conditions at
+/// `(a, b, k0, tau0)`, with `C0` from `eq:compat-cond3` and `r = (μ'/μ)²` from equating it
+/// with the C0 of `eq:dens`, `r = C0 b / ((1−a) k0²)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompatResiduals {
+    /// `eq:compat-cond`, first: `B = −2A`.
+    pub b_equals_minus_2a: f64,
+    /// `eq:compat-cond`, second: `A + B + C = 3 r`.
+    pub sum_equals_3r: f64,
+    /// `eq:compat-cond2`: `C = A (1 + 3 r)`.
+    pub cond2: f64,
+}
+
+/// The residuals of `eq:compat-cond` and `eq:compat-cond2` (see [`CompatResiduals`]).
+pub fn compat_residuals(a: f64, b: f64, k0: f64, tau0: f64) -> CompatResiduals {
+    let c0 = c0_compat(a, b, k0, tau0);
+    let r = c0 * b / ((1.0 - a) * k0 * k0);
+    let (qa, qb, qc) = comb_coefficients(a, b, k0, tau0, c0);
+    let rel = |l: f64, rhs: f64| {
+        let w = l.abs() + rhs.abs();
+        if w == 0.0 { 0.0 } else { (l - rhs).abs() / w }
+    };
+    CompatResiduals {
+        b_equals_minus_2a: rel(qb, -2.0 * qa),
+        sum_equals_3r: rel(qa + qb + qc, 3.0 * r),
+        cond2: rel(qc, qa * (1.0 + 3.0 * r)),
+    }
+}
+
 /// A sampled grid of values over `x` (columns) and `y` (rows), row-major.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Map<T> {
@@ -411,6 +451,35 @@ mod tests {
                 };
                 assert_eq!(e.paper.is_none(), a > 1.0);
                 assert!((e.quadrature - e.corrected).abs() < 1e-10 * e.corrected.abs());
+            }
+        }
+    }
+
+    #[test]
+    fn compat_cond3_solves_b_equals_minus_2a_but_the_quartic_does_not_give_compat_cond2() {
+        use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+        for (a, b, t) in [(0.5, 1.0, 1.0), (0.2, 0.1, 2.0), (0.9, 5.0, 0.3)] {
+            for y in quartic_roots(a, b, t)
+                .k0_squared
+                .into_iter()
+                .filter(|&y| y > 0.0)
+            {
+                let r = compat_residuals(a, b, y.sqrt(), t);
+                // C0 of eq:compat-cond3 is the solution of B = −2A …
+                assert!(
+                    r.b_equals_minus_2a <= 1e3 * RESIDUAL_ROUNDING_BOUND,
+                    "{r:?}"
+                );
+                // … but at the roots of the printed quartic eq:compat-cond2 does not hold,
+                // nor the second half of eq:compat-cond.
+                assert!(
+                    r.cond2 >= RESIDUAL_FAILURE_FLOOR,
+                    "a={a} b={b} k0²={y}: {r:?}"
+                );
+                assert!(
+                    r.sum_equals_3r >= RESIDUAL_FAILURE_FLOOR,
+                    "a={a} b={b} k0²={y}: {r:?}"
+                );
             }
         }
     }
