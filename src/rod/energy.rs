@@ -8,8 +8,8 @@
 //!   a full period (Trefethen & Weideman, SIAM Review 56 (2014) 385–458, Thm 3.2); the
 //!   result is returned with the difference to the rule with half the points.
 //! - [`energy_per_period_corrected`]: the same integral in closed form for the smooth
-//!   lattice, from `b φ_s² = (1−a) k0² sin²φ + C0` and `∫ dn² dx = E(m)` per `K(m)`
-//!   (DLMF 22.16.14 and 19.2.8):
+//!   lattice, from `b φ_s² = (1−a) k0² sin²φ + C0` and `∫_0^K dn² dx = E(m)`
+//!   (Jacobi's epsilon function at K, DLMF §22.16(ii)):
 //!   `E = l (b tau0² + a k0²) + b tau0 Δφ + b α (4 E(m) − 2 c K(m))`, `2l = d`,
 //!   `α = (k0/μ) sqrt(|1−a|/b)`, `c = 1 − m` for `a < 1` and `c = 1` for `a > 1`,
 //!   `Δφ = φ(l) − φ(−l) = −2π`.

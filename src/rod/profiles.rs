@@ -20,7 +20,7 @@
 //! - smooth (corrected): `φ = arccos sn(x, m)` lifted, i.e. `φ = π/2 − am(x, m)`
 //!   (`a < 1`), `φ = −am(x, m)` (`a > 1`); `φ_x = −dn`, `φ_xx = m sn cn`,
 //!   `φ_xxx = m dn (cn² − sn²)` (from `sn' = cn dn`, `cn' = −sn dn`, `dn' = −m sn cn`,
-//!   DLMF 22.13.1–3, and `am' = dn`, DLMF 22.16.1); it solves the twist equation and
+//!   DLMF 22.13.1–3, and `am' = dn`, DLMF §22.16(i)); it solves the twist equation and
 //!   `φ_s² = ((1−a)/b) k0² sin²φ + ((1−a)/b) k0² (μ'/μ)²` (`eq:dens`). Period of φ mod 2π:
 //!   `d = 4 μ K(m) sqrt(b/|1−a|)/k0`.
 //! - printed: the paper's `φ = 2 arccos sn(x, μ)` lifted, `φ = π − 2 am(x, m)`, which is
