@@ -26,6 +26,15 @@ enum Command {
         #[command(subcommand)]
         what: EvalWhat,
     },
+    /// Measures error and speed of the elliptic routines; writes ELLIPTIC.md and ELLIPTIC.svg.
+    EllipticReport {
+        /// Print the figures as JSON on stdout instead of writing the files.
+        #[arg(long)]
+        json: bool,
+        /// Directory for ELLIPTIC.md and ELLIPTIC.svg.
+        #[arg(long, default_value = ".")]
+        out: std::path::PathBuf,
+    },
     /// Largest scaled residual along the rod of each of the paper's equations for one
     /// twist profile.
     Residuals(ResidualsArgs),
@@ -145,6 +154,15 @@ fn main() -> ExitCode {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("kirchhoff-audit: {e}");
+                    ExitCode::FAILURE
+                }
+            };
+        }
+        Command::EllipticReport { json, out } => {
+            return match elliptic::report::run(*json, out, std::io::stdout().lock()) {
+                Ok(_) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("kirchhoff-audit: {e} (no output written)");
                     ExitCode::FAILURE
                 }
             };
