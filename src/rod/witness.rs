@@ -80,6 +80,17 @@ impl KirchhoffSystem {
         ]
     }
 
+    /// The Kirchhoff first integrals of the static rod: `H = ½ M·k + F·d3` (energy-like,
+    /// `dH/ds = M'·k + F·(k × d3) = 0`), `M·F` and `|F|²`; an integrator that keeps them is
+    /// integrating the right system.
+    pub fn first_integrals(&self, y: &[f64]) -> [f64; 3] {
+        let (d1, d2, d3) = (vec3(y, 0), vec3(y, 1), vec3(y, 2));
+        let (m, f) = (vec3(y, 3), vec3(y, 4));
+        let k = self.twist_vector(y);
+        let k_lab: [f64; 3] = std::array::from_fn(|i| k[0] * d1[i] + k[1] * d2[i] + k[2] * d3[i]);
+        [0.5 * dot(m, k_lab) + dot(f, d3), dot(m, f), dot(f, f)]
+    }
+
     /// Curvature, torsion and twist angle of the centre line at a state.
     pub fn centre_line(&self, y: &[f64]) -> CentreLine {
         let (d1, d2, d3) = (vec3(y, 0), vec3(y, 1), vec3(y, 2));
@@ -327,6 +338,53 @@ mod tests {
 
     fn agrees(drift: f64, estimate: f64, scale: f64) -> bool {
         drift <= WITNESS_AGREEMENT_FACTOR * estimate + WITNESS_CLOSED_FORM_FLOOR * (1.0 + scale)
+    }
+
+    #[test]
+    fn full_system_keeps_the_kirchhoff_first_integrals() {
+        // From the smooth lattice's data (not a solution: the state wanders), H, M·F and
+        // |F|² must stay constant to the integrator's accuracy; a sign slip in M' = −d3 × F
+        // would break H.
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.9);
+        let pr = p.params();
+        let sys = KirchhoffSystem {
+            a: pr.a(),
+            b: pr.b(),
+        };
+        let y0 = kirchhoff_initial_state(&p, 0.3);
+        let outs: Vec<f64> = (1..=50).map(|i| 0.3 + i as f64).collect();
+        let sol = integrate(&sys, 0.3, &y0, &outs, &Tolerances::default()).unwrap();
+        let i0 = sys.first_integrals(&y0);
+        for y in &sol.y {
+            let i = sys.first_integrals(y);
+            for (a, b) in i.iter().zip(&i0) {
+                assert!((a - b).abs() < 1e-9 * (1.0 + b.abs()), "{i:?} vs {i0:?}");
+            }
+        }
+        // The wrong sign of M' does not keep H.
+        struct Flipped(KirchhoffSystem);
+        impl OdeSystem for Flipped {
+            fn dim(&self) -> usize {
+                18
+            }
+            fn rhs(&self, s: f64, y: &[f64], dy: &mut [f64]) {
+                self.0.rhs(s, y, dy);
+                for v in &mut dy[9..12] {
+                    *v = -*v;
+                }
+            }
+        }
+        let bad = Flipped(KirchhoffSystem {
+            a: pr.a(),
+            b: pr.b(),
+        });
+        let sol = integrate(&bad, 0.3, &y0, &outs, &Tolerances::default()).unwrap();
+        let drift = sol
+            .y
+            .iter()
+            .map(|y| (sys.first_integrals(y)[0] - i0[0]).abs())
+            .fold(0.0, f64::max);
+        assert!(drift > 1e-3, "{drift}");
     }
 
     #[test]
