@@ -156,3 +156,55 @@ fn modulus_and_parameter_are_exclusive() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("modulus = 1.5"));
 }
+
+#[test]
+fn smooth_lattice_near_modulus_one_from_the_complementary_parameter() {
+    let out = run(&[
+        "residuals",
+        "--a",
+        "0.5",
+        "--b",
+        "1.3",
+        "--k0",
+        "0.8",
+        "--tau0",
+        "0.4",
+        "--complementary-parameter",
+        "1e-14",
+        "--profile",
+        "smooth",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let bound = kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND;
+    assert!(v["eq:Krichhoff-helix-f3"].as_f64().unwrap() <= bound, "{v}");
+    assert!(
+        v["eq:Krichhoff-helix-f1s"].as_f64().unwrap()
+            >= kirchhoff_audit::tolerances::RESIDUAL_FAILURE_FLOOR,
+        "{v}"
+    );
+}
+
+#[test]
+fn lattice_without_modulus_is_a_clear_error() {
+    let out = run(&[
+        "residuals",
+        "--a",
+        "0.5",
+        "--b",
+        "1",
+        "--k0",
+        "0.8",
+        "--tau0",
+        "0.4",
+        "--profile",
+        "printed",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("needs an elliptic modulus"));
+}

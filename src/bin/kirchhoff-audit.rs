@@ -63,7 +63,9 @@ enum Profile {
 }
 
 #[derive(Args)]
-#[command(group = clap::ArgGroup::new("elliptic").args(["modulus", "parameter"]).multiple(false))]
+#[command(group = clap::ArgGroup::new("elliptic")
+    .args(["modulus", "parameter", "complementary_parameter"])
+    .multiple(false))]
 struct ResidualsArgs {
     /// Asymmetry a of the cross section (a > 0).
     #[arg(long = "a", allow_negative_numbers = true)]
@@ -83,6 +85,9 @@ struct ResidualsArgs {
     /// Elliptic parameter m = modulus², instead of --modulus.
     #[arg(long, allow_negative_numbers = true)]
     parameter: Option<f64>,
+    /// Complementary parameter 1 − modulus², instead of --modulus (for modulus → 1).
+    #[arg(long, allow_negative_numbers = true)]
+    complementary_parameter: Option<f64>,
     /// Which twist profile.
     #[arg(long, value_enum, default_value = "smooth")]
     profile: Profile,
@@ -93,11 +98,14 @@ struct ResidualsArgs {
 
 fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     let params = RodParams::new(args.a, args.b, args.k0, args.tau0).map_err(|e| e.to_string())?;
-    let modulus = match (args.modulus, args.parameter) {
-        (Some(mu), _) => Some(EllipticModulus::from_modulus(mu).map_err(|e| e.to_string())?),
-        (None, Some(m)) => Some(EllipticModulus::from_parameter(m).map_err(|e| e.to_string())?),
-        (None, None) => None,
-    };
+    let modulus = match (args.modulus, args.parameter, args.complementary_parameter) {
+        (Some(mu), _, _) => Some(EllipticModulus::from_modulus(mu)),
+        (None, Some(m), _) => Some(EllipticModulus::from_parameter(m)),
+        (None, None, Some(m1)) => Some(EllipticModulus::from_complementary_parameter(m1)),
+        (None, None, None) => None,
+    }
+    .transpose()
+    .map_err(|e| e.to_string())?;
     let kind = match args.profile {
         Profile::Printed => ProfileKind::Printed,
         Profile::Smooth => ProfileKind::Smooth,
