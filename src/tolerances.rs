@@ -42,3 +42,10 @@ pub const ENERGY_QUADRATURE_REL: f64 = 1e-12;
 /// tests/data/lattice_profiles.csv (up to 3·10⁶ periods, m1 down to 1e-12): 2.7 for φ,
 /// 5.5 for the printed (doubled) φ, 1.0 for φ_s (example `lattice_ulps`).
 pub const LATTICE_PHASE_ULPS: f64 = 16.0;
+
+/// A witness run is resolved only while its estimated global error stays below this
+/// fraction of the compared quantity's size (`1 + scale`). Beyond it the comparison run
+/// has itself wandered off (the full Kirchhoff system from non-solution data is
+/// sensitive: for a = 1.7 over 1000 periods the two runs differ by 1.2) and the drift
+/// says nothing.
+pub const WITNESS_RESOLUTION_LIMIT: f64 = 1e-4;

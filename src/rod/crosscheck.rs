@@ -7,7 +7,9 @@ use super::params::{EllipticModulus, RodParams};
 use super::profiles::{ProfileError, ProfileKind, TwistProfile};
 use super::residuals::{Verdict, standard_residuals};
 use super::witness::{full_witness, reduced_witness};
-use crate::tolerances::{WITNESS_AGREEMENT_FACTOR, WITNESS_CLOSED_FORM_FLOOR};
+use crate::tolerances::{
+    WITNESS_AGREEMENT_FACTOR, WITNESS_CLOSED_FORM_FLOOR, WITNESS_RESOLUTION_LIMIT,
+};
 use serde::Serialize;
 
 /// One equation's largest scaled residual for one profile.
@@ -57,8 +59,12 @@ pub struct WitnessRow {
     pub periods: f64,
     pub drift: f64,
     pub error_estimate: f64,
-    /// Drift within `WITNESS_AGREEMENT_FACTOR × estimate + WITNESS_CLOSED_FORM_FLOOR·(1+scale)`.
+    /// Drift within `WITNESS_AGREEMENT_FACTOR × estimate + WITNESS_CLOSED_FORM_FLOOR·(1+scale)`
+    /// and the run resolved.
     pub agrees: bool,
+    /// `"agrees"`, `"drifts"` (resolved, drift above the bound) or `"unresolved"`
+    /// (estimate above `WITNESS_RESOLUTION_LIMIT·(1+scale)`).
+    pub verdict: &'static str,
     pub accepted_steps: usize,
 }
 
@@ -84,8 +90,16 @@ impl std::fmt::Display for CrossCheckError {
 
 impl std::error::Error for CrossCheckError {}
 
-fn agrees(drift: f64, estimate: f64, scale: f64) -> bool {
-    drift <= WITNESS_AGREEMENT_FACTOR * estimate + WITNESS_CLOSED_FORM_FLOOR * (1.0 + scale)
+fn verdict(drift: f64, estimate: f64, scale: f64) -> &'static str {
+    if estimate > WITNESS_RESOLUTION_LIMIT * (1.0 + scale) {
+        "unresolved"
+    } else if drift
+        <= WITNESS_AGREEMENT_FACTOR * estimate + WITNESS_CLOSED_FORM_FLOOR * (1.0 + scale)
+    {
+        "agrees"
+    } else {
+        "drifts"
+    }
 }
 
 /// Both witnesses for the smooth and the printed lattice (reduced) and for the smooth
@@ -103,26 +117,30 @@ pub fn witness_rows(
     let mut rows = Vec::new();
     for prof in [&smooth, &printed] {
         let w = reduced_witness(prof, 0.0, periods * d, n, &tol).map_err(CrossCheckError::Ode)?;
+        let v = verdict(w.max_phi_drift, w.error_estimate, w.max_abs_phi);
         rows.push(WitnessRow {
             profile: prof.kind().name(),
             witness: "reduced",
             periods,
             drift: w.max_phi_drift,
             error_estimate: w.error_estimate,
-            agrees: agrees(w.max_phi_drift, w.error_estimate, w.max_abs_phi),
+            agrees: v == "agrees",
+            verdict: v,
             accepted_steps: w.accepted_steps,
         });
     }
     for prof in [smooth.clone(), TwistProfile::constant(*p)] {
         let w = full_witness(&prof, 0.0, periods * d, n, &tol).map_err(CrossCheckError::Ode)?;
         let drift = w.max_curvature_drift.max(w.max_torsion_drift);
+        let v = verdict(drift, w.error_estimate, p.k0().max(p.tau0().abs()));
         rows.push(WitnessRow {
             profile: prof.kind().name(),
             witness: "full",
             periods,
             drift,
             error_estimate: w.error_estimate,
-            agrees: agrees(drift, w.error_estimate, p.k0().max(p.tau0().abs())),
+            agrees: v == "agrees",
+            verdict: v,
             accepted_steps: w.accepted_steps,
         });
     }
@@ -139,6 +157,13 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_run_whose_error_estimate_is_large_is_unresolved_not_agreeing() {
+        assert_eq!(verdict(1.13, 1.23, 1.0), "unresolved");
+        assert_eq!(verdict(1e-9, 1e-9, 1.0), "agrees");
+        assert_eq!(verdict(0.4, 1e-5, 1.0), "drifts");
+    }
+
+    #[test]
     fn witness_rows_agree_only_where_the_closed_form_is_right() {
         let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
         let e = EllipticModulus::from_modulus(0.9).unwrap();
@@ -148,10 +173,10 @@ mod tests {
                 .find(|r| r.profile == prof && r.witness == w)
                 .unwrap()
         };
-        assert!(find("smooth", "reduced").agrees);
-        assert!(!find("printed", "reduced").agrees);
-        assert!(!find("smooth", "full").agrees);
-        assert!(find("constant", "full").agrees);
+        assert_eq!(find("smooth", "reduced").verdict, "agrees");
+        assert_eq!(find("printed", "reduced").verdict, "drifts");
+        assert_eq!(find("smooth", "full").verdict, "drifts");
+        assert_eq!(find("constant", "full").verdict, "agrees");
         assert!(
             serde_json::to_string(&rows)
                 .unwrap()
