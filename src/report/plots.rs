@@ -9,9 +9,11 @@
 
 use crate::rod::maps::{
     Map, c0_sign_map, energy_map_ab, energy_over_modulus, linspace, quartic_positive_root_map,
+    residuals_over_modulus,
 };
 use crate::rod::ode::Tolerances;
 use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::profiles::ProfileKind;
 use crate::rod::profiles::TwistProfile;
 use crate::rod::witness::{full_drift_series, reduced_drift_series};
 use plotters::prelude::*;
@@ -179,7 +181,16 @@ pub fn line_plot_svg(
     } else {
         y_label.to_owned()
     };
-    let palette = [RED, BLUE, GREEN, MAGENTA, CYAN, BLACK];
+    let palette = [
+        RED,
+        BLUE,
+        GREEN,
+        MAGENTA,
+        CYAN,
+        BLACK,
+        RGBColor(255, 140, 0),
+        RGBColor(128, 128, 128),
+    ];
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (640, 480)).into_drawing_area();
@@ -358,6 +369,48 @@ pub fn witness_drift_figure(
         tol.rtol
     );
     line_plot_svg(&title, "periods", "drift", &series, true)
+}
+
+/// Largest scaled residual of the force balance and of the twist equation against the
+/// modulus, for the smooth and the printed lattice, with the named bounds.
+pub fn residual_modulus_figure(p: &RodParams) -> Result<String, PlotError> {
+    use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+    let mus = linspace(0.02, 0.999, 100);
+    let mut series = Vec::new();
+    for kind in [ProfileKind::Smooth, ProfileKind::Printed] {
+        let r = residuals_over_modulus(kind, p, &mus);
+        let pts = |f: fn(&crate::rod::maps::LatticeResiduals) -> f64| -> Vec<(f64, f64)> {
+            r.iter()
+                .filter_map(|(mu, v)| v.as_ref().map(|v| (*mu, f(v))))
+                .collect()
+        };
+        series.push(Series {
+            label: format!("{}: force balance f1s/f2s/f3s", kind.name()),
+            points: pts(|v| v.force_balance),
+        });
+        series.push(Series {
+            label: format!("{}: twist equation f3", kind.name()),
+            // A residual of exactly 0 is drawn at ε/4 so that it stays on the log scale.
+            points: pts(|v| v.twist_equation.max(f64::EPSILON / 4.0)),
+        });
+    }
+    for (label, y) in [
+        ("rounding bound", RESIDUAL_ROUNDING_BOUND),
+        ("failure floor", RESIDUAL_FAILURE_FLOOR),
+    ] {
+        series.push(Series {
+            label: label.into(),
+            points: vec![(mus[0], y), (mus[mus.len() - 1], y)],
+        });
+    }
+    let title = format!(
+        "largest scaled residual, a = {}, b = {}, k0 = {}, tau0 = {}",
+        p.a(),
+        p.b(),
+        p.k0(),
+        p.tau0()
+    );
+    line_plot_svg(&title, "modulus", "scaled residual", &series, true)
 }
 
 /// The figures of the numerical cross-check with their file names, for the report.

@@ -26,7 +26,7 @@ use super::energy::{
     energy_per_period_quadrature, paper_final_inequality,
 };
 use super::params::{EllipticModulus, RodParams};
-use super::profiles::TwistProfile;
+use super::profiles::{ProfileKind, TwistProfile};
 use indicatif::{ProgressBar, ProgressDrawTarget};
 use rayon::prelude::*;
 use std::io::IsTerminal;
@@ -321,6 +321,67 @@ pub fn energy_over_modulus(p: &RodParams, moduli: &[f64]) -> Vec<(f64, Option<En
         .collect()
 }
 
+/// Largest scaled residual of the force balance (max over f1s, f2s, f3s) and of the twist
+/// equation f3, along two periods of the given lattice profile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LatticeResiduals {
+    pub force_balance: f64,
+    pub twist_equation: f64,
+}
+
+fn lattice_residuals(
+    kind: ProfileKind,
+    p: &RodParams,
+    modulus: &EllipticModulus,
+) -> Option<LatticeResiduals> {
+    use super::residuals::{Equation, max_residuals, residual_of, sample_points};
+    let prof = TwistProfile::new(kind, *p, Some(*modulus)).ok()?;
+    prof.length_scale()?;
+    let r = max_residuals(&prof, &sample_points(&prof, 2.0, 128));
+    let fb = [Equation::F1s, Equation::F2s, Equation::F3s]
+        .iter()
+        .map(|&e| residual_of(&r, e))
+        .fold(0.0, f64::max);
+    Some(LatticeResiduals {
+        force_balance: fb,
+        twist_equation: residual_of(&r, Equation::F3),
+    })
+}
+
+/// The lattice residuals over the modulus at fixed rod parameters.
+pub fn residuals_over_modulus(
+    kind: ProfileKind,
+    p: &RodParams,
+    moduli: &[f64],
+) -> Vec<(f64, Option<LatticeResiduals>)> {
+    moduli
+        .par_iter()
+        .map(|&mu| {
+            (
+                mu,
+                EllipticModulus::from_modulus(mu)
+                    .ok()
+                    .and_then(|m| lattice_residuals(kind, p, &m)),
+            )
+        })
+        .collect()
+}
+
+/// The lattice residuals over `(a, b)` at fixed `k0`, `tau0`, modulus.
+pub fn residual_map_ab(
+    kind: ProfileKind,
+    a_values: Vec<f64>,
+    b_values: Vec<f64>,
+    k0: f64,
+    tau0: f64,
+    modulus: EllipticModulus,
+) -> Map<Option<LatticeResiduals>> {
+    sweep("a", a_values, "b", b_values, |a, b| {
+        let p = RodParams::new(a, b, k0, tau0).ok()?;
+        lattice_residuals(kind, &p, &modulus)
+    })
+}
+
 /// The point the paper's argument selects for given `(a, b, tau0)`: each positive root
 /// `k0²` of the quartic with the modulus that makes the two C0 of `eq:compat-cond3`
 /// equal, when that modulus is in (0, 1).
@@ -481,6 +542,33 @@ mod tests {
                     "a={a} b={b} k0²={y}: {r:?}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn smooth_lattice_fails_the_force_balance_on_the_whole_map_except_a_equals_one() {
+        use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+        let e = EllipticModulus::from_modulus(0.7).unwrap();
+        let m = residual_map_ab(
+            ProfileKind::Smooth,
+            linspace(0.1, 2.9, 8),
+            linspace(0.2, 3.0, 5),
+            1.0,
+            0.5,
+            e,
+        );
+        for v in m.values.iter().flatten() {
+            assert!(v.twist_equation <= RESIDUAL_ROUNDING_BOUND, "{v:?}");
+            assert!(v.force_balance >= RESIDUAL_FAILURE_FLOOR, "{v:?}");
+        }
+        let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        for (mu, v) in residuals_over_modulus(ProfileKind::Smooth, &p, &linspace(0.05, 0.999, 12)) {
+            let v = v.unwrap();
+            assert!(
+                v.force_balance >= RESIDUAL_FAILURE_FLOOR
+                    && v.twist_equation <= RESIDUAL_ROUNDING_BOUND,
+                "{mu}"
+            );
         }
     }
 
