@@ -425,6 +425,7 @@ pub fn numerical_figures() -> Result<Vec<(String, String)>, PlotError> {
             "witness_drift.svg".into(),
             witness_drift_figure(&p, 0.9, 100.0)?,
         ),
+        ("residual_modulus.svg".into(), residual_modulus_figure(&p)?),
     ])
 }
 
@@ -454,6 +455,20 @@ mod tests {
             "legend missing"
         );
         assert!(svg.matches("<rect").count() >= 24, "cells missing");
+    }
+
+    #[test]
+    fn residual_figure_draws_both_lattices_and_both_bounds() {
+        let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        let svg = residual_modulus_figure(&p).unwrap();
+        for label in [
+            "smooth: force balance",
+            "printed: twist equation",
+            "rounding bound",
+            "failure floor",
+        ] {
+            assert!(svg.contains(label), "{label}");
+        }
     }
 
     #[test]
