@@ -421,6 +421,53 @@ mod tests {
     }
 
     #[test]
+    fn reduced_witness_agrees_in_the_hard_cases() {
+        // μ near 1 (m1 = 1e-4), μ small (m = 1e-4), a far above 1, b small.
+        let cases = [
+            (0.5, 1.3, 1e-4),
+            (0.5, 1.3, 1.0 - 1e-4),
+            (6.0, 1.3, 0.5),
+            (0.5, 0.01, 0.5),
+        ];
+        for (a, b, m1) in cases {
+            let pr = RodParams::new(a, b, 0.8, 0.4).unwrap();
+            let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+            let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+            let d = p.length_scale().unwrap();
+            let w = reduced_witness(&p, 0.1 * d, 3.0 * d, 60, &Tolerances::default()).unwrap();
+            assert!(
+                agrees(w.max_phi_drift, w.error_estimate, w.max_abs_phi),
+                "a={a} b={b} m1={m1} {w:?}"
+            );
+            let resolved = crate::tolerances::WITNESS_RESOLUTION_LIMIT * (1.0 + w.max_abs_phi);
+            assert!(w.error_estimate < resolved, "a={a} b={b} m1={m1} {w:?}");
+        }
+    }
+
+    #[test]
+    fn near_the_separatrix_the_witness_is_unresolved_not_a_verdict() {
+        // m1 = 1e-10: each period passes close to the unstable orientation, where errors
+        // grow like e^{s/s0} over a time ~ K(m) s0 ≈ 12.9 s0; two runs at tol and tol/100
+        // then differ at O(0.1), and the drift must not be read as agreement or failure.
+        use crate::tolerances::WITNESS_RESOLUTION_LIMIT;
+        let pr = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        let e = EllipticModulus::from_complementary_parameter(1e-10).unwrap();
+        let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+        let d = p.length_scale().unwrap();
+        let w = reduced_witness(&p, 0.1 * d, 3.0 * d, 60, &Tolerances::default()).unwrap();
+        assert!(
+            w.error_estimate > WITNESS_RESOLUTION_LIMIT * (1.0 + w.max_abs_phi),
+            "{w:?}"
+        );
+        // Over a single passage it is still resolved and agrees.
+        let w = reduced_witness(&p, -0.2 * d, 0.4 * d, 20, &Tolerances::default()).unwrap();
+        assert!(
+            agrees(w.max_phi_drift, w.error_estimate, w.max_abs_phi),
+            "{w:?}"
+        );
+    }
+
+    #[test]
     fn printed_lattice_drifts_under_the_reduced_equation() {
         let p = lattice(ProfileKind::Printed, 0.5, 0.9);
         let d = p.length_scale().unwrap();
