@@ -8,8 +8,11 @@
 //! `sc_i = atol + rtol·max(|y_i|, |ŷ_i|)`, `h_new = h·min(5, max(0.2, 0.9·err^(−1/5)))`.
 //!
 //! Accuracy: the local error per step is held below the tolerance; the global error of
-//! a smooth non-stiff problem then grows roughly linearly with the length of the interval
-//! (measured in the tests on problems with known solutions). The solver never steps over a
+//! a smooth non-stiff problem then grows with the length of the interval — for the phase
+//! of an oscillation about quadratically, since the scheme is not symplectic and its
+//! energy error accumulates (reduced twist equation at rtol 1e-12: 8.7e-8 after 100
+//! periods, 8.3e-6 after 1000). Tested on problems with known solutions and by the
+//! fifth-order convergence of the fixed-step scheme. The solver never steps over a
 //! requested output point: it shortens the step to land on it, so outputs are not
 //! interpolated.
 

@@ -19,7 +19,11 @@
 //! largest difference of the two runs estimates the global error of the first run (the
 //! scheme's global error scales with the tolerance). A drift counts as agreement when it
 //! is below [`crate::tolerances::WITNESS_AGREEMENT_FACTOR`] times that estimate plus the
-//! closed form's own rounding ([`crate::tolerances::WITNESS_CLOSED_FORM_FLOOR`]).
+//! closed form's own rounding ([`crate::tolerances::WITNESS_CLOSED_FORM_FLOOR`]), and
+//! only while the estimate itself is small
+//! ([`crate::tolerances::WITNESS_RESOLUTION_LIMIT`]); beyond that (near the separatrix,
+//! or the full system from non-solution data over very many periods) the run is
+//! unresolved and says nothing.
 
 use super::ode::{OdeError, OdeSystem, Tolerances, integrate};
 use super::profiles::TwistProfile;
