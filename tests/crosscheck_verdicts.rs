@@ -12,11 +12,7 @@ use kirchhoff_audit::rod::crosscheck::{residual_rows, verdict_holds};
 use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
 
 fn expected(profile: &str, label: &str, a: f64) -> Option<bool> {
-    let twist = [
-        "eq:Krichhoff-helix-f3",
-        "eq:Krichhoff-helix-sg",
-        "eq:phi_s[corrected C0]",
-    ];
+    let twist = ["eq:Krichhoff-helix-f3", "eq:Krichhoff-helix-sg", "eq:phi_s"];
     let balance = [
         "eq:Krichhoff-helix-f1s",
         "eq:Krichhoff-helix-f2s",

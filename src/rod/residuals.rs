@@ -38,10 +38,12 @@ pub enum Equation {
     F3,
     /// `u_ss + ((a−1)/b) k0² sin u = 0` with `u = 2φ` (`eq:Krichhoff-helix-sg`).
     SineGordon,
-    /// `b φ_s² = (1−a) k0² sin²φ + C0` (`eq:phi_s`) with the paper's C0 of `eq:dens`,
-    /// `C0 = ((1−a)/b) k0² (μ'/μ)²`.
+    /// `b φ_s² = (1−a) k0² sin²φ + C0` (`eq:phi_s`) with the value the paper gives C0 in
+    /// `eq:dens`, `C0 = ((1−a)/b) k0² (μ'/μ)²` (which belongs to `φ_s²`, not `b φ_s²`).
+    /// Label `eq:phi_s[C0 of eq:dens]`.
     FirstIntegralPaperC0,
-    /// `eq:phi_s` with the C0 that belongs to the corrected lattice in that normalisation:
+    /// `eq:phi_s` itself, a first integral with the profile's own constant; label
+    /// `eq:phi_s`. The constant in that normalisation:
     /// `C0 = (1−a) k0² (μ'/μ)²` for `a < 1`, `(a−1) k0²/μ²` for `a > 1` (μ = 1 for the
     /// kinks; `−(1−a) k0² sin²φ0` for a constant angle φ0).
     FirstIntegralCorrectedC0,
@@ -126,8 +128,8 @@ impl Equation {
             Equation::F2 => "eq:Krichhoff-helix-f2",
             Equation::F3 => "eq:Krichhoff-helix-f3",
             Equation::SineGordon => "eq:Krichhoff-helix-sg",
-            Equation::FirstIntegralPaperC0 => "eq:phi_s",
-            Equation::FirstIntegralCorrectedC0 => "eq:phi_s[corrected C0]",
+            Equation::FirstIntegralPaperC0 => "eq:phi_s[C0 of eq:dens]",
+            Equation::FirstIntegralCorrectedC0 => "eq:phi_s",
             Equation::FirstIntegralCompatC0 => "eq:phi_s[C0 of eq:compat-cond3]",
             Equation::Dens => "eq:dens",
             Equation::Comb1 => "eq:comb-1",
