@@ -15,7 +15,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or(100.0);
     let tol = Tolerances::default();
     let e = EllipticModulus::from_modulus(0.9)?;
-    println!("| a | profile | f1s | f2s | f3s | f3 | sg | phi_s (corr. C0) |");
+    println!("| a | profile | f1s | f2s | f3s | f3 | sg | phi_s |");
     for a in [0.5, 1.7] {
         let pr = RodParams::new(a, 1.3, 0.8, 0.4)?;
         for kind in [
