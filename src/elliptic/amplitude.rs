@@ -22,7 +22,7 @@ use super::complete::complete_k_from_m1;
 use super::dd::DD;
 use super::jacobi::{sn_cn_dn_param, split};
 use super::parameter::Parameter;
-use super::theta::Core;
+use super::theta::{Core, fast_am};
 
 /// am for a [`Parameter`]; see [`jacobi_am`].
 pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
@@ -40,7 +40,10 @@ pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
         }
         let (kind, x) = split(p);
         let ua = DD::from_f64(u.abs());
-        let a = Core::for_argument(kind, x, ua.hi).am(ua);
+        let a = match fast_am(kind, x, ua.hi) {
+            Some(a) => a,
+            None => Core::new(kind, x).am(ua),
+        };
         return if u.is_sign_negative() { -a } else { a };
     }
     if u.is_infinite() || m.is_infinite() || m1.is_infinite() {

@@ -30,31 +30,34 @@
 //!
 //! Accuracy: see `budget.rs` (measured against `tests/data/elliptic_complete.csv`).
 
-use super::dd::{DD, frexp};
+use super::dd::{DD, frexp, mad, two_prod, two_sum};
 use super::poly;
-use super::tables::{ECOMP, ELOG_C, ELOG_D};
-use super::theta::{Kind, ln_inv_q, qhat};
-
-#[inline(always)]
-fn theta3_zero(q: f64) -> DD {
-    let q4 = (q * q) * (q * q);
-    let q9 = q4 * q4 * q;
-    DD::new_fast(1.0, 2.0 * (q + q4 + q9))
-}
+use super::tables::{ECOMP, ELOG_C, ELOG_D, QHAT};
+use super::theta::Kind;
 
 /// K with table variable x in [0, 1/2] in the given case.
 #[inline(always)]
 fn k_core(kind: Kind, x: f64) -> f64 {
-    let qh = qhat(x, false);
-    let q = qh.hi * x * 0.0625;
-    let t3sq = theta3_zero(q).sqr();
+    let qh = poly::eval(&QHAT, x).hi;
+    let q = qh * x * 0.0625;
+    let q4 = (q * q) * (q * q);
+    let tau = 2.0 * (q + q4 + q4 * q4 * q); // θ3(0) - 1
+    let w = tau * (2.0 + tau); // θ3(0)² - 1
     match kind {
-        Kind::Real => t3sq.mul(DD::FRAC_PI_2).to_f64(),
+        // K = (π/2)(1 + w), rounded once
+        Kind::Real => {
+            let p = DD::FRAC_PI_2;
+            p.hi + mad(p.hi, w, p.lo * (1.0 + w))
+        }
         Kind::Imag => {
             if x == 0.0 {
                 return f64::INFINITY;
             }
-            t3sq.mul(ln_inv_q(x)).mul_f64(0.5).to_f64()
+            // K = (1 + w) L/2, L = ln(1/q) = (4 - e) ln 2 - ln(f Q) with x = f 2^e
+            let (f, e) = frexp(x);
+            let l = DD::LN_2.mul_f64((4 - e) as f64).add_f64(-(f * qh).ln());
+            let h = 0.5 * l.hi;
+            h + mad(h, w, 0.5 * l.lo * (1.0 + w))
         }
     }
 }
@@ -68,13 +71,16 @@ fn e_core(kind: Kind, x: f64) -> f64 {
             if x == 0.0 {
                 return 1.0;
             }
+            // E = 1 + x (C ln(1/k') + D), ln(1/k') = -ln(x)/2; C ln(1/k') and D are positive
             let c = poly::eval(&ELOG_C, x);
             let d = poly::eval(&ELOG_D, x);
-            // ln(1/k') = -ln(x)/2
-            let (f, e) = frexp(x);
-            let l = DD::LN_2.mul_f64(e as f64).add_f64(f.ln()).mul_f64(-0.5);
-            let t = c.mul(l).add(d).mul_f64(x);
-            t.add_f64(1.0).to_f64()
+            let lp = -0.5 * x.ln();
+            let (p, pe) = two_prod(c.hi, lp);
+            let (b, be) = two_sum(p, d.hi);
+            let b_lo = be + pe + mad(c.lo, lp, d.lo);
+            let (t, te) = two_prod(x, b);
+            let (s, se) = two_sum(1.0, t);
+            s + (se + mad(x, b_lo, te))
         }
     }
 }

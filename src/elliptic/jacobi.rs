@@ -22,7 +22,7 @@
 use super::dd::DD;
 use super::error::EllipticError;
 use super::parameter::Parameter;
-use super::theta::{Core, Kind};
+use super::theta::{Core, Kind, fast_sn_cn_dn};
 
 /// The case split for 0 <= m <= 1: (kind, x) with x = m or x = m1, x <= 1/2.
 #[inline(always)]
@@ -38,7 +38,12 @@ pub(crate) fn split(p: Parameter) -> (Kind, f64) {
 #[inline(always)]
 fn unit_range(u: DD, p: Parameter) -> (f64, f64, f64) {
     let (kind, x) = split(p);
-    Core::for_argument(kind, x, u.hi).sn_cn_dn(u)
+    if u.lo == 0.0
+        && let Some(r) = fast_sn_cn_dn(kind, x, u.hi)
+    {
+        return r;
+    }
+    Core::new(kind, x).sn_cn_dn(u)
 }
 
 /// sn, cn, dn for any real parameter; u >= 0 as double-double, sign handled by caller.
@@ -174,7 +179,7 @@ impl JacobiFixedM {
             });
         }
         let (kind, x) = split(p);
-        let core = Core::new(kind, x, true);
+        let core = Core::new(kind, x);
         let k = core.quarter_period();
         Ok(JacobiFixedM { param: p, core, k })
     }

@@ -17,17 +17,32 @@ fn locate(x: f64) -> (usize, f64) {
 }
 
 /// Value of table `tab` at `x` in [0, 1/2] as a double-double `hi + lo`.
+///
+/// The part t·P(t) beyond the constant term is evaluated by Estrin's scheme (pairs
+/// c_{2i+1} + c_{2i+2} t, then combined with t², t⁴, t⁸), which halves the dependency chain
+/// of Horner's rule; with |t| <= 1/64 every level adds terms of decreasing size, so the
+/// rounding error stays at Horner's level.
 #[inline(always)]
 pub fn eval<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
     let (i, t) = locate(x);
     let c = &tab[i];
-    let mut p = c[N - 1][0];
-    let mut j = N - 1;
-    while j > 1 {
-        j -= 1;
-        p = mad(p, t, c[j][0]);
+    let mut a = [0.0f64; 16];
+    let n = N - 1;
+    for j in 0..n {
+        a[j] = c[j + 1][0];
     }
-    let tail = mad(p, t, c[0][1]);
+    let mut len = n;
+    let mut tp = t;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for j in 0..half {
+            let hi = if 2 * j + 1 < len { a[2 * j + 1] } else { 0.0 };
+            a[j] = mad(hi, tp, a[2 * j]);
+        }
+        len = half;
+        tp *= tp;
+    }
+    let tail = mad(a[0], t, c[0][1]);
     let (hi, lo) = fast_two_sum(c[0][0], tail);
     DD { hi, lo }
 }

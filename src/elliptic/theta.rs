@@ -38,7 +38,7 @@
 //! |u| 2^-104 / K, so the relative bound holds for |sn|, |cn| >= 1e-8 while |u| <= 2^25
 //! (about 3.3e7); beyond that the error near the zeros grows in proportion to |u|.
 
-use super::dd::{DD, frexp, mad};
+use super::dd::{DD, fast_two_sum, mad, two_prod};
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
 use super::tables::QHAT;
@@ -52,7 +52,7 @@ pub(crate) enum Kind {
     Imag,
 }
 
-/// Indices into `Core::consts`.
+/// Indices into `Core::gamma`.
 const SN: usize = 0;
 const CN: usize = 1;
 const DN: usize = 2;
@@ -62,13 +62,13 @@ const KND: usize = 5;
 const SC: usize = 6;
 const KSC: usize = 7;
 
-/// Everything that depends on the parameter only.
+/// Everything that depends on the parameter only, for arguments that need reduction.
 #[derive(Clone, Debug)]
 pub(crate) struct Core {
     pub kind: Kind,
     /// Table variable: m (real case) or m1 (imaginary case).
     pub x: f64,
-    /// The nome q(x) (double-double when refined).
+    /// The nome q(x), refined to double-double.
     pub q: DD,
     /// π/(2K(x)) = 1/θ3(0)².
     pub omega: DD,
@@ -78,10 +78,11 @@ pub(crate) struct Core {
     inv_period: f64,
     /// θ3(0).
     pub t3: DD,
-    /// Result constants, indexed by SN, CN, ...
-    consts: [DD; 8],
-    /// Whether q was refined to double-double (needed for reduction).
-    pub refined: bool,
+    /// k' = sqrt(m1) (imaginary case; 1 otherwise).
+    k1: DD,
+    /// Result constants as c = 1 + γ (each a ratio of θ3(0), θ4(0), Σ q^{n(n+1)}; the factor
+    /// k' of KSD, KND, KSC in the imaginary case is applied to the lead), indexed SN, CN, ...
+    gamma: [f64; 8],
 }
 
 /// Theta constants at zero from q: (θ3(0), θ4(0), Σ_{n>=0} q^{n(n+1)}), in double-double.
@@ -98,11 +99,18 @@ fn theta_zero(q: DD) -> (DD, DD, DD) {
     let q20 = q16 * q4.hi;
     let q25 = q16 * q9.hi;
     let q30 = q20 * q9.hi * qd;
-    let a = q.add(q4).add(q9).add_f64(q16 + q25).mul_f64(2.0);
-    let b = q4.sub(q).sub(q9).add_f64(q16 - q25).mul_f64(2.0);
-    let t3 = a.add_f64(1.0);
-    let t4 = b.add_f64(1.0);
-    let s2 = q2.add(q6).add_f64(q12 + q20 + q30).add_f64(1.0);
+    // sums of terms of decreasing size, each of one sign: Dekker's add suffices
+    let small = q9.add_f64(q16 + q25);
+    let a = q.add_same_sign(q4.add_same_sign(small)).mul_f64(2.0);
+    let b = q
+        .add_same_sign(q9.add_f64(q25))
+        .neg()
+        .add(q4.add_f64(q16))
+        .mul_f64(2.0);
+    let t3 = DD::new_fast(1.0, a.hi).add_f64(a.lo);
+    let t4 = DD::new_fast(1.0, b.hi).add_f64(b.lo);
+    let sq = q2.add_same_sign(q6.add_f64(q12 + q20 + q30));
+    let s2 = DD::new_fast(1.0, sq.hi).add_f64(sq.lo);
     (t3, t4, s2)
 }
 
@@ -157,24 +165,8 @@ fn refine_qhat(x: f64, qh: DD) -> (DD, (DD, DD, DD)) {
 impl Core {
     /// The parameter-only data for table variable `x` in [0, 1/2] (`x` is m1 for `Imag`).
     /// `refine`: nome and quarter period to double-double (required for reduction).
-    pub fn new(kind: Kind, x: f64, refine: bool) -> Core {
-        Core::with_qhat(kind, x, qhat(x, false), refine)
-    }
-
-    /// The cheapest core that serves argument `u` (>= 0): refined only if `u` lies beyond
-    /// the first half quarter-period, where the reduction needs the double-double nome.
-    #[inline(always)]
-    pub fn for_argument(kind: Kind, x: f64, u: f64) -> Core {
-        let qh = qhat(x, false);
-        let q = qh.hi * x * 0.0625;
-        let t3 = 1.0 + 2.0 * q;
-        let v = u / (t3 * t3);
-        let half = match kind {
-            Kind::Real => 0.25 * std::f64::consts::PI,
-            Kind::Imag if x == 0.0 => f64::INFINITY,
-            Kind::Imag => 0.25 * (4.0 * std::f64::consts::LN_2 - x.ln() - qh.hi.ln()),
-        };
-        Core::with_qhat(kind, x, qh, v > half * (1.0 - 1e-6))
+    pub fn new(kind: Kind, x: f64) -> Core {
+        Core::with_qhat(kind, x, qhat(x, false), true)
     }
 
     /// As [`Core::new`] with the table value 16q/x already read.
@@ -207,24 +199,25 @@ impl Core {
                 }
             }
         };
-        let consts = match kind {
+        // θ - 1 exactly (θ in [0.9, 1.1], Sterbenz)
+        let tau3 = (t3.hi - 1.0) + t3.lo;
+        let tau4 = (t4.hi - 1.0) + t4.lo;
+        let sig = (s2.hi - 1.0) + s2.lo;
+        let ratio = |a: f64, b: f64| (a - b) / (1.0 + b); // (1 + a)/(1 + b) - 1
+        let (gamma, k1) = match kind {
             Kind::Real => {
-                let (i3, i4, is2) = (t3.recip(), t4.recip(), s2.recip());
-                let sn = t3.mul(is2);
-                let cn = t4.mul(is2);
-                let dn = t4.mul(i3);
-                [sn, cn, dn, sn, cn, dn, t3.mul(i4), dn]
+                let sn = ratio(tau3, sig);
+                let cn = ratio(tau4, sig);
+                let dn = ratio(tau4, tau3);
+                ([sn, cn, dn, sn, cn, dn, ratio(tau3, tau4), dn], DD::ONE)
             }
             Kind::Imag => {
-                let (i3, i4, is2) = (t3.recip(), t4.recip(), s2.recip());
-                let k1 = DD::from_f64(x).sqrt(); // k' = sqrt(m1)
-                let sn = t3.mul(i4);
-                let cn = s2.mul(i4);
-                let dn = s2.mul(i3);
-                let sc = t3.mul(is2);
-                let ksd = k1.mul(sc).mul(sn);
-                let knd = k1.mul(sc);
-                [sn, cn, dn, sn, ksd, knd, sc, knd]
+                let sn = ratio(tau3, tau4);
+                let cn = ratio(sig, tau4);
+                let dn = ratio(sig, tau3);
+                let sc = ratio(tau3, sig);
+                let ksd = sc + sn + sc * sn;
+                ([sn, cn, dn, sn, ksd, sc, sc, sc], DD::from_f64(x).sqrt())
             }
         };
         Core {
@@ -235,8 +228,8 @@ impl Core {
             period,
             inv_period: 1.0 / period.hi,
             t3,
-            consts,
-            refined: refine,
+            k1,
+            gamma,
         }
     }
 
@@ -249,11 +242,7 @@ impl Core {
                     return f64::INFINITY;
                 }
                 // K(m) = K(m1) ln(1/q)/π = θ3² ln(1/q)/2
-                let l = if self.refined {
-                    self.period.mul_f64(2.0)
-                } else {
-                    ln_inv_q(self.x)
-                };
+                let l = self.period.mul_f64(2.0);
                 self.t3.sqr().mul(l).mul_f64(0.5).to_f64()
             }
         }
@@ -265,7 +254,7 @@ impl Core {
         v.hi > 0.5 * self.period.hi
     }
 
-    /// (sn, cn, dn) at u >= 0 (double-double u). Requires `refined` if reduction is needed.
+    /// (sn, cn, dn) at u >= 0 (double-double u).
     #[inline(always)]
     pub fn sn_cn_dn(&self, u: DD) -> (f64, f64, f64) {
         let v = u.mul(self.omega);
@@ -322,27 +311,27 @@ impl Core {
     /// (sn, cn, dn) at reduced r in [0, P/2].
     #[inline(always)]
     fn direct(&self, r: DD) -> (f64, f64, f64) {
-        let c = &self.consts;
+        let g = &self.gamma;
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
                 let i4 = 1.0 / (1.0 + s.e4);
                 (
-                    finish(c[SN], s.sin, s.e1, s.e4, i4),
-                    finish(c[CN], s.cos, s.e2, s.e4, i4),
-                    finish(c[DN], DD::ONE, s.e3, s.e4, i4),
+                    fin(s.sin, g[SN], (s.e1 - s.e4) * i4),
+                    fin(s.cos, g[CN], (s.e2 - s.e4) * i4),
+                    fin(DD::ONE, g[DN], (s.e3 - s.e4) * i4),
                 )
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
-                let inv = h.one_plus_e.recip();
-                let tanh = h.one_minus_e.mul(inv);
-                let sech = h.h.mul(inv).mul_f64(2.0);
+                let inv = 1.0 / h.one_plus_e.hi;
+                let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
+                let sech = h.h.mul_f64(2.0).div_lite(h.one_plus_e, inv);
                 let id = 1.0 / (1.0 + h.d1);
                 (
-                    finish(c[SN], tanh, h.n1, h.d1, id),
-                    finish(c[CN], sech, h.e4, h.d1, id),
-                    finish(c[DN], sech, h.e3, h.d1, id),
+                    fin(tanh, g[SN], (h.n1 - h.d1) * id),
+                    fin(sech, g[CN], (h.e4 - h.d1) * id),
+                    fin(sech, g[DN], (h.e3 - h.d1) * id),
                 )
             }
         }
@@ -351,27 +340,29 @@ impl Core {
     /// (cd, k' sd, k' nd) at reduced r in [0, P/2].
     #[inline(always)]
     fn shifted(&self, r: DD) -> (f64, f64, f64) {
-        let c = &self.consts;
+        let g = &self.gamma;
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
                 let i3 = 1.0 / (1.0 + s.e3);
                 (
-                    finish(c[CD], s.cos, s.e2, s.e3, i3),
-                    finish(c[KSD], s.sin, s.e1, s.e3, i3),
-                    finish(c[KND], DD::ONE, s.e4, s.e3, i3),
+                    fin(s.cos, g[CD], (s.e2 - s.e3) * i3),
+                    fin(s.sin, g[KSD], (s.e1 - s.e3) * i3),
+                    fin(DD::ONE, g[KND], (s.e4 - s.e3) * i3),
                 )
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
-                let inv2h = h.h.mul_f64(2.0).recip();
-                let sinh = h.one_minus_e.mul(inv2h);
-                let cosh = h.one_plus_e.mul(inv2h);
+                // k' sinh y, k' cosh y: (1 ∓ E) k'/(2h)
+                let two_h = h.h.mul_f64(2.0);
+                let inv = 1.0 / two_h.hi;
+                let ksinh = self.k1.mul(h.one_minus_e).div_lite(two_h, inv);
+                let kcosh = self.k1.mul(h.one_plus_e).div_lite(two_h, inv);
                 let i3 = 1.0 / (1.0 + h.e3);
                 (
-                    finish(c[CD], DD::ONE, h.e4, h.e3, i3),
-                    finish(c[KSD], sinh, h.n1, h.e3, i3),
-                    finish(c[KND], cosh, h.d1, h.e3, i3),
+                    fin(DD::ONE, g[CD], (h.e4 - h.e3) * i3),
+                    fin(ksinh, g[KSD], (h.n1 - h.e3) * i3),
+                    fin(kcosh, g[KND], (h.d1 - h.e3) * i3),
                 )
             }
         }
@@ -380,45 +371,34 @@ impl Core {
     /// atan(sc(r)) (or atan(k' sc(r)) when `shifted`), r in [0, P/2].
     #[inline(always)]
     fn am_part(&self, r: DD, shifted: bool) -> f64 {
-        let c = if shifted {
-            self.consts[KSC]
+        let g = if shifted {
+            self.gamma[KSC]
         } else {
-            self.consts[SC]
+            self.gamma[SC]
         };
         let sc = match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
-                let tan = s.sin.div(s.cos);
-                finish(c, tan, s.e1, s.e2, 1.0 / (1.0 + s.e2))
+                let tan = s.sin.div_lite(s.cos, 1.0 / s.cos.hi);
+                fin(tan, g, (s.e1 - s.e2) / (1.0 + s.e2))
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
                 if h.h.hi == 0.0 {
                     return std::f64::consts::FRAC_PI_2;
                 }
-                let sinh = h.one_minus_e.div(h.h.mul_f64(2.0));
-                finish(c, sinh, h.n1, h.e4, 1.0 / (1.0 + h.e4))
+                let two_h = h.h.mul_f64(2.0);
+                let num = if shifted {
+                    self.k1.mul(h.one_minus_e)
+                } else {
+                    h.one_minus_e
+                };
+                let sinh = num.div_lite(two_h, 1.0 / two_h.hi);
+                fin(sinh, g, (h.n1 - h.e4) / (1.0 + h.e4))
             }
         };
         sc.atan()
     }
-}
-
-/// ln(1/q(x)) = 4 ln 2 - ln x - ln(16 q/x), to about 2^-56 relative, from the double table.
-pub(crate) fn ln_inv_q(x: f64) -> DD {
-    let (f, e) = frexp(x);
-    let lx = DD::LN_2.mul_f64(e as f64).add_f64(f.ln());
-    let qh = poly::eval(&QHAT, x);
-    let lq = qh.hi.ln() + qh.lo / qh.hi;
-    DD::LN_2.mul_f64(4.0).sub(lx).add_f64(-lq)
-}
-
-/// c · lead · (1 + a)/(1 + b), one final rounding; `inv` = 1/(1 + b).
-#[inline(always)]
-fn finish(c: DD, lead: DD, a: f64, b: f64, inv: f64) -> f64 {
-    let delta = (a - b) * inv;
-    let cl = c.mul(lead);
-    cl.hi + mad(cl.hi, delta, cl.lo)
 }
 
 /// Trigonometric sums at r in [0, π/4]: sin r, cos r (double-double) and the corrections
@@ -524,4 +504,128 @@ fn imag_sums(y: DD, q: f64) -> ImagSums {
         e3: a1 + a2 + a3 + a4,
         e4: -a1 + a2 - a3 + a4,
     }
+}
+
+/// The parameter-only quantities of the fast (unreduced) path, in double: the nome and the
+/// theta constants as 1 + small, which is all a result rounded once to double needs when no
+/// argument reduction takes place.
+struct Lite {
+    q: f64,
+    /// θ3(0) - 1, θ4(0) - 1, Σ q^{n(n+1)} - 1.
+    tau3: f64,
+    tau4: f64,
+    sig: f64,
+}
+
+#[inline(always)]
+fn lite(x: f64) -> Lite {
+    let q = poly::eval(&QHAT, x).hi * x * 0.0625;
+    let q2 = q * q;
+    let q4 = q2 * q2;
+    let q9 = q4 * q4 * q;
+    Lite {
+        q,
+        tau3: 2.0 * (q + q4 + q9),
+        tau4: 2.0 * (q4 - q - q9),
+        sig: q2 + q4 * q2 + q4 * q4 * q4,
+    }
+}
+
+impl Lite {
+    /// v = u π/(2K) = u/θ3(0)² as a double-double (relative error about 2^-55).
+    #[inline(always)]
+    fn working_variable(&self, u: f64) -> DD {
+        let t = self.tau3;
+        let eps = -t * (2.0 + t) / ((1.0 + t) * (1.0 + t)); // (1 + τ)^-2 - 1
+        let (p, pe) = two_prod(u, eps);
+        let (h, l) = fast_two_sum(u, p);
+        DD { hi: h, lo: l + pe }
+    }
+}
+
+/// lead · (1 + γ)(1 + δ) rounded once.
+#[inline(always)]
+fn fin(lead: DD, gamma: f64, delta: f64) -> f64 {
+    let eta = gamma + delta + gamma * delta;
+    lead.hi + mad(lead.hi, eta, lead.lo)
+}
+
+/// (sn, cn, dn)(u) for 0 <= u within the first half quarter-period, from a fresh parameter
+/// (table variable x), without double-double constants; `None` if u needs reduction.
+#[inline(always)]
+pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64)> {
+    let l = lite(x);
+    let v = l.working_variable(u);
+    match kind {
+        Kind::Real => {
+            if v.hi > 0.25 * std::f64::consts::PI {
+                return None;
+            }
+            let s = real_sums(v, l.q);
+            let i4 = 1.0 / (1.0 + s.e4);
+            let is = 1.0 / (1.0 + l.sig);
+            let g_sn = (l.tau3 - l.sig) * is; // θ3/S2 - 1
+            let g_cn = (l.tau4 - l.sig) * is; // θ4/S2 - 1
+            let g_dn = (l.tau4 - l.tau3) / (1.0 + l.tau3); // θ4/θ3 - 1
+            Some((
+                fin(s.sin, g_sn, (s.e1 - s.e4) * i4),
+                fin(s.cos, g_cn, (s.e2 - s.e4) * i4),
+                fin(DD::ONE, g_dn, (s.e3 - s.e4) * i4),
+            ))
+        }
+        Kind::Imag => {
+            let h = imag_sums(v, l.q);
+            let e = h.h.hi * h.h.hi;
+            if e * e < l.q {
+                return None; // beyond K/2: p = q e^{2y} > q^{1/2}
+            }
+            let inv = 1.0 / h.one_plus_e.hi;
+            let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
+            let sech = h.h.mul_f64(2.0).div_lite(h.one_plus_e, inv);
+            let id = 1.0 / (1.0 + h.d1);
+            let i4 = 1.0 / (1.0 + l.tau4);
+            let g_sn = (l.tau3 - l.tau4) * i4; // θ3/θ4 - 1
+            let g_cn = (l.sig - l.tau4) * i4; // S2/θ4 - 1
+            let g_dn = (l.sig - l.tau3) / (1.0 + l.tau3); // S2/θ3 - 1
+            Some((
+                fin(tanh, g_sn, (h.n1 - h.d1) * id),
+                fin(sech, g_cn, (h.e4 - h.d1) * id),
+                fin(sech, g_dn, (h.e3 - h.d1) * id),
+            ))
+        }
+    }
+}
+
+/// am(u) for 0 <= u within the first half quarter-period from a fresh parameter; `None`
+/// if u needs reduction.
+#[inline(always)]
+pub(crate) fn fast_am(kind: Kind, x: f64, u: f64) -> Option<f64> {
+    let l = lite(x);
+    let v = l.working_variable(u);
+    let sc = match kind {
+        Kind::Real => {
+            if v.hi > 0.25 * std::f64::consts::PI {
+                return None;
+            }
+            let s = real_sums(v, l.q);
+            let tan = s.sin.div_lite(s.cos, 1.0 / s.cos.hi);
+            let g = (l.tau3 - l.tau4) / (1.0 + l.tau4); // θ3/θ4 - 1
+            fin(tan, g, (s.e1 - s.e2) / (1.0 + s.e2))
+        }
+        Kind::Imag => {
+            let h = imag_sums(v, l.q);
+            let e = h.h.hi * h.h.hi;
+            if e * e < l.q {
+                return None;
+            }
+            if h.h.hi == 0.0 {
+                return Some(std::f64::consts::FRAC_PI_2);
+            }
+            let two_h = h.h.mul_f64(2.0);
+            let sinh = h.one_minus_e.div_lite(two_h, 1.0 / two_h.hi);
+            let g = (l.tau3 - l.sig) / (1.0 + l.sig); // θ3/S2 - 1
+            fin(sinh, g, (h.n1 - h.e4) / (1.0 + h.e4))
+        }
+    };
+    Some(sc.atan())
 }
