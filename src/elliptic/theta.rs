@@ -38,7 +38,7 @@
 //! |u| 2^-104 / K, so the relative bound holds for |sn|, |cn| >= 1e-8 while |u| <= 2^25
 //! (about 3.3e7); beyond that the error near the zeros grows in proportion to |u|.
 
-use super::dd::{DD, frexp};
+use super::dd::{DD, fast_two_sum, mad, two_prod};
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
 use super::tables::QHAT;
@@ -52,7 +52,7 @@ pub(crate) enum Kind {
     Imag,
 }
 
-/// Indices into `Core::consts`.
+/// Indices into `Core::gamma`.
 const SN: usize = 0;
 const CN: usize = 1;
 const DN: usize = 2;
@@ -62,72 +62,122 @@ const KND: usize = 5;
 const SC: usize = 6;
 const KSC: usize = 7;
 
-/// Everything that depends on the parameter only.
+/// Everything that depends on the parameter only, for arguments that need reduction.
 #[derive(Clone, Debug)]
 pub(crate) struct Core {
     pub kind: Kind,
     /// Table variable: m (real case) or m1 (imaginary case).
     pub x: f64,
-    /// The nome q(x) (double-double when refined).
+    /// The nome q(x), refined to double-double.
     pub q: DD,
     /// π/(2K(x)) = 1/θ3(0)².
     pub omega: DD,
     /// Quarter period in the working variable: π/2 or ln(1/q)/2 (+inf for q = 0).
     pub period: DD,
+    /// 1/period (0 for an infinite period).
+    inv_period: f64,
     /// θ3(0).
     pub t3: DD,
-    /// Result constants, indexed by SN, CN, ...
-    consts: [DD; 8],
-    /// Whether q was refined to double-double (needed for reduction).
-    pub refined: bool,
+    /// k' = sqrt(m1) (imaginary case; 1 otherwise).
+    k1: DD,
+    /// Result constants as c = 1 + γ (each a ratio of θ3(0), θ4(0), Σ q^{n(n+1)}; the factor
+    /// k' of KSD, KND, KSC in the imaginary case is applied to the lead), indexed SN, CN, ...
+    gamma: [f64; 8],
 }
 
 /// Theta constants at zero from q: (θ3(0), θ4(0), Σ_{n>=0} q^{n(n+1)}), in double-double.
+/// Terms to q^25 (θ3, θ4) and q^30 (Σ q^{n(n+1)}); at q = e^-π, q^36 < 2^-160. Powers up to
+/// q^9 are carried in double-double, the higher ones (below 2^-54 relative) in double.
 fn theta_zero(q: DD) -> (DD, DD, DD) {
-    // Terms to q^25 (θ3, θ4) and q^30 (Σ q^{n(n+1)}): at q = e^-π, q^36 < 2^-160.
     let q2 = q.sqr();
     let q4 = q2.sqr();
     let q6 = q4.mul(q2);
     let q9 = q6.mul(q2).mul(q);
-    let q12 = q6.sqr();
-    let q16 = q12.mul(q4);
-    let q20 = q16.mul(q4);
-    let q25 = q16.mul(q9);
-    let q30 = q20.mul(q9).mul(q);
-    let a = q.add(q4).add(q9).add(q16).add(q25).mul_f64(2.0);
-    let b = q4.sub(q).sub(q9).add(q16).sub(q25).mul_f64(2.0);
-    let t3 = a.add_f64(1.0);
-    let t4 = b.add_f64(1.0);
-    let s2 = q2.add(q6).add(q12).add(q20).add(q30).add_f64(1.0);
+    let qd = q.hi;
+    let q12 = q6.hi * q6.hi;
+    let q16 = q12 * q4.hi;
+    let q20 = q16 * q4.hi;
+    let q25 = q16 * q9.hi;
+    let q30 = q20 * q9.hi * qd;
+    // sums of terms of decreasing size, each of one sign: Dekker's add suffices
+    let small = q9.add_f64(q16 + q25);
+    let a = q.add_same_sign(q4.add_same_sign(small)).mul_f64(2.0);
+    let b = q
+        .add_same_sign(q9.add_f64(q25))
+        .neg()
+        .add(q4.add_f64(q16))
+        .mul_f64(2.0);
+    let t3 = DD::new_fast(1.0, a.hi).add_f64(a.lo);
+    let t4 = DD::new_fast(1.0, b.hi).add_f64(b.lo);
+    let sq = q2.add_same_sign(q6.add_f64(q12 + q20 + q30));
+    let s2 = DD::new_fast(1.0, sq.hi).add_f64(sq.lo);
     (t3, t4, s2)
+}
+
+/// Nearest integer to x (ties away from zero not guaranteed; any near integer will do for
+/// the reduction), without a libm call.
+#[inline(always)]
+fn nearest_integer(x: f64) -> f64 {
+    const SHIFTER: f64 = 6755399441055744.0; // 1.5 * 2^52
+    if x.abs() < 4.0e15 {
+        (x + SHIFTER) - SHIFTER
+    } else {
+        x.round()
+    }
 }
 
 /// 16 q(x)/x from the table, optionally refined by one Newton step to double-double.
 pub(crate) fn qhat(x: f64, refine: bool) -> DD {
-    let mut qh = poly::eval(&QHAT, x);
-    if refine && x > 0.0 {
-        // F(Q) = Q - (θ3/S2)^4 with q = x Q / 16; F'(Q) = 1 - G'(Q), G' in double.
-        let q = qh.mul_f64(x * 0.0625);
-        let (t3, _t4, s2) = theta_zero(q);
-        let r = t3.div(s2);
-        let g = r.sqr().sqr();
-        let qd = q.hi;
-        let dt3 = 2.0 + 8.0 * qd * qd * qd;
-        let ds2 = 2.0 * qd + 6.0 * qd.powi(5);
-        let dg = x * 0.0625 * 4.0 * g.hi * (dt3 / t3.hi - ds2 / s2.hi);
-        let f = qh.sub(g);
-        qh = qh.sub(DD::from_f64(f.hi / (1.0 - dg)));
+    let qh = poly::eval(&QHAT, x);
+    if refine { refine_qhat(x, qh).0 } else { qh }
+}
+
+/// One Newton step on F(Q) = Q - (θ3/S2)^4, q = x Q/16 (F' = 1 - G' with G' in double):
+/// from the table's 2^-56 to about 2^-104. Also returns θ3, θ4, S2 at the refined q
+/// (updated to first order in the Newton correction, whose square is below 2^-110).
+fn refine_qhat(x: f64, qh: DD) -> (DD, (DD, DD, DD)) {
+    let q = qh.mul_f64(x * 0.0625);
+    let (t3, t4, s2) = theta_zero(q);
+    if x <= 0.0 {
+        return (qh, (t3, t4, s2));
     }
-    qh
+    let r = t3.div(s2);
+    let g = r.sqr().sqr();
+    let qd = q.hi;
+    let q3 = qd * qd * qd;
+    let dt3 = 2.0 + 8.0 * q3;
+    let dt4 = -2.0 + 8.0 * q3;
+    let ds2 = 2.0 * qd + 6.0 * q3 * qd * qd;
+    let dg = x * 0.0625 * 4.0 * g.hi * (dt3 / t3.hi - ds2 / s2.hi);
+    let f = qh.sub(g);
+    let dqh = -f.hi / (1.0 - dg);
+    let dq = dqh * x * 0.0625;
+    (
+        qh.add_f64(dqh),
+        (
+            t3.add_f64(dt3 * dq),
+            t4.add_f64(dt4 * dq),
+            s2.add_f64(ds2 * dq),
+        ),
+    )
 }
 
 impl Core {
     /// The parameter-only data for table variable `x` in [0, 1/2] (`x` is m1 for `Imag`).
     /// `refine`: nome and quarter period to double-double (required for reduction).
-    pub fn new(kind: Kind, x: f64, refine: bool) -> Core {
-        let qh = qhat(x, refine);
+    pub fn new(kind: Kind, x: f64) -> Core {
+        Core::with_qhat(kind, x, qhat(x, false), true)
+    }
+
+    /// As [`Core::new`] with the table value 16q/x already read.
+    #[inline(always)]
+    pub fn with_qhat(kind: Kind, x: f64, qh: DD, refine: bool) -> Core {
+        let (qh, (t3, t4, s2)) = if refine {
+            refine_qhat(x, qh)
+        } else {
+            (qh, theta_zero(qh.mul_f64(x * 0.0625)))
+        };
         let q = qh.mul_f64(x * 0.0625);
-        let (t3, t4, s2) = theta_zero(q);
         let omega = t3.sqr().recip();
         let period = match kind {
             Kind::Real => DD::FRAC_PI_2,
@@ -135,31 +185,39 @@ impl Core {
                 if x == 0.0 {
                     DD::from_f64(f64::INFINITY)
                 } else if refine {
-                    // ln(1/q)/2 = (4 ln 2 - ln x - ln Q)/2
-                    let lx = DD::ln_f64(x);
-                    let lq = DD::ln_f64(qh.hi).add_f64(qh.lo / qh.hi);
-                    DD::LN_2.mul_f64(4.0).sub(lx).sub(lq).mul_f64(0.5)
+                    // ln(1/q)/2 with q = x Q/16, scaled by 2^600 when q would be subnormal
+                    let (scale, shift) = if x < 1e-290 {
+                        (2f64.powi(600), 600.0)
+                    } else {
+                        (1.0, 0.0)
+                    };
+                    let qs = qh.mul_f64(x * scale * 0.0625);
+                    let lq = DD::ln_f64(qs.hi).add_f64(qs.lo / qs.hi);
+                    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
                 } else {
                     DD::from_f64(0.5 * (4.0 * std::f64::consts::LN_2 - x.ln() - qh.hi.ln()))
                 }
             }
         };
-        let consts = match kind {
+        // θ - 1 exactly (θ in [0.9, 1.1], Sterbenz)
+        let tau3 = (t3.hi - 1.0) + t3.lo;
+        let tau4 = (t4.hi - 1.0) + t4.lo;
+        let sig = (s2.hi - 1.0) + s2.lo;
+        let ratio = |a: f64, b: f64| (a - b) / (1.0 + b); // (1 + a)/(1 + b) - 1
+        let (gamma, k1) = match kind {
             Kind::Real => {
-                let sn = t3.div(s2);
-                let cn = t4.div(s2);
-                let dn = t4.div(t3);
-                [sn, cn, dn, sn, cn, dn, t3.div(t4), dn]
+                let sn = ratio(tau3, sig);
+                let cn = ratio(tau4, sig);
+                let dn = ratio(tau4, tau3);
+                ([sn, cn, dn, sn, cn, dn, ratio(tau3, tau4), dn], DD::ONE)
             }
             Kind::Imag => {
-                let k1 = DD::from_f64(x).sqrt(); // k' = sqrt(m1)
-                let sn = t3.div(t4);
-                let cn = s2.div(t4);
-                let dn = s2.div(t3);
-                let sc = t3.div(s2);
-                let ksd = k1.mul(t3).mul(sc).div(t4);
-                let knd = k1.mul(sc);
-                [sn, cn, dn, sn, ksd, knd, sc, knd]
+                let sn = ratio(tau3, tau4);
+                let cn = ratio(sig, tau4);
+                let dn = ratio(sig, tau3);
+                let sc = ratio(tau3, sig);
+                let ksd = sc + sn + sc * sn;
+                ([sn, cn, dn, sn, ksd, sc, sc, sc], DD::from_f64(x).sqrt())
             }
         };
         Core {
@@ -168,9 +226,10 @@ impl Core {
             q,
             omega,
             period,
+            inv_period: 1.0 / period.hi,
             t3,
-            consts,
-            refined: refine,
+            k1,
+            gamma,
         }
     }
 
@@ -183,11 +242,7 @@ impl Core {
                     return f64::INFINITY;
                 }
                 // K(m) = K(m1) ln(1/q)/π = θ3² ln(1/q)/2
-                let l = if self.refined {
-                    self.period.mul_f64(2.0)
-                } else {
-                    ln_inv_q(self.x)
-                };
+                let l = self.period.mul_f64(2.0);
                 self.t3.sqr().mul(l).mul_f64(0.5).to_f64()
             }
         }
@@ -199,7 +254,7 @@ impl Core {
         v.hi > 0.5 * self.period.hi
     }
 
-    /// (sn, cn, dn) at u >= 0 (double-double u). Requires `refined` if reduction is needed.
+    /// (sn, cn, dn) at u >= 0 (double-double u).
     #[inline(always)]
     pub fn sn_cn_dn(&self, u: DD) -> (f64, f64, f64) {
         let v = u.mul(self.omega);
@@ -231,7 +286,7 @@ impl Core {
         if !self.needs_reduction(v) {
             return self.am_part(v, false);
         }
-        let m = v.div(self.period).round();
+        let m = nearest_integer(v.hi * self.inv_period);
         let d = v.sub(self.period.mul_f64(m));
         let odd = (m as i64) & 1 == 1;
         let part = self.am_part(if d.hi < 0.0 { d.neg() } else { d }, odd);
@@ -242,9 +297,10 @@ impl Core {
     /// Octant j (0..8) and reduced |d| <= P/2 with v = M P + d.
     #[inline(always)]
     fn reduce(&self, v: DD) -> (u32, DD) {
-        let m = v.div(self.period).round();
+        // any integer near v/P will do: |d| exceeds P/2 by at most a few ulps
+        let m = nearest_integer(v.hi * self.inv_period);
         let d = v.sub(self.period.mul_f64(m));
-        let mm = (m.rem_euclid(4.0)) as u32;
+        let mm = ((m as i64).rem_euclid(4)) as u32;
         if d.hi >= 0.0 {
             ((2 * mm) % 8, d)
         } else {
@@ -255,25 +311,27 @@ impl Core {
     /// (sn, cn, dn) at reduced r in [0, P/2].
     #[inline(always)]
     fn direct(&self, r: DD) -> (f64, f64, f64) {
-        let c = &self.consts;
+        let g = &self.gamma;
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
+                let i4 = 1.0 / (1.0 + s.e4);
                 (
-                    finish(c[SN], s.sin, s.e1, s.e4),
-                    finish(c[CN], s.cos, s.e2, s.e4),
-                    finish(c[DN], DD::ONE, s.e3, s.e4),
+                    fin(s.sin, g[SN], (s.e1 - s.e4) * i4),
+                    fin(s.cos, g[CN], (s.e2 - s.e4) * i4),
+                    fin(DD::ONE, g[DN], (s.e3 - s.e4) * i4),
                 )
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
-                let inv = h.one_plus_e.recip();
-                let tanh = h.one_minus_e.mul(inv);
-                let sech = h.h.mul(inv).mul_f64(2.0);
+                let inv = 1.0 / h.one_plus_e.hi;
+                let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
+                let sech = h.h.mul_f64(2.0).div_lite(h.one_plus_e, inv);
+                let id = 1.0 / (1.0 + h.d1);
                 (
-                    finish(c[SN], tanh, h.n1, h.d1),
-                    finish(c[CN], sech, h.e4, h.d1),
-                    finish(c[DN], sech, h.e3, h.d1),
+                    fin(tanh, g[SN], (h.n1 - h.d1) * id),
+                    fin(sech, g[CN], (h.e4 - h.d1) * id),
+                    fin(sech, g[DN], (h.e3 - h.d1) * id),
                 )
             }
         }
@@ -282,25 +340,29 @@ impl Core {
     /// (cd, k' sd, k' nd) at reduced r in [0, P/2].
     #[inline(always)]
     fn shifted(&self, r: DD) -> (f64, f64, f64) {
-        let c = &self.consts;
+        let g = &self.gamma;
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
+                let i3 = 1.0 / (1.0 + s.e3);
                 (
-                    finish(c[CD], s.cos, s.e2, s.e3),
-                    finish(c[KSD], s.sin, s.e1, s.e3),
-                    finish(c[KND], DD::ONE, s.e4, s.e3),
+                    fin(s.cos, g[CD], (s.e2 - s.e3) * i3),
+                    fin(s.sin, g[KSD], (s.e1 - s.e3) * i3),
+                    fin(DD::ONE, g[KND], (s.e4 - s.e3) * i3),
                 )
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
-                let inv2h = h.h.mul_f64(2.0).recip();
-                let sinh = h.one_minus_e.mul(inv2h);
-                let cosh = h.one_plus_e.mul(inv2h);
+                // k' sinh y, k' cosh y: (1 ∓ E) k'/(2h)
+                let two_h = h.h.mul_f64(2.0);
+                let inv = 1.0 / two_h.hi;
+                let ksinh = self.k1.mul(h.one_minus_e).div_lite(two_h, inv);
+                let kcosh = self.k1.mul(h.one_plus_e).div_lite(two_h, inv);
+                let i3 = 1.0 / (1.0 + h.e3);
                 (
-                    finish(c[CD], DD::ONE, h.e4, h.e3),
-                    finish(c[KSD], sinh, h.n1, h.e3),
-                    finish(c[KND], cosh, h.d1, h.e3),
+                    fin(DD::ONE, g[CD], (h.e4 - h.e3) * i3),
+                    fin(ksinh, g[KSD], (h.n1 - h.e3) * i3),
+                    fin(kcosh, g[KND], (h.d1 - h.e3) * i3),
                 )
             }
         }
@@ -309,45 +371,34 @@ impl Core {
     /// atan(sc(r)) (or atan(k' sc(r)) when `shifted`), r in [0, P/2].
     #[inline(always)]
     fn am_part(&self, r: DD, shifted: bool) -> f64 {
-        let c = if shifted {
-            self.consts[KSC]
+        let g = if shifted {
+            self.gamma[KSC]
         } else {
-            self.consts[SC]
+            self.gamma[SC]
         };
         let sc = match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q.hi);
-                let tan = s.sin.div(s.cos);
-                finish(c, tan, s.e1, s.e2)
+                let tan = s.sin.div_lite(s.cos, 1.0 / s.cos.hi);
+                fin(tan, g, (s.e1 - s.e2) / (1.0 + s.e2))
             }
             Kind::Imag => {
                 let h = imag_sums(r, self.q.hi);
                 if h.h.hi == 0.0 {
                     return std::f64::consts::FRAC_PI_2;
                 }
-                let sinh = h.one_minus_e.div(h.h.mul_f64(2.0));
-                finish(c, sinh, h.n1, h.e4)
+                let two_h = h.h.mul_f64(2.0);
+                let num = if shifted {
+                    self.k1.mul(h.one_minus_e)
+                } else {
+                    h.one_minus_e
+                };
+                let sinh = num.div_lite(two_h, 1.0 / two_h.hi);
+                fin(sinh, g, (h.n1 - h.e4) / (1.0 + h.e4))
             }
         };
         sc.atan()
     }
-}
-
-/// ln(1/q(x)) = 4 ln 2 - ln x - ln(16 q/x), to about 2^-56 relative, from the double table.
-pub(crate) fn ln_inv_q(x: f64) -> DD {
-    let (f, e) = frexp(x);
-    let lx = DD::LN_2.mul_f64(e as f64).add_f64(f.ln());
-    let qh = poly::eval(&QHAT, x);
-    let lq = qh.hi.ln() + qh.lo / qh.hi;
-    DD::LN_2.mul_f64(4.0).sub(lx).add_f64(-lq)
-}
-
-/// c · lead · (1 + a)/(1 + b), one final rounding.
-#[inline(always)]
-fn finish(c: DD, lead: DD, a: f64, b: f64) -> f64 {
-    let delta = (a - b) / (1.0 + b);
-    let cl = c.mul(lead);
-    cl.hi + cl.hi.mul_add(delta, cl.lo)
 }
 
 /// Trigonometric sums at r in [0, π/4]: sin r, cos r (double-double) and the corrections
@@ -453,4 +504,128 @@ fn imag_sums(y: DD, q: f64) -> ImagSums {
         e3: a1 + a2 + a3 + a4,
         e4: -a1 + a2 - a3 + a4,
     }
+}
+
+/// The parameter-only quantities of the fast (unreduced) path, in double: the nome and the
+/// theta constants as 1 + small, which is all a result rounded once to double needs when no
+/// argument reduction takes place.
+struct Lite {
+    q: f64,
+    /// θ3(0) - 1, θ4(0) - 1, Σ q^{n(n+1)} - 1.
+    tau3: f64,
+    tau4: f64,
+    sig: f64,
+}
+
+#[inline(always)]
+fn lite(x: f64) -> Lite {
+    let q = poly::eval(&QHAT, x).hi * x * 0.0625;
+    let q2 = q * q;
+    let q4 = q2 * q2;
+    let q9 = q4 * q4 * q;
+    Lite {
+        q,
+        tau3: 2.0 * (q + q4 + q9),
+        tau4: 2.0 * (q4 - q - q9),
+        sig: q2 + q4 * q2 + q4 * q4 * q4,
+    }
+}
+
+impl Lite {
+    /// v = u π/(2K) = u/θ3(0)² as a double-double (relative error about 2^-55).
+    #[inline(always)]
+    fn working_variable(&self, u: f64) -> DD {
+        let t = self.tau3;
+        let eps = -t * (2.0 + t) / ((1.0 + t) * (1.0 + t)); // (1 + τ)^-2 - 1
+        let (p, pe) = two_prod(u, eps);
+        let (h, l) = fast_two_sum(u, p);
+        DD { hi: h, lo: l + pe }
+    }
+}
+
+/// lead · (1 + γ)(1 + δ) rounded once.
+#[inline(always)]
+fn fin(lead: DD, gamma: f64, delta: f64) -> f64 {
+    let eta = gamma + delta + gamma * delta;
+    lead.hi + mad(lead.hi, eta, lead.lo)
+}
+
+/// (sn, cn, dn)(u) for 0 <= u within the first half quarter-period, from a fresh parameter
+/// (table variable x), without double-double constants; `None` if u needs reduction.
+#[inline(always)]
+pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64)> {
+    let l = lite(x);
+    let v = l.working_variable(u);
+    match kind {
+        Kind::Real => {
+            if v.hi > 0.25 * std::f64::consts::PI {
+                return None;
+            }
+            let s = real_sums(v, l.q);
+            let i4 = 1.0 / (1.0 + s.e4);
+            let is = 1.0 / (1.0 + l.sig);
+            let g_sn = (l.tau3 - l.sig) * is; // θ3/S2 - 1
+            let g_cn = (l.tau4 - l.sig) * is; // θ4/S2 - 1
+            let g_dn = (l.tau4 - l.tau3) / (1.0 + l.tau3); // θ4/θ3 - 1
+            Some((
+                fin(s.sin, g_sn, (s.e1 - s.e4) * i4),
+                fin(s.cos, g_cn, (s.e2 - s.e4) * i4),
+                fin(DD::ONE, g_dn, (s.e3 - s.e4) * i4),
+            ))
+        }
+        Kind::Imag => {
+            let h = imag_sums(v, l.q);
+            let e = h.h.hi * h.h.hi;
+            if e * e < l.q {
+                return None; // beyond K/2: p = q e^{2y} > q^{1/2}
+            }
+            let inv = 1.0 / h.one_plus_e.hi;
+            let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
+            let sech = h.h.mul_f64(2.0).div_lite(h.one_plus_e, inv);
+            let id = 1.0 / (1.0 + h.d1);
+            let i4 = 1.0 / (1.0 + l.tau4);
+            let g_sn = (l.tau3 - l.tau4) * i4; // θ3/θ4 - 1
+            let g_cn = (l.sig - l.tau4) * i4; // S2/θ4 - 1
+            let g_dn = (l.sig - l.tau3) / (1.0 + l.tau3); // S2/θ3 - 1
+            Some((
+                fin(tanh, g_sn, (h.n1 - h.d1) * id),
+                fin(sech, g_cn, (h.e4 - h.d1) * id),
+                fin(sech, g_dn, (h.e3 - h.d1) * id),
+            ))
+        }
+    }
+}
+
+/// am(u) for 0 <= u within the first half quarter-period from a fresh parameter; `None`
+/// if u needs reduction.
+#[inline(always)]
+pub(crate) fn fast_am(kind: Kind, x: f64, u: f64) -> Option<f64> {
+    let l = lite(x);
+    let v = l.working_variable(u);
+    let sc = match kind {
+        Kind::Real => {
+            if v.hi > 0.25 * std::f64::consts::PI {
+                return None;
+            }
+            let s = real_sums(v, l.q);
+            let tan = s.sin.div_lite(s.cos, 1.0 / s.cos.hi);
+            let g = (l.tau3 - l.tau4) / (1.0 + l.tau4); // θ3/θ4 - 1
+            fin(tan, g, (s.e1 - s.e2) / (1.0 + s.e2))
+        }
+        Kind::Imag => {
+            let h = imag_sums(v, l.q);
+            let e = h.h.hi * h.h.hi;
+            if e * e < l.q {
+                return None;
+            }
+            if h.h.hi == 0.0 {
+                return Some(std::f64::consts::FRAC_PI_2);
+            }
+            let two_h = h.h.mul_f64(2.0);
+            let sinh = h.one_minus_e.div_lite(two_h, 1.0 / two_h.hi);
+            let g = (l.tau3 - l.sig) / (1.0 + l.sig); // θ3/S2 - 1
+            fin(sinh, g, (h.n1 - h.e4) / (1.0 + h.e4))
+        }
+    };
+    Some(sc.atan())
 }
