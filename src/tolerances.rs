@@ -5,6 +5,51 @@
 /// relative agreement required (a few dozen roundings in a polynomial of moderate size).
 pub const EXACT_VS_F64_REL: f64 = 1e-9;
 
+/// Scaled residual (residual divided by the running magnitude of its terms, see
+/// `rod::residuals`) below which an equation counts as satisfied to rounding. The
+/// evaluations take at most a few hundred roundings on inputs accurate to a few ulps;
+/// measured levels are at most 5.1e-16 (example `witness_levels`, every profile and
+/// equation that holds), so this leaves more than two orders of margin.
+pub const RESIDUAL_ROUNDING_BOUND: f64 = 1e-13;
+
+/// Scaled residual above which an equation counts as failing: a failing form shows an O(1)
+/// fraction of its own size somewhere along the sampled rod.
+pub const RESIDUAL_FAILURE_FLOOR: f64 = 1e-3;
+
+/// An ODE witness agrees with a closed form when its drift is below this multiple of the
+/// integrator's estimated global error (difference between runs at tol and tol/100) plus
+/// [`WITNESS_CLOSED_FORM_FLOOR`]. The estimate is itself an estimate; the factor covers
+/// its uncertainty.
+pub const WITNESS_AGREEMENT_FACTOR: f64 = 10.0;
+
+/// The closed form's own rounding, relative to the size of the compared quantity (a lifted
+/// angle of size |φ| is known to about ε·|φ|; a few hundred roundings in the Jacobi
+/// functions and the argument reduction).
+pub const WITNESS_CLOSED_FORM_FLOOR: f64 = 1e-13;
+
+/// Roots `k0²` of the paper's quartic from the `roots` crate versus 25-digit mpmath
+/// values: relative agreement (the quadratic formula loses a few digits when the roots
+/// are far apart).
+pub const QUARTIC_ROOT_REL: f64 = 1e-12;
+
+/// Energy per period by the trapezoidal rule (512 points over one period of a smooth
+/// periodic integrand) versus the closed form: relative agreement.
+pub const ENERGY_QUADRATURE_REL: f64 = 1e-12;
+
+/// The lifted lattice angle against 40-digit mpmath values, in ulps of `1 + |φ|` (the
+/// phase is as accurate as `x = α s` itself: a few roundings in α, one in α s, one in the
+/// reduction, and the Jacobi functions' own error). Measured worst case on
+/// tests/data/lattice_profiles.csv (up to 3·10⁶ periods, m1 down to 1e-12): 2.7 for φ,
+/// 5.5 for the printed (doubled) φ, 1.0 for φ_s (example `lattice_ulps`).
+pub const LATTICE_PHASE_ULPS: f64 = 16.0;
+
+/// A witness run is resolved only while its estimated global error stays below this
+/// fraction of the compared quantity's size (`1 + scale`). Beyond it the comparison run
+/// has itself wandered off (the full Kirchhoff system from non-solution data is
+/// sensitive: for a = 1.7 over 1000 periods the two runs differ by 1.2) and the drift
+/// says nothing.
+pub const WITNESS_RESOLUTION_LIMIT: f64 = 1e-4;
+
 /// Elliptic identities sn² + cn² = 1 and dn² + m sn² = 1 evaluated in f64 from the computed
 /// values: each value within 2 ulp, so the residual is a few ulps of 1.
 pub const ELLIPTIC_IDENTITY_ABS: f64 = 8.0 * f64::EPSILON;

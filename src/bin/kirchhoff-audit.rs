@@ -1,10 +1,12 @@
 //! The command line: parses arguments, calls the library, prints. Each subcommand's work
 //! lives in the library; this file only dispatches and turns errors into exit codes.
 
-use clap::{Parser, Subcommand};
-use std::process::ExitCode;
-
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use kirchhoff_audit::elliptic;
+use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
+use kirchhoff_audit::rod::residuals::standard_residuals;
+use std::process::ExitCode;
 
 #[derive(Parser)]
 #[command(
@@ -46,6 +48,9 @@ enum Command {
         #[arg(long, default_value = ".")]
         out: std::path::PathBuf,
     },
+    /// Largest scaled residual along the rod of each of the paper's equations for one
+    /// twist profile.
+    Residuals(ResidualsArgs),
 }
 
 #[derive(Subcommand)]
@@ -56,13 +61,119 @@ enum EvalWhat {
     Complete,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum Profile {
+    /// The paper's eq:periodic as printed (lifted smoothly).
+    Printed,
+    /// The corrected soliton lattice φ = arccos sn (lifted).
+    Smooth,
+    /// The untwisted helix φ ≡ 0.
+    Constant,
+    /// The paper's kink as printed.
+    KinkPrinted,
+    /// The kink of the twist equation.
+    KinkCorrected,
+}
+
+#[derive(Args)]
+#[command(group = clap::ArgGroup::new("elliptic")
+    .args(["modulus", "parameter", "complementary_parameter"])
+    .multiple(false))]
+struct ResidualsArgs {
+    /// Asymmetry a of the cross section (a > 0).
+    #[arg(long = "a", allow_negative_numbers = true)]
+    a: f64,
+    /// Scaled torsional stiffness b (b > 0).
+    #[arg(long = "b", allow_negative_numbers = true)]
+    b: f64,
+    /// Curvature k0 of the centre line (k0 ≥ 0).
+    #[arg(long = "k0", allow_negative_numbers = true)]
+    k0: f64,
+    /// Torsion tau0 of the centre line.
+    #[arg(long = "tau0", allow_negative_numbers = true)]
+    tau0: f64,
+    /// Elliptic modulus (the paper's m), 0 ≤ modulus ≤ 1.
+    #[arg(long, allow_negative_numbers = true)]
+    modulus: Option<f64>,
+    /// Elliptic parameter m = modulus², instead of --modulus.
+    #[arg(long, allow_negative_numbers = true)]
+    parameter: Option<f64>,
+    /// Complementary parameter 1 − modulus², instead of --modulus (for modulus → 1).
+    #[arg(long, allow_negative_numbers = true)]
+    complementary_parameter: Option<f64>,
+    /// Which twist profile.
+    #[arg(long, value_enum, default_value = "smooth")]
+    profile: Profile,
+    /// Write a JSON object keyed by the paper's labels instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn residuals(args: &ResidualsArgs) -> Result<String, String> {
+    let params = RodParams::new(args.a, args.b, args.k0, args.tau0).map_err(|e| e.to_string())?;
+    let modulus = match (args.modulus, args.parameter, args.complementary_parameter) {
+        (Some(mu), _, _) => Some(EllipticModulus::from_modulus(mu)),
+        (None, Some(m), _) => Some(EllipticModulus::from_parameter(m)),
+        (None, None, Some(m1)) => Some(EllipticModulus::from_complementary_parameter(m1)),
+        (None, None, None) => None,
+    }
+    .transpose()
+    .map_err(|e| e.to_string())?;
+    let kind = match args.profile {
+        Profile::Printed => ProfileKind::Printed,
+        Profile::Smooth => ProfileKind::Smooth,
+        Profile::Constant => ProfileKind::Constant,
+        Profile::KinkPrinted => ProfileKind::KinkPrinted,
+        Profile::KinkCorrected => ProfileKind::KinkCorrected,
+    };
+    let profile = TwistProfile::new(kind, params, modulus).map_err(|e| e.to_string())?;
+    let rows = standard_residuals(&profile);
+    if args.json {
+        let obj: serde_json::Map<String, serde_json::Value> = rows
+            .iter()
+            .map(|r| {
+                (
+                    r.equation.label().to_owned(),
+                    serde_json::json!(r.max_scaled),
+                )
+            })
+            .collect();
+        return serde_json::to_string_pretty(&obj).map_err(|e| e.to_string());
+    }
+    let mut out = format!(
+        "profile: {}\n{:<36} {:>12}  verdict\n",
+        kind.name(),
+        "equation",
+        "max scaled"
+    );
+    for r in &rows {
+        out += &format!(
+            "{:<36} {:>12.3e}  {}\n",
+            r.equation.label(),
+            r.max_scaled,
+            r.verdict().word()
+        );
+    }
+    Ok(out)
+}
+
+fn eval(what: &EvalWhat) -> Result<(), String> {
+    let stdin = std::io::stdin().lock();
+    let stdout = std::io::stdout().lock();
+    match what {
+        EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
+        EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
+    }
+    .map_err(|e| format!("{e} (no output written)"))
+}
+
 fn report(
     json: bool,
-    ledger: Option<std::path::PathBuf>,
-    out: Option<std::path::PathBuf>,
-) -> Result<(), String> {
+    ledger: &Option<std::path::PathBuf>,
+    out: &Option<std::path::PathBuf>,
+) -> Result<String, String> {
     use kirchhoff_audit::report;
-    let (text, default_out) = match &ledger {
+    let (text, default_out) = match ledger {
         Some(dir) => {
             let path = dir.join("ledger.txt");
             let text = std::fs::read_to_string(&path)
@@ -84,47 +195,71 @@ fn report(
     };
     let parsed = kirchhoff_audit::audit::parse_ledger(&text).map_err(|e| e.to_string())?;
     let audit = kirchhoff_audit::audit::run(&parsed).map_err(|e| e.to_string())?;
-    let out_path = out.unwrap_or(default_out);
+    let out_path = out.clone().unwrap_or(default_out);
     let md = report::markdown::render(&audit, &report::numerical_section(ledger.is_none()));
-    std::fs::write(&out_path, md)
-        .map_err(|e| format!("cannot write {}: {e}", out_path.display()))?;
-    if json {
-        let v = report::json::to_json(&audit, None);
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
-        );
-    } else {
-        print!("{}", report::summary(&audit));
-        println!("Report written to {}", out_path.display());
+    std::fs::write(&out_path, md).map_err(|e| {
+        format!(
+            "cannot write {}: {e} (no report written)",
+            out_path.display()
+        )
+    })?;
+    if ledger.is_none() {
+        let dir = out_path
+            .parent()
+            .unwrap_or(std::path::Path::new("."))
+            .join("figures");
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        for (name, svg) in report::plots::numerical_figures().map_err(|e| e.to_string())? {
+            let path = dir.join(&name);
+            std::fs::write(&path, svg)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        }
     }
-    Ok(())
+    if json {
+        let v = report::json::to_json(&audit, report::numerical_json(ledger.is_none()));
+        serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
+    } else {
+        Ok(format!(
+            "{}Report written to {}",
+            report::summary(&audit),
+            out_path.display()
+        ))
+    }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Report { json, ledger, out } => report(json, ledger, out),
+    let result = match &cli.command {
+        Command::Report { json, ledger, out } => report(*json, ledger, out),
         Command::Eval { what } => {
-            let stdin = std::io::stdin().lock();
-            let stdout = std::io::stdout().lock();
-            match what {
-                EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
-                EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
-            }
-            .map_err(|e| e.to_string())
+            return match eval(what) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("kirchhoff-audit: {e}");
+                    ExitCode::FAILURE
+                }
+            };
         }
         Command::EllipticReport { json, out } => {
-            elliptic::report::run(json, &out, std::io::stdout().lock())
-                .map(|_| ())
-                .map_err(|e| e.to_string())
+            return match elliptic::report::run(*json, out, std::io::stdout().lock()) {
+                Ok(_) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("kirchhoff-audit: {e} (no output written)");
+                    ExitCode::FAILURE
+                }
+            };
         }
+        Command::Residuals(args) => residuals(args),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("kirchhoff-audit: {e} (no output written)");
-            ExitCode::FAILURE
+        Ok(text) => {
+            println!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
         }
     }
 }

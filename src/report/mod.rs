@@ -2,6 +2,8 @@
 
 pub mod json;
 pub mod markdown;
+pub mod numerics;
+pub mod plots;
 
 use crate::audit::{Audit, LedgerError, Verdict, parse_ledger, run};
 
@@ -59,11 +61,4 @@ pub fn summary(audit: &Audit) -> String {
     out
 }
 
-/// The numerical cross-check section of the seed report (empty for other ledgers until the
-/// numerical layer knows their model).
-pub fn numerical_section(seed: bool) -> String {
-    if !seed {
-        return String::new();
-    }
-    String::new()
-}
+pub use numerics::{numerical_json, numerical_section};

@@ -2,4 +2,13 @@
 //! residuals along the rod, the ODE witness and parameter maps.
 
 pub mod closed_form;
+pub mod crosscheck;
+pub mod energy;
 pub mod first_principles;
+pub mod jet;
+pub mod maps;
+pub mod ode;
+pub mod params;
+pub mod profiles;
+pub mod residuals;
+pub mod witness;

@@ -1,0 +1,212 @@
+//! The numerical cross-check section of the seed report: residual tables along the rod
+//! (from `rod::crosscheck`), hard cases, the two ODE witnesses, and the figures. Only
+//! formatting happens here; every number comes from the numerical layer.
+
+use crate::rod::crosscheck::{ResidualRow, WitnessRow, residual_rows, witness_rows};
+use crate::rod::params::{EllipticModulus, RodParams};
+use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+use serde_json::{Value, json};
+
+/// The reference point of the tables: a = 0.5, b = 1.3, k0 = 0.8, τ0 = 0.4, modulus 0.6.
+pub fn reference_point() -> (RodParams, EllipticModulus) {
+    (
+        RodParams::new(0.5, 1.3, 0.8, 0.4).expect("valid reference parameters"),
+        EllipticModulus::from_modulus(0.6).expect("valid modulus"),
+    )
+}
+
+/// Hard cases: (name, parameters, modulus).
+pub fn hard_cases() -> Vec<(&'static str, RodParams, EllipticModulus)> {
+    let p = |a, b, k0, tau0| RodParams::new(a, b, k0, tau0).expect("valid hard-case parameters");
+    let mu = |x| EllipticModulus::from_modulus(x).expect("valid modulus");
+    vec![
+        ("reference", p(0.5, 1.3, 0.8, 0.4), mu(0.6)),
+        (
+            "near the kink: 1 − m² = 1e-10",
+            p(0.5, 1.3, 0.8, 0.4),
+            EllipticModulus::from_complementary_parameter(1e-10).expect("valid"),
+        ),
+        ("m → 0: m = 1e-4", p(0.5, 1.3, 0.8, 0.4), mu(1e-4)),
+        ("a → 1: a = 0.999", p(0.999, 1.3, 0.8, 0.4), mu(0.6)),
+        ("a > 1: a = 1.7", p(1.7, 1.3, 0.8, 0.4), mu(0.6)),
+        ("τ0 → 0: τ0 = 1e-8", p(0.5, 1.3, 0.8, 1e-8), mu(0.6)),
+        ("k0 → 0: k0 = 1e-6", p(0.5, 1.3, 1e-6, 0.4), mu(0.6)),
+        ("b small: b = 0.05", p(0.5, 0.05, 0.8, 0.4), mu(0.6)),
+        ("b large: b = 50", p(0.5, 50.0, 0.8, 0.4), mu(0.6)),
+    ]
+}
+
+/// A residual as the report shows it: at rounding level it is written as the bound, so the
+/// report does not depend on the last bits of a rounding error.
+pub fn show_residual(x: f64) -> String {
+    if x <= RESIDUAL_ROUNDING_BOUND {
+        format!("≤ {RESIDUAL_ROUNDING_BOUND:.0e} ✓")
+    } else if x >= RESIDUAL_FAILURE_FLOOR {
+        format!("{x:.2e} ✗")
+    } else {
+        format!("{x:.2e} ?")
+    }
+}
+
+fn residual(rows: &[ResidualRow], profile: &str, label: &str) -> Option<f64> {
+    rows.iter()
+        .find(|r| r.profile == profile && r.label == label)
+        .map(|r| r.max_scaled)
+}
+
+const TABLE_LABELS: [&str; 12] = [
+    "eq:Krichhoff-helix-f1s",
+    "eq:Krichhoff-helix-f2s",
+    "eq:Krichhoff-helix-f3s",
+    "eq:Krichhoff-helix-f3",
+    "eq:Krichhoff-helix-sg",
+    "eq:phi_s",
+    "eq:dens",
+    "eq:comb-1",
+    "eq:comb-2",
+    "eq:comb-3",
+    "eq:comb-4",
+    "eq:comb-5",
+];
+
+fn profiles(rows: &[ResidualRow]) -> Vec<&'static str> {
+    let mut out: Vec<&'static str> = Vec::new();
+    for r in rows {
+        if !out.contains(&r.profile) {
+            out.push(r.profile);
+        }
+    }
+    out
+}
+
+fn witness_table(rows: &[WitnessRow]) -> String {
+    let mut out = String::from(
+        "| witness | started on | periods | drift | error estimate | verdict |\n|---|---|---:|---:|---:|---|\n",
+    );
+    for w in rows {
+        out.push_str(&format!(
+            "| {} | {} | {} | {:.1e} | {:.1e} | {} |\n",
+            if w.witness == "reduced" {
+                "twist equation (drift of φ)"
+            } else {
+                "full Kirchhoff system (drift of κ, τ)"
+            },
+            w.profile,
+            w.periods,
+            w.drift,
+            w.error_estimate,
+            w.verdict
+        ));
+    }
+    out
+}
+
+/// Witness periods shown in the report.
+pub const WITNESS_PERIODS: f64 = 20.0;
+
+/// The Markdown section (empty for ledgers other than the seed paper's).
+pub fn numerical_section(seed: bool) -> String {
+    if !seed {
+        return String::new();
+    }
+    let (p, mu) = reference_point();
+    let rows = residual_rows(&p, &mu);
+    let mut out = String::from("## Numerical cross-check\n\n");
+    out.push_str(&format!(
+        "Each equation is evaluated along the rod for each twist profile, from closed-form derivatives of the Jacobi functions (angle lifted \
+         smoothly), and its residual is divided by the sum of the magnitudes of its terms. A form that holds stays at rounding level \
+         (≤ {RESIDUAL_ROUNDING_BOUND:.0e}, marked ✓); one that fails shows an O(1) fraction of itself (≥ {RESIDUAL_FAILURE_FLOOR:.0e}, ✗). \
+         F1 and F2 are defined by eq:Krichhoff-helix-f1, -f2, and F3 by cos φ·(f1s) − sin φ·(f2s). Reference point: a = 0.5, b = 1.3, \
+         k0 = 0.8, τ0 = 0.4, modulus 0.6.\n\n"
+    ));
+    let profs = profiles(&rows);
+    out.push_str(&format!(
+        "| equation | {} |\n|---|{}\n",
+        profs.join(" | "),
+        "---|".repeat(profs.len())
+    ));
+    for label in TABLE_LABELS {
+        let cells: Vec<String> = profs
+            .iter()
+            .map(|pr| {
+                residual(&rows, pr, label)
+                    .map(show_residual)
+                    .unwrap_or_else(|| "–".into())
+            })
+            .collect();
+        out.push_str(&format!("| `{label}` | {} |\n", cells.join(" | ")));
+    }
+    out.push_str(
+        "\nThe corrected lattice (`smooth`, φ = arccos sn) solves the twist equation and its first integral but not the force balance; \
+         the lattice as printed fails the twist equation itself; the untwisted helix satisfies everything. This is the algebra's verdict, \
+         seen in numbers.\n\n### Hard cases (corrected lattice)\n\n| case | sg | f1s | f2s | f3s |\n|---|---|---|---|---|\n",
+    );
+    for (name, p, mu) in hard_cases() {
+        let r = residual_rows(&p, &mu);
+        let cell = |l: &str| {
+            residual(&r, "smooth", l)
+                .map(show_residual)
+                .unwrap_or_else(|| "–".into())
+        };
+        out.push_str(&format!(
+            "| {name} | {} | {} | {} | {} |\n",
+            cell("eq:Krichhoff-helix-sg"),
+            cell("eq:Krichhoff-helix-f1s"),
+            cell("eq:Krichhoff-helix-f2s"),
+            cell("eq:Krichhoff-helix-f3s")
+        ));
+    }
+    out.push_str(&format!("\n### ODE witnesses ({WITNESS_PERIODS} periods, Dormand–Prince 5(4), error estimated by a second run at a hundredth of the tolerance)\n\n"));
+    match witness_rows(&p, &mu, WITNESS_PERIODS) {
+        Ok(w) => out.push_str(&witness_table(&w)),
+        Err(e) => out.push_str(&format!("The witnesses could not be run: {e}.\n")),
+    }
+    out.push_str(
+        "\nThe twist equation integrated from the corrected lattice's initial data reproduces it within the integrator's own error; the \
+         full static Kirchhoff system started on the claimed solution leaves the helix (curvature and torsion drift far beyond the error \
+         estimate), while the untwisted helix stays a helix.\n\n### Figures\n\n",
+    );
+    for (name, caption) in FIGURES {
+        out.push_str(&format!("![{caption}](figures/{name})\n\n"));
+    }
+    out
+}
+
+/// The figures written beside the report, with captions.
+pub const FIGURES: [(&str, &str); 6] = [
+    ("c0_sign.svg", "sign of C0 from eq:compat-cond3 over (a, b)"),
+    (
+        "quartic_roots.svg",
+        "number of positive roots k0² of the paper's quartic over (a, b)",
+    ),
+    (
+        "energy_map.svg",
+        "twisted against untwisted energy per period over (a, b)",
+    ),
+    (
+        "energy_modulus.svg",
+        "energy per period against the modulus: quadrature and eq:E-periodic",
+    ),
+    ("witness_drift.svg", "ODE witnesses: drift along the rod"),
+    (
+        "residual_modulus.svg",
+        "force-balance and twist-equation residuals of the lattices against the modulus",
+    ),
+];
+
+/// The same numbers as JSON (None for other ledgers).
+pub fn numerical_json(seed: bool) -> Option<Value> {
+    if !seed {
+        return None;
+    }
+    let (p, mu) = reference_point();
+    let rows = residual_rows(&p, &mu);
+    let witnesses = witness_rows(&p, &mu, WITNESS_PERIODS).ok();
+    Some(json!({
+        "reference_point": {"a": 0.5, "b": 1.3, "k0": 0.8, "tau0": 0.4, "modulus": 0.6},
+        "rounding_bound": RESIDUAL_ROUNDING_BOUND,
+        "failure_floor": RESIDUAL_FAILURE_FLOOR,
+        "residuals": rows,
+        "witnesses": witnesses,
+    }))
+}
