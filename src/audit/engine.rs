@@ -574,11 +574,17 @@ fn judge(
                 if t.len() > 1 { "s" } else { "" },
                 t.join(" and ")
             );
+            // the difference shown is that of the plain reading: what the convention absorbs
+            let difference = plain_cmp
+                .as_ref()
+                .and_then(|p| p.difference.clone())
+                .or(c.difference.clone());
             return (
                 Verdict::Convention,
                 t,
                 Comparison {
                     note: note.trim().to_string(),
+                    difference,
                     ..c
                 },
                 Some(d.value),
