@@ -404,3 +404,69 @@ fn coefficient_latex(p: &Poly, ctx: &Context) -> (String, bool) {
     }
     (text, negative)
 }
+
+/// LaTeX in multiple-angle form, the way the paper writes trigonometric polynomials:
+/// `\left[…\right] + \left[…\right] \cos 2\phi + \left[…\right] \sin 2\phi`, each
+/// coefficient grouped as in [`latex_grouped`]. Falls back to [`latex_grouped`] when the
+/// expression does not involve the angle.
+pub fn latex_multiple_angle(e: &Expr, ctx: &Context, angle: super::symbol::Sym) -> String {
+    let Some((s, c)) = ctx.sin_cos(angle) else {
+        return latex_grouped(e, ctx);
+    };
+    if !e.contains(s) && !e.contains(c) {
+        return latex_grouped(e, ctx);
+    }
+    let f = super::trig::to_fourier(e, angle, ctx);
+    let phi = latex_name(angle.name());
+    let mut keys: Vec<&(u32, bool)> = f.keys().collect();
+    keys.sort_by_key(|(n, is_sin)| (*n, *is_sin));
+    let mut parts = Vec::new();
+    for k in keys {
+        let coeff = &f[k];
+        let inner = latex_grouped(coeff, ctx);
+        let simple = !has_top_level_sum(&inner);
+        let coeff_tex = if simple {
+            inner
+        } else {
+            format!("\\left[{inner}\\right]")
+        };
+        let basis = match k {
+            (0, _) => String::new(),
+            (1, true) => format!("\\sin {phi}"),
+            (1, false) => format!("\\cos {phi}"),
+            (n, true) => format!("\\sin {n}{phi}"),
+            (n, false) => format!("\\cos {n}{phi}"),
+        };
+        parts.push(if basis.is_empty() {
+            coeff_tex
+        } else {
+            format!("{coeff_tex}\\, {basis}")
+        });
+    }
+    let mut out = String::new();
+    for (i, p) in parts.iter().enumerate() {
+        if i == 0 {
+            out.push_str(p);
+        } else if let Some(rest) = p.strip_prefix('-') {
+            out.push_str(&format!(" - {rest}"));
+        } else {
+            out.push_str(&format!(" + {p}"));
+        }
+    }
+    out
+}
+
+/// Whether a LaTeX sum has a `+` or `−` outside brackets (after its first character).
+fn has_top_level_sum(t: &str) -> bool {
+    let mut depth = 0i32;
+    let b = t.as_bytes();
+    for i in 1..b.len() {
+        match b[i] {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth -= 1,
+            b'+' | b'-' if depth == 0 && b[i - 1] == b' ' => return true,
+            _ => {}
+        }
+    }
+    false
+}

@@ -1822,7 +1822,7 @@ pub fn printed_texts(entry: &Entry, _ctx: &Context) -> (String, String) {
 pub fn value_texts(v: &Value, ctx: &Context, angle: Sym) -> (String, String) {
     let eqs_tex = |e: &[Expr]| {
         e.iter()
-            .map(|x| format!("{} = 0", print::latex_grouped(x, ctx)))
+            .map(|x| format!("{} = 0", print::latex_multiple_angle(x, ctx, angle)))
             .collect::<Vec<_>>()
             .join(", \\quad ")
     };
