@@ -162,3 +162,57 @@ fn numbers_and_algebra_agree_on_every_equation_entry() {
         "only {checked} equations were checked numerically"
     );
 }
+
+#[test]
+fn ledger_entries_along_the_corrected_lattice_agree_with_the_algebra() {
+    use kirchhoff_audit::audit::along::entry_residuals;
+    use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+    use kirchhoff_audit::rod::profiles::TwistProfile;
+    use kirchhoff_audit::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+    let ledger = parse_ledger(SEED_LEDGER).expect("ledger");
+    let audit = run(&ledger).expect("audit");
+    let p = RodParams::new(0.5, 1.3, 0.8, 0.4).expect("params");
+    let lattice =
+        TwistProfile::smooth_lattice(p, EllipticModulus::from_modulus(0.6).expect("modulus"))
+            .expect("profile");
+    let rows = entry_residuals(&ledger, &audit, &lattice);
+    let get = |l: &str| {
+        rows.iter()
+            .find(|r| r.label == l)
+            .unwrap_or_else(|| panic!("no {l}"))
+            .clone()
+    };
+    // identities of the model and consequences of the twist equation hold along the lattice
+    for l in [
+        "eq:Helast",
+        "eq:kappa_0",
+        "helix1",
+        "helix1:euler-lagrange",
+        "period-d",
+        "eq:Krichhoff-helix-f1",
+    ] {
+        let r = get(l);
+        assert!(
+            r.printed.is_some_and(|x| x <= RESIDUAL_ROUNDING_BOUND),
+            "{l}: {r:?}"
+        );
+        assert!(
+            r.derived.is_some_and(|x| x <= RESIDUAL_ROUNDING_BOUND),
+            "{l}: {r:?}"
+        );
+    }
+    // the C0 printed in eq:dens is the constant of eq:phi_s divided by b: its printed value
+    // is off along the lattice, the derived one is right
+    let r = get("eq:dens:C0");
+    assert!(
+        r.printed.is_some_and(|x| x >= RESIDUAL_FAILURE_FLOOR),
+        "{r:?}"
+    );
+    assert!(
+        r.derived.is_some_and(|x| x <= RESIDUAL_ROUNDING_BOUND),
+        "{r:?}"
+    );
+    // vector equations and claims are not equations along the rod
+    assert_eq!(get("eq:fren-ser").printed, None);
+    assert_eq!(get("central-claim").printed, None);
+}

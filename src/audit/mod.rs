@@ -1,5 +1,6 @@
 //! The ledger, the step language and the two verdicts.
 
+pub mod along;
 pub mod compat;
 pub mod engine;
 pub mod ledger;

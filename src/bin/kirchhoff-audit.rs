@@ -128,8 +128,18 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     };
     let profile = TwistProfile::new(kind, params, modulus).map_err(|e| e.to_string())?;
     let rows = standard_residuals(&profile);
+    // every other ledger entry, printed form (and the derived one as LABEL[derived])
+    let ledger = kirchhoff_audit::audit::parse_ledger(kirchhoff_audit::report::SEED_LEDGER)
+        .map_err(|e| e.to_string())?;
+    let audit = kirchhoff_audit::audit::run(&ledger).map_err(|e| e.to_string())?;
+    let entries = kirchhoff_audit::audit::along::entry_residuals(&ledger, &audit, &profile);
+    let known: Vec<&str> = rows.iter().map(|r| r.equation.label()).collect();
+    let extra: Vec<&kirchhoff_audit::audit::along::EntryResidual> = entries
+        .iter()
+        .filter(|e| !known.contains(&e.label.as_str()))
+        .collect();
     if args.json {
-        let obj: serde_json::Map<String, serde_json::Value> = rows
+        let mut obj: serde_json::Map<String, serde_json::Value> = rows
             .iter()
             .map(|r| {
                 (
@@ -138,6 +148,13 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
                 )
             })
             .collect();
+        for e in &extra {
+            obj.insert(e.label.clone(), serde_json::json!(e.printed));
+            obj.insert(
+                format!("{}[derived]", e.label),
+                serde_json::json!(e.derived),
+            );
+        }
         return serde_json::to_string_pretty(&obj).map_err(|e| e.to_string());
     }
     let mut out = format!(
@@ -152,6 +169,22 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
             r.equation.label(),
             r.max_scaled,
             r.verdict().word()
+        );
+    }
+    out += &format!(
+        "\nother ledger entries (printed form; derived form){}\n",
+        " — n/a: not an equation along the rod"
+    );
+    let show = |x: Option<f64>| {
+        x.map(|v| format!("{v:.3e}"))
+            .unwrap_or_else(|| "n/a".into())
+    };
+    for e in &extra {
+        out += &format!(
+            "{:<36} {:>12}  {:>12}\n",
+            e.label,
+            show(e.printed),
+            show(e.derived)
         );
     }
     Ok(out)

@@ -156,6 +156,7 @@ pub fn numerical_section(seed: bool) -> String {
             cell("eq:Krichhoff-helix-f3s")
         ));
     }
+    out.push_str(&ledger_table());
     out.push_str(&format!("\n### ODE witnesses ({WITNESS_PERIODS} periods, Dormand–Prince 5(4), error estimated by a second run at a hundredth of the tolerance)\n\n"));
     match witness_rows(&p, &mu, WITNESS_PERIODS) {
         Ok(w) => out.push_str(&witness_table(&w)),
@@ -209,4 +210,43 @@ pub fn numerical_json(seed: bool) -> Option<Value> {
         "residuals": rows,
         "witnesses": witnesses,
     }))
+}
+
+/// Every other equation entry of the seed ledger along the corrected lattice at the
+/// reference point: printed and derived forms.
+fn ledger_table() -> String {
+    let Ok(ledger) = crate::audit::parse_ledger(super::SEED_LEDGER) else {
+        return String::new();
+    };
+    let Ok(audit) = crate::audit::run(&ledger) else {
+        return String::new();
+    };
+    let (p, mu) = reference_point();
+    let Ok(profile) = crate::rod::profiles::TwistProfile::smooth_lattice(p, mu) else {
+        return String::new();
+    };
+    let shown: Vec<&str> = TABLE_LABELS.to_vec();
+    let rows: Vec<crate::audit::along::EntryResidual> =
+        crate::audit::along::entry_residuals(&ledger, &audit, &profile)
+            .into_iter()
+            .filter(|e| {
+                !shown.contains(&e.label.as_str()) && (e.printed.is_some() || e.derived.is_some())
+            })
+            .collect();
+    let mut out = String::from(
+        "\n### Other ledger entries along the corrected lattice\n\nEach equation entry of the ledger, printed and as derived from first principles, with its symbols given \
+         their values along the corrected lattice at the reference point (κᵢ and Fᵢ from the constitutive and balance equations, C0 the \
+         lattice's own constant in the meaning of eq:phi_s, 2l = d one period). eq:compat-cond3 and quartic-k0 are conditions on the \
+         parameters, not identities: at the reference point they are simply not met.\n\n| entry | printed | derived |\n|---|---|---|\n",
+    );
+    let show = |x: Option<f64>| x.map(show_residual).unwrap_or_else(|| "–".into());
+    for r in rows {
+        out.push_str(&format!(
+            "| `{}` | {} | {} |\n",
+            r.label,
+            show(r.printed),
+            show(r.derived)
+        ));
+    }
+    out
 }
