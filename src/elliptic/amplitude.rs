@@ -42,7 +42,10 @@ pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
         let ua = DD::from_f64(u.abs());
         let a = match fast_am(kind, x, ua.hi) {
             Some(a) => a,
-            None => Core::new(kind, x).am(ua),
+            None => match Core::cheap(kind, x).am_checked(ua, true) {
+                Some(a) => a,
+                None => Core::new(kind, x).am(ua),
+            },
         };
         return if u.is_sign_negative() { -a } else { a };
     }

@@ -224,6 +224,12 @@ impl DD {
         self.hi + self.lo
     }
 
+    /// `|self|`.
+    #[inline(always)]
+    pub fn abs(self) -> DD {
+        if self.hi < 0.0 { self.neg() } else { self }
+    }
+
     /// `-self`.
     #[inline(always)]
     pub fn neg(self) -> DD {
@@ -243,8 +249,9 @@ impl DD {
         DD { hi: s, lo: e }
     }
 
-    /// `self + b` for `|self| >= |b|` and the same sign (Dekker's add; relative error
-    /// about 2^-105 under these conditions, at a third of the cost of `add`).
+    /// `self + b` for `|self| >= |b|` and the same sign, or more generally `|b| <= |self|/2`
+    /// (Dekker's add, no cancellation possible; relative error about 2^-105 under these
+    /// conditions, at a third of the cost of `add`).
     #[inline(always)]
     pub fn add_same_sign(self, b: DD) -> DD {
         let (s, e) = fast_two_sum(self.hi, b.hi);
@@ -350,6 +357,32 @@ impl DD {
         } else {
             r
         }
+    }
+
+    /// `ln(x)` for a positive normal double to about 2^-77 times max(1, |ln x|): as
+    /// [`DD::ln_f64`] with the series terms beyond the first in double. Used for the quarter period of the reduction without refinement.
+    pub fn ln_f64_fine(x: f64) -> DD {
+        if x.is_nan() || x <= 0.0 || x.is_infinite() {
+            return DD::from_f64(x.ln());
+        }
+        let (mut f, mut e) = frexp(x);
+        if f < std::f64::consts::FRAC_1_SQRT_2 {
+            f *= 2.0;
+            e -= 1;
+        }
+        let k = (f * 128.0 + 0.5) as usize;
+        let c = k as f64 * (1.0 / 128.0);
+        let num = DD::from_f64(f - c);
+        let den = DD::new(f, c);
+        let s = num.div_lite(den, 1.0 / den.hi).mul_f64(2.0); // 2s
+        let s2 = 0.25 * s.hi * s.hi;
+        // 2s (s²/3 + s⁴/5 + s⁶/7 + s⁸/9); the next term is below 2^-95
+        let r = &ODD_RECIPROCALS;
+        let tail = s.hi * s2 * (r[1].hi + s2 * (r[2].hi + s2 * (r[3].hi + s2 * r[4].hi)));
+        DD::LN_2
+            .mul_f64(e as f64)
+            .add(LN_K_OVER_128[k - 90])
+            .add(s.add_f64(tail))
     }
 
     /// `ln(x)` for a positive double (subnormals included), to about 2^-103 relative:
@@ -792,6 +825,20 @@ mod tests {
         // ln 10 = 2.30258509299404568401799145468436421
         let want = DD::new(std::f64::consts::LN_10, -2.1707562233822494e-16);
         assert!((l.sub(want)).hi.abs() < 1e-30, "{:?}", l.sub(want));
+    }
+
+    #[test]
+    fn fine_log_agrees_with_full_log_to_77_bits() {
+        let mut x = 1e-300;
+        while x < 1e3 {
+            let full = DD::ln_f64(x);
+            let d = full.sub(DD::ln_f64_fine(x)).to_f64().abs();
+            assert!(
+                d < 2f64.powi(-77) * full.hi.abs().max(1.0),
+                "x={x:e}: {d:e}"
+            );
+            x *= 1.000173;
+        }
     }
 
     #[test]

@@ -4,11 +4,12 @@
 Sixteen intervals [i/32, (i+1)/32], each fitted in t = x - c_i with c_i = (2i+1)/64 by
 interpolation at Chebyshev nodes (near-minimax), with mpmath at 80 digits. The degree is the
 smallest for which the relative error of the fit, sampled at 400 points per interval, is
-below 2^-64 (2^-76 for QHAT, which also serves the argument reduction; the coefficients are stored as double-double pairs, so the stored polynomial
+below 2^-64 (2^-76 for QHAT_FINE, which serves the argument reduction; the coefficients are stored as double-double pairs, so the stored polynomial
 is the fitted one to about 2^-100).
 
 Functions (the parameter x is m for m <= 1/2 and the complementary m1 for m > 1/2):
   QHAT(x) = 16 q(x) / x, with q the nome exp(-pi K(1-x)/K(x))         (DLMF 22.2.1)
+  QHAT_FINE(x): the same to 2^-76
   ECOMP(x) = E(x), the complete integral of the second kind           (DLMF 19.2.8)
   ELOG_C(x), ELOG_D(x): E(1-x) = 1 + x (ELOG_C(x) ln(1/sqrt x) + ELOG_D(x))  (DLMF 19.12.2)
 
@@ -133,7 +134,9 @@ def main():
     print("//! Piecewise polynomial tables on x in [0, 1/2] (16 intervals of width 1/32, centre")
     print("//! c_i = (2i+1)/64). See gen_tables.py for the fitting method and error bounds.")
     print()
-    print(table("QHAT", qhat, "16 q(x) / x, q the nome of parameter x (DLMF 22.2.1).", 76))
+    print(table("QHAT", qhat, "16 q(x) / x, q the nome of parameter x (DLMF 22.2.1)."))
+    print()
+    print(table("QHAT_FINE", qhat, "16 q(x) / x to 2^-76, for the argument reduction without refinement.", 76))
     print()
     print(table("ECOMP", ecomp, "E(x), complete elliptic integral of the second kind (DLMF 19.2.8)."))
     print()

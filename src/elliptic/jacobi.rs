@@ -43,6 +43,9 @@ fn unit_range(u: DD, p: Parameter) -> (f64, f64, f64) {
     {
         return r;
     }
+    if let Some(r) = Core::cheap(kind, x).sn_cn_dn_if_safe(u) {
+        return r;
+    }
     Core::new(kind, x).sn_cn_dn(u)
 }
 

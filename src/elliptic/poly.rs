@@ -6,7 +6,7 @@
 //! constant term added as a double-double and the sum's rounding error kept: the result
 //! `(hi, lo)` carries about 2^-56 relative accuracy (truncation error of the fit: 2^-64).
 
-use super::dd::{DD, fast_two_sum, mad};
+use super::dd::{DD, fast_two_sum, mad, two_sum};
 
 /// Index of the interval holding x (x in [0, 1/2]; 1/2 itself goes to the last one).
 #[inline(always)]
@@ -45,4 +45,47 @@ pub fn eval<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
     let tail = mad(a[0], t, c[0][1]);
     let (hi, lo) = fast_two_sum(c[0][0], tail);
     DD { hi, lo }
+}
+
+/// Value of table `tab` at `x` in [0, 1/2] to about 2^-76 relative (as far as the fit
+/// allows): the terms of degree 0 to 3 by Horner in double-double, the rest (below 2^-24
+/// relative, so its double rounding stays below 2^-77) by Estrin in double.
+#[inline(always)]
+pub fn eval_fine<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
+    let (i, t) = locate(x);
+    let c = &tab[i];
+    // t = x - c_i is exact except on the first interval (no Sterbenz there): keep its error
+    let t_err = if i == 0 {
+        two_sum(x, -(1.0 / 64.0)).1
+    } else {
+        0.0
+    };
+    let mut a = [0.0f64; 16];
+    let n = N - 4;
+    for j in 0..n {
+        a[j] = c[j + 4][0];
+    }
+    let mut len = n;
+    let mut tp = t;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for j in 0..half {
+            let hi = if 2 * j + 1 < len { a[2 * j + 1] } else { 0.0 };
+            a[j] = mad(hi, tp, a[2 * j]);
+        }
+        len = half;
+        tp *= tp;
+    }
+    let dd = |j: usize| DD {
+        hi: c[j][0],
+        lo: c[j][1],
+    };
+    // |t c_{j+1}| <= |c_j|/2 for these tables (|t| <= 1/64, coefficient ratios below 16):
+    // no cancellation, Dekker's add is exact enough
+    let mut acc = dd(3).add_f64(t * a[0]);
+    acc = dd(2).add_same_sign(acc.mul_f64(t));
+    acc = dd(1).add_same_sign(acc.mul_f64(t));
+    // first-order correction P'(t) t_err
+    let slope = c[1][0] + t * (2.0 * c[2][0] + t * (3.0 * c[3][0] + 4.0 * t * c[4][0]));
+    dd(0).add_same_sign(acc.mul_f64(t)).add_f64(slope * t_err)
 }

@@ -277,20 +277,26 @@ pub fn measure(rounds: usize) -> EllipticReport {
     );
 
     // complete integrals
-    let comp_err = |f: &dyn Fn(GivenAs, f64) -> (f64, f64)| {
+    let comp_err = |f: &dyn Fn(GivenAs, f64) -> (f64, f64), unit_range_only: bool| {
         let mut ek = Vec::new();
         let mut ee = Vec::new();
-        for r in &comp {
+        for r in comp
+            .iter()
+            .filter(|r| !unit_range_only || r.tag != "negative_m")
+        {
             let (k, e) = f(r.given, r.value);
             ek.push(ulp_error(k, r.k));
             ee.push(ulp_error(e, r.e));
         }
         (ek, ee)
     };
-    let (ek, ee) = comp_err(&|g, v| match g {
-        GivenAs::M => (complete_k(v), complete_e(v)),
-        GivenAs::M1 => (complete_k_from_m1(v), complete_e_from_m1(v)),
-    });
+    let (ek, ee) = comp_err(
+        &|g, v| match g {
+            GivenAs::M => (complete_k(v), complete_e(v)),
+            GivenAs::M1 => (complete_k_from_m1(v), complete_e_from_m1(v)),
+        },
+        false,
+    );
     let ns = time_ns(n, rounds, |i| complete_k(pts[i].param.m()));
     push(
         "complete_k / complete_k_from_m1",
@@ -309,13 +315,16 @@ pub fn measure(rounds: usize) -> EllipticReport {
         vec![("E".to_string(), ee)],
         budget_for("E"),
     );
-    let (ek, ee) = comp_err(&|g, v| {
-        let p = match g {
-            GivenAs::M => Parameter::from_m_unchecked(v),
-            GivenAs::M1 => Parameter::from_m1_unchecked(v),
-        };
-        agm_complete_k_e(p)
-    });
+    let (ek, ee) = comp_err(
+        &|g, v| {
+            let p = match g {
+                GivenAs::M => Parameter::from_m_unchecked(v),
+                GivenAs::M1 => Parameter::from_m1_unchecked(v),
+            };
+            agm_complete_k_e(p)
+        },
+        true,
+    );
     let ns = time_ns(n, rounds, |i| {
         let (k, e) = agm_complete_k_e(pts[i].param);
         k + e
@@ -323,7 +332,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
     push(
         "agm_complete_k_e (K and E together)",
         "baseline",
-        "arithmetic-geometric mean (DLMF 19.8)",
+        "arithmetic-geometric mean (DLMF 19.8); rows with 0 <= m <= 1",
         ns,
         vec![("K".to_string(), ek), ("E".to_string(), ee)],
         None,

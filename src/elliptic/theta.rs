@@ -41,7 +41,7 @@
 use super::dd::{DD, fast_two_sum, mad, two_prod};
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
-use super::tables::QHAT;
+use super::tables::{QHAT, QHAT_FINE};
 
 /// Which series the parameter uses (see the module comment).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -162,64 +162,127 @@ fn refine_qhat(x: f64, qh: DD) -> (DD, (DD, DD, DD)) {
     )
 }
 
+/// The quarter period ln(1/q)/2 of the imaginary case (+inf at x = 0), q = x Q/16, in
+/// double-double; x is scaled by 2^600 where q would be subnormal.
+fn imag_period(x: f64, qh: DD) -> DD {
+    if x == 0.0 {
+        return DD::from_f64(f64::INFINITY);
+    }
+    let (scale, shift) = if x < 1e-290 {
+        (2f64.powi(600), 600.0)
+    } else {
+        (1.0, 0.0)
+    };
+    let qs = qh.mul_f64(x * scale * 0.0625);
+    let lq = DD::ln_f64(qs.hi).add_f64(qs.lo / qs.hi);
+    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
+}
+
+/// As [`imag_period`] to about 2^-76 relative (for [`Core::cheap`]).
+fn imag_period_fine(x: f64, qh: DD) -> DD {
+    if x == 0.0 {
+        return DD::from_f64(f64::INFINITY);
+    }
+    let (scale, shift) = if x < 1e-290 {
+        (2f64.powi(600), 600.0)
+    } else {
+        (1.0, 0.0)
+    };
+    let qs = qh.mul_f64(x * scale * 0.0625);
+    let lq = DD::ln_f64_fine(qs.hi).add_f64(qs.lo / qs.hi);
+    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
+}
+
+/// The result constants as 1 + γ from θ3(0) - 1, θ4(0) - 1, Σ q^{n(n+1)} - 1, and k'.
+fn gammas(kind: Kind, x: f64, tau3: f64, tau4: f64, sig: f64) -> ([f64; 8], DD) {
+    let ratio = |a: f64, b: f64| (a - b) / (1.0 + b); // (1 + a)/(1 + b) - 1
+    match kind {
+        Kind::Real => {
+            let sn = ratio(tau3, sig);
+            let cn = ratio(tau4, sig);
+            let dn = ratio(tau4, tau3);
+            ([sn, cn, dn, sn, cn, dn, ratio(tau3, tau4), dn], DD::ONE)
+        }
+        Kind::Imag => {
+            let sn = ratio(tau3, tau4);
+            let cn = ratio(sig, tau4);
+            let dn = ratio(sig, tau3);
+            let sc = ratio(tau3, sig);
+            let ksd = sc + sn + sc * sn;
+            ([sn, cn, dn, sn, ksd, sc, sc, sc], DD::from_f64(x).sqrt())
+        }
+    }
+}
+
 impl Core {
     /// The parameter-only data for table variable `x` in [0, 1/2] (`x` is m1 for `Imag`).
     /// `refine`: nome and quarter period to double-double (required for reduction).
     pub fn new(kind: Kind, x: f64) -> Core {
-        Core::with_qhat(kind, x, qhat(x, false), true)
+        Core::with_qhat(kind, x, qhat(x, false))
     }
 
-    /// As [`Core::new`] with the table value 16q/x already read.
+    /// A core for moderate reductions, without the Newton refinement: the nome from the
+    /// finer table (`QHAT_FINE`, 2^-76), so π/(2K) and the quarter period carry about 2^-72;
+    /// enough when the reduced argument is not within v 2^-16 of a zero (checked by the
+    /// caller, see `reduced_is_safe`).
     #[inline(always)]
-    pub fn with_qhat(kind: Kind, x: f64, qh: DD, refine: bool) -> Core {
-        let (qh, (t3, t4, s2)) = if refine {
-            refine_qhat(x, qh)
-        } else {
-            (qh, theta_zero(qh.mul_f64(x * 0.0625)))
+    pub fn cheap(kind: Kind, x: f64) -> Core {
+        let qh = poly::eval_fine(&QHAT_FINE, x);
+        let q = qh.mul_f64(x * 0.0625);
+        let qd = q.hi;
+        // θ3(0) = 1 + 2q + 2q^4 + 2q^9 + 2q^16 (+ 2q^25 < 2^-110): q and q^4 (up to 3.5e-6)
+        // in double-double, q^9 (below 5e-13) and q^16 in double
+        let q4dd = q.sqr().sqr();
+        let q4 = q4dd.hi;
+        let q9 = q4 * q4 * qd;
+        let a = q.add_same_sign(q4dd.add_f64(q9 + q4 * q4 * q4 * q4));
+        let t3 = DD::new_fast(1.0, 2.0 * a.hi).add_f64(2.0 * a.lo);
+        let tau3 = (t3.hi - 1.0) + t3.lo;
+        let tau4 = 2.0 * (q4 - qd - q9);
+        let sig = qd * qd + q4 * qd * qd + q4 * q4 * q4;
+        let omega = t3.sqr().recip();
+        let period = match kind {
+            Kind::Real => DD::FRAC_PI_2,
+            Kind::Imag => imag_period_fine(x, qh),
         };
+        let (gamma, k1) = gammas(kind, x, tau3, tau4, sig);
+        Core {
+            kind,
+            x,
+            q,
+            omega,
+            period,
+            inv_period: 1.0 / period.hi,
+            t3,
+            k1,
+            gamma,
+        }
+    }
+
+    /// Whether the reduction of `v` to `d` by a [`Core::cheap`] keeps the result within
+    /// budget: the error of d is below v 2^-72, so |d| >= v 2^-16 bounds the relative error
+    /// of the result by 2^-56 (a sixteenth of an ulp).
+    #[inline(always)]
+    pub fn reduced_is_safe(v: DD, d: DD) -> bool {
+        d.hi.abs() >= v.hi * (1.0 / 65536.0) && v.hi < 1e12
+    }
+
+    /// As [`Core::new`] with the table value 16q/x already read: Newton-refined nome,
+    /// θ constants, π/(2K) and the quarter period in double-double (about 2^-103).
+    #[inline(always)]
+    pub fn with_qhat(kind: Kind, x: f64, qh: DD) -> Core {
+        let (qh, (t3, t4, s2)) = refine_qhat(x, qh);
         let q = qh.mul_f64(x * 0.0625);
         let omega = t3.sqr().recip();
         let period = match kind {
             Kind::Real => DD::FRAC_PI_2,
-            Kind::Imag => {
-                if x == 0.0 {
-                    DD::from_f64(f64::INFINITY)
-                } else if refine {
-                    // ln(1/q)/2 with q = x Q/16, scaled by 2^600 when q would be subnormal
-                    let (scale, shift) = if x < 1e-290 {
-                        (2f64.powi(600), 600.0)
-                    } else {
-                        (1.0, 0.0)
-                    };
-                    let qs = qh.mul_f64(x * scale * 0.0625);
-                    let lq = DD::ln_f64(qs.hi).add_f64(qs.lo / qs.hi);
-                    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
-                } else {
-                    DD::from_f64(0.5 * (4.0 * std::f64::consts::LN_2 - x.ln() - qh.hi.ln()))
-                }
-            }
+            Kind::Imag => imag_period(x, qh),
         };
         // θ - 1 exactly (θ in [0.9, 1.1], Sterbenz)
         let tau3 = (t3.hi - 1.0) + t3.lo;
         let tau4 = (t4.hi - 1.0) + t4.lo;
         let sig = (s2.hi - 1.0) + s2.lo;
-        let ratio = |a: f64, b: f64| (a - b) / (1.0 + b); // (1 + a)/(1 + b) - 1
-        let (gamma, k1) = match kind {
-            Kind::Real => {
-                let sn = ratio(tau3, sig);
-                let cn = ratio(tau4, sig);
-                let dn = ratio(tau4, tau3);
-                ([sn, cn, dn, sn, cn, dn, ratio(tau3, tau4), dn], DD::ONE)
-            }
-            Kind::Imag => {
-                let sn = ratio(tau3, tau4);
-                let cn = ratio(sig, tau4);
-                let dn = ratio(sig, tau3);
-                let sc = ratio(tau3, sig);
-                let ksd = sc + sn + sc * sn;
-                ([sn, cn, dn, sn, ksd, sc, sc, sc], DD::from_f64(x).sqrt())
-            }
-        };
+        let (gamma, k1) = gammas(kind, x, tau3, tau4, sig);
         Core {
             kind,
             x,
@@ -262,6 +325,12 @@ impl Core {
             return self.direct(v);
         }
         let (j, r) = self.reduce(v);
+        self.at_octant(j, r)
+    }
+
+    /// (sn, cn, dn) from the octant j and reduced r of [`Core::reduce`].
+    #[inline(always)]
+    pub fn at_octant(&self, j: u32, r: DD) -> (f64, f64, f64) {
         let (a, b, c) = if matches!(j, 1 | 2 | 5 | 6) {
             self.shifted(r)
         } else {
@@ -279,24 +348,47 @@ impl Core {
         }
     }
 
+    /// (sn, cn, dn) at u >= 0 if the reduction is safe for a [`Core::cheap`].
+    #[inline(always)]
+    pub fn sn_cn_dn_if_safe(&self, u: DD) -> Option<(f64, f64, f64)> {
+        let v = u.mul(self.omega);
+        if !self.needs_reduction(v) {
+            return Some(self.direct(v));
+        }
+        let (j, r) = self.reduce(v);
+        if !Core::reduced_is_safe(v, r) {
+            return None;
+        }
+        Some(self.at_octant(j, r))
+    }
+
     /// am(u) for u >= 0: the smooth lift (am(u + 2K) = am(u) + π).
     #[inline(always)]
     pub fn am(&self, u: DD) -> f64 {
+        self.am_checked(u, false).unwrap_or(f64::NAN)
+    }
+
+    /// am(u), or `None` if `cheap` and the reduction is not safe for a [`Core::cheap`].
+    #[inline(always)]
+    pub fn am_checked(&self, u: DD, cheap: bool) -> Option<f64> {
         let v = u.mul(self.omega);
         if !self.needs_reduction(v) {
-            return self.am_part(v, false);
+            return Some(self.am_part(v, false));
         }
         let m = nearest_integer(v.hi * self.inv_period);
         let d = v.sub(self.period.mul_f64(m));
+        if cheap && !Core::reduced_is_safe(v, d.abs()) {
+            return None;
+        }
         let odd = (m as i64) & 1 == 1;
         let part = self.am_part(if d.hi < 0.0 { d.neg() } else { d }, odd);
         let part = if d.hi < 0.0 { -part } else { part };
-        DD::FRAC_PI_2.mul_f64(m).add_f64(part).to_f64()
+        Some(DD::FRAC_PI_2.mul_f64(m).add_f64(part).to_f64())
     }
 
     /// Octant j (0..8) and reduced |d| <= P/2 with v = M P + d.
     #[inline(always)]
-    fn reduce(&self, v: DD) -> (u32, DD) {
+    pub fn reduce(&self, v: DD) -> (u32, DD) {
         // any integer near v/P will do: |d| exceeds P/2 by at most a few ulps
         let m = nearest_integer(v.hi * self.inv_period);
         let d = v.sub(self.period.mul_f64(m));
@@ -628,4 +720,46 @@ pub(crate) fn fast_am(kind: Kind, x: f64, u: f64) -> Option<f64> {
         }
     };
     Some(sc.atan())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The reduction without refinement relies on π/(2K) and the quarter period to 2^-72.
+    #[test]
+    fn cheap_core_carries_72_bits_of_omega_and_period() {
+        for kind in [Kind::Real, Kind::Imag] {
+            for i in 0..=200 {
+                let x = if i == 0 {
+                    0.0
+                } else {
+                    0.5 * (i as f64 / 200.0).powi(3)
+                };
+                let x = if kind == Kind::Imag && i % 7 == 3 {
+                    10f64.powi(-i)
+                } else {
+                    x
+                };
+                let (c, f) = (Core::cheap(kind, x), Core::new(kind, x));
+                let dw = c.omega.sub(f.omega).to_f64().abs() / f.omega.hi;
+                assert!(dw < 2f64.powi(-72), "omega x={x}: {dw:e}");
+                if f.period.hi.is_finite() {
+                    let dp = c.period.sub(f.period).to_f64().abs() / f.period.hi;
+                    assert!(dp < 2f64.powi(-72), "period x={x}: {dp:e}");
+                }
+            }
+        }
+    }
+
+    /// The Newton refinement lands on the fixed point of 16q/x = (θ3/S2)^4 to double-double.
+    #[test]
+    fn refined_nome_satisfies_its_defining_relation() {
+        for i in 1..=50 {
+            let x = 0.5 * i as f64 / 50.0;
+            let (qh, (t3, _, s2)) = refine_qhat(x, qhat(x, false));
+            let g = t3.div(s2).sqr().sqr();
+            assert!(qh.sub(g).to_f64().abs() < 2f64.powi(-100), "x={x}");
+        }
+    }
 }
