@@ -94,3 +94,29 @@ fn complete_k_and_e_within_budget_from_m_and_from_m1() {
     eprintln!("K max {:.3} ulp, E max {:.3} ulp", worst.0, worst.1);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn baselines_stay_comparable_on_their_domain() {
+    use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
+    let mut worst_k_e = 0.0f64;
+    for r in complete_rows().iter().filter(|r| r.tag != "negative_m") {
+        let p = match r.given {
+            GivenAs::M => Parameter::from_m_unchecked(r.value),
+            GivenAs::M1 => Parameter::from_m1_unchecked(r.value),
+        };
+        let (k, e) = agm_complete_k_e(p);
+        worst_k_e = worst_k_e.max(ulp_error(k, r.k)).max(ulp_error(e, r.e));
+    }
+    let mut worst_jac = 0.0f64;
+    for r in jacobi_rows().iter().filter(|r| r.tag == "bulk") {
+        let (sn, cn, dn, _) = landen_sn_cn_dn_am(r.u, r.parameter());
+        for (v, t) in [(sn, r.sn), (cn, r.cn), (dn, r.dn)] {
+            worst_jac = worst_jac.max(ulp_error(v, t));
+        }
+    }
+    eprintln!(
+        "baselines: AGM K, E max {worst_k_e:.2} ulp; Landen sn, cn, dn on the bulk max {worst_jac:.3e} ulp"
+    );
+    assert!(worst_k_e <= BASELINE_K_E_ULP);
+    assert!(worst_jac <= BASELINE_SN_CN_DN_ULP);
+}

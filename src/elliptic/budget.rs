@@ -25,15 +25,17 @@ pub const CN_ULP: f64 = 2.0;
 pub const DN_ULP: f64 = 2.0;
 /// am(u|m), the smooth lift. Measured 1.86.
 pub const AM_ULP: f64 = 2.0;
-/// K(m) from m and from m1 (m < 0 rows included). Measured 0.62.
+/// K(m) from m and from m1 (m < 0 rows included). Measured 0.70.
 pub const K_ULP: f64 = 1.0;
 /// E(m) from m and from m1 (m < 0 rows included). Measured 0.62.
 pub const E_ULP: f64 = 1.0;
 
-/// The baselines of `landen.rs` are measured, not promised: this only guards against
-/// regressions that would make the comparison meaningless.
-pub const BASELINE_SN_CN_DN_ULP: f64 = 1e6;
-/// AGM baseline for K and E.
+/// The baselines of `landen.rs` are measured, not promised: these only guard against
+/// regressions that would make the comparison meaningless. Descending Landen on the random
+/// bulk rows (measured 1.8e6 ulp, in dn near u = K for m near 1; on the hard rows, which it
+/// does not reduce, up to 3e22).
+pub const BASELINE_SN_CN_DN_ULP: f64 = 4e6;
+/// AGM baseline for K and E on 0 <= m <= 1 (measured 61 ulp, in E = K (1 - Σ) near m = 1).
 pub const BASELINE_K_E_ULP: f64 = 64.0;
 
 /// The whole table, for the report.

@@ -6,8 +6,9 @@
 //! With x = m for m <= 1/2 and x = m1 otherwise (x <= 1/2, nome q = q(x) <= 0.0432):
 //!
 //! * K, m <= 1/2: K = (π/2) θ3(0, q)² (DLMF 20.9.2), q from the generated table 16q/x
-//!   (`gen_tables.py`, Chebyshev fits on 16 intervals, fit error 2^-64), θ3 summed in
-//!   double-double. A rounding error in q moves K by 4q times as much: 0.17 at most.
+//!   (`gen_tables.py`, Chebyshev fits on 16 intervals, fit error 2^-64), K = π/2 + (π/2) w with
+//!   w = θ3² - 1 small, rounded once. A rounding error in q moves K by 4q times as much: 0.17 at
+//!   most.
 //! * K, m > 1/2: K(m) = K(m1) ln(1/q1)/π = θ3(0, q1)² ln(1/q1)/2 (DLMF 19.2.9, 20.9.2 with
 //!   the nome of m1), ln(1/q1) = 4 ln 2 - ln m1 - ln(16 q1/m1) with ln m1 split as
 //!   e ln 2 + ln f, so m1 = 1e-300 is as accurate as m1 = 0.3.
@@ -28,7 +29,10 @@
 //! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and
 //! for NaN; K(-inf) = 0, E(-inf) = +inf.
 //!
-//! Accuracy: see `budget.rs` (measured against `tests/data/elliptic_complete.csv`).
+//! Accuracy (measured against `tests/data/elliptic_complete.csv`, 626 rows from m and from
+//! m1, m1 down to 1e-300, m < 0 included): K 0.70 ulp, E 0.62 ulp at most (budgets `K_ULP`,
+//! `E_ULP` = 1 in `budget.rs`). Cost: about 1.3 sin-equivalents for m <= 1/2 and 3 near m = 1
+//! (one table, one libm log, a few double-double steps).
 
 use super::dd::{DD, frexp, mad, two_prod, two_sum};
 use super::poly;

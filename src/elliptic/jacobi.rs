@@ -5,7 +5,9 @@
 //!
 //! * 0 <= m <= 1: the theta-quotient engine of `theta.rs` (nome from a generated table,
 //!   argument reduced by the quarter period in double-double, quarter-shift formulas
-//!   DLMF 22.4.3 near the zeros, one rounding per result).
+//!   DLMF 22.4.3 near the zeros, one rounding per result). A fresh parameter takes the
+//!   cheapest of the three paths of `theta.rs` that keeps the budget; [`JacobiFixedM`]
+//!   precomputes the double-double path once.
 //! * m < 0: DLMF 22.17.2 (A&S 16.10): with μ = -m/(1 - m), μ1 = 1/(1 - m), v = u sqrt(1 - m):
 //!   sn(u|m) = sd(v|μ)/sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
 //! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, v = u sqrt(m):
@@ -16,8 +18,13 @@
 //!   (±1, 0, 0).
 //!
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
-//! 0 <= m <= 1 (random bulk plus hard cases) within the budgets `SN_CN_DN_ULP`; the bound holds
-//! for |u| <= 2^25 ≈ 3.3e7 (see `theta.rs`).
+//! 0 <= m <= 1 (random bulk plus hard cases) sn 1.37, cn 1.48, dn 0.95 ulp at most (budgets
+//! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound holds for |u| up to about
+//! 2^25 K/π (≈ 3e7 at m <= 1/2, see `theta.rs`). m < 0 and m > 1 add the roundings of the
+//! transformation (not budgeted).
+//!
+//! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 16 sin-equivalents from a
+//! fresh m over the bulk (5 to 10 for |u| <= K/2), 8.5 with [`JacobiFixedM`].
 
 use super::dd::DD;
 use super::error::EllipticError;

@@ -33,8 +33,8 @@ pub fn agm_complete_k_e(p: Parameter) -> (f64, f64) {
     let mut pow = 0.5;
     for _ in 0..MAX_STEPS {
         let an = 0.5 * (a + b);
-        let cn = c2 / (4.0 * an * an); // c_{n+1}² = c_n⁴/(16 a_{n+1}²)
-        let c_next2 = c2 * cn;
+        // c_{n+1} = c_n²/(4 a_{n+1}), so c_{n+1}² = c_n⁴/(16 a_{n+1}²)
+        let c_next2 = c2 * c2 / (16.0 * an * an);
         b = (a * b).sqrt();
         a = an;
         pow *= 2.0;

@@ -23,8 +23,21 @@
 //!   (imaginary case) to |d| <= P/2 in double-double, and the octant selects either
 //!   (sn, cn, dn) or the quarter-shifted (cd, k' sd, k' nd) at |d| (DLMF 22.4.3), so no result
 //!   is formed by a cancelling subtraction, near the zeros of sn and cn included.
-//! * Each result is assembled as c · lead · (1 + a)/(1 + b) with c and lead in double-double
-//!   and the small corrections a, b in double: one final rounding.
+//! * Each result is assembled as lead · (1 + γ)(1 + δ): lead (sin, cos, tanh, sech, ... of the
+//!   reduced argument) in double-double, γ the parameter constant (a ratio of θ3(0), θ4(0),
+//!   Σ q^{n(n+1)}) and δ the ratio of the series corrections, both small and in double: one
+//!   final rounding.
+//!
+//! Three paths, by how much of the above an argument needs:
+//!
+//! 1. `fast_sn_cn_dn` / `fast_am` (fresh parameter, |u| <= K/2): no reduction; q, γ and
+//!    π/(2K) in double from the coarse table `QHAT` (2^-64).
+//! 2. `Core::cheap` (fresh parameter, reduction needed): q from the finer table `QHAT_FINE`
+//!    (2^-76), so π/(2K) and P carry 2^-72; accepted when the reduced |d| >= v 2^-16, i.e.
+//!    when the error of d (below v 2^-72) is under 2^-56 of d.
+//! 3. `Core::new` (fixed-parameter form, and path 2's fallback near the zeros): q refined by
+//!    one Newton step on 16q/x = (θ3/Σ q^{n(n+1)})^4 (DLMF 20.9.1, k = θ2²/θ3²) to
+//!    double-double; π/(2K) and P to about 2^-103.
 //!
 //! This is the nome/theta route of Fukushima's papers for the constants (T. Fukushima,
 //! "Fast computation of Jacobian elliptic functions and incomplete elliptic integrals for
@@ -33,10 +46,13 @@
 //! functions; the argument side uses the theta series instead of his conditional
 //! duplication, because duplication adds a rounding per doubling and cannot meet 2 ulp.
 //!
-//! Accuracy (measured, see `ELLIPTIC.md`): within the budgets of `budget.rs`.
-//! Largest argument for the bound: the reduced argument carries an absolute error of about
-//! |u| 2^-104 / K, so the relative bound holds for |sn|, |cn| >= 1e-8 while |u| <= 2^25
-//! (about 3.3e7); beyond that the error near the zeros grows in proportion to |u|.
+//! Accuracy (measured on the reference set, `budget.rs`, `ELLIPTIC.md`): sn 1.37, cn 1.48,
+//! dn 0.95, am 1.86 ulp at most. Largest argument for the bound: on path 3 the reduced
+//! argument carries an absolute error of about |v| 2^-103, so the relative bound holds for
+//! |sn|, |cn| >= 1e-8 while |u| <= 2^25 K/π (about 3e7 for m <= 1/2; more for m near 1);
+//! beyond that the error near the zeros grows in proportion to |u| (away from the zeros the
+//! bound holds far further: the reference set includes u = 1e10 within budget). Arguments
+//! beyond 4e15 quarter periods are not reduced exactly.
 
 use super::dd::{DD, fast_two_sum, mad, two_prod};
 use super::kernels::{cos_dd, sin_dd};
