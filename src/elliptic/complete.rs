@@ -59,7 +59,11 @@ fn k_core(kind: Kind, x: f64) -> f64 {
             }
             // K = (1 + w) L/2, L = ln(1/q) = (4 - e) ln 2 - ln(f Q) with x = f 2^e
             let (f, e) = frexp(x);
-            let l = DD::LN_2.mul_f64((4 - e) as f64).add_f64(-(f * qh).ln());
+            // (4 - e) ln 2 with ln 2 split so that the high product is exact (|4 - e| < 2^11)
+            const LN2_HI: f64 = 0.6931471803691238; // 0x3FE62E42_FEE00000
+            const LN2_LO: f64 = 1.9082149292705877e-10; // 0x3DEA39EF_35793C76
+            let n = (4 - e) as f64;
+            let l = DD::new_fast(n * LN2_HI, n * LN2_LO).add_f64(-(f * qh).ln());
             let h = 0.5 * l.hi;
             h + mad(h, w, 0.5 * l.lo * (1.0 + w))
         }
