@@ -80,6 +80,21 @@ pub struct RoutineReport {
     /// The budget (`budget.rs`) and target (issue 3) in ulps, where one applies.
     pub budget_ulp: Option<f64>,
     pub target_ulp: Option<f64>,
+    /// The speed target of issue 3 in sin-equivalents, where one applies.
+    pub target_sin_equivalents: Option<f64>,
+}
+
+/// Speed targets of issue 3, by routine name prefix.
+fn speed_target(routine: &str) -> Option<f64> {
+    if routine.starts_with("jacobi_sn_cn_dn") {
+        Some(4.0)
+    } else if routine.starts_with("JacobiFixedM::sn_cn_dn") {
+        Some(2.0)
+    } else if routine.starts_with("complete_") {
+        Some(2.0)
+    } else {
+        None
+    }
 }
 
 /// The whole report.
@@ -182,6 +197,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
             outputs,
             budget_ulp: budget.map(|b| b.max_ulp),
             target_ulp: budget.map(|b| b.target_ulp),
+            target_sin_equivalents: speed_target(routine),
         });
     };
     let take = |e: &mut Vec<Vec<f64>>, ks: &[usize]| -> Vec<(String, Vec<f64>)> {
@@ -408,6 +424,40 @@ pub fn to_markdown(r: &EllipticReport) -> String {
             b
         );
     }
+    let _ = writeln!(s, "\n## Against the targets of issue 3\n");
+    let _ = writeln!(
+        s,
+        "| routine | error target (ulp) | measured max | met | speed target (sin-eq.) | measured | met |"
+    );
+    let _ = writeln!(s, "|---|---:|---:|---|---:|---:|---|");
+    let yes = |ok: bool| if ok { "yes" } else { "**no**" };
+    for x in r.routines.iter().filter(|x| x.path == "fast") {
+        let (et, em) = match x.target_ulp {
+            Some(t) => (format!("{t}"), yes(x.max_ulp <= t).to_string()),
+            None => ("—".to_string(), "—".to_string()),
+        };
+        let (st, sm) = match x.target_sin_equivalents {
+            Some(t) => (format!("{t}"), yes(x.sin_equivalents <= t).to_string()),
+            None => ("—".to_string(), "—".to_string()),
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {:.2} | {} |",
+            x.routine,
+            et,
+            fmt_ulp(x.max_ulp),
+            em,
+            st,
+            x.sin_equivalents,
+            sm
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nBuilt for the default x86-64 target (no FMA instruction: double-double products use \
+         Dekker's split); a build with `-C target-cpu=native` runs the same code with fused \
+         multiply-adds and is faster.\n"
+    );
     let _ = writeln!(s, "\n## Error by output\n");
     let _ = writeln!(s, "| routine | output | max ulp | median ulp |");
     let _ = writeln!(s, "|---|---|---:|---:|");
@@ -483,7 +533,7 @@ pub fn to_svg(r: &EllipticReport) -> String {
     );
     let _ = writeln!(
         s,
-        r#"<text x="15" y="{:.1}" transform="rotate(-90 15 {:.1})" text-anchor="middle">max error on the reference set (ulp, log)</text>"#,
+        r#"<text x="15" y="{:.1}" transform="rotate(-90 15 {:.1})" text-anchor="middle">max error on the reference set (ulp, log; above 1e12 drawn at 1e12)</text>"#,
         top + ph / 2.0,
         top + ph / 2.0
     );
