@@ -88,9 +88,7 @@ pub struct RoutineReport {
 fn speed_target(routine: &str) -> Option<f64> {
     if routine.starts_with("jacobi_sn_cn_dn") {
         Some(4.0)
-    } else if routine.starts_with("JacobiFixedM::sn_cn_dn") {
-        Some(2.0)
-    } else if routine.starts_with("complete_") {
+    } else if routine.starts_with("JacobiFixedM::sn_cn_dn") || routine.starts_with("complete_") {
         Some(2.0)
     } else {
         None
