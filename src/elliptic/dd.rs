@@ -345,20 +345,6 @@ impl DD {
         DD::new_fast(s, r / (2.0 * s))
     }
 
-    /// Nearest integer to `self` (as a double; exact for `|self| < 2^52`).
-    #[inline(always)]
-    pub fn round(self) -> f64 {
-        let r = self.hi.round();
-        if r == self.hi {
-            // hi is an integer: the tail decides ties and crossings.
-            (r + self.lo.round()).round()
-        } else if (r - self.hi).abs() == 0.5 {
-            (self.hi + self.lo).round()
-        } else {
-            r
-        }
-    }
-
     /// `ln(x)` for a positive normal double to about 2^-77 times max(1, |ln x|): as
     /// [`DD::ln_f64`] with the series terms beyond the first in double. Used for the quarter period of the reduction without refinement.
     pub fn ln_f64_fine(x: f64) -> DD {

@@ -231,8 +231,8 @@ fn gammas(kind: Kind, x: f64, tau3: f64, tau4: f64, sig: f64) -> ([f64; 8], DD) 
 }
 
 impl Core {
-    /// The parameter-only data for table variable `x` in [0, 1/2] (`x` is m1 for `Imag`).
-    /// `refine`: nome and quarter period to double-double (required for reduction).
+    /// The parameter-only data for table variable `x` in [0, 1/2] (`x` is m1 for `Imag`),
+    /// nome and quarter period refined to double-double (path 3 of the module comment).
     pub fn new(kind: Kind, x: f64) -> Core {
         Core::with_qhat(kind, x, qhat(x, false))
     }
