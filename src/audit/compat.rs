@@ -6,7 +6,7 @@
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
 use super::ops::{Mode, Value};
-use crate::algebra::{Context, Expr, Kind, Sym, print, q, resultant, trig};
+use crate::algebra::{Context, Expr, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, names};
 use std::collections::BTreeMap;
@@ -26,38 +26,11 @@ pub struct Residuals {
 }
 
 fn subst_jets(e: &Expr, x: Sym, v: &Expr, ctx: &Context) -> Result<Expr, String> {
-    let mut max_order = 0;
-    for s in e.symbols() {
-        if let Some(Kind::Jet { base, order }) = ctx.kind(s)
-            && base == x
-        {
-            max_order = max_order.max(order);
-        }
-    }
-    let mut vals = vec![v.clone()];
-    for _ in 0..max_order {
-        vals.push(
-            ctx.d_ds(vals.last().expect("nonempty"))
-                .map_err(|e| e.to_string())?,
-        );
-    }
-    let mut out = e.clone();
-    for (k, val) in vals.iter().enumerate().rev() {
-        let t = if k == 0 { x } else { ctx.jet(x, k as u32) };
-        out = out
-            .substitute(t, val, &ctx.nonzero)
-            .map_err(|_| "division".to_string())?;
-    }
-    Ok(ctx.reduce(&out))
+    super::ops::substitute_with_jets(e, x, v, ctx)
 }
 
 fn solve_linear_in(e: &Expr, x: Sym, ctx: &Context) -> Option<Expr> {
-    let c = e.coefficients_in(x);
-    if c.len() != 2 {
-        return None;
-    }
-    let inv = ctx.invert(&c[1])?;
-    Some(ctx.reduce(&c[0].mul(&inv).neg()))
+    super::ops::solve_from(std::slice::from_ref(e), x, 1, ctx)
 }
 
 /// Eliminate the forces from the model's six equations on `frame`, after the

@@ -299,7 +299,7 @@ fn eqs_of(v: &Value) -> Result<Vec<Expr>, String> {
 }
 
 /// Solve one of `eqs` for `x^power` (x occurring only in powers that are multiples of it).
-fn solve_from(eqs: &[Expr], x: Sym, power: u32, ctx: &Context) -> Option<Expr> {
+pub(crate) fn solve_from(eqs: &[Expr], x: Sym, power: u32, ctx: &Context) -> Option<Expr> {
     for e in eqs {
         let c = e.coefficients_in(x);
         if c.len() != power as usize + 1 {
@@ -322,7 +322,12 @@ fn solve_from(eqs: &[Expr], x: Sym, power: u32, ctx: &Context) -> Option<Expr> {
 }
 
 /// Replace `x` and its jets x_s, x_ss, … by `value` and its derivatives.
-fn substitute_with_jets(e: &Expr, x: Sym, value: &Expr, ctx: &Context) -> Result<Expr, String> {
+pub(crate) fn substitute_with_jets(
+    e: &Expr,
+    x: Sym,
+    value: &Expr,
+    ctx: &Context,
+) -> Result<Expr, String> {
     let mut max_order = 0;
     for s in e.symbols() {
         if let Some(Kind::Jet { base, order }) = ctx.kind(s)
