@@ -1,0 +1,42 @@
+//! Each hard case of the report is a test: the corrected lattice solves the twist equation
+//! to rounding level, and the force balance fails far above it — near the kink (1 − m²
+//! given directly), as m → 0, as a → 1, for a > 1, as τ0 → 0 and k0 → 0, and for small and
+//! large b; and a very long rod keeps the lattice on the twist equation.
+
+use kirchhoff_audit::report::numerics::hard_cases;
+use kirchhoff_audit::rod::crosscheck::residual_rows;
+use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::profiles::TwistProfile;
+use kirchhoff_audit::rod::residuals::{Equation, max_residuals, residual_of};
+use kirchhoff_audit::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+
+#[test]
+fn every_hard_case_solves_the_twist_equation_and_fails_the_force_balance() {
+    for (name, p, mu) in hard_cases() {
+        let rows = residual_rows(&p, &mu);
+        let get = |l: &str| {
+            rows.iter()
+                .find(|r| r.profile == "smooth" && r.label == l)
+                .unwrap_or_else(|| panic!("{name}: no {l}"))
+                .max_scaled
+        };
+        let sg = get("eq:Krichhoff-helix-sg");
+        assert!(sg <= RESIDUAL_ROUNDING_BOUND, "{name}: sg residual {sg:e}");
+        let force = ["eq:Krichhoff-helix-f1s", "eq:Krichhoff-helix-f2s", "eq:Krichhoff-helix-f3s"]
+            .iter()
+            .map(|l| get(l))
+            .fold(0.0_f64, f64::max);
+        assert!(force >= RESIDUAL_FAILURE_FLOOR, "{name}: force balance residual only {force:e}");
+    }
+}
+
+#[test]
+fn a_rod_a_million_periods_long_stays_on_the_twist_equation() {
+    let p = RodParams::new(0.5, 1.3, 0.8, 0.4).expect("params");
+    let lattice = TwistProfile::smooth_lattice(p, EllipticModulus::from_modulus(0.6).expect("modulus")).expect("lattice");
+    let d = lattice.length_scale().expect("period");
+    let far: Vec<f64> = (0..50).map(|k| 1.0e6 * d + 0.0173 * k as f64 * d).collect();
+    let r = max_residuals(&lattice, &far);
+    let sg = residual_of(&r, Equation::SineGordon);
+    assert!(sg <= RESIDUAL_ROUNDING_BOUND, "sg residual {sg:e} a million periods out");
+}
