@@ -389,7 +389,8 @@ pub fn to_markdown(r: &EllipticReport) -> String {
         "Error: ulps of the true value (absolute error in ulps of 1 where the true value is within \
          1e-8 of zero), over every row of the reference data (`tests/data/elliptic_*.csv`, mpmath, \
          36 digits): {} Jacobi rows (random bulk u in [1e-3, 30], m in [0, 1), and hard cases: \
-         m1 down to 1e-300, u = 1e-300, u near nK for n = 1..4 and 1000, u up to 1e10) and {} \
+         m1 down to 1e-300, u = 1e-300, u near nK for n = 1..4 and 1000, u up to 1e10, and u \
+         within 3e-8 or 1e-6 of a zero of sn or cn up to u = 3e8) and {} \
          complete-integral rows (m < 0 included).\n",
         r.jacobi_reference_rows, r.complete_reference_rows
     );

@@ -47,12 +47,13 @@
 //! duplication, because duplication adds a rounding per doubling and cannot meet 2 ulp.
 //!
 //! Accuracy (measured on the reference set, `budget.rs`, `ELLIPTIC.md`): sn 1.37, cn 1.48,
-//! dn 0.95, am 1.86 ulp at most. Largest argument for the bound: on path 3 the reduced
-//! argument carries an absolute error of about |v| 2^-103, so the relative bound holds for
-//! |sn|, |cn| >= 1e-8 while |u| <= 2^25 K/π (about 3e7 for m <= 1/2; more for m near 1);
-//! beyond that the error near the zeros grows in proportion to |u| (away from the zeros the
-//! bound holds far further: the reference set includes u = 1e10 within budget). Arguments
-//! beyond 4e15 quarter periods are not reduced exactly.
+//! dn 0.95, am 1.86 ulp at most. Largest argument for the bound: the reduced argument carries
+//! an absolute error of about |v| 2^-104 (path 3), so near a zero (|sn| or |cn| just above
+//! 1e-8, where the relative measure starts) the bound needs |v| <~ 2^26. The reference set
+//! checks it there up to n = 1e7 quarter-period pairs (u ≈ 3.7e7 at m = 1/2, 3e8 at
+//! m1 = 1e-12); at u = 3.7e8, m = 1/2, sn ≈ 1.5e-8 has 3.5 ulp. Away from the zeros the bound
+//! holds much further (u = 1e10 is in the reference set). Arguments beyond about 4e15
+//! quarter periods are not reduced exactly.
 
 use super::dd::{DD, fast_two_sum, mad, two_prod};
 use super::kernels::{cos_dd, sin_dd};
@@ -159,11 +160,15 @@ fn refine_qhat(x: f64, qh: DD) -> (DD, (DD, DD, DD)) {
     }
     let r = t3.div(s2);
     let g = r.sqr().sqr();
+    // derivatives in q to the terms that matter at 2^-60 relative (q^8 is 1e-11 at
+    // q = e^-π: without it the step converges only linearly)
     let qd = q.hi;
     let q3 = qd * qd * qd;
-    let dt3 = 2.0 + 8.0 * q3;
-    let dt4 = -2.0 + 8.0 * q3;
-    let ds2 = 2.0 * qd + 6.0 * q3 * qd * qd;
+    let q8 = (q3 * q3) * (qd * qd);
+    let q11 = q8 * q3;
+    let dt3 = 2.0 + 8.0 * q3 + 18.0 * q8 + 32.0 * q8 * q3 * q3 * qd;
+    let dt4 = -2.0 + 8.0 * q3 - 18.0 * q8 + 32.0 * q8 * q3 * q3 * qd;
+    let ds2 = 2.0 * qd + 6.0 * q3 * qd * qd + 12.0 * q11;
     let dg = x * 0.0625 * 4.0 * g.hi * (dt3 / t3.hi - ds2 / s2.hi);
     let f = qh.sub(g);
     let dqh = -f.hi / (1.0 - dg);
@@ -776,6 +781,10 @@ mod tests {
             let (qh, (t3, _, s2)) = refine_qhat(x, qhat(x, false));
             let g = t3.div(s2).sqr().sqr();
             assert!(qh.sub(g).to_f64().abs() < 2f64.powi(-100), "x={x}");
+            // and the θ values returned are those of the refined q, not only consistent
+            let (r3, _, r2) = theta_zero(qh.mul_f64(x * 0.0625));
+            assert!(r3.sub(t3).to_f64().abs() < 2f64.powi(-104), "θ3 x={x}");
+            assert!(r2.sub(s2).to_f64().abs() < 2f64.powi(-104), "S2 x={x}");
         }
     }
 }

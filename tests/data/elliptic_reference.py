@@ -11,6 +11,10 @@ significant digits; 36 digits are written.
 The amplitude am is the smooth lift: atan2(sn, cn) + 2*pi*j with j chosen so that
 am stays within pi of the linear part pi*u/(2K) (for m = 1: am = gd(u)).
 
+Tags: `bulk` (random), `hard` (the special parameters and arguments of issue 3),
+`near_zero_large_u` (u within 3e-8 or 1e-6 of a zero of sn or cn, |u| up to 4e8), and for
+K, E `negative_m`.
+
 Usage: python3 tests/data/elliptic_reference.py   (deterministic: fixed seed)
 """
 import random
@@ -148,6 +152,16 @@ def main():
                 us.append(float(n * K))
         for u in us:
             jac.append(jacobi_row(u, kind, p, "hard"))
+    # relative accuracy near the zeros of sn (u near 2nK) and cn (u near (2n+1)K) at large u:
+    # offsets 3e-8 and 1e-6 keep |sn| resp. |cn| above the 1e-8 absolute-error threshold
+    for kind, p in [("m", 0.1), ("m", 0.5), ("m1", 1e-6), ("m1", 1e-12)]:
+        K = quarter_period(kind, p)
+        for n in (10, 10**4, 10**6, 10**7):
+            for zero in (2 * n, 2 * n + 1):
+                for off in (mpf("3e-8"), mpf("-1e-6")):
+                    with mp.workdps(60):
+                        u = float(zero * K + off)
+                    jac.append(jacobi_row(u, kind, p, "near_zero_large_u"))
     for m in (-1e-8, -0.5, -3.0, -100.0):
         comp.append(complete_row("m", m, "negative_m"))
     with open("tests/data/elliptic_jacobi.csv", "w") as f:
