@@ -21,7 +21,7 @@ pub struct Budget {
 pub const SN_ULP: f64 = 2.0;
 /// cn(u|m). Measured 1.48.
 pub const CN_ULP: f64 = 2.0;
-/// dn(u|m). Measured 0.95.
+/// dn(u|m). Measured 1.00.
 pub const DN_ULP: f64 = 2.0;
 /// am(u|m), the smooth lift. Measured 1.86.
 pub const AM_ULP: f64 = 2.0;

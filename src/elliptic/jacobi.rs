@@ -18,7 +18,7 @@
 //!   (±1, 0, 0).
 //!
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
-//! 0 <= m <= 1 (random bulk plus hard cases) sn 1.37, cn 1.48, dn 0.95 ulp at most (budgets
+//! 0 <= m <= 1 (random bulk plus hard cases) sn 1.37, cn 1.48, dn 1.00 ulp at most (budgets
 //! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound is checked up to |u| ≈ 3.7e7
 //! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1 add the roundings of the
 //! transformation (not budgeted).

@@ -397,7 +397,9 @@ pub fn to_markdown(r: &EllipticReport) -> String {
     let _ = writeln!(
         s,
         "Time: fastest of several rounds over {} bulk-like arguments, in ns per call and in units \
-         of one `f64::sin` call on the same arguments ({:.2} ns on this run).\n",
+         of one `f64::sin` call on the same arguments ({:.2} ns on this run). The fixed-m form is \
+         timed at m = 0.7; its errors are over all reference rows, one precomputed form per \
+         row.\n",
         r.timing_arguments, r.sin_ns_per_call
     );
     let _ = writeln!(

@@ -47,7 +47,7 @@
 //! duplication, because duplication adds a rounding per doubling and cannot meet 2 ulp.
 //!
 //! Accuracy (measured on the reference set, `budget.rs`, `ELLIPTIC.md`): sn 1.37, cn 1.48,
-//! dn 0.95, am 1.86 ulp at most. Largest argument for the bound: the reduced argument carries
+//! dn 1.00, am 1.86 ulp at most. Largest argument for the bound: the reduced argument carries
 //! an absolute error of about |v| 2^-104 (path 3), so near a zero (|sn| or |cn| just above
 //! 1e-8, where the relative measure starts) the bound needs |v| <~ 2^26. The reference set
 //! checks it there up to n = 1e7 quarter-period pairs (u ≈ 3.7e7 at m = 1/2, 3e8 at
