@@ -22,21 +22,33 @@ fn every_hard_case_solves_the_twist_equation_and_fails_the_force_balance() {
         };
         let sg = get("eq:Krichhoff-helix-sg");
         assert!(sg <= RESIDUAL_ROUNDING_BOUND, "{name}: sg residual {sg:e}");
-        let force = ["eq:Krichhoff-helix-f1s", "eq:Krichhoff-helix-f2s", "eq:Krichhoff-helix-f3s"]
-            .iter()
-            .map(|l| get(l))
-            .fold(0.0_f64, f64::max);
-        assert!(force >= RESIDUAL_FAILURE_FLOOR, "{name}: force balance residual only {force:e}");
+        let force = [
+            "eq:Krichhoff-helix-f1s",
+            "eq:Krichhoff-helix-f2s",
+            "eq:Krichhoff-helix-f3s",
+        ]
+        .iter()
+        .map(|l| get(l))
+        .fold(0.0_f64, f64::max);
+        assert!(
+            force >= RESIDUAL_FAILURE_FLOOR,
+            "{name}: force balance residual only {force:e}"
+        );
     }
 }
 
 #[test]
 fn a_rod_a_million_periods_long_stays_on_the_twist_equation() {
     let p = RodParams::new(0.5, 1.3, 0.8, 0.4).expect("params");
-    let lattice = TwistProfile::smooth_lattice(p, EllipticModulus::from_modulus(0.6).expect("modulus")).expect("lattice");
+    let lattice =
+        TwistProfile::smooth_lattice(p, EllipticModulus::from_modulus(0.6).expect("modulus"))
+            .expect("lattice");
     let d = lattice.length_scale().expect("period");
     let far: Vec<f64> = (0..50).map(|k| 1.0e6 * d + 0.0173 * k as f64 * d).collect();
     let r = max_residuals(&lattice, &far);
     let sg = residual_of(&r, Equation::SineGordon);
-    assert!(sg <= RESIDUAL_ROUNDING_BOUND, "sg residual {sg:e} a million periods out");
+    assert!(
+        sg <= RESIDUAL_ROUNDING_BOUND,
+        "sg residual {sg:e} a million periods out"
+    );
 }

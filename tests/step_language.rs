@@ -167,10 +167,96 @@ fn malformed_entries_are_refused_with_a_reason() {
     );
     assert!(ledger_error("declare constant q x\n").contains("declaration"));
     assert!(
+        ledger_error("entry fit\nprinted: 0\nstep: given\n").contains("word of the step language")
+    );
+    assert!(
         ledger_error("entry x\nprinted: zeta = 0\nstep: given\n").contains("unknown symbol `zeta`")
     );
     assert!(
         ledger_error("entry x\nprinted: 0 = 0\nstep: frobnicate it\n")
             .contains("unknown operation")
     );
+}
+
+const TOY2: &str = "\
+title: second toy: fitting, vanishing, eliminating, Euler-Lagrange, closed forms
+declare constant c 0
+declare constant A B C 0
+declare constant s0 1
+declare arclength s
+declare nonzero c
+declare nonzero s0
+declare function h -2
+entry e0
+printed: c*cos(2*phi)^2 + 3*cos(2*phi) = 0
+step: given
+entry fitted
+printed: A*cos(2*phi)^2 + B*cos(2*phi) = 0
+step: from e0 then fit A B
+entry coeffs
+printed: A = c; B = 3
+step: coefficients of fitted in cos(2*phi) for A B
+entry coeff-wrong
+printed: A = 3
+step: coefficients of fitted in cos(2*phi) for A
+entry v0
+printed: A*sin(phi)^4 + B*sin(phi)^2 + C = 0
+step: given
+entry vanish-right
+printed: A = 0; B = 0; C = 0
+step: vanish v0 in sin(phi)^2 powers 2 1 0 for A B C
+entry vanish-wrong
+printed: A + B + C = 0
+step: vanish v0 in sin(phi)^2 powers 0 for A B C
+entry elim
+printed: A = 0; C = 0
+step: eliminate B in vanish-right for A C
+entry density
+printed: h = 1/2*phi_s^2 + c*cos(phi)
+step: given
+entry el
+printed: phi_ss + c*sin(phi) = 0
+step: euler-lagrange of density
+entry el-wrong
+printed: phi_ss - c*sin(phi) = 0
+step: euler-lagrange of density
+entry ode
+printed: phi_ss = sin(phi)*cos(phi)/s0^2
+step: given
+entry kink-right
+printed: phi = 2*arctan(exp(s/s0))
+step: solves ode
+entry kink-wrong
+printed: phi = arctan(exp(s/s0))
+step: solves ode
+";
+
+#[test]
+fn fitting_printed_coefficients_and_reading_them_off() {
+    let v = verdicts(TOY2);
+    assert_eq!(get(&v, "fitted"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "coeffs"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "coeff-wrong"), (Verdict::Fails, Verdict::Fails));
+}
+
+#[test]
+fn vanishing_identically_needs_every_coefficient_and_elimination_keeps_the_rest() {
+    let v = verdicts(TOY2);
+    assert_eq!(get(&v, "vanish-right"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "vanish-wrong"), (Verdict::Fails, Verdict::Fails));
+    assert_eq!(get(&v, "elim"), (Verdict::Holds, Verdict::Holds));
+}
+
+#[test]
+fn euler_lagrange_of_a_pendulum_density() {
+    let v = verdicts(TOY2);
+    assert_eq!(get(&v, "el"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "el-wrong"), (Verdict::Fails, Verdict::Fails));
+}
+
+#[test]
+fn a_closed_form_solves_its_equation_only_with_the_right_multiplier() {
+    let v = verdicts(TOY2);
+    assert_eq!(get(&v, "kink-right"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "kink-wrong"), (Verdict::Fails, Verdict::Fails));
 }

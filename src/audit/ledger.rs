@@ -123,6 +123,17 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
                     "an entry needs one label without spaces, as in `entry eq:comb-3`",
                 ));
             }
+            const RESERVED: [&str; 16] = [
+                "then", "fit", "from", "of", "in", "for", "with", "on", "into", "as", "by",
+                "along", "over", "and", "printed", "reading",
+            ];
+            if RESERVED.contains(&label.as_str()) {
+                return Err(err(
+                    line,
+                    Some(&label),
+                    "this label is a word of the step language; choose another",
+                ));
+            }
             if ledger.entries.iter().any(|e| e.label == label) {
                 return Err(err(
                     line,
