@@ -98,7 +98,7 @@ fn numbers_and_algebra_agree_on_every_equation_entry() {
         symbols.dedup();
         for (i, (pe, de)) in p.iter().zip(&d).enumerate() {
             let lambda = factors.get(i).and_then(|f| parse(f, &ctx).ok());
-            let squared = factors.get(i).is_some_and(|f| f == "(squared)");
+            let squared = factors.get(i).is_some_and(|f| f.starts_with("(one root"));
             let mut ratios = Vec::new();
             // the derived form shown is normalised to the printed one (factor 1); the factor
             // reported relates the printed form to the raw derivation: either must hold

@@ -260,3 +260,62 @@ fn a_closed_form_solves_its_equation_only_with_the_right_multiplier() {
     assert_eq!(get(&v, "kink-right"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "kink-wrong"), (Verdict::Fails, Verdict::Fails));
 }
+
+#[test]
+fn ledgers_that_would_loop_or_divide_by_zero_are_refused_not_run() {
+    // mutually dependent relations would never reduce
+    let e = ledger_error(
+        "declare constant x y 0\ndeclare relation x^2 = y^2\ndeclare relation y^2 = x^2\nentry e\nprinted: x = 0\nstep: given\n",
+    );
+    assert!(e.contains("relation"), "{e}");
+    // a root of something not declared nonzero
+    let e = ledger_error(
+        "declare constant x 0\ndeclare sqrt r = x\nentry e\nprinted: r = 0\nstep: given\n",
+    );
+    assert!(e.contains("radicand"), "{e}");
+    // zero declared nonzero
+    assert!(ledger_error("declare nonzero 0\n").contains("zero cannot be declared nonzero"));
+    // a closed form with multiplier 0
+    let e = ledger_error(
+        "declare constant k0 m 0\ndeclare arclength s\ndeclare nonzero m\nentry ode\nprinted: phi_ss = 0\nstep: given\nentry p\nprinted: phi = 0*arccos(sn(k0*s, m))\nstep: solves ode\n",
+    );
+    assert!(e.contains("multiplier"), "{e}");
+}
+
+#[test]
+fn equation_zero_of_a_label_is_an_error_not_a_panic() {
+    let text = "entry e0\nprinted: phi_s = 0\nstep: given\nentry e1\nprinted: phi_s = 0\nstep: from e0#0\n";
+    let v = verdicts(text);
+    assert_eq!(get(&v, "e1"), (Verdict::Fails, Verdict::Fails));
+    let note = &v.iter().find(|e| e.0 == "e1").expect("e1").3;
+    assert!(note.contains("numbered from 1"), "{note}");
+}
+
+#[test]
+fn a_root_of_a_square_is_accepted_only_for_a_genuine_square_relation() {
+    use kirchhoff_audit::algebra::{Context, Poly, Sym, parse};
+    use kirchhoff_audit::audit::ops::{Value, compare};
+    let mut ctx = Context::new();
+    ctx.constant("x", 0);
+    ctx.constant("y", 0);
+    ctx.constant("k", 0);
+    ctx.declare_nonzero(&Poly::symbol(Sym::new("k")));
+    let phi = ctx.angle("phi");
+    let e = |s: &str| parse(s, &ctx).expect("parses");
+    let agrees = |p: &str, d: &str| {
+        compare(&Value::Eqs(vec![e(p)]), &Value::Eqs(vec![e(d)]), &ctx, phi).agrees
+    };
+    assert!(
+        agrees("x - y/k", "k^2*x^2 - y^2"),
+        "x = y/k is a root of k²x² = y²"
+    );
+    assert!(!agrees("x", "x^2"), "x² = 0 is degenerate");
+    assert!(
+        !agrees("x - y", "(y - 1)*x^2 - y^2"),
+        "the coefficient of x² is not declared nonzero"
+    );
+    assert!(
+        !agrees("x - 2*y", "x^2 - y^2"),
+        "x = 2y is not a root of x² = y²"
+    );
+}

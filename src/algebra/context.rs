@@ -150,6 +150,28 @@ impl Context {
         self.rules.insert(s, derivative);
     }
 
+    /// Declare the side relation `sym² = rhs`, refusing one that would make the reduction
+    /// loop: `rhs` must be free of every relation symbol, and `sym` must not occur in any
+    /// earlier relation's right side (the relations stay triangular, hence a Gröbner basis).
+    pub fn try_relation(&mut self, sym: Sym, rhs: Expr) -> Result<(), AlgebraError> {
+        let loops = rhs
+            .symbols()
+            .iter()
+            .any(|s| *s == sym || self.relations.iter().any(|(x, _)| x == s))
+            || self
+                .relations
+                .iter()
+                .any(|(x, r)| *x != sym && r.contains(sym));
+        if loops {
+            return Err(AlgebraError::WrongShape {
+                operation: format!("declare the relation {}² = {}", sym.name(), print::plain(&rhs)),
+                needed: "a right side free of every relation symbol, for a symbol no other relation uses".into(),
+            });
+        }
+        self.relation(sym, rhs);
+        Ok(())
+    }
+
     /// Declare the side relation `sym² = rhs` (rhs free of `sym`).
     pub fn relation(&mut self, sym: Sym, rhs: Expr) {
         self.relations.retain(|(s, _)| *s != sym);

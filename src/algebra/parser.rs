@@ -464,7 +464,8 @@ impl Node {
             Node::Mul(a, b) => a.eval_raw(ctx)?.mul(&b.eval_raw(ctx)?),
             Node::Div(a, b, p) => {
                 let d = ctx.reduce(&b.eval_raw(ctx)?);
-                let inv = d.inverse(&ctx.nonzero).map_err(|_| ParseError {
+                // ctx.invert also rationalises declared roots: 1/w = w/w²
+                let inv = ctx.invert(&d).ok_or_else(|| ParseError {
                     pos: *p,
                     kind: ParseErrorKind::NotInvertible(print::plain(&d)),
                 })?;

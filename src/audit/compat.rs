@@ -138,8 +138,8 @@ fn vanish_along(
             .filter(|(e, _)| !e.is_zero())
             .map(|(e, n)| {
                 let t = print::plain(e);
-                let t = if t.len() > 160 {
-                    format!("{}…", &t[..160])
+                let t = if t.chars().count() > 160 {
+                    format!("{}…", t.chars().take(160).collect::<String>())
                 } else {
                     t
                 };
@@ -244,16 +244,23 @@ pub fn compatible_claim(
 /// k0 = τ0 = 0): each coefficient, written in ā = 1 − a and b, has only positive terms.
 pub fn positive_definite_claim(value: &Expr, ctx: &Context) -> Result<Value, String> {
     let (k0, tau0) = (Sym::new("k0"), Sym::new("tau0"));
+    if !value.denominator().is_empty() {
+        // the sign of a denominator such as a − 1 would enter: not decided here
+        return Err(format!(
+            "cannot decide the sign of {}: it has a denominator",
+            print::plain(value)
+        ));
+    }
     let num = value.numerator();
     let mut coeffs = Vec::new();
     for (m, _) in num.terms() {
         let ek = m.iter().find(|x| x.0 == k0).map(|x| x.1).unwrap_or(0);
         let et = m.iter().find(|x| x.0 == tau0).map(|x| x.1).unwrap_or(0);
         if !((ek == 2 && et == 0) || (ek == 0 && et == 2)) {
-            return Ok(Value::Claim {
-                truth: false,
-                detail: format!("{} is not a sum of k0² and τ0² terms", print::plain(value)),
-            });
+            return Err(format!(
+                "cannot decide: {} is not a sum of k0² and τ0² terms",
+                print::plain(value)
+            ));
         }
     }
     let mut tmp = ctx.clone();

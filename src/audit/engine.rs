@@ -91,6 +91,8 @@ struct State<'a> {
     global_values: BTreeMap<String, Value>,
     /// corrected values of failing entries, for typo detection
     corrected: BTreeMap<String, Value>,
+    /// what failing entries derive from their printed predecessors
+    corrected_local: BTreeMap<String, Value>,
     results: BTreeMap<String, AuditedEntry>,
     angle: Sym,
     /// predecessors that already have a successor audited
@@ -103,6 +105,12 @@ fn lerr(entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
         entry: Some(entry.label.clone()),
         message: message.into(),
     }
+}
+
+fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_alphabetic())
+        && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
 /// Build the context: the model's base declarations extended by the ledger's.
@@ -121,11 +129,21 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
         };
         match w.as_slice() {
             ["constant", names @ .., last] if last.parse::<i32>().is_ok() => {
+                if names.is_empty() || !names.iter().all(|n| is_identifier(n)) {
+                    return Err(e(
+                        "write `constant NAME… DIMENSION` with identifiers as names",
+                    ));
+                }
                 for n in names {
                     ctx.constant(n, dim(last)?);
                 }
             }
             ["function", names @ .., last] if last.parse::<i32>().is_ok() => {
+                if names.is_empty() || !names.iter().all(|n| is_identifier(n)) {
+                    return Err(e(
+                        "write `function NAME… DIMENSION` with identifiers as names",
+                    ));
+                }
                 for n in names {
                     ctx.function(n, dim(last)?);
                 }
@@ -147,6 +165,9 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
                 if !p.denominator().is_empty() {
                     return Err(e("a nonzero quantity must be a polynomial"));
                 }
+                if p.is_zero() {
+                    return Err(e("zero cannot be declared nonzero"));
+                }
                 ctx.declare_nonzero(p.numerator());
             }
             ["relation", ..] | ["sqrt", ..] => {
@@ -162,17 +183,29 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
                 };
                 let value =
                     crate::algebra::parse(rhs.trim(), &ctx).map_err(|x| e(&x.to_string()))?;
+                if !is_identifier(name) {
+                    return Err(e("the name must be an identifier such as w or mp"));
+                }
                 if is_sqrt {
                     let dd = match dim_txt {
                         Some(t) => dim(t)?,
                         None => 0,
                     };
+                    if value.inverse(&ctx.nonzero).is_err() {
+                        return Err(e(
+                            "the radicand must be a product of quantities declared nonzero",
+                        ));
+                    }
+                    let s = ctx.constant(name, dd);
+                    ctx.try_relation(s, value.clone())
+                        .map_err(|x| e(&x.to_string()))?;
                     ctx.sqrt(name, value, dd);
                 } else {
                     if !ctx.is_known(Sym::new(name)) {
                         return Err(e("declare the symbol before its relation"));
                     }
-                    ctx.relation(Sym::new(name), value);
+                    ctx.try_relation(Sym::new(name), value)
+                        .map_err(|x| e(&x.to_string()))?;
                 }
             }
             _ => {
@@ -297,6 +330,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         local_values: BTreeMap::new(),
         global_values: BTreeMap::new(),
         corrected: BTreeMap::new(),
+        corrected_local: BTreeMap::new(),
         results: BTreeMap::new(),
         angle,
         successors_seen: BTreeSet::new(),
@@ -354,30 +388,43 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
     let (mut l_verdict, mut l_conv, mut l_cmp, mut derived_local) =
         attempt(Mode::Local, &st.local_values);
     derived_local = derived_local.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
-    let mut typo_of: Option<String> = None;
-    if l_verdict == Verdict::Fails {
+    let mut typo_of: Option<(String, Value)> = None;
+    // a claim about a predecessor is about its printed form: it cannot show a typo there
+    let judges_an_equation = !matches!(printed, Value::Claim { .. });
+    if l_verdict == Verdict::Fails && judges_an_equation {
         for r in &refs {
             // only the paper's next step after r can show that r is a typo
             if st.successors_seen.contains(r) {
                 continue;
             }
-            let Some(fix) = st.corrected.get(r) else {
-                continue;
-            };
-            let mut alt = st.local_values.clone();
-            alt.insert(r.clone(), fix.clone());
-            let (v, c, cmp, d) = attempt(Mode::Local, &alt);
-            if v < Verdict::Typo {
-                l_verdict = v;
-                l_conv = c;
-                l_cmp = cmp;
-                derived_local = d.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
-                typo_of = Some(r.clone());
+            // r's own derivation from its printed predecessors first, then its true form;
+            // only a plain `holds` shows that the paper's next step used the corrected r
+            let mut fixes: Vec<Value> = Vec::new();
+            if let Some(f) = st.corrected_local.get(r) {
+                fixes.push(f.clone());
+            }
+            if let Some(f) = st.corrected.get(r) {
+                fixes.push(f.clone());
+            }
+            for fix in fixes {
+                let mut alt = st.local_values.clone();
+                alt.insert(r.clone(), fix.clone());
+                let (v, c, cmp, d) = attempt(Mode::Local, &alt);
+                if v == Verdict::Holds {
+                    l_verdict = v;
+                    l_conv = c;
+                    l_cmp = cmp;
+                    derived_local = d.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
+                    typo_of = Some((r.clone(), fix));
+                    break;
+                }
+            }
+            if typo_of.is_some() {
                 break;
             }
         }
     }
-    if let Some(r) = &typo_of {
+    if let Some((r, fix)) = &typo_of {
         if let Some(prev) = st.results.get_mut(r) {
             if prev.global == Verdict::Fails {
                 prev.global = Verdict::Typo;
@@ -390,8 +437,7 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
                 prev.note, entry.label
             );
         }
-        let fix = st.corrected[r].clone();
-        st.local_values.insert(r.clone(), fix);
+        st.local_values.insert(r.clone(), fix.clone());
     }
 
     st.successors_seen.extend(refs.iter().cloned());
@@ -410,6 +456,11 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
     {
         st.corrected.insert(entry.label.clone(), d.clone());
     }
+    if l_verdict == Verdict::Fails
+        && let Some(d) = &derived_local
+    {
+        st.corrected_local.insert(entry.label.clone(), d.clone());
+    }
     st.local_values.insert(entry.label.clone(), local_value);
     st.global_values.insert(entry.label.clone(), global_value);
 
@@ -424,7 +475,7 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
     };
     let dimension_issue = ops::dimension_issue(&printed, &st.ctx);
     let mut note = g_cmp.note.clone();
-    if let Some(r) = &typo_of {
+    if let Some((r, _)) = &typo_of {
         note = format!("{note} Locally it follows from the corrected {r}.");
     }
     let step_text = entry

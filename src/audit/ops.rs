@@ -178,7 +178,9 @@ impl Env<'_> {
                 l,
                 Some(
                     k.parse::<usize>()
-                        .map_err(|_| format!("`{label}`: equation numbers are whole numbers"))?,
+                        .ok()
+                        .filter(|k| *k >= 1)
+                        .ok_or_else(|| format!("`{label}`: equations are numbered from 1"))?,
                 ),
             ),
             None => (label, None),
@@ -769,10 +771,7 @@ fn first(
             let [e] = eqs.as_slice() else {
                 return Err(format!("{label} must be one equation"));
             };
-            let source = match mode {
-                Mode::Local => cf.clone(),
-                Mode::Global => cf.clone(),
-            };
+            let source = cf.clone();
             // the multiplier for which the closed form solves the equation (the printed
             // one first), and the condition it puts on free constants (s0)
             let mut tried = vec![source.multiplier];
@@ -887,7 +886,7 @@ fn first(
             let [e] = eqs.as_slice() else {
                 return Err(format!("{label} must be one equation"));
             };
-            plain(positive_root_claim(e, ctx)?)
+            plain(positive_root_claim(e)?)
         }
         ["compatible", rest @ ..] => plain(super::compat::compatible_claim(
             rest, env.values, ctx, env.angle, mode,
@@ -1256,8 +1255,14 @@ fn energy_over_period(
                 rest.push((x, e));
             }
         }
-        if ecn % 2 == 1 || esn % 2 == 1 {
-            continue; // odd about K or about 2K: integrates to zero over whole 2K intervals
+        if ecn % 2 == 1 {
+            continue; // odd about x = K: integrates to zero over every 2K interval
+        }
+        if esn % 2 == 1 {
+            if half_periods % 2 == 0 {
+                continue; // sn(x + 2K) = −sn(x): zero over an even number of 2K intervals
+            }
+            return Err("an odd power of sn over a single half-period is not in the table of period integrals".into());
         }
         let nn = (esn / 2) as usize;
         while i_n.len() <= nn + 1 {
@@ -1299,7 +1304,7 @@ fn energy_over_period(
 
 // ---------------------------------------------------------------- claims
 
-fn positive_root_claim(e: &Expr, ctx: &Context) -> Result<Value, String> {
+fn positive_root_claim(e: &Expr) -> Result<Value, String> {
     let k0 = Sym::new("k0");
     let c = e.numerator().coefficients_in(k0);
     if c.iter()
@@ -1330,7 +1335,6 @@ fn positive_root_claim(e: &Expr, ctx: &Context) -> Result<Value, String> {
                     .ok_or("coefficients must involve only a, b, tau0")?,
             );
             if !positive_root_exists(&al, &be, &ga) {
-                let _ = ctx;
                 return Ok(Value::Claim {
                     truth: false,
                     detail: format!(
@@ -1494,7 +1498,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                     Some(l) => factors.push(print::plain(&l)),
                     None => {
                         if consequence(pe, de, ctx) == Some(true) {
-                            factors.push("(squared)".into());
+                            factors.push("(one root of the derived square)".into());
                             continue;
                         }
                         let diff = normalised_difference(pe, de, ctx);
@@ -1632,7 +1636,16 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                 (Some(_), None) => false,
             };
             if same_n && same_c {
-                cmp(true, "The closed form satisfies the equation identically.")
+                match (pc, dc) {
+                    (None, Some(c)) => cmp(
+                        true,
+                        format!(
+                            "The closed form satisfies the equation provided {} = 0.",
+                            print::plain(c)
+                        ),
+                    ),
+                    _ => cmp(true, "The closed form satisfies the equation identically."),
+                }
             } else {
                 let cond = dc
                     .as_ref()
@@ -1664,7 +1677,14 @@ fn consequence(p: &Expr, d: &Expr, ctx: &Context) -> Option<bool> {
     for x in p.symbols() {
         let pc = p.coefficients_in(x);
         let dc = d.coefficients_in(x);
-        if pc.len() == 2 && dc.len() == 3 && dc[1].is_zero() {
+        // derived must be α x² − β with α invertible and β ≠ 0: the printed value of x is
+        // then one of the two roots ±√(β/α)
+        if pc.len() == 2
+            && dc.len() == 3
+            && dc[1].is_zero()
+            && !dc[0].is_zero()
+            && ctx.invert(&dc[2]).is_some()
+        {
             let v = solve_from(std::slice::from_ref(p), x, 1, ctx)?;
             // the denominator is a nonzero factor: only the numerator must vanish
             let r = Expr::from_poly(d.numerator().clone())

@@ -85,7 +85,7 @@ impl ClosedForm {
                 )));
             }
         }
-        let (multiplier, body) = match strip(rhs) {
+        let (multiplier, body): (i64, &Node) = match strip(rhs) {
             Node::Mul(c, body) => match strip(c) {
                 Node::Num(q, _) if q.is_integer() => (
                     q.to_integer()
@@ -101,6 +101,9 @@ impl ClosedForm {
             },
             other => (1, other),
         };
+        if multiplier == 0 || multiplier.unsigned_abs() > crate::algebra::parser::MAX_EXPONENT {
+            return Err(shape_error("a multiplier N with 1 ≤ |N| ≤ 64"));
+        }
         let s = Sym::new("s");
         let rate_of = |arg: &Node| -> Result<Expr, AlgebraError> {
             let e = arg.eval(ctx)?;
