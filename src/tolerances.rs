@@ -73,3 +73,7 @@ pub const ELLIPTIC_LEGENDRE_REL: f64 = 8.0 * f64::EPSILON;
 /// Complex sn, cn, dn through the addition theorem: identities hold to this relative to the
 /// size of the terms (cancellation near the poles excluded by the tests' range).
 pub const ELLIPTIC_COMPLEX_REL: f64 = 64.0 * f64::EPSILON;
+
+/// A claimed inequality `lhs <= rhs` checked at sample points is refuted where
+/// lhs − rhs exceeds this fraction of |lhs| + |rhs| (so rounding cannot refute it).
+pub const INEQUALITY_REFUTATION_REL: f64 = 1e-9;

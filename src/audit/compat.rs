@@ -365,7 +365,8 @@ pub fn inequality_claim(
         let Some(v) = diff.eval_f64(&vals) else {
             return Err("the inequality has symbols without sample values".into());
         };
-        if v > 0.0 {
+        let size = l.eval_f64(&vals).unwrap_or(0.0).abs() + r.eval_f64(&vals).unwrap_or(0.0).abs();
+        if v > crate::tolerances::INEQUALITY_REFUTATION_REL * size {
             return Ok(Value::Claim {
                 truth: false,
                 detail: format!(
@@ -431,10 +432,19 @@ fn obstruction(
     let lead = coeffs.last().cloned().ok_or("empty")?;
     let deg = coeffs.len() - 1;
     let invertible = ctx.nonzero.factorize(lead.numerator()).is_some();
+    let constants_ok = vanish_along(&r, "constant", values, ctx, angle)
+        .map(|x| x.0)
+        .unwrap_or(false);
+    let tail = if constants_ok {
+        "; the constant twists φ = 0 and φ = π/2 satisfy all six equations, so the only compatible profiles are φ = nπ/2, and the soliton lattice is not an equilibrium of the rod."
+    } else {
+        "; no constant twist was found compatible either."
+    };
     if deg >= 1 && invertible {
         Ok(format!(
-            "No: with constant curvature k0 ≠ 0 and a ≠ 1, eliminating the forces and φ_s leaves a polynomial of degree {deg} in cos 2φ whose leading coefficient {} is a product of nonzero factors, so cos 2φ is constant along any compatible twist; the only compatible profiles are φ = nπ/2, and the soliton lattice is not an equilibrium of the rod.",
-            print::factored_plain(&lead, ctx)
+            "No: with constant curvature k0 ≠ 0 and a ≠ 1, eliminating the forces and φ_s leaves a polynomial of degree {deg} in cos 2φ whose leading coefficient {} is a product of nonzero factors, so cos 2φ is constant along any compatible twist{}",
+            print::factored_plain(&lead, ctx),
+            tail
         ))
     } else {
         Ok(format!(
