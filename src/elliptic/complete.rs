@@ -40,32 +40,45 @@ use super::tables::{ECOMP, ELOG_C, ELOG_D, QHAT};
 use super::theta::Kind;
 
 /// K with table variable x in [0, 1/2] in the given case.
+///
+/// w = θ3(0)² - 1 (up to 0.18) is carried in double-double from q = x Q/16 formed exactly;
+/// the product of w with π/2 or the quarter period is rounded once (0.13 ulp at most) before
+/// the final rounding. (Formed in double, w brought the rounding errors of Q, q, τ and w
+/// itself, amplified by w/(1 + w), on top of the final rounding: 1.26 ulp at m1 = 0.524.)
 #[inline(always)]
 fn k_core(kind: Kind, x: f64) -> f64 {
-    let qh = poly::eval(&QHAT, x).hi;
-    let q = qh * x * 0.0625;
-    let q4 = (q * q) * (q * q);
-    let tau = 2.0 * (q + q4 + q4 * q4 * q); // θ3(0) - 1
-    let w = tau * (2.0 + tau); // θ3(0)² - 1
+    let qh = poly::eval(&QHAT, x);
+    let q = qh.mul_f64(x * 0.0625);
+    let qd = q.hi;
+    let q4 = (qd * qd) * (qd * qd);
+    // τ = θ3(0) - 1 = 2(q + q^4 + q^9) (+ 2q^16 < 2^-70); q^4 <= 3.5e-6 needs no low part
+    let tau = q.add_f64(q4 + q4 * q4 * qd).scale(2.0);
+    // w = θ3(0)² - 1 = 2τ + τ² (τ² <= 0.0075: its rounding is below 2^-60)
+    let w = tau.scale(2.0).add_f64(tau.hi * tau.hi);
     match kind {
-        // K = (π/2)(1 + w), rounded once
+        // K = (π/2)(1 + w) = π/2 + (π/2) w, the product rounded (0.13 ulp) and the sum once
         Kind::Real => {
             let p = DD::FRAC_PI_2;
-            p.hi + mad(p.hi, w, p.lo * (1.0 + w))
+            p.hi + mad(p.hi, w.hi, p.lo + (p.hi * w.lo + p.lo * w.hi))
         }
         Kind::Imag => {
             if x == 0.0 {
                 return f64::INFINITY;
             }
-            // K = (1 + w) L/2, L = ln(1/q) = (4 - e) ln 2 - ln(f Q) with x = f 2^e
+            // K = (1 + w) L/2, L = ln(1/q) = (4 - e) ln 2 - ln(f Q) with x = f 2^e; f Q is
+            // formed exactly, so only the libm log of it (|ln(f Q)| < 0.7, L >= π) rounds
             let (f, e) = frexp(x);
             // (4 - e) ln 2 with ln 2 split so that the high product is exact (|4 - e| < 2^11)
             const LN2_HI: f64 = 0.6931471803691238; // 0x3FE62E42_FEE00000
             const LN2_LO: f64 = 1.9082149292705877e-10; // 0x3DEA39EF_35793C76
             let n = (4 - e) as f64;
-            let l = DD::new_fast(n * LN2_HI, n * LN2_LO).add_f64(-(f * qh).ln());
+            let (fq, fq_lo) = two_prod(f, qh.hi);
+            let fq_lo = mad(f, qh.lo, fq_lo);
+            let l = DD::new_fast(n * LN2_HI, n * LN2_LO)
+                .add_f64(-fq.ln())
+                .add_f64(-fq_lo / fq);
             let h = 0.5 * l.hi;
-            h + mad(h, w, 0.5 * l.lo * (1.0 + w))
+            h + mad(h, w.hi, 0.5 * l.lo + (h * w.lo + 0.5 * l.lo * w.hi))
         }
     }
 }

@@ -291,6 +291,15 @@ impl DD {
         DD { hi: p, lo: e }
     }
 
+    /// `self * s` for a power of two `s` (exact barring overflow and underflow).
+    #[inline(always)]
+    pub fn scale(self, s: f64) -> DD {
+        DD {
+            hi: self.hi * s,
+            lo: self.lo * s,
+        }
+    }
+
     /// `self * self`.
     #[inline(always)]
     pub fn sqr(self) -> DD {
@@ -776,6 +785,192 @@ const LN_K_OVER_128: [DD; 93] = [
     }, // ln(182/128)
 ];
 
+/// 2^(j/32) for j = 0..32 in double-double (generated with mpmath at 60 digits), for
+/// [`exp_neg`].
+const EXP2_J_OVER_32: [DD; 32] = [
+    DD { hi: 1.0, lo: 0.0 }, // 2^(0/32)
+    DD {
+        hi: 1.0218971486541166,
+        lo: 5.109225028973444e-17,
+    }, // 2^(1/32)
+    DD {
+        hi: 1.0442737824274138,
+        lo: 8.551889705537965e-17,
+    }, // 2^(2/32)
+    DD {
+        hi: 1.0671404006768237,
+        lo: -7.899853966841582e-17,
+    }, // 2^(3/32)
+    DD {
+        hi: 1.0905077326652577,
+        lo: -3.046782079812471e-17,
+    }, // 2^(4/32)
+    DD {
+        hi: 1.1143867425958924,
+        lo: 1.0410278456845571e-16,
+    }, // 2^(5/32)
+    DD {
+        hi: 1.1387886347566916,
+        lo: 8.912812676025408e-17,
+    }, // 2^(6/32)
+    DD {
+        hi: 1.1637248587775775,
+        lo: 3.8292048369240935e-17,
+    }, // 2^(7/32)
+    DD {
+        hi: 1.189207115002721,
+        lo: 3.982015231465646e-17,
+    }, // 2^(8/32)
+    DD {
+        hi: 1.215247359980469,
+        lo: -7.712630692681488e-17,
+    }, // 2^(9/32)
+    DD {
+        hi: 1.241857812073484,
+        lo: 4.658027591836937e-17,
+    }, // 2^(10/32)
+    DD {
+        hi: 1.2690509571917332,
+        lo: 2.667932131342186e-18,
+    }, // 2^(11/32)
+    DD {
+        hi: 1.2968395546510096,
+        lo: 2.5382502794888315e-17,
+    }, // 2^(12/32)
+    DD {
+        hi: 1.3252366431597413,
+        lo: -2.8587312100388614e-17,
+    }, // 2^(13/32)
+    DD {
+        hi: 1.3542555469368927,
+        lo: 7.70094837980299e-17,
+    }, // 2^(14/32)
+    DD {
+        hi: 1.383909881963832,
+        lo: -6.770511658794786e-17,
+    }, // 2^(15/32)
+    DD {
+        hi: std::f64::consts::SQRT_2,
+        lo: -9.667293313452913e-17,
+    }, // 2^(16/32)
+    DD {
+        hi: 1.4451808069770467,
+        lo: -3.0237581349939873e-17,
+    }, // 2^(17/32)
+    DD {
+        hi: 1.4768261459394993,
+        lo: -3.483994556892796e-17,
+    }, // 2^(18/32)
+    DD {
+        hi: 1.5091644275934228,
+        lo: -1.016455327754295e-16,
+    }, // 2^(19/32)
+    DD {
+        hi: 1.5422108254079407,
+        lo: 7.949834809697621e-17,
+    }, // 2^(20/32)
+    DD {
+        hi: 1.5759808451078865,
+        lo: -1.0136916471278304e-17,
+    }, // 2^(21/32)
+    DD {
+        hi: 1.6104903319492543,
+        lo: 2.4707192569797888e-17,
+    }, // 2^(22/32)
+    DD {
+        hi: 1.645755478153965,
+        lo: -1.0125679913674773e-16,
+    }, // 2^(23/32)
+    DD {
+        hi: 1.681792830507429,
+        lo: 8.199010020581497e-17,
+    }, // 2^(24/32)
+    DD {
+        hi: 1.718619298122478,
+        lo: -1.851380418263111e-17,
+    }, // 2^(25/32)
+    DD {
+        hi: 1.7562521603732995,
+        lo: 2.960140695448873e-17,
+    }, // 2^(26/32)
+    DD {
+        hi: 1.7947090750031072,
+        lo: 1.8227458427912087e-17,
+    }, // 2^(27/32)
+    DD {
+        hi: 1.8340080864093424,
+        lo: 3.283107224245627e-17,
+    }, // 2^(28/32)
+    DD {
+        hi: 1.8741676341103,
+        lo: -6.122763413004143e-17,
+    }, // 2^(29/32)
+    DD {
+        hi: 1.9152065613971474,
+        lo: -1.0619946056195963e-16,
+    }, // 2^(30/32)
+    DD {
+        hi: 1.9571441241754002,
+        lo: 8.960767791036668e-17,
+    }, // 2^(31/32)
+];
+
+/// ln 2 / 32 in three parts: the high part has 24 trailing zero bits (0x3F962E42_FE000000),
+/// so n times it is exact for |n| < 2^24.
+const LN2_32_HI: f64 = 0.021660849335603416;
+const LN2_32_MID: f64 = 5.689487495325457e-11;
+const LN2_32_LO: f64 = -1.252705032975053e-27;
+/// 32 / ln 2.
+const INV_LN2_32: f64 = 46.16624130844683;
+
+/// `(e^-y, e^-y - 1)` for a double-double `y >= 0`, both as double-double with relative
+/// error below 2^-59 (the second relative to itself, so it keeps its accuracy for tiny y).
+///
+/// Method (Tang, ACM TOMS 15 (1989) 144): -y = n ln2/32 + r with n the nearest integer and
+/// |r| <= ln2/64 (r formed in double-double from a three-part ln 2/32), e^r - 1 by its Taylor
+/// series to r^9 (r exact, the rest in double: 2^-60 relative at most), and
+/// e^-y = 2^(n div 32) 2^((n mod 32)/32) (1 + (e^r - 1)) from a double-double table.
+/// For y > 700 (e^-y below 1e-304) returns (0, -1); NaN propagates.
+#[inline(always)]
+pub fn exp_neg(y: DD) -> (DD, DD) {
+    if y.hi > 700.0 {
+        return (DD::ZERO, DD::from_f64(-1.0));
+    }
+    if y.hi.is_nan() {
+        return (DD::from_f64(f64::NAN), DD::from_f64(f64::NAN));
+    }
+    const SHIFTER: f64 = 6755399441055744.0; // 1.5 * 2^52
+    let z = -y.hi;
+    let n = (z * INV_LN2_32 + SHIFTER) - SHIFTER; // in [-32320, 0]
+    // z - n HI is exact (n HI is exact and within a factor 2 of z, or n = 0)
+    let r_hi = z - n * LN2_32_HI;
+    // n MID (below 1.8e-6) rounded costs 2^-72; the sum is kept exactly
+    let (s, e) = two_sum(r_hi, -(n * LN2_32_MID));
+    let r = DD::new_fast(s, e - n * LN2_32_LO - y.lo);
+    // e^r - 1 = r + r²/2 + r³ (1/6 + r/24 + ...); e^(r.hi + r.lo) - 1 ≈ (e^r.hi - 1) + r.lo (1 + r.hi)
+    // (r²/2 rounded: 2^-60 of r at most)
+    let x = r.hi;
+    let x2 = x * x;
+    let tail = x
+        * x2
+        * (1.0 / 6.0
+            + x * (1.0 / 24.0
+                + x * (1.0 / 120.0
+                    + x * (1.0 / 720.0
+                        + x * (1.0 / 5040.0 + x * (1.0 / 40320.0 + x * (1.0 / 362880.0)))))));
+    let pm1 = DD::new_fast(x, r.lo * (1.0 + x)).add_f64(0.5 * x2 + tail);
+    if n == 0.0 {
+        return (pm1.add_f64(1.0), pm1);
+    }
+    let ni = n as i64;
+    let j = ni.rem_euclid(32) as usize;
+    let k = ni.div_euclid(32); // in [-1010, 0]
+    let t = EXP2_J_OVER_32[j];
+    let scale = f64::from_bits(((k + 1023) as u64) << 52);
+    let h = t.add_same_sign(t.mul(pm1)).mul_f64(scale);
+    (h, h.add_f64(-1.0))
+}
+
 /// `x = f 2^e` with `f` in `[0.5, 1)` for a positive normal or subnormal `x`.
 pub fn frexp(x: f64) -> (f64, i32) {
     if x == 0.0 || !x.is_finite() {
@@ -824,6 +1019,31 @@ mod tests {
                 "x={x:e}: {d:e}"
             );
             x *= 1.000173;
+        }
+    }
+
+    #[test]
+    fn exp_neg_matches_ln_round_trip() {
+        // e^-y against ln: ln(h) + y must vanish to 2^-70 (relative to max(1, y))
+        let mut y = 1e-12;
+        while y < 650.0 {
+            for lo in [0.0, y * 1e-17] {
+                let yd = DD::new(y, lo);
+                let (h, a) = exp_neg(yd);
+                let d = DD::ln_f64(h.hi).add_f64(h.lo / h.hi).add(yd).to_f64().abs();
+                assert!(d < 2f64.powi(-59) * y.max(1.0), "y={y:e}: {d:e}");
+                // and e^-y - 1 against h - 1 away from the cancellation
+                if y > 0.1 {
+                    assert!(a.sub(h.add_f64(-1.0)).to_f64().abs() < 1e-30);
+                } else {
+                    let want = (-y).exp_m1();
+                    assert!(
+                        (a.to_f64() - want).abs() <= 2.0 * f64::EPSILON * want.abs(),
+                        "y={y:e}"
+                    );
+                }
+            }
+            y *= 1.0123;
         }
     }
 

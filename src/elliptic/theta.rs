@@ -55,7 +55,7 @@
 //! holds much further (u = 1e10 is in the reference set). Arguments beyond about 4e15
 //! quarter periods are not reduced exactly.
 
-use super::dd::{DD, fast_two_sum, mad, two_prod};
+use super::dd::{DD, exp_neg, fast_two_sum, mad, two_prod, two_sum};
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
 use super::tables::{QHAT, QHAT_FINE};
@@ -98,8 +98,10 @@ pub(crate) struct Core {
     /// k' = sqrt(m1) (imaginary case; 1 otherwise).
     k1: DD,
     /// Result constants as c = 1 + γ (each a ratio of θ3(0), θ4(0), Σ q^{n(n+1)}; the factor
-    /// k' of KSD, KND, KSC in the imaginary case is applied to the lead), indexed SN, CN, ...
-    gamma: [f64; 8],
+    /// k' of KSD, KND, KSC in the imaginary case is applied to the lead), indexed SN, CN, ...;
+    /// γ in double-double (it reaches 0.19 near x = 1/2, where its rounding in double alone
+    /// would cost a tenth of an ulp).
+    gamma: [DD; 8],
 }
 
 /// Theta constants at zero from q: (θ3(0), θ4(0), Σ_{n>=0} q^{n(n+1)}), in double-double.
@@ -118,12 +120,12 @@ fn theta_zero(q: DD) -> (DD, DD, DD) {
     let q30 = q20 * q9.hi * qd;
     // sums of terms of decreasing size, each of one sign: Dekker's add suffices
     let small = q9.add_f64(q16 + q25);
-    let a = q.add_same_sign(q4.add_same_sign(small)).mul_f64(2.0);
+    let a = q.add_same_sign(q4.add_same_sign(small)).scale(2.0);
     let b = q
         .add_same_sign(q9.add_f64(q25))
         .neg()
         .add(q4.add_f64(q16))
-        .mul_f64(2.0);
+        .scale(2.0);
     let t3 = DD::new_fast(1.0, a.hi).add_f64(a.lo);
     let t4 = DD::new_fast(1.0, b.hi).add_f64(b.lo);
     let sq = q2.add_same_sign(q6.add_f64(q12 + q20 + q30));
@@ -196,7 +198,7 @@ fn imag_period(x: f64, qh: DD) -> DD {
     };
     let qs = qh.mul_f64(x * scale * 0.0625);
     let lq = DD::ln_f64(qs.hi).add_f64(qs.lo / qs.hi);
-    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
+    lq.sub(DD::LN_2.mul_f64(shift)).scale(-0.5)
 }
 
 /// As [`imag_period`] to about 2^-76 relative (for [`Core::cheap`]).
@@ -211,12 +213,16 @@ fn imag_period_fine(x: f64, qh: DD) -> DD {
     };
     let qs = qh.mul_f64(x * scale * 0.0625);
     let lq = DD::ln_f64_fine(qs.hi).add_f64(qs.lo / qs.hi);
-    lq.sub(DD::LN_2.mul_f64(shift)).mul_f64(-0.5)
+    lq.sub(DD::LN_2.mul_f64(shift)).scale(-0.5)
 }
 
 /// The result constants as 1 + γ from θ3(0) - 1, θ4(0) - 1, Σ q^{n(n+1)} - 1, and k'.
-fn gammas(kind: Kind, x: f64, tau3: f64, tau4: f64, sig: f64) -> ([f64; 8], DD) {
-    let ratio = |a: f64, b: f64| (a - b) / (1.0 + b); // (1 + a)/(1 + b) - 1
+fn gammas(kind: Kind, x: f64, tau3: DD, tau4: DD, sig: DD) -> ([DD; 8], DD) {
+    // once per parameter: the full double-double operations
+    let ratio = |a: DD, b: DD| {
+        let den = b.add_f64(1.0);
+        a.sub(b).div_lite(den, 1.0 / den.hi)
+    };
     match kind {
         Kind::Real => {
             let sn = ratio(tau3, sig);
@@ -229,7 +235,7 @@ fn gammas(kind: Kind, x: f64, tau3: f64, tau4: f64, sig: f64) -> ([f64; 8], DD) 
             let cn = ratio(sig, tau4);
             let dn = ratio(sig, tau3);
             let sc = ratio(tau3, sig);
-            let ksd = sc + sn + sc * sn;
+            let ksd = sc.add(sn).add(sc.mul(sn));
             ([sn, cn, dn, sn, ksd, sc, sc, sc], DD::from_f64(x).sqrt())
         }
     }
@@ -258,9 +264,9 @@ impl Core {
         let q9 = q4 * q4 * qd;
         let a = q.add_same_sign(q4dd.add_f64(q9 + q4 * q4 * q4 * q4));
         let t3 = DD::new_fast(1.0, 2.0 * a.hi).add_f64(2.0 * a.lo);
-        let tau3 = (t3.hi - 1.0) + t3.lo;
-        let tau4 = 2.0 * (q4 - qd - q9);
-        let sig = qd * qd + q4 * qd * qd + q4 * q4 * q4;
+        let tau3 = DD::new_fast(t3.hi - 1.0, t3.lo);
+        let tau4 = q.add_f64(q9 - q4).scale(-2.0);
+        let sig = q.sqr().add_f64(q4 * qd * qd + q4 * q4 * q4);
         let omega = t3.sqr().recip();
         let period = match kind {
             Kind::Real => DD::FRAC_PI_2,
@@ -300,9 +306,9 @@ impl Core {
             Kind::Imag => imag_period(x, qh),
         };
         // θ - 1 exactly (θ in [0.9, 1.1], Sterbenz)
-        let tau3 = (t3.hi - 1.0) + t3.lo;
-        let tau4 = (t4.hi - 1.0) + t4.lo;
-        let sig = (s2.hi - 1.0) + s2.lo;
+        let tau3 = DD::new_fast(t3.hi - 1.0, t3.lo);
+        let tau4 = DD::new_fast(t4.hi - 1.0, t4.lo);
+        let sig = DD::new_fast(s2.hi - 1.0, s2.lo);
         let (gamma, k1) = gammas(kind, x, tau3, tau4, sig);
         Core {
             kind,
@@ -326,8 +332,8 @@ impl Core {
                     return f64::INFINITY;
                 }
                 // K(m) = K(m1) ln(1/q)/π = θ3² ln(1/q)/2
-                let l = self.period.mul_f64(2.0);
-                self.t3.sqr().mul(l).mul_f64(0.5).to_f64()
+                let l = self.period.scale(2.0);
+                self.t3.sqr().mul(l).scale(0.5).to_f64()
             }
         }
     }
@@ -427,24 +433,24 @@ impl Core {
         let g = &self.gamma;
         match self.kind {
             Kind::Real => {
-                let s = real_sums(r, self.q.hi);
-                let i4 = 1.0 / (1.0 + s.e4);
+                let s = real_sums(r, self.q);
+                let (d4, i4) = s.den4();
                 (
-                    fin(s.sin, g[SN], (s.e1 - s.e4) * i4),
-                    fin(s.cos, g[CN], (s.e2 - s.e4) * i4),
-                    fin(DD::ONE, g[DN], (s.e3 - s.e4) * i4),
+                    fin(s.sin, g[SN], rel_by_f64(s.e1, s.e4, d4, i4)),
+                    fin(s.cos, g[CN], rel_by_f64(s.e2, s.e4, d4, i4)),
+                    fin(DD::ONE, g[DN], rel_by(s.e3, s.e4, d4, i4)),
                 )
             }
             Kind::Imag => {
-                let h = imag_sums(r, self.q.hi);
+                let h = imag_sums(r, self.q);
                 let inv = 1.0 / h.one_plus_e.hi;
                 let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
-                let sech = h.h.mul_f64(2.0).div_lite(h.one_plus_e, inv);
-                let id = 1.0 / (1.0 + h.d1);
+                let sech = h.h.scale(2.0).div_lite(h.one_plus_e, inv);
+                let (dd1, id) = h.den_d1();
                 (
-                    fin(tanh, g[SN], (h.n1 - h.d1) * id),
-                    fin(sech, g[CN], (h.e4 - h.d1) * id),
-                    fin(sech, g[DN], (h.e3 - h.d1) * id),
+                    fin(tanh, g[SN], DD::from_f64((h.n1 - h.d1) * id)),
+                    fin(sech, g[CN], rel_by(h.e4, DD::from_f64(h.d1), dd1, id)),
+                    fin(sech, g[DN], rel_by(h.e3, DD::from_f64(h.d1), dd1, id)),
                 )
             }
         }
@@ -456,26 +462,26 @@ impl Core {
         let g = &self.gamma;
         match self.kind {
             Kind::Real => {
-                let s = real_sums(r, self.q.hi);
-                let i3 = 1.0 / (1.0 + s.e3);
+                let s = real_sums(r, self.q);
+                let (d3, i3) = s.den3();
                 (
-                    fin(s.cos, g[CD], (s.e2 - s.e3) * i3),
-                    fin(s.sin, g[KSD], (s.e1 - s.e3) * i3),
-                    fin(DD::ONE, g[KND], (s.e4 - s.e3) * i3),
+                    fin(s.cos, g[CD], rel_by_f64(s.e2, s.e3, d3, i3)),
+                    fin(s.sin, g[KSD], rel_by_f64(s.e1, s.e3, d3, i3)),
+                    fin(DD::ONE, g[KND], rel_by(s.e4, s.e3, d3, i3)),
                 )
             }
             Kind::Imag => {
-                let h = imag_sums(r, self.q.hi);
+                let h = imag_sums(r, self.q);
                 // k' sinh y, k' cosh y: (1 ∓ E) k'/(2h)
-                let two_h = h.h.mul_f64(2.0);
+                let two_h = h.h.scale(2.0);
                 let inv = 1.0 / two_h.hi;
                 let ksinh = self.k1.mul(h.one_minus_e).div_lite(two_h, inv);
                 let kcosh = self.k1.mul(h.one_plus_e).div_lite(two_h, inv);
-                let i3 = 1.0 / (1.0 + h.e3);
+                let (d3, i3) = h.den3();
                 (
-                    fin(DD::ONE, g[CD], (h.e4 - h.e3) * i3),
-                    fin(ksinh, g[KSD], (h.n1 - h.e3) * i3),
-                    fin(kcosh, g[KND], (h.d1 - h.e3) * i3),
+                    fin(DD::ONE, g[CD], rel_by(h.e4, h.e3, d3, i3)),
+                    fin(ksinh, g[KSD], rel_by_f64(h.n1, h.e3, d3, i3)),
+                    fin(kcosh, g[KND], rel_by_f64(h.d1, h.e3, d3, i3)),
                 )
             }
         }
@@ -491,23 +497,23 @@ impl Core {
         };
         let sc = match self.kind {
             Kind::Real => {
-                let s = real_sums(r, self.q.hi);
+                let s = real_sums(r, self.q);
                 let tan = s.sin.div_lite(s.cos, 1.0 / s.cos.hi);
-                fin(tan, g, (s.e1 - s.e2) / (1.0 + s.e2))
+                fin(tan, g, DD::from_f64((s.e1 - s.e2) / (1.0 + s.e2)))
             }
             Kind::Imag => {
-                let h = imag_sums(r, self.q.hi);
+                let h = imag_sums(r, self.q);
                 if h.h.hi == 0.0 {
                     return std::f64::consts::FRAC_PI_2;
                 }
-                let two_h = h.h.mul_f64(2.0);
+                let two_h = h.h.scale(2.0);
                 let num = if shifted {
                     self.k1.mul(h.one_minus_e)
                 } else {
                     h.one_minus_e
                 };
                 let sinh = num.div_lite(two_h, 1.0 / two_h.hi);
-                fin(sinh, g, (h.n1 - h.e4) / (1.0 + h.e4))
+                fin(sinh, g, rel(DD::from_f64(h.n1), h.e4))
             }
         };
         sc.atan()
@@ -515,21 +521,42 @@ impl Core {
 }
 
 /// Trigonometric sums at r in [0, π/4]: sin r, cos r (double-double) and the corrections
-/// e1..e4 with θ1 ∝ sin r (1 + e1), θ2 ∝ cos r (1 + e2), θ3 = 1 + e3, θ4 = 1 + e4.
+/// e1..e4 with θ1 ∝ sin r (1 + e1), θ2 ∝ cos r (1 + e2), θ3 = 1 + e3, θ4 = 1 + e4. e3 and e4
+/// (up to 2q = 0.086) are led by 2q cos 2r in double-double; e1, e2 (below 0.006) in double.
 struct RealSums {
     sin: DD,
     cos: DD,
     e1: f64,
     e2: f64,
-    e3: f64,
-    e4: f64,
+    e3: DD,
+    e4: DD,
+}
+
+impl RealSums {
+    /// 1 + e4 and the reciprocal of its high part.
+    #[inline(always)]
+    fn den4(&self) -> (DD, f64) {
+        let d = one_plus(self.e4);
+        (d, 1.0 / d.hi)
+    }
+
+    /// 1 + e3 and the reciprocal of its high part.
+    #[inline(always)]
+    fn den3(&self) -> (DD, f64) {
+        let d = one_plus(self.e3);
+        (d, 1.0 / d.hi)
+    }
 }
 
 #[inline(always)]
-fn real_sums(r: DD, q: f64) -> RealSums {
+fn real_sums(r: DD, q: DD) -> RealSums {
     let sin = sin_dd(r);
     let cos = cos_dd(r);
-    let w = 1.0 - 2.0 * sin.hi * sin.hi; // cos 2r
+    // cos 2r = 1 - 2 sin² r, in double-double for the leading terms ±2q cos 2r
+    let (s2, s2e) = two_prod(sin.hi, sin.hi);
+    let (wh, we) = two_sum(1.0, -2.0 * s2);
+    let wd = DD::new_fast(wh, we - 2.0 * s2e - 4.0 * sin.hi * sin.lo);
+    let w = wd.hi;
     let w2 = 2.0 * w;
     // sin((2n+1)r)/sin r and cos((2n+1)r)/cos r (Chebyshev recurrences)
     let r3 = w2 + 1.0;
@@ -539,64 +566,85 @@ fn real_sums(r: DD, q: f64) -> RealSums {
     let c5 = w2 * c3 - 1.0;
     let c7 = w2 * c5 - c3;
     // cos(2n r)
-    let t1 = w;
     let t2 = w2 * w - 1.0;
-    let t3 = w2 * t2 - t1;
-    let q2 = q * q;
+    let t3 = w2 * t2 - w;
+    let qd = q.hi;
+    let q2 = qd * qd;
     let q4 = q2 * q2;
     let q6 = q4 * q2;
-    let q9 = q6 * q2 * q;
+    let q9 = q6 * q2 * qd;
     let q12 = q6 * q6;
+    let lead = q.mul(wd).scale(2.0); // 2q cos 2r
     RealSums {
         sin,
         cos,
         e1: -q2 * r3 + q6 * r5 - q12 * r7,
         e2: q2 * c3 + q6 * c5 + q12 * c7,
-        e3: 2.0 * (q * t1 + q4 * t2 + q9 * t3),
-        e4: 2.0 * (-q * t1 + q4 * t2 - q9 * t3),
+        e3: lead.add_f64(2.0 * (q4 * t2 + q9 * t3)),
+        e4: lead.neg().add_f64(2.0 * (q4 * t2 - q9 * t3)),
     }
 }
 
 /// Hyperbolic sums at y >= 0 (y <= P/2): h = e^{-y}, 1 ∓ E with E = e^{-2y}, and the
 /// corrections: N = (1 - E)(1 + n1), D = (1 + E)(1 + d1), θ3(iy) = 1 + e3, θ4(iy) = 1 + e4
-/// (N, D scaled by 2e^{-y}).
+/// (N, D scaled by 2e^{-y}). e3 and e4 (up to q^{1/2} = 0.21) are led by p + qE, p = q/E,
+/// in double-double; n1, d1 (below 3 q^{3/2} = 0.027) in double.
 struct ImagSums {
     h: DD,
     one_minus_e: DD,
     one_plus_e: DD,
     n1: f64,
     d1: f64,
-    e3: f64,
-    e4: f64,
+    e3: DD,
+    e4: DD,
+}
+
+impl ImagSums {
+    /// 1 + e3 and the reciprocal of its high part.
+    #[inline(always)]
+    fn den3(&self) -> (DD, f64) {
+        let d = one_plus(self.e3);
+        (d, 1.0 / d.hi)
+    }
+
+    /// 1 + d1 and the reciprocal of its high part.
+    #[inline(always)]
+    fn den_d1(&self) -> (DD, f64) {
+        let d = one_plus(DD::from_f64(self.d1));
+        (d, 1.0 / d.hi)
+    }
 }
 
 #[inline(always)]
-fn imag_sums(y: DD, q: f64) -> ImagSums {
-    let (h, one_minus_e, one_plus_e) = if y.hi < 0.5 {
-        let a = (-y.hi).exp_m1();
-        let a = DD::new_fast(a, -(1.0 + a) * y.lo);
-        let h = a.add_f64(1.0);
-        let ome = a.mul(a.add_f64(2.0)).neg();
-        let ope = h.sqr().add_f64(1.0);
-        (h, ome, ope)
+fn imag_sums(y: DD, q: DD) -> ImagSums {
+    // e^-y in double-double (a libm exp here, correct to only 2^-53, would be amplified by
+    // coth y in sinh = (1/h - h)/2 and by 2/sinh 2y in tanh: 1.7 ulp at y = 0.54)
+    let (h, a) = exp_neg(y);
+    let big_e = h.sqr();
+    let (one_minus_e, one_plus_e) = if y.hi < 0.5 {
+        // 1 - E = -a (2 + a) without cancellation
+        (a.mul(a.add_f64(2.0)).neg(), big_e.add_f64(1.0))
     } else {
-        let eh = (-y.hi).exp();
-        let h = DD::new_fast(eh, -eh * y.lo);
-        let e = h.sqr();
-        (h, e.neg().add_f64(1.0), e.add_f64(1.0))
+        (big_e.neg().add_f64(1.0), big_e.add_f64(1.0))
     };
-    let e = h.hi * h.hi;
-    let p = if q == 0.0 { 0.0 } else { q / e };
-    let q2 = q * q;
+    let e = big_e.hi;
+    let qd = q.hi;
+    let pd = if qd == 0.0 {
+        DD::ZERO
+    } else {
+        quot(q, big_e, 1.0 / e)
+    };
+    let p = pd.hi;
+    let q2 = qd * qd;
     let q4 = q2 * q2;
     let q6 = q4 * q2;
-    let q9 = q6 * q2 * q;
+    let q9 = q6 * q2 * qd;
     let q12 = q6 * q6;
     let q16 = q12 * q4;
     let e2 = e * e;
     let e3 = e2 * e;
     let e4 = e2 * e2;
-    let qp = q * p;
+    let qp = qd * p;
     let q4p2 = q4 * p * p;
     let q9p3 = q9 * p * p * p;
     let g3 = 1.0 + e + e2;
@@ -604,7 +652,7 @@ fn imag_sums(y: DD, q: f64) -> ImagSums {
     let g7 = g5 + e4 * (e + e2);
     let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
     let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
-    let a1 = p + q * e;
+    let a1 = pd.add_same_sign(q.mul(big_e)); // p + qE
     let a2 = q2 * p * p + q4 * e2;
     let a3 = q6 * p * p * p + q9 * e3;
     let a4 = q12 * (p * p) * (p * p) + q16 * e4;
@@ -614,57 +662,116 @@ fn imag_sums(y: DD, q: f64) -> ImagSums {
         one_plus_e,
         n1,
         d1,
-        e3: a1 + a2 + a3 + a4,
-        e4: -a1 + a2 - a3 + a4,
+        e3: a1.add_f64(a2 + a3 + a4),
+        e4: a1.neg().add_f64(a2 - a3 + a4),
     }
 }
 
-/// The parameter-only quantities of the fast (unreduced) path, in double: the nome and the
-/// theta constants as 1 + small, which is all a result rounded once to double needs when no
-/// argument reduction takes place.
+/// 1 + b for a correction |b| < 1 (unnormalised double-double: the low part may reach an
+/// ulp of the high part).
+#[inline(always)]
+fn one_plus(b: DD) -> DD {
+    let (s, e) = fast_two_sum(1.0, b.hi);
+    DD {
+        hi: s,
+        lo: e + b.lo,
+    }
+}
+
+/// a - b, unnormalised.
+#[inline(always)]
+fn diff(a: DD, b: DD) -> DD {
+    let (s, e) = two_sum(a.hi, -b.hi);
+    DD {
+        hi: s,
+        lo: e + (a.lo - b.lo),
+    }
+}
+
+/// `num / den` given `inv` = 1/den.hi: the quotient of the high parts and one correction
+/// from the exact remainder (relative error about 2^-100 plus the inputs' own), unnormalised.
+#[inline(always)]
+fn quot(num: DD, den: DD, inv: f64) -> DD {
+    let q = num.hi * inv;
+    let (p, pe) = two_prod(q, den.hi);
+    let r = ((num.hi - p) - pe) + (num.lo - q * den.lo);
+    DD { hi: q, lo: r * inv }
+}
+
+/// (a - b)/(1 + b) = (1 + a)/(1 + b) - 1 for corrections a, b (|b| < 1/2), double-double.
+#[inline(always)]
+fn rel(a: DD, b: DD) -> DD {
+    let den = one_plus(b);
+    quot(diff(a, b), den, 1.0 / den.hi)
+}
+
+/// (a - b)/den given `inv` = 1/den.hi (a correction ratio with a shared denominator 1 + b).
+#[inline(always)]
+fn rel_by(a: DD, b: DD, den: DD, inv: f64) -> DD {
+    quot(diff(a, b), den, inv)
+}
+
+/// As [`rel_by`] for a double `a`.
+#[inline(always)]
+fn rel_by_f64(a: f64, b: DD, den: DD, inv: f64) -> DD {
+    rel_by(DD::from_f64(a), b, den, inv)
+}
+
+/// The parameter-only quantities of the fast (unreduced) path: the nome and the theta
+/// constants as 1 + small, in double-double from the coarse table (2^-56).
 struct Lite {
-    q: f64,
+    q: DD,
     /// θ3(0) - 1, θ4(0) - 1, Σ q^{n(n+1)} - 1.
-    tau3: f64,
-    tau4: f64,
-    sig: f64,
+    tau3: DD,
+    tau4: DD,
+    sig: DD,
 }
 
 #[inline(always)]
 fn lite(x: f64) -> Lite {
-    let q = poly::eval(&QHAT, x).hi * x * 0.0625;
-    let q2 = q * q;
+    let q = poly::eval(&QHAT, x).mul_f64(x * 0.0625);
+    let qd = q.hi;
+    let q2 = qd * qd;
     let q4 = q2 * q2;
-    let q9 = q4 * q4 * q;
+    let q9 = q4 * q4 * qd;
     Lite {
         q,
-        tau3: 2.0 * (q + q4 + q9),
-        tau4: 2.0 * (q4 - q - q9),
-        sig: q2 + q4 * q2 + q4 * q4 * q4,
+        tau3: q.add_f64(q4 + q9).scale(2.0),
+        tau4: q.add_f64(q9 - q4).scale(-2.0),
+        sig: DD::from_f64(q2 + q4 * q2 + q4 * q4 * q4),
     }
 }
 
 impl Lite {
-    /// v = u π/(2K) = u/θ3(0)² as a double-double (relative error about 2^-55).
+    /// v = u π/(2K) = u/θ3(0)² as a double-double (relative error about 2^-100 of the
+    /// table's q: the factor (1 + τ)^-2 - 1 reaches -0.16, so it is formed in double-double).
     #[inline(always)]
     fn working_variable(&self, u: f64) -> DD {
         let t = self.tau3;
-        let eps = -t * (2.0 + t) / ((1.0 + t) * (1.0 + t)); // (1 + τ)^-2 - 1
-        let (p, pe) = two_prod(u, eps);
-        let (h, l) = fast_two_sum(u, p);
-        DD { hi: h, lo: l + pe }
+        let w = t.scale(2.0).add_f64(t.hi * t.hi); // (1 + τ)² - 1
+        let den = one_plus(w);
+        let eps = quot(w, den, 1.0 / den.hi); // 1 - (1 + τ)^-2
+        let (p, pe) = two_prod(u, eps.hi);
+        let (h, l) = fast_two_sum(u, -p);
+        DD::new_fast(h, l - pe - u * eps.lo)
     }
 }
 
-/// lead · (1 + γ)(1 + δ) rounded once.
+/// lead · (1 + γ)(1 + δ) rounded once (γ, δ up to about 0.35 in magnitude: η = γ + δ + γδ
+/// is carried in double-double, and lead · η is formed exactly).
 #[inline(always)]
-fn fin(lead: DD, gamma: f64, delta: f64) -> f64 {
-    let eta = gamma + delta + gamma * delta;
-    lead.hi + mad(lead.hi, eta, lead.lo)
+fn fin(lead: DD, gamma: DD, delta: DD) -> f64 {
+    let (s, e) = two_sum(gamma.hi, delta.hi);
+    let (eh, e2) = two_sum(s, gamma.hi * delta.hi);
+    let el = e + e2 + gamma.lo + delta.lo;
+    let (p, pe) = two_prod(lead.hi, eh);
+    let (r, re) = fast_two_sum(lead.hi, p);
+    r + (re + (pe + mad(lead.hi, el, lead.lo)))
 }
 
 /// (sn, cn, dn)(u) for 0 <= u within the first half quarter-period, from a fresh parameter
-/// (table variable x), without double-double constants; `None` if u needs reduction.
+/// (table variable x), with the constants from the coarse table; `None` if u needs
+/// reduction.
 #[inline(always)]
 pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64)> {
     let l = lite(x);
@@ -675,35 +782,37 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
                 return None;
             }
             let s = real_sums(v, l.q);
-            let i4 = 1.0 / (1.0 + s.e4);
-            let is = 1.0 / (1.0 + l.sig);
-            let g_sn = (l.tau3 - l.sig) * is; // θ3/S2 - 1
-            let g_cn = (l.tau4 - l.sig) * is; // θ4/S2 - 1
-            let g_dn = (l.tau4 - l.tau3) / (1.0 + l.tau3); // θ4/θ3 - 1
+            let (d4, i4) = s.den4();
+            let ds = one_plus(l.sig);
+            let is = 1.0 / ds.hi;
+            let g_sn = rel_by(l.tau3, l.sig, ds, is); // θ3/S2 - 1
+            let g_cn = rel_by(l.tau4, l.sig, ds, is); // θ4/S2 - 1
+            let g_dn = rel(l.tau4, l.tau3); // θ4/θ3 - 1
             Some((
-                fin(s.sin, g_sn, (s.e1 - s.e4) * i4),
-                fin(s.cos, g_cn, (s.e2 - s.e4) * i4),
-                fin(DD::ONE, g_dn, (s.e3 - s.e4) * i4),
+                fin(s.sin, g_sn, rel_by_f64(s.e1, s.e4, d4, i4)),
+                fin(s.cos, g_cn, rel_by_f64(s.e2, s.e4, d4, i4)),
+                fin(DD::ONE, g_dn, rel_by(s.e3, s.e4, d4, i4)),
             ))
         }
         Kind::Imag => {
             let h = imag_sums(v, l.q);
             let e = h.h.hi * h.h.hi;
-            if e * e < l.q {
+            if e * e < l.q.hi {
                 return None; // beyond K/2: p = q e^{2y} > q^{1/2}
             }
             let inv = 1.0 / h.one_plus_e.hi;
             let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
-            let sech = h.h.mul_f64(2.0).div_lite(h.one_plus_e, inv);
-            let id = 1.0 / (1.0 + h.d1);
-            let i4 = 1.0 / (1.0 + l.tau4);
-            let g_sn = (l.tau3 - l.tau4) * i4; // θ3/θ4 - 1
-            let g_cn = (l.sig - l.tau4) * i4; // S2/θ4 - 1
-            let g_dn = (l.sig - l.tau3) / (1.0 + l.tau3); // S2/θ3 - 1
+            let sech = h.h.scale(2.0).div_lite(h.one_plus_e, inv);
+            let (dd1, id) = h.den_d1();
+            let d4 = one_plus(l.tau4);
+            let i4 = 1.0 / d4.hi;
+            let g_sn = rel_by(l.tau3, l.tau4, d4, i4); // θ3/θ4 - 1
+            let g_cn = rel_by(l.sig, l.tau4, d4, i4); // S2/θ4 - 1
+            let g_dn = rel(l.sig, l.tau3); // S2/θ3 - 1
             Some((
-                fin(tanh, g_sn, (h.n1 - h.d1) * id),
-                fin(sech, g_cn, (h.e4 - h.d1) * id),
-                fin(sech, g_dn, (h.e3 - h.d1) * id),
+                fin(tanh, g_sn, DD::from_f64((h.n1 - h.d1) * id)),
+                fin(sech, g_cn, rel_by(h.e4, DD::from_f64(h.d1), dd1, id)),
+                fin(sech, g_dn, rel_by(h.e3, DD::from_f64(h.d1), dd1, id)),
             ))
         }
     }
@@ -722,22 +831,22 @@ pub(crate) fn fast_am(kind: Kind, x: f64, u: f64) -> Option<f64> {
             }
             let s = real_sums(v, l.q);
             let tan = s.sin.div_lite(s.cos, 1.0 / s.cos.hi);
-            let g = (l.tau3 - l.tau4) / (1.0 + l.tau4); // θ3/θ4 - 1
-            fin(tan, g, (s.e1 - s.e2) / (1.0 + s.e2))
+            let g = rel(l.tau3, l.tau4); // θ3/θ4 - 1
+            fin(tan, g, DD::from_f64((s.e1 - s.e2) / (1.0 + s.e2)))
         }
         Kind::Imag => {
             let h = imag_sums(v, l.q);
             let e = h.h.hi * h.h.hi;
-            if e * e < l.q {
+            if e * e < l.q.hi {
                 return None;
             }
             if h.h.hi == 0.0 {
                 return Some(std::f64::consts::FRAC_PI_2);
             }
-            let two_h = h.h.mul_f64(2.0);
+            let two_h = h.h.scale(2.0);
             let sinh = h.one_minus_e.div_lite(two_h, 1.0 / two_h.hi);
-            let g = (l.tau3 - l.sig) / (1.0 + l.sig); // θ3/S2 - 1
-            fin(sinh, g, (h.n1 - h.e4) / (1.0 + h.e4))
+            let g = rel(l.tau3, l.sig); // θ3/S2 - 1
+            fin(sinh, g, rel(DD::from_f64(h.n1), h.e4))
         }
     };
     Some(sc.atan())
