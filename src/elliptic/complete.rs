@@ -47,6 +47,12 @@ use super::theta::Kind;
 /// itself, amplified by w/(1 + w), on top of the final rounding: 1.26 ulp at m1 = 0.524.)
 #[inline(always)]
 fn k_core(kind: Kind, x: f64) -> f64 {
+    k_core_dd(kind, x).to_f64()
+}
+
+/// As [`k_core`], unrounded (hi + lo, to about 0.15 ulp).
+#[inline(always)]
+fn k_core_dd(kind: Kind, x: f64) -> DD {
     let qh = poly::eval(&QHAT, x);
     let q = qh.mul_f64(x * 0.0625);
     let qd = q.hi;
@@ -59,11 +65,14 @@ fn k_core(kind: Kind, x: f64) -> f64 {
         // K = (π/2)(1 + w) = π/2 + (π/2) w, the product rounded (0.13 ulp) and the sum once
         Kind::Real => {
             let p = DD::FRAC_PI_2;
-            p.hi + mad(p.hi, w.hi, p.lo + (p.hi * w.lo + p.lo * w.hi))
+            DD {
+                hi: p.hi,
+                lo: mad(p.hi, w.hi, p.lo + (p.hi * w.lo + p.lo * w.hi)),
+            }
         }
         Kind::Imag => {
             if x == 0.0 {
-                return f64::INFINITY;
+                return DD::from_f64(f64::INFINITY);
             }
             // K = (1 + w) L/2, L = ln(1/q) = (4 - e) ln 2 - ln(f Q) with x = f 2^e; f Q is
             // formed exactly, so only the libm log of it (|ln(f Q)| < 0.7, L >= π) rounds
@@ -78,7 +87,10 @@ fn k_core(kind: Kind, x: f64) -> f64 {
                 .add_f64(-fq.ln())
                 .add_f64(-fq_lo / fq);
             let h = 0.5 * l.hi;
-            h + mad(h, w.hi, 0.5 * l.lo + (h * w.lo + 0.5 * l.lo * w.hi))
+            DD {
+                hi: h,
+                lo: mad(h, w.hi, 0.5 * l.lo + (h * w.lo + 0.5 * l.lo * w.hi)),
+            }
         }
     }
 }
@@ -86,11 +98,17 @@ fn k_core(kind: Kind, x: f64) -> f64 {
 /// E with table variable x in [0, 1/2].
 #[inline(always)]
 fn e_core(kind: Kind, x: f64) -> f64 {
+    e_core_dd(kind, x).to_f64()
+}
+
+/// As [`e_core`], unrounded.
+#[inline(always)]
+fn e_core_dd(kind: Kind, x: f64) -> DD {
     match kind {
-        Kind::Real => poly::eval(&ECOMP, x).to_f64(),
+        Kind::Real => poly::eval(&ECOMP, x),
         Kind::Imag => {
             if x == 0.0 {
-                return 1.0;
+                return DD::ONE;
             }
             // E = 1 + x (C ln(1/k') + D), ln(1/k') = -ln(x)/2; C ln(1/k') and D are positive
             let c = poly::eval(&ELOG_C, x);
@@ -101,7 +119,10 @@ fn e_core(kind: Kind, x: f64) -> f64 {
             let b_lo = be + pe + mad(c.lo, lp, d.lo);
             let (t, te) = two_prod(x, b);
             let (s, se) = two_sum(1.0, t);
-            s + (se + mad(x, b_lo, te))
+            DD {
+                hi: s,
+                lo: se + mad(x, b_lo, te),
+            }
         }
     }
 }
@@ -124,7 +145,7 @@ pub fn complete_k(m: f64) -> f64 {
         if m >= 0.0 {
             return k_core(Kind::Real, m);
         }
-        return k_negative(m, 1.0 - m);
+        return negative(DD::new(1.0, -m)).0;
     }
     if m <= 1.0 {
         return k_core(Kind::Imag, 1.0 - m);
@@ -150,7 +171,7 @@ pub fn complete_k_from_m1(m1: f64) -> f64 {
         return k_core(Kind::Real, 1.0 - m1);
     }
     if m1 > 1.0 {
-        return k_negative(1.0 - m1, m1);
+        return negative(DD::from_f64(m1)).0;
     }
     f64::NAN
 }
@@ -168,7 +189,7 @@ pub fn complete_e(m: f64) -> f64 {
         if m >= 0.0 {
             return e_core(Kind::Real, m);
         }
-        return e_negative(m, 1.0 - m);
+        return negative(DD::new(1.0, -m)).1;
     }
     if m <= 1.0 {
         return e_core(Kind::Imag, 1.0 - m);
@@ -188,25 +209,54 @@ pub fn complete_e_from_m1(m1: f64) -> f64 {
         return e_core(Kind::Real, 1.0 - m1);
     }
     if m1 > 1.0 {
-        return e_negative(1.0 - m1, m1);
+        return negative(DD::from_f64(m1)).1;
     }
     f64::NAN
 }
 
-/// K(m) for m < 0 (`m1` = 1 - m > 1): K(μ)/sqrt(m1) with μ1 = 1/m1 (DLMF 19.7.5).
-fn k_negative(m: f64, m1: f64) -> f64 {
-    if m1.is_infinite() {
-        return 0.0;
+/// (K(m), E(m)) for m < 0 from m1 = 1 - m > 1 (exact, as a double-double):
+/// K(m) = K(μ)/sqrt(m1), E(m) = sqrt(m1) E(μ) with μ1 = 1/m1 (DLMF 19.7.5). μ1 is rounded to
+/// double for the kernels and its rounding error δ taken to first order,
+/// dK/dμ1 = -(E - μ1 K)/(2 μ μ1), dE/dμ1 = -(E - K)/(2μ) (DLMF 19.4.1, 19.4.2); the
+/// square root and the quotient in double-double, one final rounding. (Each rounded in double,
+/// 1 - m, 1/m1, sqrt m1 and the quotient cost up to 1.8 ulp.)
+fn negative(m1: DD) -> (f64, f64) {
+    if m1.hi.is_infinite() {
+        return (0.0, f64::INFINITY);
     }
-    let _ = m;
-    complete_k_from_m1(1.0 / m1) / m1.sqrt()
-}
-
-/// E(m) for m < 0: sqrt(m1) E(μ), μ1 = 1/m1 (DLMF 19.7.5).
-fn e_negative(m: f64, m1: f64) -> f64 {
-    if m1.is_infinite() {
-        return f64::INFINITY;
-    }
-    let _ = m;
-    complete_e_from_m1(1.0 / m1) * m1.sqrt()
+    // (beyond 2^966 Dekker's split in the division would overflow; there dK/dμ1 δ is below
+    // 2^-60 of K and the plain quotient suffices)
+    let mu1 = if m1.hi < 1e290 {
+        DD::ONE.div(m1)
+    } else {
+        DD::from_f64(1.0 / m1.hi)
+    };
+    let (kind, x) = if mu1.hi >= 0.5 {
+        (Kind::Real, 1.0 - mu1.hi)
+    } else {
+        (Kind::Imag, mu1.hi)
+    };
+    let (k, e) = (k_core_dd(kind, x), e_core_dd(kind, x));
+    let mu = 1.0 - mu1.hi;
+    let rel = mu1.lo / mu1.hi; // δ/μ1
+    // μ1 dK/dμ1 and μ1 dE/dμ1 (series below μ = 1e-4, where E - μ1 K cancels)
+    let (dk, de) = if mu < 1e-4 {
+        let c = std::f64::consts::FRAC_PI_8 * mu1.hi;
+        (-c * (1.0 + 1.125 * mu), c * (1.0 + 0.375 * mu))
+    } else {
+        let (kd, ed) = (k.hi, e.hi);
+        (
+            -(ed - mu1.hi * kd) / (2.0 * mu),
+            -(ed - kd) * mu1.hi / (2.0 * mu),
+        )
+    };
+    let k = k.add_f64(dk * rel);
+    let e = e.add_f64(de * rel);
+    let s = if m1.hi < 1e290 {
+        m1.sqrt()
+    } else {
+        // sqrt's exact square would overflow near f64::MAX
+        m1.scale(2f64.powi(-600)).sqrt().scale(2f64.powi(300))
+    };
+    (k.div(s).to_f64(), e.mul(s).to_f64())
 }
