@@ -54,13 +54,23 @@ fn k_core(kind: Kind, x: f64) -> f64 {
 #[inline(always)]
 fn k_core_dd(kind: Kind, x: f64) -> DD {
     let qh = poly::eval(&QHAT, x);
-    let q = qh.mul_f64(x * 0.0625);
-    let qd = q.hi;
-    let q4 = (qd * qd) * (qd * qd);
-    // τ = θ3(0) - 1 = 2(q + q^4 + q^9) (+ 2q^16 < 2^-70); q^4 <= 3.5e-6 needs no low part
-    let tau = q.add_f64(q4 + q4 * q4 * qd).scale(2.0);
-    // w = θ3(0)² - 1 = 2τ + τ² (τ² <= 0.0075: its rounding is below 2^-60)
-    let w = tau.scale(2.0).add_f64(tau.hi * tau.hi);
+    // q = x Q/16 exactly (q_lo from the product's error and Q's low part)
+    let x16 = x * 0.0625;
+    let (qd, q_lo) = two_prod(qh.hi, x16);
+    let q_lo = mad(qh.lo, x16, q_lo);
+    // w = θ3(0)² - 1 = (1 + 2q + 2q^4 + 2q^9 + 2q^16)² - 1
+    //   = 4q + 4q² + 4q^4 + 8q^5 + 4q^8 + 4q^9 + 8q^10 + 8q^13 + 8q^16 + O(q^17) (q^17 < 2^-76):
+    // the leading 4q (up to 0.17) exactly as hi + lo, the rest (below 0.0075) in double; lo is
+    // not normalised against hi, which the products below do not need
+    let q2 = qd * qd;
+    let q4 = q2 * q2;
+    let q5 = q4 * qd;
+    let rest =
+        4.0 * (q2 + q4 + 2.0 * q5 + q4 * q4 * (1.0 + qd + 2.0 * q2 + 2.0 * q5 + 2.0 * q4 * q4));
+    let w = DD {
+        hi: 4.0 * qd,
+        lo: 4.0 * q_lo + rest,
+    };
     match kind {
         // K = (π/2)(1 + w) = π/2 + (π/2) w, the product rounded (0.13 ulp) and the sum once
         Kind::Real => {

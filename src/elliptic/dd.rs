@@ -924,7 +924,8 @@ const LN2_32_LO: f64 = -1.252705032975053e-27;
 const INV_LN2_32: f64 = 46.16624130844683;
 
 /// `(e^-y, e^-y - 1)` for a double-double `y >= 0`, both as double-double with relative
-/// error below 2^-59 (the second relative to itself, so it keeps its accuracy for tiny y).
+/// error below 2^-59; for y < 1/2 the second is accurate to 2^-59 of itself (so it keeps its
+/// accuracy for tiny y), beyond it is formed as e^-y - 1 (absolute error 2^-59).
 ///
 /// Method (Tang, ACM TOMS 15 (1989) 144): -y = n ln2/32 + r with n the nearest integer and
 /// |r| <= ln2/64 (r formed in double-double from a three-part ln 2/32), e^r - 1 by its Taylor
@@ -967,7 +968,23 @@ pub fn exp_neg(y: DD) -> (DD, DD) {
     let k = ni.div_euclid(32); // in [-1010, 0]
     let t = EXP2_J_OVER_32[j];
     let scale = f64::from_bits(((k + 1023) as u64) << 52);
-    let h = t.add_same_sign(t.mul(pm1)).mul_f64(scale);
+    if y.hi < 0.5 {
+        // e^-y - 1 = (T/2 - 1) + (T/2) p (here k = -1, T/2 - 1 exact by Sterbenz): the product
+        // exactly, since the sum cancels by up to a factor 3 and is wanted to 2^-60 of itself
+        let th = t.scale(scale);
+        let (tp, tpe) = two_prod(th.hi, pm1.hi);
+        let tpe = tpe + (th.lo * pm1.hi + th.hi * pm1.lo);
+        let (a, ae) = two_sum(th.hi - 1.0, tp);
+        let a = DD::new_fast(a, ae + tpe + th.lo);
+        return (a.add_f64(1.0), a);
+    }
+    // T (1 + p): T.hi p.hi (below 0.011 T) rounded costs 2^-60 of e^-y
+    let tp = t.hi * pm1.hi + (t.lo * pm1.hi + t.hi * pm1.lo);
+    let (hh, hl) = fast_two_sum(t.hi, tp);
+    let h = DD {
+        hi: hh * scale,
+        lo: (hl + t.lo) * scale,
+    };
     (h, h.add_f64(-1.0))
 }
 
@@ -1024,24 +1041,16 @@ mod tests {
 
     #[test]
     fn exp_neg_matches_ln_round_trip() {
-        // e^-y against ln: ln(h) + y must vanish to 2^-70 (relative to max(1, y))
+        // ln(e^-y) + y must vanish to 2^-58 of min(y, 1): relative accuracy of e^-y, and of
+        // e^-y - 1 below y = 1/2 (ln_f64 itself is good to 2^-103)
         let mut y = 1e-12;
         while y < 650.0 {
             for lo in [0.0, y * 1e-17] {
                 let yd = DD::new(y, lo);
                 let (h, a) = exp_neg(yd);
                 let d = DD::ln_f64(h.hi).add_f64(h.lo / h.hi).add(yd).to_f64().abs();
-                assert!(d < 2f64.powi(-59) * y.max(1.0), "y={y:e}: {d:e}");
-                // and e^-y - 1 against h - 1 away from the cancellation
-                if y > 0.1 {
-                    assert!(a.sub(h.add_f64(-1.0)).to_f64().abs() < 1e-30);
-                } else {
-                    let want = (-y).exp_m1();
-                    assert!(
-                        (a.to_f64() - want).abs() <= 2.0 * f64::EPSILON * want.abs(),
-                        "y={y:e}"
-                    );
-                }
+                assert!(d < 2f64.powi(-58) * y.min(1.0), "y={y:e}: {d:e}");
+                assert!(a.sub(h.add_f64(-1.0)).to_f64().abs() <= 1e-30);
             }
             y *= 1.0123;
         }

@@ -438,7 +438,7 @@ impl Core {
                 (
                     fin(s.sin, g[SN], rel_by_f64(s.e1, s.e4, d4, i4)),
                     fin(s.cos, g[CN], rel_by_f64(s.e2, s.e4, d4, i4)),
-                    fin(DD::ONE, g[DN], rel_by(s.e3, s.e4, d4, i4)),
+                    fin1(g[DN], rel_by(s.e3, s.e4, d4, i4)),
                 )
             }
             Kind::Imag => {
@@ -467,7 +467,7 @@ impl Core {
                 (
                     fin(s.cos, g[CD], rel_by_f64(s.e2, s.e3, d3, i3)),
                     fin(s.sin, g[KSD], rel_by_f64(s.e1, s.e3, d3, i3)),
-                    fin(DD::ONE, g[KND], rel_by(s.e4, s.e3, d3, i3)),
+                    fin1(g[KND], rel_by(s.e4, s.e3, d3, i3)),
                 )
             }
             Kind::Imag => {
@@ -479,7 +479,7 @@ impl Core {
                 let kcosh = self.k1.mul(h.one_plus_e).div_lite(two_h, inv);
                 let (d3, i3) = h.den3();
                 (
-                    fin(DD::ONE, g[CD], rel_by(h.e4, h.e3, d3, i3)),
+                    fin1(g[CD], rel_by(h.e4, h.e3, d3, i3)),
                     fin(ksinh, g[KSD], rel_by_f64(h.n1, h.e3, d3, i3)),
                     fin(kcosh, g[KND], rel_by_f64(h.d1, h.e3, d3, i3)),
                 )
@@ -652,7 +652,8 @@ fn imag_sums(y: DD, q: DD) -> ImagSums {
     let g7 = g5 + e4 * (e + e2);
     let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
     let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
-    let a1 = pd.add_same_sign(q.mul(big_e)); // p + qE
+    // p + qE (qE <= q rounded in double: 2^-58)
+    let a1 = pd.add_f64(qd * e + (q.lo * e + qd * big_e.lo));
     let a2 = q2 * p * p + q4 * e2;
     let a3 = q6 * p * p * p + q9 * e3;
     let a4 = q12 * (p * p) * (p * p) + q16 * e4;
@@ -757,6 +758,16 @@ impl Lite {
     }
 }
 
+/// (1 + γ)(1 + δ) rounded once (as [`fin`] with lead 1).
+#[inline(always)]
+fn fin1(gamma: DD, delta: DD) -> f64 {
+    let (s, e) = two_sum(gamma.hi, delta.hi);
+    let (eh, e2) = two_sum(s, gamma.hi * delta.hi);
+    let el = e + e2 + gamma.lo + delta.lo;
+    let (r, re) = fast_two_sum(1.0, eh);
+    r + (re + el)
+}
+
 /// lead · (1 + γ)(1 + δ) rounded once (γ, δ up to about 0.35 in magnitude: η = γ + δ + γδ
 /// is carried in double-double, and lead · η is formed exactly).
 #[inline(always)]
@@ -791,7 +802,7 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
             Some((
                 fin(s.sin, g_sn, rel_by_f64(s.e1, s.e4, d4, i4)),
                 fin(s.cos, g_cn, rel_by_f64(s.e2, s.e4, d4, i4)),
-                fin(DD::ONE, g_dn, rel_by(s.e3, s.e4, d4, i4)),
+                fin1(g_dn, rel_by(s.e3, s.e4, d4, i4)),
             ))
         }
         Kind::Imag => {
