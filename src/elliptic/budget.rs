@@ -5,6 +5,14 @@
 //! row of the reference data in `tests/data/` (random bulk and hard cases together); the
 //! "measured" column is the maximum found when the budget was set, regenerated in
 //! `ELLIPTIC.md` by `kirchhoff-audit elliptic-report`.
+//!
+//! Between the rows, `tests/elliptic_properties.rs` compares with the independent
+//! double-double path (`hp.rs`). Randomized sweeps far beyond its case counts (1.2 million
+//! sn, cn, dn points and 4.8 million K points against `hp.rs`, 8000 Jacobi and 70000 K, E
+//! points against mpmath, m < 0 and m1 down to 1e-300 included) found no value over budget
+//! after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.10,
+//! K 0.83, E 0.59 at most. Every point a sweep once found over budget is a hard case of the
+//! reference data (`tests/data/elliptic_reference.py`).
 
 /// One routine's promise.
 #[derive(Clone, Copy, Debug)]
@@ -17,17 +25,17 @@ pub struct Budget {
     pub target_ulp: f64,
 }
 
-/// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 1.37.
+/// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 0.56.
 pub const SN_ULP: f64 = 2.0;
-/// cn(u|m). Measured 1.48.
+/// cn(u|m). Measured 0.63.
 pub const CN_ULP: f64 = 2.0;
-/// dn(u|m). Measured 1.00.
+/// dn(u|m). Measured 0.55.
 pub const DN_ULP: f64 = 2.0;
-/// am(u|m), the smooth lift. Measured 1.86.
+/// am(u|m), the smooth lift. Measured 1.06.
 pub const AM_ULP: f64 = 2.0;
-/// K(m) from m and from m1 (m < 0 rows included). Measured 0.70.
+/// K(m) from m and from m1 (m < 0 rows included). Measured 0.83.
 pub const K_ULP: f64 = 1.0;
-/// E(m) from m and from m1 (m < 0 rows included). Measured 0.62.
+/// E(m) from m and from m1 (m < 0 rows included). Measured 0.51.
 pub const E_ULP: f64 = 1.0;
 
 /// The baselines of `landen.rs` are measured, not promised: these only guard against

@@ -7,17 +7,21 @@
 //!
 //! * K, m <= 1/2: K = (π/2) θ3(0, q)² (DLMF 20.9.2), q from the generated table 16q/x
 //!   (`gen_tables.py`, Chebyshev fits on 16 intervals, fit error 2^-64), K = π/2 + (π/2) w with
-//!   w = θ3² - 1 small, rounded once. A rounding error in q moves K by 4q times as much: 0.17 at
-//!   most.
+//!   w = θ3² - 1 (up to 0.18) from q = x Q/16 formed exactly, so that its leading term 4q is
+//!   exact; (π/2) w rounded (0.13 ulp), then the sum once. (With q and w rounded in double, as
+//!   before, K reached 1.26 ulp at m1 = 0.524.)
 //! * K, m > 1/2: K(m) = K(m1) ln(1/q1)/π = θ3(0, q1)² ln(1/q1)/2 (DLMF 19.2.9, 20.9.2 with
 //!   the nome of m1), ln(1/q1) = 4 ln 2 - ln m1 - ln(16 q1/m1) with ln m1 split as
-//!   e ln 2 + ln f, so m1 = 1e-300 is as accurate as m1 = 0.3.
+//!   e ln 2 + ln f, so m1 = 1e-300 is as accurate as m1 = 0.3; f · 16q1/m1 is formed exactly
+//!   and only its libm log rounds.
 //! * E, m <= 1/2: the generated table of E itself (`ECOMP`).
 //! * E, m > 1/2: E = 1 + m1 (C(m1) ln(1/k') + D(m1)) with k' = sqrt(m1), the logarithmic
 //!   expansion DLMF 19.12.2 split into its two analytic factors C, D (generated tables
 //!   `ELOG_C`, `ELOG_D`).
 //! * m < 0: K(m) = K(μ)/sqrt(1 - m), E(m) = sqrt(1 - m) E(μ), μ = -m/(1 - m), μ1 = 1/(1 - m)
-//!   (DLMF 19.7.5, imaginary-modulus transformation).
+//!   (DLMF 19.7.5, imaginary-modulus transformation), with 1 - m, μ1, the square root and the
+//!   quotient in double-double and the rounding of μ1 for the tables corrected to first order
+//!   by dK/dμ1, dE/dμ1 (DLMF 19.4.1-2); rounded in double they cost up to 1.8 ulp.
 //!
 //! This is the piecewise-polynomial approach of T. Fukushima, "Precise and fast computation of
 //! complete elliptic integrals by piecewise minimax rational function approximation",
@@ -29,10 +33,16 @@
 //! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and
 //! for NaN; K(-inf) = 0, E(-inf) = +inf.
 //!
-//! Accuracy (measured against `tests/data/elliptic_complete.csv`, 626 rows from m and from
-//! m1, m1 down to 1e-300, m < 0 included): K 0.70 ulp, E 0.62 ulp at most (budgets `K_ULP`,
-//! `E_ULP` = 1 in `budget.rs`). Cost: about 1.3 sin-equivalents for m <= 1/2 and 3 near m = 1
-//! (one table, one libm log, a few double-double steps).
+//! Accuracy (measured against `tests/data/elliptic_complete.csv`, 636 rows from m and from
+//! m1, m1 down to 1e-300, m < 0 included): K 0.83 ulp, E 0.51 ulp at most (budgets `K_ULP`,
+//! `E_ULP` = 1 in `budget.rs`); randomized, K from m1 against the double-double AGM on
+//! 4.8 million points 0.83, K and E against mpmath on 30000 points in [0, 1] 0.75 and 0.54,
+//! on 40000 points m < 0 (down to -1e6) 0.70 and 0.59. The bound for K: final rounding 0.5,
+//! the product and sum of (π/2) w or (L/2) w 0.25, the libm log 0.07.
+//!
+//! Cost (`ELLIPTIC.md`): K about 3.6 sin-equivalents over the bulk (one table, one libm log
+//! near m = 1, a few double-double steps; 2.5 before w was carried exactly), E 2.6; m < 0
+//! evaluates both tables and divides in double-double.
 
 use super::dd::{DD, frexp, mad, two_prod, two_sum};
 use super::poly;

@@ -18,13 +18,14 @@
 //!   (±1, 0, 0).
 //!
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
-//! 0 <= m <= 1 (random bulk plus hard cases) sn 1.37, cn 1.48, dn 1.00 ulp at most (budgets
+//! 0 <= m <= 1 (random bulk plus hard cases) sn 0.56, cn 0.63, dn 0.55 ulp at most (budgets
 //! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound is checked up to |u| ≈ 3.7e7
 //! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1 add the roundings of the
 //! transformation (not budgeted).
 //!
-//! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 16 sin-equivalents from a
-//! fresh m over the bulk (5 to 10 for |u| <= K/2), 8.5 with [`JacobiFixedM`].
+//! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
+//! fresh m over the bulk, 17 with [`JacobiFixedM`] (18.6 and 9.0 before the theta corrections
+//! and e^{-y} were carried in double-double, which removed errors up to 2.08 ulp).
 
 use super::dd::DD;
 use super::error::EllipticError;

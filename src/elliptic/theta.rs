@@ -18,20 +18,26 @@
 //! * Imaginary case: Jacobi's imaginary transformation (DLMF 22.6.12) sn(u|m) =
 //!   -i sn(iu|m1)/cn(iu|m1) turns the same series into hyperbolic ones in y = π u/(2K(m1)),
 //!   rewritten in E = e^{-2y} and p = q e^{2y} <= q^{1/2} so that no term overflows even at
-//!   m1 = 1e-300 (where y reaches 173 at u = K/2).
+//!   m1 = 1e-300 (where y reaches 173 at u = K/2). e^{-y} (and e^{-y} - 1 for y < 1/2) comes
+//!   from the double-double `dd::exp_neg`, not libm: an exp correct to 2^-53 is amplified by
+//!   coth y in sinh y = (1/h - h)/2 and by 2/sinh 2y in tanh y (cn 2.03 ulp at m1 = 0.0121,
+//!   u = -155.4, y = 0.54, with libm).
 //! * Quarter period: v is reduced modulo P = π/2 (real case) or P = ln(1/q)/2 = π K(m)/(2K(m1))
 //!   (imaginary case) to |d| <= P/2 in double-double, and the octant selects either
 //!   (sn, cn, dn) or the quarter-shifted (cd, k' sd, k' nd) at |d| (DLMF 22.4.3), so no result
 //!   is formed by a cancelling subtraction, near the zeros of sn and cn included.
 //! * Each result is assembled as lead · (1 + γ)(1 + δ): lead (sin, cos, tanh, sech, ... of the
 //!   reduced argument) in double-double, γ the parameter constant (a ratio of θ3(0), θ4(0),
-//!   Σ q^{n(n+1)}) and δ the ratio of the series corrections, both small and in double: one
-//!   final rounding.
+//!   Σ q^{n(n+1)}) and δ the ratio of the series corrections, one final rounding. γ and δ are
+//!   not small near x = 1/2 (γ up to 0.19, δ up to 0.35: θ3(iy) - 1 ≈ p reaches q^{1/2}), so
+//!   both carry double-double (leading terms 2q cos 2r and p + qE formed exactly, the higher
+//!   ones in double), and lead · (1 + γ + δ + γδ) is formed with an exact product; in double
+//!   their roundings alone cost up to 1.6 ulp (sn 2.08 ulp at m1 = 0.4949, u = -136.4).
 //!
 //! Three paths, by how much of the above an argument needs:
 //!
 //! 1. `fast_sn_cn_dn` / `fast_am` (fresh parameter, |u| <= K/2): no reduction; q, γ and
-//!    π/(2K) in double from the coarse table `QHAT` (2^-64).
+//!    π/(2K) from the coarse table `QHAT` (fit 2^-64, evaluated to 2^-56).
 //! 2. `Core::cheap` (fresh parameter, reduction needed): q from the finer table `QHAT_FINE`
 //!    (2^-76), so π/(2K) and P carry 2^-72; accepted when the reduced |d| >= v 2^-16, i.e.
 //!    when the error of d (below v 2^-72) is under 2^-56 of d.
@@ -46,8 +52,11 @@
 //! functions; the argument side uses the theta series instead of his conditional
 //! duplication, because duplication adds a rounding per doubling and cannot meet 2 ulp.
 //!
-//! Accuracy (measured on the reference set, `budget.rs`, `ELLIPTIC.md`): sn 1.37, cn 1.48,
-//! dn 1.00, am 1.86 ulp at most. Largest argument for the bound: the reduced argument carries
+//! Accuracy (measured on the reference set, `budget.rs`, `ELLIPTIC.md`): sn 0.56, cn 0.63,
+//! dn 0.55, am 1.06 ulp at most; against the double-double path of `hp.rs` on 1.2 million
+//! random points (|u| <= 200, m1 uniform in (0, 1] or log-uniform down to 1e-12, fresh and
+//! fixed-parameter forms) sn 0.70, cn 0.73, dn 0.58; against mpmath on 8000 points with
+//! |u| up to 1e4 and m1 down to 1e-300, sn, cn, dn 0.57, am 1.10. Largest argument for the bound: the reduced argument carries
 //! an absolute error of about |v| 2^-104 (path 3), so near a zero (|sn| or |cn| just above
 //! 1e-8, where the relative measure starts) the bound needs |v| <~ 2^26. The reference set
 //! checks it there up to n = 1e7 quarter-period pairs (u ≈ 3.7e7 at m = 1/2, 3e8 at

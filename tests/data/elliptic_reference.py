@@ -11,7 +11,8 @@ significant digits; 36 digits are written.
 The amplitude am is the smooth lift: atan2(sn, cn) + 2*pi*j with j chosen so that
 am stays within pi of the linear part pi*u/(2K) (for m = 1: am = gd(u)).
 
-Tags: `bulk` (random), `hard` (the special parameters and arguments of issue 3),
+Tags: `bulk` (random), `hard` (the special parameters and arguments of issue 3, and the
+points where a randomized comparison once found a routine over its budget),
 `near_zero_large_u` (u within 3e-8 or 1e-6 of a zero of sn or cn, |u| up to 4e8), and for
 K, E `negative_m`.
 
@@ -162,7 +163,26 @@ def main():
                     with mp.workdps(60):
                         u = float(zero * K + off)
                     jac.append(jacobi_row(u, kind, p, "near_zero_large_u"))
-    for m in (-1e-8, -0.5, -3.0, -100.0):
+    # violations found between the rows above (proptest regressions and randomized sweeps
+    # against the double-double path and mpmath), kept as hard cases: the hyperbolic lead
+    # near y = 0.54 (libm exp amplified by coth y), large corrections near m1 = 1/2, reduced
+    # arguments at the ln2/64 boundary of the double-double exp, old proptest seeds
+    for u, m1 in [(-155.40166417376963, 0.012101636534639684),
+                  (-136.36518959855488, 0.4949463333965641),
+                  (-121.78421850319259, 0.4037922560100183),
+                  (-139.01048550869297, 0.4884518763673948),
+                  (-42.91173278189184, 0.4435400524224038),
+                  (22.094710675779137, 0.0002564058917858098),
+                  (80.48341630001596, 0.3082657674340737),
+                  (149.2705769410648, 2.5259037673043475e-12),
+                  (-32.35016421518116, 1.1779479402993674e-11)]:
+        jac.append(jacobi_row(u, "m1", m1, "hard"))
+    for m1 in (0.5240505016190629, 0.4865019945722215, 0.49792248987639426):
+        comp.append(complete_row("m1", m1, "hard"))
+    for m in (-1e-8, -0.5, -3.0, -100.0,
+              # K, E for m < 0 up to 1.8 ulp before 1 - m and 1/(1 - m) were carried exactly
+              -5.39609023676766, -0.9235089584050394, -0.25449809754235586,
+              -0.0568969250309137, -581.4211446744408, -34480.44295754502, -1e300):
         comp.append(complete_row("m", m, "negative_m"))
     with open("tests/data/elliptic_jacobi.csv", "w") as f:
         f.write(header)
