@@ -931,10 +931,10 @@ const INV_LN2_32: f64 = 46.16624130844683;
 /// |r| <= ln2/64 (r formed in double-double from a three-part ln 2/32), e^r - 1 by its Taylor
 /// series to r^9 (r exact, the rest in double: 2^-60 relative at most), and
 /// e^-y = 2^(n div 32) 2^((n mod 32)/32) (1 + (e^r - 1)) from a double-double table.
-/// For y > 700 (e^-y below 1e-304) returns (0, -1); NaN propagates.
+/// For y > 746 (e^-y below half the least subnormal) returns (0, -1); NaN propagates.
 #[inline(always)]
 pub fn exp_neg(y: DD) -> (DD, DD) {
-    if y.hi > 700.0 {
+    if y.hi > 746.0 {
         return (DD::ZERO, DD::from_f64(-1.0));
     }
     if y.hi.is_nan() {
@@ -942,7 +942,7 @@ pub fn exp_neg(y: DD) -> (DD, DD) {
     }
     const SHIFTER: f64 = 6755399441055744.0; // 1.5 * 2^52
     let z = -y.hi;
-    let n = (z * INV_LN2_32 + SHIFTER) - SHIFTER; // in [-32320, 0]
+    let n = (z * INV_LN2_32 + SHIFTER) - SHIFTER; // in [-34443, 0]
     // z - n HI is exact (n HI is exact and within a factor 2 of z, or n = 0)
     let r_hi = z - n * LN2_32_HI;
     // n MID (below 1.8e-6) rounded costs 2^-72; the sum is kept exactly
@@ -965,9 +965,17 @@ pub fn exp_neg(y: DD) -> (DD, DD) {
     }
     let ni = n as i64;
     let j = ni.rem_euclid(32) as usize;
-    let k = ni.div_euclid(32); // in [-1010, 0]
+    let k = ni.div_euclid(32); // in [-1077, 0]
     let t = EXP2_J_OVER_32[j];
-    let scale = f64::from_bits(((k + 1023) as u64) << 52);
+    // 2^k, in two factors where it would be subnormal (e^-y below 2^-1000: y > 693)
+    let (scale, tiny) = if k >= -1000 {
+        (f64::from_bits(((k + 1023) as u64) << 52), 1.0)
+    } else {
+        (
+            f64::from_bits(((k + 600 + 1023) as u64) << 52),
+            2f64.powi(-600),
+        )
+    };
     if y.hi < 0.5 {
         // e^-y - 1 = (T/2 - 1) + (T/2) p (here k = -1, T/2 - 1 exact by Sterbenz): the product
         // exactly, since the sum cancels by up to a factor 3 and is wanted to 2^-60 of itself
@@ -984,6 +992,11 @@ pub fn exp_neg(y: DD) -> (DD, DD) {
     let h = DD {
         hi: hh * scale,
         lo: (hl + t.lo) * scale,
+    };
+    let h = if tiny == 1.0 {
+        h
+    } else {
+        DD::from_f64(h.hi * tiny)
     };
     (h, h.add_f64(-1.0))
 }
@@ -1054,6 +1067,19 @@ mod tests {
             }
             y *= 1.0123;
         }
+    }
+
+    #[test]
+    fn exp_neg_reaches_the_subnormals() {
+        for y in [693.0, 700.0, 708.5, 720.25, 740.0, 745.0] {
+            let h = exp_neg(DD::from_f64(y)).0.to_f64();
+            let want = (-y).exp();
+            assert!(
+                (h - want).abs() <= want * 2.0 * f64::EPSILON + f64::from_bits(1),
+                "y={y}"
+            );
+        }
+        assert_eq!(exp_neg(DD::from_f64(800.0)).0.to_f64(), 0.0);
     }
 
     #[test]
