@@ -7,10 +7,10 @@
 //! `ELLIPTIC.md` by `kirchhoff-audit elliptic-report`.
 //!
 //! Between the rows, `tests/elliptic_properties.rs` compares with the independent
-//! double-double path (`hp.rs`). Randomized sweeps far beyond its case counts (1.2 million
-//! sn, cn, dn points and 4.8 million K points against `hp.rs`, 8000 Jacobi and 70000 K, E
+//! double-double path (`hp.rs`). Randomized sweeps far beyond its case counts (1.5 million
+//! sn, cn, dn points and 6 million K points against `hp.rs`, 14000 Jacobi and 70000 K, E
 //! points against mpmath, m < 0 and m1 down to 1e-300 included) found no value over budget
-//! after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.10,
+//! after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25,
 //! K 0.83, E 0.59 at most. Every point a sweep once found over budget is a hard case of the
 //! reference data (`tests/data/elliptic_reference.py`).
 

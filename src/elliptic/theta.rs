@@ -55,8 +55,8 @@
 //! Accuracy (measured on the reference set, `budget.rs`, `ELLIPTIC.md`): sn 0.56, cn 0.63,
 //! dn 0.55, am 1.06 ulp at most; against the double-double path of `hp.rs` on 1.2 million
 //! random points (|u| <= 200, m1 uniform in (0, 1] or log-uniform down to 1e-12, fresh and
-//! fixed-parameter forms) sn 0.70, cn 0.73, dn 0.58; against mpmath on 8000 points with
-//! |u| up to 1e4 and m1 down to 1e-300, sn, cn, dn 0.57, am 1.10. Largest argument for the bound: the reduced argument carries
+//! fixed-parameter forms) sn 0.70, cn 0.73, dn 0.58; against mpmath on 14000 points with
+//! |u| up to 1e4 and m1 down to 1e-300, sn 0.58, cn 0.68, dn 0.57, am 1.25. Largest argument for the bound: the reduced argument carries
 //! an absolute error of about |v| 2^-104 (path 3), so near a zero (|sn| or |cn| just above
 //! 1e-8, where the relative measure starts) the bound needs |v| <~ 2^26. The reference set
 //! checks it there up to n = 1e7 quarter-period pairs (u ≈ 3.7e7 at m = 1/2, 3e8 at
