@@ -1503,7 +1503,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                         }
                         let diff = normalised_difference(pe, de, ctx);
                         let which = if p.len() > 1 {
-                            format!("equation {} ", i + 1)
+                            format!(" of equation {}", i + 1)
                         } else {
                             String::new()
                         };
@@ -1512,7 +1512,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                             factor: None,
                             difference: Some(diff),
                             note: format!(
-                                "The printed {which}is not a nonzero multiple of the derived one."
+                                "The printed form{which} is not a nonzero multiple of the derived one."
                             ),
                         };
                     }
