@@ -443,11 +443,11 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
     st.successors_seen.extend(refs.iter().cloned());
     // values for successors
     let local_value = match &printed {
-        Value::Pattern(_) => derived_local.clone().unwrap_or(printed.clone()),
+        Value::Pattern(..) => derived_local.clone().unwrap_or(printed.clone()),
         _ => printed.clone(),
     };
     let global_value = match (&printed, g_verdict) {
-        (Value::Pattern(_), _) => derived_global.clone().unwrap_or(printed.clone()),
+        (Value::Pattern(..), _) => derived_global.clone().unwrap_or(printed.clone()),
         (_, Verdict::Holds) => printed.clone(),
         _ => derived_global.clone().unwrap_or(printed.clone()),
     };

@@ -28,8 +28,9 @@ pub enum Mode {
 pub enum Value {
     /// Equations `e = 0`.
     Eqs(Vec<Expr>),
-    /// A printed form with unknown coefficients to be fitted (the paper's A, B, C).
-    Pattern(Vec<Expr>),
+    /// A printed form with unknown coefficients to be fitted (the paper's A, B, C), and
+    /// the unknowns as the step names them (`then fit A B C`).
+    Pattern(Vec<Expr>, Vec<Sym>),
     /// Conditions on unknowns.
     Conditions(Vec<Expr>, Vec<Sym>),
     /// A material frame.
@@ -120,8 +121,19 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, S
     if op == "model frame" {
         return frame_from_eqs(&eqs, ctx).map(|f| Value::Frame(Box::new(f)));
     }
-    if entry.steps.iter().any(|s| s.1.contains(" then fit ")) {
-        return Ok(Value::Pattern(eqs));
+    if let Some(step) = entry.steps.iter().find(|s| s.1.contains(" then fit ")) {
+        let names = step.1.split(" then fit ").nth(1).unwrap_or("");
+        let unknowns: Vec<Sym> = names
+            .split(" then ")
+            .next()
+            .unwrap_or("")
+            .split_whitespace()
+            .map(Sym::new)
+            .collect();
+        if unknowns.is_empty() {
+            return Err("`then fit` names the unknown coefficients, as in `then fit A B C`".into());
+        }
+        return Ok(Value::Pattern(eqs, unknowns));
     }
     if op.starts_with("vanish ") || op.starts_with("eliminate ") {
         let unknowns = op
@@ -294,7 +306,7 @@ fn split_top(s: &str, sep: char) -> Vec<&str> {
 
 fn eqs_of(v: &Value) -> Result<Vec<Expr>, String> {
     match v {
-        Value::Eqs(e) | Value::Pattern(e) | Value::Conditions(e, _) => Ok(e.clone()),
+        Value::Eqs(e) | Value::Pattern(e, _) | Value::Conditions(e, _) => Ok(e.clone()),
         Value::FirstIntegral { integral, .. } => Ok(vec![integral.clone()]),
         _ => Err("this entry holds no equations".into()),
     }
@@ -659,7 +671,7 @@ fn first(
         }
         ["same", "as", "printed", label] => plain(
             match env.printed.get(*label).cloned().ok_or("no such entry")? {
-                Value::Pattern(e) => Value::Eqs(e),
+                Value::Pattern(e, _) => Value::Eqs(e),
                 v => v,
             },
         ),
@@ -687,15 +699,14 @@ fn first(
             "for",
             unknowns @ ..,
         ] => {
-            let pattern = match env.printed.get(*label) {
-                Some(Value::Pattern(p)) => p.clone(),
+            let (pattern, all_unknowns) = match env.printed.get(*label) {
+                Some(Value::Pattern(p, u)) => (p.clone(), u.clone()),
                 _ => {
                     return Err(format!(
                         "{label} is not a printed pattern with unknown coefficients"
                     ));
                 }
             };
-            let all_unknowns = pattern_unknowns(&pattern, ctx);
             let v = eqs_of(&env.value(label)?)?;
             let fit = fit_pattern(&pattern, &v, &all_unknowns, env.angle, ctx)?;
             let eqs = unknowns
@@ -1099,23 +1110,6 @@ fn solves(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Result<Option
     Ok(Some(ctx.reduce(&sym("s0").pow(2).sub(&v))))
 }
 
-fn pattern_unknowns(pattern: &[Expr], ctx: &Context) -> Vec<Sym> {
-    let mut out = Vec::new();
-    for e in pattern {
-        for s in e.symbols() {
-            if ctx.dimension(s).is_some()
-                && s.name().len() == 1
-                && s.name().chars().all(|c| c.is_ascii_uppercase())
-                && !["K", "E", "M", "F", "H"].contains(&s.name())
-                && !out.contains(&s)
-            {
-                out.push(s);
-            }
-        }
-    }
-    out
-}
-
 /// Fit the unknown coefficients of `pattern` (linear in them) so that it equals `value`
 /// as a polynomial in cos 2φ.
 fn fit_pattern(
@@ -1465,9 +1459,8 @@ fn cmp(agrees: bool, note: impl Into<String>) -> Comparison {
 /// Compare a printed value with a derived one.
 pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> Comparison {
     match (printed, derived) {
-        (Value::Pattern(p), Value::Eqs(d)) => {
-            let unknowns = pattern_unknowns(p, ctx);
-            match fit_pattern(p, d, &unknowns, angle, ctx) {
+        (Value::Pattern(p, unknowns), Value::Eqs(d)) => {
+            match fit_pattern(p, d, unknowns, angle, ctx) {
                 Ok(fit) => cmp(
                     true,
                     format!(
@@ -1699,7 +1692,7 @@ fn consequence(p: &Expr, d: &Expr, ctx: &Context) -> Option<bool> {
 /// Scale each derived equation to the printed one's normalisation where a common term
 /// has proportional coefficients (so a corrected form reads like the paper's).
 pub fn normalise_to(printed: &Value, derived: &Value, ctx: &Context) -> Value {
-    let (Value::Eqs(p) | Value::Pattern(p), Value::Eqs(d)) = (printed, derived) else {
+    let (Value::Eqs(p) | Value::Pattern(p, _), Value::Eqs(d)) = (printed, derived) else {
         return derived.clone();
     };
     if p.len() != d.len() {
@@ -1858,7 +1851,9 @@ pub fn value_texts(v: &Value, ctx: &Context, angle: Sym) -> (String, String) {
             .join("; ")
     };
     match v {
-        Value::Eqs(e) | Value::Pattern(e) | Value::Conditions(e, _) => (eqs_tex(e), eqs_plain(e)),
+        Value::Eqs(e) | Value::Pattern(e, _) | Value::Conditions(e, _) => {
+            (eqs_tex(e), eqs_plain(e))
+        }
         Value::FirstIntegral { integral, .. } => (
             format!(
                 "{} = \\mathrm{{const}}",
@@ -1918,7 +1913,7 @@ pub fn value_texts(v: &Value, ctx: &Context, angle: Sym) -> (String, String) {
 /// Whether the printed equations are dimensionally homogeneous.
 pub fn dimension_issue(v: &Value, ctx: &Context) -> Option<String> {
     let eqs = match v {
-        Value::Eqs(e) | Value::Pattern(e) | Value::Conditions(e, _) => e.clone(),
+        Value::Eqs(e) | Value::Pattern(e, _) | Value::Conditions(e, _) => e.clone(),
         _ => return None,
     };
     for (i, e) in eqs.iter().enumerate() {
