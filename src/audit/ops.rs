@@ -1580,7 +1580,13 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
             let has_constant = pe
                 .symbols()
                 .iter()
-                .any(|s| matches!(ctx.kind(*s), Some(Kind::Constant)) && s.name().starts_with('C'));
+                // an integration constant: a constant the integrated equation does not
+                // contain, entering the printed first integral linearly
+                .any(|s| {
+                    matches!(ctx.kind(*s), Some(Kind::Constant))
+                        && !source.contains(*s)
+                        && pe.degree_in(*s) == 1
+                });
             match equivalence::proportionality(&dp, &target, ctx) {
                 Some(l) if has_constant => Comparison {
                     agrees: true,
