@@ -60,8 +60,14 @@ fn monomial_latex(m: &Monomial) -> String {
         .join(" ")
 }
 
-/// Plain text of a polynomial (`0` for zero).
-pub fn poly_plain(p: &Poly) -> String {
+/// A signed sum of terms, each written as `coefficient`, `monomial` or their product; the
+/// one layout behind [`poly_plain`] and [`poly_latex`].
+fn poly_text(
+    p: &Poly,
+    monomial: fn(&Monomial) -> String,
+    number: fn(&Q) -> String,
+    times: &str,
+) -> String {
     if p.is_zero() {
         return "0".to_string();
     }
@@ -76,16 +82,21 @@ pub fn poly_plain(p: &Poly) -> String {
         } else {
             out.push_str(if neg { " - " } else { " + " });
         }
-        let mono = monomial_plain(m);
+        let mono = monomial(m);
         if mono.is_empty() {
-            out.push_str(&a.to_string());
+            out.push_str(&number(&a));
         } else if a.is_one() {
             out.push_str(&mono);
         } else {
-            out.push_str(&format!("{a}*{mono}"));
+            out.push_str(&format!("{}{times}{mono}", number(&a)));
         }
     }
     out
+}
+
+/// Plain text of a polynomial (`0` for zero).
+pub fn poly_plain(p: &Poly) -> String {
+    poly_text(p, monomial_plain, |a| a.to_string(), "*")
 }
 
 fn den_plain(den: &BTreeMap<Factor, u32>) -> String {
@@ -131,30 +142,7 @@ fn rational_latex(a: &Q) -> String {
 
 /// LaTeX of a polynomial, flat.
 pub fn poly_latex(p: &Poly) -> String {
-    if p.is_zero() {
-        return "0".to_string();
-    }
-    let mut out = String::new();
-    for (i, (m, c)) in sorted_terms(p).iter().enumerate() {
-        let neg = c.is_negative();
-        let a = c.abs();
-        if i == 0 {
-            if neg {
-                out.push('-');
-            }
-        } else {
-            out.push_str(if neg { " - " } else { " + " });
-        }
-        let mono = monomial_latex(m);
-        if mono.is_empty() {
-            out.push_str(&rational_latex(&a));
-        } else if a.is_one() {
-            out.push_str(&mono);
-        } else {
-            out.push_str(&format!("{} {mono}", rational_latex(&a)));
-        }
-    }
-    out
+    poly_text(p, monomial_latex, rational_latex, " ")
 }
 
 /// Whether a declared factor reads better negated: `a − 1` is printed as `1 − a`, the way
