@@ -157,6 +157,7 @@ pub fn numerical_section(seed: bool) -> String {
         ));
     }
     out.push_str(&ledger_table());
+    out.push_str(&map_tables());
     out.push_str(&format!("\n### ODE witnesses ({WITNESS_PERIODS} periods, Dormand–Prince 5(4), error estimated by a second run at a hundredth of the tolerance)\n\n"));
     match witness_rows(&p, &mu, WITNESS_PERIODS) {
         Ok(w) => out.push_str(&witness_table(&w)),
@@ -247,6 +248,57 @@ fn ledger_table() -> String {
             show(r.printed),
             show(r.derived)
         ));
+    }
+    out
+}
+
+/// Small tables beside the figures: the energy per period against the modulus (quadrature,
+/// the corrected closed form, eq:E-periodic, the untwisted helix, the paper's inequality)
+/// and the number of positive roots k0² of the paper's quartic at a few (a, b).
+fn map_tables() -> String {
+    use crate::rod::maps::{energy_over_modulus, quartic_roots_in_k0};
+    let (p, _) = reference_point();
+    let moduli = [0.2, 0.4, 0.6, 0.8, 0.95];
+    let mut out = String::from(
+        "\n### Energy per period of the corrected lattice (reference point)\n\n| modulus | quadrature | corrected closed form | eq:E-periodic | untwisted (helix3) | twisted lower? | paper's inequality |\n|---:|---:|---:|---:|---:|---|---|\n",
+    );
+    for (mu, e) in energy_over_modulus(&p, &moduli) {
+        match e {
+            Some(e) => out.push_str(&format!(
+                "| {mu} | {:.6} | {:.6} | {} | {:.6} | {} | {} |\n",
+                e.quadrature,
+                e.corrected,
+                e.paper
+                    .map(|x| format!("{x:.6}"))
+                    .unwrap_or_else(|| "–".into()),
+                e.no_twist,
+                if e.twist_is_lower() { "yes" } else { "no" },
+                match e.paper_inequality_holds() {
+                    Some(true) => "holds",
+                    Some(false) => "fails",
+                    None => "–",
+                }
+            )),
+            None => out.push_str(&format!("| {mu} | – | – | – | – | – | – |\n")),
+        }
+    }
+    out.push_str("\n### Positive roots k0 of the paper's quartic (τ0 = 1)\n\n| a \\ b | 0.05 | 0.5 | 1 | 2 |\n|---|---|---|---|---|\n");
+    for a in [0.2, 0.5, 0.8, 0.95] {
+        let cells: Vec<String> = [0.05, 0.5, 1.0, 2.0]
+            .iter()
+            .map(|&b| {
+                let r = quartic_roots_in_k0(a, b, 1.0);
+                if r.is_empty() {
+                    "none".to_string()
+                } else {
+                    r.iter()
+                        .map(|k| format!("{k:.4}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            })
+            .collect();
+        out.push_str(&format!("| {a} | {} |\n", cells.join(" | ")));
     }
     out
 }
