@@ -153,8 +153,8 @@ fn prefers_negation(p: &Poly) -> bool {
         && p.terms().any(|(m, c)| m.is_empty() && c.is_negative())
 }
 
-fn constant_first_latex(p: &Poly) -> String {
-    // constant term first, then the rest: 1 - a
+/// The constant term first, then the rest (`1 - a`), with the given printers.
+fn constant_first(p: &Poly, poly: fn(&Poly) -> String, number: fn(&Q) -> String) -> String {
     let c = p
         .terms()
         .find(|(m, _)| m.is_empty())
@@ -163,39 +163,25 @@ fn constant_first_latex(p: &Poly) -> String {
         Some(c) => p.sub(&Poly::constant(c.clone())),
         None => p.clone(),
     };
-    let rest_tex = poly_latex(&rest);
-    match c {
-        Some(c) => {
-            let r = rest_tex
-                .strip_prefix('-')
-                .map(|r| format!(" - {r}"))
-                .unwrap_or(format!(" + {rest_tex}"));
-            format!("{}{r}", rational_latex(&c))
-        }
-        None => rest_tex,
-    }
-}
-
-fn constant_first_plain(p: &Poly) -> String {
-    let c = p
-        .terms()
-        .find(|(m, _)| m.is_empty())
-        .map(|(_, c)| c.clone());
-    let rest = match &c {
-        Some(c) => p.sub(&Poly::constant(c.clone())),
-        None => p.clone(),
-    };
-    let rest_text = poly_plain(&rest);
+    let rest_text = poly(&rest);
     match c {
         Some(c) => {
             let r = rest_text
                 .strip_prefix('-')
                 .map(|r| format!(" - {r}"))
                 .unwrap_or(format!(" + {rest_text}"));
-            format!("{c}{r}")
+            format!("{}{r}", number(&c))
         }
         None => rest_text,
     }
+}
+
+fn constant_first_latex(p: &Poly) -> String {
+    constant_first(p, poly_latex, rational_latex)
+}
+
+fn constant_first_plain(p: &Poly) -> String {
+    constant_first(p, poly_plain, |c| c.to_string())
 }
 
 fn factor_latex(p: &Poly) -> String {
