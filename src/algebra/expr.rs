@@ -174,11 +174,7 @@ impl Expr {
 
     /// The denominator as a polynomial.
     pub fn denominator_poly(&self) -> Poly {
-        let mut d = Poly::int(1);
-        for (f, e) in &self.den {
-            d = d.mul(&f.poly().pow(*e));
-        }
-        d
+        Expr::factor_power(&self.den)
     }
 
     /// Whether the expression is zero.

@@ -5,7 +5,7 @@
 //! combination R₁, the third force equation R₂ with F₃ substituted, and the twist
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
-use super::ops::{Mode, Value};
+use super::ops::Value;
 use crate::algebra::{Context, Expr, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, names};
@@ -219,7 +219,6 @@ pub fn compatible_claim(
     values: &BTreeMap<String, Value>,
     ctx: &Context,
     angle: Sym,
-    _mode: Mode,
 ) -> Result<Value, String> {
     let text = rest.join(" ");
     let (families, spec) = text
@@ -311,13 +310,7 @@ pub fn positive_definite_claim(value: &Expr, ctx: &Context) -> Result<Value, Str
 }
 
 /// `inequality …`: evaluated numerically at sample parameters.
-pub fn inequality_claim(
-    _rest: &[&str],
-    entry: &super::ledger::Entry,
-    _values: &BTreeMap<String, Value>,
-    ctx: &Context,
-    _angle: Sym,
-) -> Result<Value, String> {
+pub fn inequality_claim(entry: &super::ledger::Entry, ctx: &Context) -> Result<Value, String> {
     let (src, line) = entry.printed.clone().ok_or("no printed inequality")?;
     let (lhs, rhs) = src
         .split_once("<=")

@@ -236,14 +236,19 @@ pub fn references(
         }
     }
     for step in &texts {
-        for tok in step.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
-            let t = tok.split('#').next().unwrap_or("");
+        for t in label_tokens(step) {
             if labels.contains(t) && !out.contains(&t.to_string()) {
                 out.push(t.to_string());
             }
         }
     }
     out
+}
+
+/// The words of a step that could be labels (`eq:x#2` gives `eq:x`).
+fn label_tokens(step: &str) -> impl Iterator<Item = &str> {
+    step.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')')
+        .map(|tok| tok.split('#').next().unwrap_or(""))
 }
 
 fn order(ledger: &Ledger) -> Result<Vec<usize>, LedgerError> {
@@ -257,8 +262,7 @@ fn order(ledger: &Ledger) -> Result<Vec<usize>, LedgerError> {
     // every token that looks like a label must exist
     for e in &ledger.entries {
         for (_, step, line) in &e.steps {
-            for tok in step.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')') {
-                let t = tok.split('#').next().unwrap_or("");
+            for t in label_tokens(step) {
                 if t.starts_with("eq:") && !labels.contains(t) {
                     return Err(lerr(
                         e,

@@ -900,7 +900,7 @@ fn first(
             plain(positive_root_claim(e)?)
         }
         ["compatible", rest @ ..] => plain(super::compat::compatible_claim(
-            rest, env.values, ctx, env.angle, mode,
+            rest, env.values, ctx, env.angle,
         )?),
         [
             "positive-definite",
@@ -920,9 +920,7 @@ fn first(
                 solve_from(&eqs, cs, 1, ctx).ok_or(format!("{label} cannot be solved for {c}"))?;
             plain(super::compat::positive_definite_claim(&value, ctx)?)
         }
-        ["inequality", rest @ ..] => plain(super::compat::inequality_claim(
-            rest, entry, env.values, ctx, env.angle,
-        )?),
+        ["inequality", ..] => plain(super::compat::inequality_claim(entry, ctx)?),
         _ => Err(format!("unknown operation `{op}`")),
     }
 }
