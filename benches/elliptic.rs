@@ -36,6 +36,9 @@ fn benches(c: &mut Criterion) {
                 .sum::<f64>()
         })
     });
+    g.bench_function("JacobiFixedM::am (m = 0.7)", |b| {
+        b.iter(|| pts.iter().map(|p| fixed.am(black_box(p.u))).sum::<f64>())
+    });
     g.bench_function("jacobi_am (fresh m)", |b| {
         b.iter(|| {
             pts.iter()
@@ -77,6 +80,15 @@ fn benches(c: &mut Criterion) {
                 .sum::<f64>()
         })
     });
+    g.finish();
+    // the one-off cost of the fixed-parameter form (tables of `piecewise.rs`), to weigh
+    // against the per-call saving
+    let mut g = c.benchmark_group("JacobiFixedM construction (one per iteration)");
+    for (name, m1) in [("m = 0.7", 0.3), ("m1 = 1e-12", 1e-12)] {
+        g.bench_function(name, |b| {
+            b.iter(|| JacobiFixedM::from_m1(black_box(m1)).map(|j| j.quarter_period()))
+        });
+    }
     g.finish();
 }
 

@@ -6,8 +6,11 @@
 //! * 0 <= m <= 1: the theta-quotient engine of `theta.rs` (nome from a generated table,
 //!   argument reduced by the quarter period in double-double, quarter-shift formulas
 //!   DLMF 22.4.3 near the zeros, one rounding per result). A fresh parameter takes the
-//!   cheapest of the three paths of `theta.rs` that keeps the budget; [`JacobiFixedM`]
-//!   precomputes the double-double path once.
+//!   cheapest of the three paths of `theta.rs` that keeps the budget.
+//! * [`JacobiFixedM`]: piecewise Taylor tables over one quarter period, built once for the
+//!   parameter (`piecewise.rs`: reduction by the half period in double-double, pieces of
+//!   width 1/64 centred on the zeros of sn and cn, degree 8); for K > 40 (m1 below about
+//!   3e-34) and m = 1 it keeps the double-double theta path.
 //! * m < 0: DLMF 22.17.2 (A&S 16.10): with μ = -m/(1 - m), μ1 = 1/(1 - m), v = u sqrt(1 - m):
 //!   sn(u|m) = sd(v|μ)/sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
 //! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, v = u sqrt(m):
@@ -24,12 +27,14 @@
 //! transformation (not budgeted).
 //!
 //! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
-//! fresh m over the bulk, 17 with [`JacobiFixedM`] (18.6 and 9.0 before the theta corrections
-//! and e^{-y} were carried in double-double, which removed errors up to 2.08 ulp).
+//! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
+//! double-double, which removed errors up to 2.08 ulp); about 2 with [`JacobiFixedM`] (15.5
+//! with the theta path it used before the tables).
 
 use super::dd::DD;
 use super::error::EllipticError;
 use super::parameter::Parameter;
+use super::piecewise::Tables;
 use super::theta::{Core, Kind, fast_sn_cn_dn};
 
 /// The case split for 0 <= m <= 1: (kind, x) with x = m or x = m1, x <= 1/2.
@@ -143,19 +148,25 @@ pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
     sn_cn_dn_param(u, p)
 }
 
-/// Jacobi functions for one parameter 0 <= m <= 1 and many arguments: the nome, the theta
-/// constants, π/(2K) and the quarter period are computed once, in double-double.
+/// Jacobi functions for one parameter 0 <= m <= 1 and many arguments: the quarter period in
+/// double-double and piecewise Taylor tables of sn, cn, dn, am over one quarter period are
+/// built once (`piecewise.rs`; about 50 KB for moderate m), so that each call is a
+/// reduction, a table look-up and a degree-8 polynomial.
 ///
 /// ```
 /// use kirchhoff_audit::elliptic::{JacobiFixedM, jacobi_sn_cn_dn};
 /// let j = JacobiFixedM::new(0.7).unwrap();
-/// assert_eq!(j.sn_cn_dn(1.25), jacobi_sn_cn_dn(1.25, 0.7));
+/// let (s, c, d) = j.sn_cn_dn(1.25);
+/// let (s0, c0, d0) = jacobi_sn_cn_dn(1.25, 0.7);
+/// assert!((s - s0).abs() <= 2e-16 && (c - c0).abs() <= 2e-16 && (d - d0).abs() <= 2e-16);
 /// assert!((j.am(2.0 * j.quarter_period()) - std::f64::consts::PI).abs() < 1e-15);
 /// ```
 #[derive(Clone, Debug)]
 pub struct JacobiFixedM {
     param: Parameter,
     core: Core,
+    /// The piecewise Taylor tables (`piecewise.rs`); `None` for K > `MAX_K` or m = 1.
+    tables: Option<Tables>,
     k: f64,
 }
 
@@ -191,8 +202,19 @@ impl JacobiFixedM {
         }
         let (kind, x) = split(p);
         let core = Core::new(kind, x);
-        let k = core.quarter_period();
-        Ok(JacobiFixedM { param: p, core, k })
+        let k_dd = core.quarter_period_dd();
+        // m in double-double as the theta engine sees it: m itself, or 1 - m1 exactly
+        let m = match kind {
+            Kind::Real => DD::from_f64(x),
+            Kind::Imag => DD::ONE.sub(DD::from_f64(x)),
+        };
+        let tables = Tables::new(m, k_dd);
+        Ok(JacobiFixedM {
+            param: p,
+            core,
+            tables,
+            k: k_dd.to_f64(),
+        })
     }
 
     /// The parameter.
@@ -200,13 +222,17 @@ impl JacobiFixedM {
         self.param
     }
 
-    /// (sn, cn, dn)(u | m); same values as [`jacobi_sn_cn_dn`].
+    /// (sn, cn, dn)(u | m), within the same ulp budgets as [`jacobi_sn_cn_dn`] (the values
+    /// may differ from it in the last bit).
     #[inline]
     pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
         if !u.is_finite() {
             return sn_cn_dn_param(u, self.param);
         }
-        let (sn, cn, dn) = self.core.sn_cn_dn(DD::from_f64(u.abs()));
+        let (sn, cn, dn) = match &self.tables {
+            Some(t) => t.sn_cn_dn(u.abs()),
+            None => self.core.sn_cn_dn(DD::from_f64(u.abs())),
+        };
         (if u.is_sign_negative() { -sn } else { sn }, cn, dn)
     }
 
@@ -216,7 +242,10 @@ impl JacobiFixedM {
         if !u.is_finite() {
             return super::amplitude::jacobi_am_param(u, self.param);
         }
-        let a = self.core.am(DD::from_f64(u.abs()));
+        let a = match &self.tables {
+            Some(t) => t.am(u.abs()),
+            None => self.core.am(DD::from_f64(u.abs())),
+        };
         if u.is_sign_negative() { -a } else { a }
     }
 

@@ -33,6 +33,7 @@ pub mod jacobi;
 mod kernels;
 pub mod landen;
 pub mod parameter;
+mod piecewise;
 mod poly;
 mod tables;
 mod theta;

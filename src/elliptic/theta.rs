@@ -145,7 +145,7 @@ fn theta_zero(q: DD) -> (DD, DD, DD) {
 /// Nearest integer to x (ties away from zero not guaranteed; any near integer will do for
 /// the reduction), without a libm call.
 #[inline(always)]
-fn nearest_integer(x: f64) -> f64 {
+pub(crate) fn nearest_integer(x: f64) -> f64 {
     const SHIFTER: f64 = 6755399441055744.0; // 1.5 * 2^52
     if x.abs() < 4.0e15 {
         (x + SHIFTER) - SHIFTER
@@ -332,17 +332,17 @@ impl Core {
         }
     }
 
-    /// K(x) in the real case, K(m) = K(1 - x) in the imaginary case, rounded.
-    pub fn quarter_period(&self) -> f64 {
+    /// K(x) in the real case, K(m) = K(1 - x) in the imaginary case, in double-double
+    /// (about 2^-102).
+    pub fn quarter_period_dd(&self) -> DD {
         match self.kind {
-            Kind::Real => self.t3.sqr().mul(DD::FRAC_PI_2).to_f64(),
+            Kind::Real => self.t3.sqr().mul(DD::FRAC_PI_2),
             Kind::Imag => {
                 if self.x == 0.0 {
-                    return f64::INFINITY;
+                    return DD::from_f64(f64::INFINITY);
                 }
-                // K(m) = K(m1) ln(1/q)/π = θ3² ln(1/q)/2
-                let l = self.period.scale(2.0);
-                self.t3.sqr().mul(l).scale(0.5).to_f64()
+                // K(m) = K(m1) ln(1/q)/π = θ3² ln(1/q)/2 = θ3² P
+                self.t3.sqr().mul(self.period)
             }
         }
     }

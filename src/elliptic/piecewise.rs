@@ -1,0 +1,436 @@
+//! Piecewise Taylor tables of sn, cn, dn and am over one quarter period, built once for a
+//! fixed parameter 0 <= m < 1: the fast path of [`JacobiFixedM`](super::JacobiFixedM).
+//!
+//! # Method
+//!
+//! * Reduction: u >= 0 is reduced by the half period, r = u - n 2K with |r| <= K, in
+//!   double-double (Cody–Waite: 2K split into two 25-bit parts and a remainder, so that
+//!   n 2K_1 and n 2K_2 are exact for n < 2^28; beyond, one exact product). Then
+//!   sn(u) = (-1)^n sn(r), cn(u) = (-1)^n cn(r), dn(u) = dn(r), am(u) = n π + am(r)
+//!   (DLMF 22.4.3, 22.16.2), and sn, am are odd, cn, dn even, so only x = |r| in [0, K] is
+//!   tabulated.
+//! * Two tables, each over [0, K/2] on the grid c_j = 2 j h (h = 2^-7): the lower one holds
+//!   (sn, cn, dn, am)(x) for x <= K/2, the upper one the same functions at x = K - y,
+//!   y <= K/2, i.e. (cd, k' sd, k' nd)(y) and π/2 - atan(k' sc y) (DLMF 22.4.3). y = K - x
+//!   is formed exactly in its leading part (Sterbenz), so the zero of sn (x = 0) and the zero
+//!   of cn (x = K) are each the centre of a piece, where the constant term is exactly zero:
+//!   both keep their relative accuracy down to the smallest arguments.
+//! * Each piece is the Taylor polynomial of degree [`DEG`] at its centre, evaluated at
+//!   t = x - c_j (exact: the centre comes from the 1.5·2^52 shifter, and Sterbenz) as
+//!   a0_hi + (a0_lo + a1_lo t + a1 t_lo + t P(t)), P = a1 + ... + a8 t^7 by Estrin's scheme
+//!   on four lanes at once (the compiler pairs them into SSE2 operations), one final
+//!   rounding; t_lo is the low part of the reduced argument. The Taylor coefficients follow
+//!   from the differential equations sn' = cn dn, cn' = -sn dn, dn' = -m sn cn, am' = dn by
+//!   the Cauchy-product recurrence; a0 and a1 in double-double, the rest in double.
+//! * The values at the centres come from marching the addition theorem (DLMF 22.8.1–3) in
+//!   double-double from x = 0 by the step 2h, whose values come from the degree-24 Taylor
+//!   series at 0 (relative error below 2^-100); am at the centres is marched by its own
+//!   Taylor polynomial over each step. The upper table's values follow from the lower ones
+//!   by DLMF 22.4.3 (double-double quotients).
+//! * Truncation: the nearest singularities of sn, cn, dn off the real axis are at distance
+//!   K'(m) >= π/2 (DLMF 22.4.1, poles at 2jK + (2l+1) i K'), so the Taylor terms at |t| <= h
+//!   fall like (h/K')^n <= (0.005)^n; degree [`DEG`] = 8 leaves a largest dropped term of
+//!   2^-61.5 of the piece's scale over 0 <= m <= 1 - 1e-32 (computed at construction from
+//!   four further coefficients; above 2^-60 the tables are refused, and the unit test sweeps
+//!   m).
+//!
+//! This is the fixed-parameter strategy of Fukushima (2009, Celest. Mech. Dyn. Astron. 105,
+//! 245-260: precompute once per m, evaluate by short polynomials), with Taylor pieces
+//! instead of his duplication so that no per-call doubling error accumulates.
+//!
+//! Size: 2 (floor(K/4h) + 3) pieces of 352 bytes: 37 KB at m = 0, 49 KB at m = 0.7, 0.9 MB
+//! at K = [`MAX_K`] = 40 (m1 ≈ 3e-34); beyond (and at m = 1) no table is built and the
+//! caller keeps the theta engine. Construction (criterion, release): about 0.1 ms at
+//! m = 0.7, 0.65 ms at m1 = 1e-12 (the tables grow with K).
+//!
+//! Accuracy (reference set, hard cases included): sn 1.10, cn 0.97, dn 0.51, am 1.21 ulp at
+//! most; the large arguments (u up to 1e10) are reduced exactly as in `theta.rs`, the same
+//! bound |u| <~ 2^26 quarter periods near the zeros applies.
+
+use super::dd::{DD, fast_two_sum, two_sum};
+
+/// Polynomial degree of each piece.
+pub const DEG: usize = 8;
+/// Half-width of a piece.
+const H: f64 = 1.0 / 128.0;
+/// Largest quarter period for which the tables are built (0.4 MB at most).
+pub const MAX_K: f64 = 40.0;
+/// Largest dropped Taylor term, relative to its piece, for which the tables are used
+/// (measured at most 2^-61.5 over 0 <= m <= 1 - 1e-32, `tests`).
+const MAX_TAIL: f64 = 1.0 / 1152921504606846976.0; // 2^-60
+/// 1.5 * 2^52: (z + SHIFTER) - SHIFTER rounds z to an integer for |z| < 2^51.
+const SHIFTER: f64 = 6755399441055744.0;
+/// Coefficients computed for the truncation check beyond [`DEG`].
+const CHECK: usize = 4;
+
+/// One piece: Taylor coefficients of (sn, cn, dn, am) at the centre, lane-interleaved.
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    /// c[i][f]: coefficient of t^i of function f (sn, cn, dn, am); c[0], c[1] rounded.
+    c: [[f64; 4]; DEG + 1],
+    /// Low parts of a0 and a1.
+    lo0: [f64; 4],
+    lo1: [f64; 4],
+}
+
+/// The tables for one parameter.
+#[derive(Clone, Debug)]
+pub(crate) struct Tables {
+    /// 2K split for Cody–Waite: two 25-bit parts and the rest (double-double).
+    two_k1: f64,
+    two_k2: f64,
+    two_k3: DD,
+    /// 2K in double-double (for n >= 2^28).
+    two_k: DD,
+    inv_two_k: f64,
+    /// K in double-double.
+    k: DD,
+    /// K/2 rounded: the split between the tables.
+    half_k: f64,
+    /// Pieces per table.
+    per_table: usize,
+    /// The lower table, then the upper one.
+    pieces: Vec<Piece>,
+    /// The largest tail |a_n| h^n (n > DEG) relative to the scale of its piece.
+    #[cfg_attr(not(test), allow(dead_code))]
+    tail: f64,
+}
+
+/// Taylor coefficients of (s, c, d, a) at a point with values (s0, c0, d0, a0), in double,
+/// to degree `n`, for the system s' = sgn c d, c' = -sgn s d, d' = -sgn m s c, a' = sgn d
+/// (sgn = 1 for the lower table; -1 for the upper one, whose variable runs backwards).
+fn taylor_f64(v: [f64; 4], m: f64, sgn: f64, n: usize) -> Vec<[f64; 4]> {
+    let mut t = vec![[0.0; 4]; n + 1];
+    t[0] = v;
+    for k in 0..n {
+        let (mut cd, mut sd, mut sc) = (0.0, 0.0, 0.0);
+        for i in 0..=k {
+            cd += t[i][1] * t[k - i][2];
+            sd += t[i][0] * t[k - i][2];
+            sc += t[i][0] * t[k - i][1];
+        }
+        let inv = sgn / (k as f64 + 1.0);
+        t[k + 1] = [cd * inv, -sd * inv, -m * sc * inv, t[k][2] * inv];
+    }
+    t
+}
+
+/// The same recurrence in double-double, for (s, c, d) only.
+fn taylor_dd(v: [DD; 3], m: DD, n: usize) -> Vec<[DD; 3]> {
+    let mut t = vec![[DD::ZERO; 3]; n + 1];
+    t[0] = v;
+    for k in 0..n {
+        let (mut cd, mut sd, mut sc) = (DD::ZERO, DD::ZERO, DD::ZERO);
+        for i in 0..=k {
+            cd = cd.add(t[i][1].mul(t[k - i][2]));
+            sd = sd.add(t[i][0].mul(t[k - i][2]));
+            sc = sc.add(t[i][0].mul(t[k - i][1]));
+        }
+        let inv = DD::ONE.div(DD::from_f64(k as f64 + 1.0));
+        t[k + 1] = [cd.mul(inv), sd.mul(inv).neg(), m.mul(sc).mul(inv).neg()];
+    }
+    t
+}
+
+/// Horner in double-double.
+fn horner_dd(c: &[DD], t: f64) -> DD {
+    c.iter()
+        .rev()
+        .fold(DD::ZERO, |acc, &a| acc.mul_f64(t).add(a))
+}
+
+impl Tables {
+    /// Tables for the parameter m (double-double) with quarter period `k`; `None` when K is
+    /// not finite or above [`MAX_K`], or when a dropped Taylor term exceeds 2^-60 of its
+    /// piece (never seen: the guard keeps the theta engine for any parameter the analysis
+    /// above does not cover).
+    pub fn new(m: DD, k: DD) -> Option<Tables> {
+        if !(k.hi.is_finite() && k.hi <= MAX_K) {
+            return None;
+        }
+        // k' = sqrt(1 - m); exact 1 - m when m was formed as 1 - m1
+        let kp = DD::ONE.sub(m).sqrt();
+        let half_k = 0.5 * k.hi;
+        let n = (half_k / (2.0 * H)).floor() as usize + 3;
+        // values at the grid points x_j = 2 j h, marched by the addition theorem
+        let step = 2.0 * H;
+        let at0 = taylor_dd([DD::ZERO, DD::ONE, DD::ONE], m, 24);
+        let (s2, c2, d2) = (
+            horner_dd(&at0.iter().map(|v| v[0]).collect::<Vec<_>>(), step),
+            horner_dd(&at0.iter().map(|v| v[1]).collect::<Vec<_>>(), step),
+            horner_dd(&at0.iter().map(|v| v[2]).collect::<Vec<_>>(), step),
+        );
+        let mut grid = Vec::with_capacity(n);
+        let (mut s, mut c, mut d) = (DD::ZERO, DD::ONE, DD::ONE);
+        for _ in 0..n {
+            grid.push((s, c, d));
+            let den = DD::ONE.sub(m.mul(s.sqr()).mul(s2.sqr()));
+            let ns = s.mul(c2).mul(d2).add(s2.mul(c).mul(d)).div(den);
+            let nc = c.mul(c2).sub(s.mul(d).mul(s2).mul(d2)).div(den);
+            let nd = d.mul(d2).sub(m.mul(s).mul(c).mul(s2).mul(c2)).div(den);
+            (s, c, d) = (ns, nc, nd);
+        }
+        let mut tail: f64 = 0.0;
+        let mut build = |vals: &[[DD; 3]], a_start: DD, sgn: f64| -> Vec<Piece> {
+            let mut am = a_start;
+            let mut out = Vec::with_capacity(vals.len());
+            for v in vals {
+                let [s, c, d] = *v;
+                // a1 in double-double: (c d, -s d, -m s c, d) times sgn
+                let a1 = [c.mul(d), s.mul(d).neg(), m.mul(s).mul(c).neg(), d]
+                    .map(|x| if sgn < 0.0 { x.neg() } else { x });
+                let tf = taylor_f64([s.hi, c.hi, d.hi, am.hi], m.hi, sgn, DEG + CHECK);
+                let mut piece = Piece {
+                    c: [[0.0; 4]; DEG + 1],
+                    lo0: [s.lo, c.lo, d.lo, am.lo],
+                    lo1: [0.0; 4],
+                };
+                for (i, row) in piece.c.iter_mut().enumerate() {
+                    *row = tf[i];
+                }
+                for (f, a) in a1.iter().enumerate() {
+                    piece.c[1][f] = a.hi;
+                    piece.lo1[f] = a.lo;
+                }
+                // truncation: the largest dropped term against the piece's scale
+                for f in 0..4 {
+                    let scale = tf[0][f].abs().max(tf[1][f].abs() * H);
+                    for row in &tf[DEG + 1..] {
+                        let mut term = row[f].abs();
+                        for _ in 0..=DEG {
+                            term *= H;
+                        }
+                        tail = tail.max(term / scale);
+                    }
+                }
+                // am at the next centre: its Taylor polynomial at t = step (a0, a1 in
+                // double-double; truncation (2h/K')^14 < 2^-90)
+                let mut next = am.add(a1[3].mul_f64(step));
+                let mut pw = step * step;
+                for row in &tf[2..] {
+                    next = next.add_f64(row[3] * pw);
+                    pw *= step;
+                }
+                am = next;
+                out.push(piece);
+            }
+            out
+        };
+        let lower_vals: Vec<[DD; 3]> = grid.iter().map(|&(s, c, d)| [s, c, d]).collect();
+        // upper: (sn, cn, dn)(K - y) = (c/d, k' s/d, k'/d)(y)
+        let upper_vals: Vec<[DD; 3]> = grid
+            .iter()
+            .map(|&(s, c, d)| {
+                let inv = DD::ONE.div(d);
+                [c.mul(inv), kp.mul(s).mul(inv), kp.mul(inv)]
+            })
+            .collect();
+        let mut pieces = build(&lower_vals, DD::ZERO, 1.0);
+        pieces.extend(build(&upper_vals, DD::FRAC_PI_2, -1.0));
+        let two_k = k.scale(2.0);
+        let two_k1 = truncate_bits(two_k.hi, 25);
+        let rest = two_k.sub(DD::from_f64(two_k1));
+        let two_k2 = truncate_bits(rest.hi, 25);
+        let two_k3 = rest.sub(DD::from_f64(two_k2));
+        if tail.is_nan() || tail > MAX_TAIL {
+            return None;
+        }
+        Some(Tables {
+            two_k1,
+            two_k2,
+            two_k3,
+            two_k,
+            inv_two_k: 1.0 / two_k.hi,
+            k,
+            half_k,
+            per_table: n,
+            pieces,
+            tail,
+        })
+    }
+
+    /// The largest dropped Taylor term relative to its piece's scale.
+    #[cfg(test)]
+    pub fn tail_bound(&self) -> f64 {
+        self.tail
+    }
+
+    /// Reduction of u >= 0 (finite): (n, odd, r) with u = n 2K + r, |r| <~ K, r in
+    /// double-double, odd the parity of n as a sign bit.
+    #[inline(always)]
+    fn reduce(&self, u: f64) -> (f64, u64, DD) {
+        let z = u * self.inv_two_k;
+        if z < 268435456.0 {
+            // n = round(z) by the shifter, its parity from the low bit of the shifted sum
+            let sh = z + SHIFTER;
+            let n = sh - SHIFTER;
+            let odd = sh.to_bits() << 63;
+            if n == 0.0 {
+                return (0.0, 0, DD::from_f64(u));
+            }
+            // exact: n 2K1, n 2K2 (25-bit parts, n < 2^28), u - n 2K1 (Sterbenz)
+            let r1 = u - n * self.two_k1;
+            let (s, e) = two_sum(r1, -n * self.two_k2);
+            let lo = e - n * self.two_k3.hi - n * self.two_k3.lo;
+            let (hi, lo) = two_sum(s, lo);
+            return (n, odd, DD { hi, lo });
+        }
+        let n = z.round();
+        // beyond 2^53 every double is even
+        let odd = if n < 9007199254740992.0 {
+            (n as u64) << 63
+        } else {
+            0
+        };
+        (n, odd, DD::from_f64(u).sub(self.two_k.mul_f64(n)))
+    }
+
+    /// The piece for x = |r| in [0, K], and (t, t_lo) = x - centre (or K - x - centre).
+    #[inline(always)]
+    fn locate(&self, x: DD) -> (&Piece, f64, f64) {
+        // y = K - x for the upper table: the leading parts subtract exactly (Sterbenz,
+        // K/2 <= x <= K), the low parts enter only the first-order correction
+        let (offset, y, y_lo) = if x.hi <= self.half_k {
+            (0, x.hi, x.lo)
+        } else {
+            (self.per_table, self.k.hi - x.hi, self.k.lo - x.lo)
+        };
+        // j = round(y / 2h) by the shifter: the integer is in the low bits of s and the
+        // centre j 2h is exact, so t = y - j 2h is exact (Sterbenz); the clamp only guards
+        // the index (y <= K/2 + ulp always)
+        let s = y.max(0.0) * (0.5 / H) + SHIFTER;
+        let j = ((s.to_bits() & 0xffff_ffff) as usize).min(self.per_table - 1);
+        let t = y - (s - SHIFTER) * (2.0 * H);
+        (&self.pieces[offset + j], t, y_lo)
+    }
+
+    /// (sn, cn, dn)(u) for finite u >= 0.
+    #[inline(always)]
+    pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
+        let (_, odd, r) = self.reduce(u);
+        let neg = r.hi < 0.0;
+        let (p, t, tl) = self.locate(r.abs());
+        let v = eval4(p, t, tl);
+        // sn flips with r < 0 and with odd n, cn with odd n (xor of the sign bit)
+        let sn = if neg { -v[0] } else { v[0] };
+        let flip = |v: f64| f64::from_bits(v.to_bits() ^ odd);
+        (flip(sn), flip(v[1]), v[2])
+    }
+
+    /// am(u) for finite u >= 0 (the smooth lift).
+    #[inline(always)]
+    pub fn am(&self, u: f64) -> f64 {
+        let (n, _, r) = self.reduce(u);
+        let neg = r.hi < 0.0;
+        let (p, t, tl) = self.locate(if neg { r.neg() } else { r });
+        let a = eval_dd(p, 3, t, tl);
+        let a = if neg { a.neg() } else { a };
+        if n == 0.0 {
+            return a.to_f64();
+        }
+        DD::PI.mul_f64(n).add(a).to_f64()
+    }
+}
+
+/// Lane-wise a + b t on four lanes (written on arrays so that the compiler's SLP
+/// vectorizer pairs the lanes into SSE2 operations).
+#[inline(always)]
+fn lin(a: &[f64; 4], b: &[f64; 4], t: [f64; 4]) -> [f64; 4] {
+    [
+        a[0] + b[0] * t[0],
+        a[1] + b[1] * t[1],
+        a[2] + b[2] * t[2],
+        a[3] + b[3] * t[3],
+    ]
+}
+
+/// The tails P(t) = a1 + a2 t + ... + a8 t^7 of the four lanes by Estrin's scheme.
+#[inline(always)]
+fn tails(p: &Piece, t: f64) -> [f64; 4] {
+    const _: () = assert!(DEG == 8, "tails() is written for degree 8");
+    let c = &p.c;
+    let t1 = [t; 4];
+    let t2 = [t * t; 4];
+    let t4 = [t2[0] * t2[0]; 4];
+    let p01 = lin(&c[1], &c[2], t1);
+    let p23 = lin(&c[3], &c[4], t1);
+    let p45 = lin(&c[5], &c[6], t1);
+    let p67 = lin(&c[7], &c[8], t1);
+    let q0 = lin(&p01, &p23, t2);
+    let q1 = lin(&p45, &p67, t2);
+    lin(&q0, &q1, t4)
+}
+
+/// The four functions of a piece at t (+ t_lo), one final rounding each.
+#[inline(always)]
+fn eval4(p: &Piece, t: f64, tl: f64) -> [f64; 4] {
+    let tail = tails(p, t);
+    let lo = lin(&p.lo0, &p.lo1, [t; 4]);
+    let lo = lin(&lo, &p.c[1], [tl; 4]);
+    let lo = lin(&lo, &tail, [t; 4]);
+    [
+        p.c[0][0] + lo[0],
+        p.c[0][1] + lo[1],
+        p.c[0][2] + lo[2],
+        p.c[0][3] + lo[3],
+    ]
+}
+
+/// The tail of one lane (as [`tails`], for am alone).
+#[inline(always)]
+fn tail(p: &Piece, f: usize, t: f64, t2: f64, t4: f64) -> f64 {
+    let c = &p.c;
+    let p01 = c[1][f] + c[2][f] * t;
+    let p23 = c[3][f] + c[4][f] * t;
+    let p45 = c[5][f] + c[6][f] * t;
+    let p67 = c[7][f] + c[8][f] * t;
+    (p01 + p23 * t2) + (p45 + p67 * t2) * t4
+}
+
+/// Function `f` of a piece at t (+ t_lo), unrounded.
+#[inline(always)]
+fn eval_dd(p: &Piece, f: usize, t: f64, tl: f64) -> DD {
+    let t2 = t * t;
+    let lo = p.lo0[f] + (p.lo1[f] * t + p.c[1][f] * tl) + t * tail(p, f, t, t2, t2 * t2);
+    let (hi, lo2) = fast_two_sum(p.c[0][f], lo);
+    DD { hi, lo: lo2 }
+}
+
+/// `x` with all but its leading `bits` significant bits cleared.
+fn truncate_bits(x: f64, bits: u32) -> f64 {
+    let b = x.to_bits();
+    let mask = !((1u64 << (52 - (bits - 1))) - 1);
+    f64::from_bits(b & mask)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::elliptic::theta::{Core, Kind};
+
+    fn tables(kind: Kind, x: f64) -> Tables {
+        let core = Core::new(kind, x);
+        let m = match kind {
+            Kind::Real => DD::from_f64(x),
+            Kind::Imag => DD::ONE.sub(DD::from_f64(x)),
+        };
+        Tables::new(m, core.quarter_period_dd()).expect("K <= MAX_K")
+    }
+
+    #[test]
+    fn dropped_taylor_terms_are_below_2_pow_minus_60_of_each_piece() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=50 {
+            let x = 0.5 * i as f64 / 50.0;
+            worst = worst.max(tables(Kind::Real, x).tail_bound());
+            if x > 0.0 {
+                worst = worst.max(tables(Kind::Imag, x).tail_bound());
+            }
+        }
+        for e in 1..=32 {
+            worst = worst.max(tables(Kind::Imag, 10f64.powi(-e)).tail_bound());
+        }
+        eprintln!("largest dropped term: 2^{:.1}", worst.log2());
+        assert!(worst < 2f64.powi(-60), "tail 2^{}", worst.log2());
+    }
+}
