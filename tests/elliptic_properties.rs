@@ -50,6 +50,20 @@ proptest! {
     }
 
     #[test]
+    fn fixed_m_form_keeps_relative_accuracy_near_the_zeros(
+        n in 0u32..400, rel in -1e-9f64..1e-9, m1 in m1_strategy()
+    ) {
+        // u within 1e-9 relative of n K: sn (even n) or cn (odd n) is tiny there; the
+        // tables centre a piece on each zero
+        let j = JacobiFixedM::from_m1(m1).unwrap();
+        let u = n as f64 * j.quarter_period() * (1.0 + rel);
+        let (s, c, d) = sn_cn_dn_dd(u, m1);
+        let (sn, cn, dn) = j.sn_cn_dn(u);
+        prop_assert!(ulp_error(sn, s) <= SN_ULP && ulp_error(cn, c) <= CN_ULP && ulp_error(dn, d) <= DN_ULP,
+            "u={u} m1={m1}: {} {} {}", ulp_error(sn, s), ulp_error(cn, c), ulp_error(dn, d));
+    }
+
+    #[test]
     fn quarter_period_matches_the_agm_in_double_double(m1 in m1_strategy()) {
         let k = complete_k_dd(DD::from_f64(m1));
         prop_assert!(ulp_error(complete_k_from_m1(m1), k) <= K_ULP);

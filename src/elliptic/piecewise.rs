@@ -17,11 +17,14 @@
 //!   both keep their relative accuracy down to the smallest arguments.
 //! * Each piece is the Taylor polynomial of degree [`DEG`] at its centre, evaluated at
 //!   t = x - c_j (exact: the centre comes from the 1.5·2^52 shifter, and Sterbenz) as
-//!   a0_hi + (a0_lo + a1_lo t + a1 t_lo + t P(t)), P = a1 + ... + a8 t^7 by Estrin's scheme
-//!   on four lanes at once (the compiler pairs them into SSE2 operations), one final
-//!   rounding; t_lo is the low part of the reduced argument. The Taylor coefficients follow
-//!   from the differential equations sn' = cn dn, cn' = -sn dn, dn' = -m sn cn, am' = dn by
-//!   the Cauchy-product recurrence; a0 and a1 in double-double, the rest in double.
+//!   a0_hi + (a1_hi t + lo), lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t), Q = a2 + ... + a8 t^6
+//!   by Estrin's scheme on four lanes at once (the compiler pairs them into SSE2
+//!   operations; am alone uses Horner's rule); t_lo is the low part of the reduced argument.
+//!   Near a zero (a0 = 0) only the product a1 t and two sums round. (With a1 inside
+//!   Estrin's first level, its roundings cost up to 2.57 ulp in cn near u = 7K.) The Taylor
+//!   coefficients follow from the differential equations sn' = cn dn, cn' = -sn dn,
+//!   dn' = -m sn cn, am' = dn by the Cauchy-product recurrence; a0 and a1 in
+//!   double-double, the rest in double.
 //! * The values at the centres come from marching the addition theorem (DLMF 22.8.1–3) in
 //!   double-double from x = 0 by the step 2h, whose values come from the degree-24 Taylor
 //!   series at 0 (relative error below 2^-100); am at the centres is marched by its own
@@ -43,9 +46,12 @@
 //! caller keeps the theta engine. Construction (criterion, release): about 0.1 ms at
 //! m = 0.7, 0.65 ms at m1 = 1e-12 (the tables grow with K).
 //!
-//! Accuracy (reference set, hard cases included): sn 1.10, cn 0.97, dn 0.51, am 1.21 ulp at
-//! most; the large arguments (u up to 1e10) are reduced exactly as in `theta.rs`, the same
-//! bound |u| <~ 2^26 quarter periods near the zeros applies.
+//! Accuracy (reference set, hard cases included): sn 0.86, cn 0.79, dn 0.51, am 0.76 ulp at
+//! most; against the double-double path of `hp.rs` on a million points
+//! (`examples/fixed_m_sweep.rs`: 1500 parameters, m1 down to 1e-12, u up to 1e4 and within
+//! 5e-11 relative of the zeros n K for n up to 2000) sn 0.996, cn 0.997, dn 0.58. Large
+//! arguments are reduced as in `theta.rs` (2K to about 2^-102), so the same bound of about
+//! 2^26 quarter periods near the zeros applies.
 
 use super::dd::{DD, fast_two_sum, two_sum};
 
@@ -270,9 +276,9 @@ impl Tables {
             }
             // exact: n 2K1, n 2K2 (25-bit parts, n < 2^28), u - n 2K1 (Sterbenz)
             let r1 = u - n * self.two_k1;
+            let rest = -(n * self.two_k3.hi) - n * self.two_k3.lo;
             let (s, e) = two_sum(r1, -n * self.two_k2);
-            let lo = e - n * self.two_k3.hi - n * self.two_k3.lo;
-            let (hi, lo) = two_sum(s, lo);
+            let (hi, lo) = two_sum(s, e + rest);
             return (n, odd, DD { hi, lo });
         }
         let n = z.round();
@@ -344,55 +350,50 @@ fn lin(a: &[f64; 4], b: &[f64; 4], t: [f64; 4]) -> [f64; 4] {
     ]
 }
 
-/// The tails P(t) = a1 + a2 t + ... + a8 t^7 of the four lanes by Estrin's scheme.
+/// The tails Q(t) = a2 + a3 t + ... + a8 t^6 of the four lanes by Estrin's scheme.
 #[inline(always)]
-fn tails(p: &Piece, t: f64) -> [f64; 4] {
+fn tails(p: &Piece, t: f64, t2: f64) -> [f64; 4] {
     const _: () = assert!(DEG == 8, "tails() is written for degree 8");
     let c = &p.c;
-    let t1 = [t; 4];
-    let t2 = [t * t; 4];
-    let t4 = [t2[0] * t2[0]; 4];
-    let p01 = lin(&c[1], &c[2], t1);
-    let p23 = lin(&c[3], &c[4], t1);
-    let p45 = lin(&c[5], &c[6], t1);
-    let p67 = lin(&c[7], &c[8], t1);
-    let q0 = lin(&p01, &p23, t2);
-    let q1 = lin(&p45, &p67, t2);
+    let (t1, t2v, t4) = ([t; 4], [t2; 4], [t2 * t2; 4]);
+    let p23 = lin(&c[2], &c[3], t1);
+    let p45 = lin(&c[4], &c[5], t1);
+    let p67 = lin(&c[6], &c[7], t1);
+    let q0 = lin(&p23, &p45, t2v);
+    let q1 = lin(&p67, &c[8], t2v);
     lin(&q0, &q1, t4)
 }
 
-/// The four functions of a piece at t (+ t_lo), one final rounding each.
+/// The four functions of a piece at t (+ t_lo), as a0 + (a1 t + lo) with
+/// lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t): near a zero (a0 = 0) only the product a1 t and
+/// the last two sums round.
 #[inline(always)]
 fn eval4(p: &Piece, t: f64, tl: f64) -> [f64; 4] {
-    let tail = tails(p, t);
+    let t2 = t * t;
+    let q = tails(p, t, t2);
     let lo = lin(&p.lo0, &p.lo1, [t; 4]);
     let lo = lin(&lo, &p.c[1], [tl; 4]);
-    let lo = lin(&lo, &tail, [t; 4]);
+    let lo = lin(&lo, &q, [t2; 4]);
+    let first = lin(&lo, &p.c[1], [t; 4]);
     [
-        p.c[0][0] + lo[0],
-        p.c[0][1] + lo[1],
-        p.c[0][2] + lo[2],
-        p.c[0][3] + lo[3],
+        p.c[0][0] + first[0],
+        p.c[0][1] + first[1],
+        p.c[0][2] + first[2],
+        p.c[0][3] + first[3],
     ]
 }
 
-/// The tail of one lane (as [`tails`], for am alone).
-#[inline(always)]
-fn tail(p: &Piece, f: usize, t: f64, t2: f64, t4: f64) -> f64 {
-    let c = &p.c;
-    let p01 = c[1][f] + c[2][f] * t;
-    let p23 = c[3][f] + c[4][f] * t;
-    let p45 = c[5][f] + c[6][f] * t;
-    let p67 = c[7][f] + c[8][f] * t;
-    (p01 + p23 * t2) + (p45 + p67 * t2) * t4
-}
-
-/// Function `f` of a piece at t (+ t_lo), unrounded.
+/// Function `f` of a piece at t (+ t_lo), unrounded, as [`eval4`] with Q by Horner's rule
+/// (one lane: am, where Horner's smaller rounding error is worth its longer chain).
 #[inline(always)]
 fn eval_dd(p: &Piece, f: usize, t: f64, tl: f64) -> DD {
-    let t2 = t * t;
-    let lo = p.lo0[f] + (p.lo1[f] * t + p.c[1][f] * tl) + t * tail(p, f, t, t2, t2 * t2);
-    let (hi, lo2) = fast_two_sum(p.c[0][f], lo);
+    let mut acc = p.c[DEG][f];
+    for i in (2..DEG).rev() {
+        acc = acc * t + p.c[i][f];
+    }
+    let lo = p.lo0[f] + (p.lo1[f] * t + p.c[1][f] * tl) + (t * t) * acc;
+    let first = lo + p.c[1][f] * t;
+    let (hi, lo2) = fast_two_sum(p.c[0][f], first);
     DD { hi, lo: lo2 }
 }
 
