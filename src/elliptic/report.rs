@@ -242,7 +242,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
     push(
         "JacobiFixedM::sn_cn_dn (fixed m = 0.7)",
         "fast",
-        "precomputed dd nome/constants, theta quotients",
+        "piecewise Taylor tables (degree 8, width 1/64), dd reduction",
         ns,
         take(&mut e, &[0, 1, 2]),
         snb,
@@ -251,7 +251,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
     push(
         "JacobiFixedM::am (fixed m = 0.7)",
         "fast",
-        "atan of one theta quotient + M pi/2 (dd)",
+        "piecewise Taylor table (degree 8, Horner) + n pi (dd)",
         ns,
         take(&mut e, &[3]),
         budget_for("am"),
