@@ -261,6 +261,37 @@ fn a_closed_form_solves_its_equation_only_with_the_right_multiplier() {
     assert_eq!(get(&v, "kink-wrong"), (Verdict::Fails, Verdict::Fails));
 }
 
+/// The same kink with its width named w and the equation's constant named g: the free scale
+/// of a closed form is found from the profile, not from a name.
+const TOY3: &str = "\
+title: third toy: a kink whose width is not called s0
+declare constant g -2
+declare constant w 1
+declare arclength s
+declare nonzero g
+declare nonzero w
+entry ode
+printed: phi_ss = g*sin(phi)*cos(phi)
+step: given
+entry kink
+printed: phi = 2*arctan(exp(s/w))
+step: solves ode
+entry width-right
+printed: w^2 = 1/g
+step: solve w^2 of ode along kink
+entry width-wrong
+printed: w^2 = 2/g
+step: solve w^2 of ode along kink
+";
+
+#[test]
+fn a_free_scale_of_any_name_is_solved_for() {
+    let v = verdicts(TOY3);
+    assert_eq!(get(&v, "kink"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "width-right"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "width-wrong"), (Verdict::Fails, Verdict::Fails));
+}
+
 #[test]
 fn ledgers_that_would_loop_or_divide_by_zero_are_refused_not_run() {
     // mutually dependent relations would never reduce

@@ -793,7 +793,8 @@ fn first(
             );
             for n in tried {
                 let candidate = source.with_multiplier(n);
-                if let Ok(cond) = solves(&candidate, e, ctx, env.angle) {
+                let scale = free_scale(&candidate, e, ctx);
+                if let Ok(cond) = solves(&candidate, e, scale, ctx, env.angle) {
                     return plain(Value::Profile(candidate, cond));
                 }
             }
@@ -840,7 +841,12 @@ fn first(
             }
             plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(cs).sub(&along))]))
         }
-        ["solve", "s0^2", "of", label, "along", profile] => {
+        ["solve", square, "of", label, "along", profile] => {
+            let Some(name) = square.strip_suffix("^2") else {
+                return Err(format!(
+                    "`solve {square}`: write the constant squared, as s0^2"
+                ));
+            };
             let Value::Profile(cf, cond) = env.value(profile)? else {
                 return Err(format!("{profile} is not a profile"));
             };
@@ -848,9 +854,10 @@ fn first(
             let [e] = eqs.as_slice() else {
                 return Err(format!("{label} must be one equation"));
             };
-            match cond.or_else(|| solves(&cf, e, ctx, env.angle).ok().flatten()) {
+            let scale = Sym::new(name);
+            match cond.or_else(|| solves(&cf, e, Some(scale), ctx, env.angle).ok().flatten()) {
                 Some(c) => plain(Value::Eqs(vec![c])),
-                None => Err(format!("no s0 makes {profile} solve {label}")),
+                None => Err(format!("no {name} makes {profile} solve {label}")),
             }
         }
         ["integrate", density, "over", "period", "of", profile] => {
@@ -1067,17 +1074,45 @@ fn first_integral(source: &Expr, angle: Sym, ctx: &Context) -> Result<(Expr, Exp
     Ok((ctx.reduce(&h), source.clone()))
 }
 
-fn solves(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Result<Option<Expr>, String> {
+/// The free scale of a closed form against an equation: the one constant of the profile's
+/// rate (not its modulus) that the equation does not contain (the kink's s0 in
+/// φ = arctan exp(s/s0)); `None` if there is none or more than one.
+fn free_scale(cf: &ClosedForm, e: &Expr, ctx: &Context) -> Option<Sym> {
+    let (rate, modulus) = match &cf.family {
+        Family::ArccosSn { rate, modulus } => (rate, Some(*modulus)),
+        Family::ArctanExp { rate } => (rate, None),
+    };
+    let free: Vec<Sym> = rate
+        .symbols()
+        .into_iter()
+        .filter(|s| Some(*s) != modulus && !e.contains(*s))
+        .filter(|s| matches!(ctx.kind(*s), Some(Kind::Constant)))
+        .collect();
+    match free.as_slice() {
+        [s] => Some(*s),
+        _ => None,
+    }
+}
+
+/// Whether the closed form solves `e`: `Ok(None)` identically, `Ok(Some(c))` under the
+/// condition c = 0 on the free scale `scale` (x² = value), `Err` otherwise.
+fn solves(
+    cf: &ClosedForm,
+    e: &Expr,
+    scale: Option<Sym>,
+    ctx: &Context,
+    angle: Sym,
+) -> Result<Option<Expr>, String> {
     let r = cf.substitute(e, ctx, angle).map_err(|e| e.to_string())?;
     if r.is_zero() {
         return Ok(None);
     }
-    // a free constant s0 may still make it vanish: every coefficient (in the profile's
-    // own symbols) must vanish for one value of s0²
-    let s0 = Sym::new("s0");
-    if !r.contains(s0) {
+    // a free constant may still make it vanish: every coefficient (in the profile's own
+    // symbols) must vanish for one value of its square
+    let Some(s0) = scale.filter(|s| r.contains(*s)) else {
         return Err("residual does not vanish".into());
-    }
+    };
+    let name = s0.name();
     let pctx = cf.context(ctx);
     let aux: Vec<Sym> = r
         .symbols()
@@ -1099,13 +1134,13 @@ fn solves(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Result<Option
             break;
         }
     }
-    let v = value.ok_or("residual does not vanish for any s0")?;
+    let v = value.ok_or(format!("residual does not vanish for any {name}"))?;
     for c in &coeffs {
         if !ctx.reduce(&c.substitute_power(s0, 2, &v)).is_zero() {
-            return Err("residual does not vanish for any s0".into());
+            return Err(format!("residual does not vanish for any {name}"));
         }
     }
-    Ok(Some(ctx.reduce(&sym("s0").pow(2).sub(&v))))
+    Ok(Some(ctx.reduce(&Expr::symbol(s0).pow(2).sub(&v))))
 }
 
 /// Fit the unknown coefficients of `pattern` (linear in them) so that it equals `value`
