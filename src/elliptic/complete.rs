@@ -3,148 +3,180 @@
 //!
 //! # Method
 //!
-//! With x = m for m <= 1/2 and x = m1 otherwise (x <= 1/2, nome q = q(x) <= 0.0432):
+//! With x = m for m <= 1/2 and x = m1 otherwise (x in [0, 1/2]), every value is a leading
+//! part held exactly (a table constant as hi + lo, or for K near m = 1 a multiple of ln 2
+//! plus a logarithm by FastTwoSum) and a rest below 0.2 in double, added with one rounding:
+//! no double-double product, no division, at most one libm log.
 //!
-//! * K, m <= 1/2: K = (π/2) θ3(0, q)² (DLMF 20.9.2), q from the generated table 16q/x
-//!   (`gen_tables.py`, Chebyshev fits on 16 intervals, fit error 2^-64), K = π/2 + (π/2) w with
-//!   w = θ3² - 1 (up to 0.18) from q = x Q/16 formed exactly, so that its leading term 4q is
-//!   exact; (π/2) w rounded (0.13 ulp), then the sum once. (With q and w rounded in double, as
-//!   before, K reached 1.26 ulp at m1 = 0.524.)
-//! * K, m > 1/2: K(m) = K(m1) ln(1/q1)/π = θ3(0, q1)² ln(1/q1)/2 (DLMF 19.2.9, 20.9.2 with
-//!   the nome of m1), ln(1/q1) = 4 ln 2 - ln m1 - ln(16 q1/m1) with ln m1 split as
-//!   e ln 2 + ln f, so m1 = 1e-300 is as accurate as m1 = 0.3; f · 16q1/m1 is formed exactly
-//!   and only its libm log rounds.
-//! * E, m <= 1/2: the generated table of E itself (`ECOMP`).
-//! * E, m > 1/2: E = 1 + m1 (C(m1) ln(1/k') + D(m1)) with k' = sqrt(m1), the logarithmic
-//!   expansion DLMF 19.12.2 split into its two analytic factors C, D (generated tables
-//!   `ELOG_C`, `ELOG_D`).
+//! * m <= 1/2: the generated tables of K and E themselves (`KCOMP`, `ECOMP`, `gen_tables.py`:
+//!   16 intervals of width 1/32, degree 8 in t = x - c_i, fit error below 2^-58 relative),
+//!   value = c0_hi + (c0_lo + t P(t)), |t P| below 0.02.
+//! * K, m > 1/2: K = A(m1) L + B(m1), L = ln(1/k') = -ln(m1)/2, the logarithmic expansion
+//!   DLMF 19.12.1 split into its two analytic factors A = (2/π) K(m1) = 1 + a and
+//!   B = ln 4 + b (tables `KLOG_A` = a, `KLOG_B` = b, absolute fit error 2^-58):
+//!   K = L' + a L + b with L' = ln(4/k') = (4 - e) ln 2/2 - ln(f)/2, m1 = f 2^e,
+//!   f in [sqrt(1/2), sqrt(2)). (4 - e) LN2_HI/2 is exact and -ln(f)/2 (below 0.18) is added
+//!   to it exactly by FastTwoSum, so the only roundings below the final one are those of
+//!   a L + b + (the FastTwoSum error + (4 - e) LN2_LO/2), a sum below 0.13 in double, and
+//!   the libm log of f: m1 = 1e-300 (K = 346.8) is as accurate as m1 = 0.3.
+//! * E, m > 1/2: E = 1 + m1 (C(m1) L + D(m1)) (DLMF 19.12.2 split the same way; tables
+//!   `ELOG_C` = C, `ELOG_D` = 1 + m1 D with its constant term as hi + lo):
+//!   E = d0_hi + ((d0_lo + t P_D(t)) + m1 C L), m1 C L below 0.12.
 //! * m < 0: K(m) = K(μ)/sqrt(1 - m), E(m) = sqrt(1 - m) E(μ), μ = -m/(1 - m), μ1 = 1/(1 - m)
 //!   (DLMF 19.7.5, imaginary-modulus transformation), with 1 - m, μ1, the square root and the
 //!   quotient in double-double and the rounding of μ1 for the tables corrected to first order
-//!   by dK/dμ1, dE/dμ1 (DLMF 19.4.1-2); rounded in double they cost up to 1.8 ulp.
+//!   by dK/dμ1, dE/dμ1 (DLMF 19.4.1-2); rounded in double they cost up to 1.8 ulp. The
+//!   unrounded hi + lo of the kernels above enters there.
 //!
 //! This is the piecewise-polynomial approach of T. Fukushima, "Precise and fast computation of
 //! complete elliptic integrals by piecewise minimax rational function approximation",
 //! J. Comput. Appl. Math. 282 (2015) 71-76, and "Fast computation of complete elliptic
-//! integrals and Jacobian elliptic functions", Celest. Mech. Dyn. Astron. 105 (2009) 305-328,
-//! with polynomial fits of our own and K taken from the nome (so K shares its table with sn,
-//! cn, dn). The AGM baseline is in `landen.rs`.
+//! integrals and Jacobian elliptic functions", Celest. Mech. Dyn. Astron. 105 (2009) 305-328
+//! (direct polynomials for small m, the two analytic factors of the logarithmic form near
+//! m = 1), with polynomial fits of our own (near-minimax, Chebyshev interpolation). Before,
+//! K went through the nome table and θ3² in double-double (3.6 sin-equivalents). The AGM
+//! baseline is in `landen.rs`.
 //!
 //! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and
 //! for NaN; K(-inf) = 0, E(-inf) = +inf.
 //!
 //! Accuracy (measured against `tests/data/elliptic_complete.csv`, 636 rows from m and from
-//! m1, m1 down to 1e-300, m < 0 included): K 0.83 ulp, E 0.51 ulp at most (budgets `K_ULP`,
-//! `E_ULP` = 1 in `budget.rs`); randomized, K from m1 against the double-double AGM on
-//! 4.8 million points 0.83, K and E against mpmath on 30000 points in [0, 1] 0.75 and 0.54,
-//! on 40000 points m < 0 (down to -1e6) 0.70 and 0.59. The bound for K: final rounding 0.5,
-//! the product and sum of (π/2) w or (L/2) w 0.25, the libm log 0.07.
+//! m1, m1 down to 1e-300, m < 0 included): K 0.53 ulp, E 0.57 ulp at most (budgets `K_ULP`,
+//! `E_ULP` = 1 in `budget.rs`). Randomized, 30 million points against double-double AGMs
+//! (K: `hp.rs`; E: the AGM with the sum of DLMF 19.8.6, in a one-off sweep), 10 million each
+//! m1 uniform in (0, 1], m1 log-uniform in [1e-300, 1] and m uniform in [0, 1), and 2.9
+//! million m < 0 (1 - m log-uniform up to 1e6): K 0.68, E 0.74 (at m near 0.67, the log
+//! branch: the roundings of m1 C L, below 0.12, add up to 0.25 to the final 0.5), m < 0
+//! K 0.58, E 0.71; subnormal m1 K 0.33.
 //!
-//! Cost (`ELLIPTIC.md`): K about 3.6 sin-equivalents over the bulk (one table, one libm log
-//! near m = 1, a few double-double steps; 2.5 before w was carried exactly), E 2.6; m < 0
-//! evaluates both tables and divides in double-double.
+//! Cost (`ELLIPTIC.md`; sin about 8.2 ns): one table, 5.6 ns (0.7 sin-equivalents), for
+//! m <= 1/2; two tables at one t and a libm log (5.7 ns of it), 16 ns for K and 14.6 ns for E,
+//! for m > 1/2; over the bulk arguments of the report K 13.2 ns (1.6), E 12.2 ns (1.5).
+//! m < 0 evaluates both kernels and divides in double-double.
 
-use super::dd::{DD, frexp, mad, two_prod, two_sum};
-use super::poly;
-use super::tables::{ECOMP, ELOG_C, ELOG_D, QHAT};
+use super::dd::{DD, fast_two_sum};
+use super::tables::{ECOMP, ELOG_C, ELOG_D, KCOMP, KLOG_A, KLOG_B};
 use super::theta::Kind;
 
-/// K with table variable x in [0, 1/2] in the given case.
-///
-/// w = θ3(0)² - 1 (up to 0.18) is carried in double-double from q = x Q/16 formed exactly;
-/// the product of w with π/2 or the quarter period is rounded once (0.13 ulp at most) before
-/// the final rounding. (Formed in double, w brought the rounding errors of Q, q, τ and w
-/// itself, amplified by w/(1 + w), on top of the final rounding: 1.26 ulp at m1 = 0.524.)
+/// Interval of the generated tables holding x in [0, 1/2] (16 intervals of width 1/32; 1/2
+/// itself goes to the last) and t = x - c_i, c_i = (2i+1)/64 (exact for i >= 1 by Sterbenz'
+/// lemma, within 2^-60 absolute for i = 0).
+#[inline(always)]
+fn locate(x: f64) -> (usize, f64) {
+    let i = ((x * 32.0) as i32).min(15) as usize;
+    (i, x - (2 * i + 1) as f64 * (1.0 / 64.0))
+}
+
+/// c1 + c2 t + ... + cD t^(D-1) for a table row [c0_hi, c0_lo, c1, ..., cD], by Estrin's
+/// scheme (|t| <= 1/64: every level adds terms of decreasing size, so the rounding error is
+/// Horner's). Two rows evaluated at the same t share the powers of t after inlining.
+#[inline(always)]
+fn tail<const W: usize>(c: &[f64; W], t: f64) -> f64 {
+    let mut a = [0.0f64; 16];
+    let n = W - 2;
+    a[..n].copy_from_slice(&c[2..W]);
+    let mut len = n;
+    let mut tp = t;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for j in 0..half {
+            let hi = if 2 * j + 1 < len { a[2 * j + 1] } else { 0.0 };
+            a[j] = hi * tp + a[2 * j];
+        }
+        len = half;
+        tp *= tp;
+    }
+    a[0]
+}
+
+/// x = f 2^e with f in [sqrt(1/2), sqrt(2)), for x > 0 finite (subnormals included); e as f64.
+#[inline(always)]
+fn split_log(x: f64) -> (f64, f64) {
+    let (x, e0) = if x < f64::MIN_POSITIVE {
+        (x * f64::from_bits(0x4350_0000_0000_0000), -54.0) // 2^54
+    } else {
+        (x, 0.0)
+    };
+    let bits = x.to_bits();
+    // the exponent of x / sqrt(1/2), rounded down: subtracting the bits of sqrt(1/2)
+    let k = (bits.wrapping_sub(0x3fe6_a09e_667f_3bcd) as i64) >> 52;
+    let f = f64::from_bits(bits.wrapping_sub((k as u64) << 52));
+    (f, k as f64 + e0)
+}
+
+/// ln 2 split so that n LN2_HI is exact for |n| < 2^21 (0x3FE62E42_FEE00000, 32 bits).
+const LN2_HI: f64 = 0.6931471803691238;
+/// ln 2 - LN2_HI.
+const LN2_LO: f64 = 1.9082149292705877e-10;
+
+/// K as hi + lo (hi exact, |lo| below 0.13 and below |hi|/10, not normalised; the result is
+/// hi + lo rounded once) with table variable x in [0, 1/2]: x = m (`Kind::Real`) or x = m1
+/// (`Kind::Imag`).
+#[inline(always)]
+fn k_parts(kind: Kind, x: f64) -> (f64, f64) {
+    let (i, t) = locate(x);
+    match kind {
+        // K(x) = c0 + t P(t), c0 as hi + lo: K = c0_hi + (c0_lo + t P), one rounding
+        Kind::Real => {
+            let c = &KCOMP[i];
+            (c[0], c[1] + t * tail(c, t))
+        }
+        // K = (1 + a) L + (ln 4 + b) = L' + a L + b with L = ln(1/sqrt x), L' = ln(4/sqrt x)
+        // = (4 - e) ln 2/2 - ln(f)/2 (x = f 2^e, |ln f| <= ln 2/2, so x = 1e-300 is as
+        // accurate as x = 0.3): (4 - e) LN2_HI/2 exact, plus -ln(f)/2 exactly by FastTwoSum
+        // (|(4 - e) ln 2/2| >= 1.73 > 0.18), the rest (below 0.13) in double; |a| <= 0.19,
+        // |b| <= 0.06
+        Kind::Imag => {
+            if x == 0.0 {
+                return (f64::INFINITY, 0.0);
+            }
+            let (f, e) = split_log(x);
+            let lf = f.ln();
+            let l = -0.5 * (e * std::f64::consts::LN_2 + lf);
+            let (ca, cb) = (&KLOG_A[i], &KLOG_B[i]);
+            let a = ca[0] + t * tail(ca, t);
+            let b = cb[0] + (cb[1] + t * tail(cb, t));
+            let n = 4.0 - e;
+            let (s, se) = fast_two_sum(0.5 * n * LN2_HI, -0.5 * lf);
+            (s, (a * l + b) + (se + 0.5 * n * LN2_LO))
+        }
+    }
+}
+
+/// E as hi + lo (as [`k_parts`]) with table variable x in [0, 1/2].
+#[inline(always)]
+fn e_parts(kind: Kind, x: f64) -> (f64, f64) {
+    let (i, t) = locate(x);
+    match kind {
+        Kind::Real => {
+            let c = &ECOMP[i];
+            (c[0], c[1] + t * tail(c, t))
+        }
+        // E = (1 + x D) + x C L with L = ln(1/sqrt x) = -(e ln 2 + ln f)/2; 1 + x D = d0 + t P
+        // with d0 as hi + lo (hi >= 1), x C L below 0.12, the rest below 0.02
+        Kind::Imag => {
+            if x == 0.0 {
+                return (1.0, 0.0);
+            }
+            let (f, e) = split_log(x);
+            let l = -0.5 * (e * std::f64::consts::LN_2 + f.ln());
+            let (cc, cd) = (&ELOG_C[i], &ELOG_D[i]);
+            let c = cc[0] + t * tail(cc, t);
+            (cd[0], (cd[1] + t * tail(cd, t)) + x * c * l)
+        }
+    }
+}
+
 #[inline(always)]
 fn k_core(kind: Kind, x: f64) -> f64 {
-    k_core_dd(kind, x).to_f64()
+    let (hi, lo) = k_parts(kind, x);
+    hi + lo
 }
 
-/// As [`k_core`], unrounded (hi + lo, to about 0.15 ulp).
-#[inline(always)]
-fn k_core_dd(kind: Kind, x: f64) -> DD {
-    let qh = poly::eval(&QHAT, x);
-    // q = x Q/16 exactly (q_lo from the product's error and Q's low part)
-    let x16 = x * 0.0625;
-    let (qd, q_lo) = two_prod(qh.hi, x16);
-    let q_lo = mad(qh.lo, x16, q_lo);
-    // w = θ3(0)² - 1 = (1 + 2q + 2q^4 + 2q^9 + 2q^16)² - 1
-    //   = 4q + 4q² + 4q^4 + 8q^5 + 4q^8 + 4q^9 + 8q^10 + 8q^13 + 8q^16 + O(q^17) (q^17 < 2^-76):
-    // the leading 4q (up to 0.17) exactly as hi + lo, the rest (below 0.0075) in double; lo is
-    // not normalised against hi, which the products below do not need
-    let q2 = qd * qd;
-    let q4 = q2 * q2;
-    let q5 = q4 * qd;
-    let rest =
-        4.0 * (q2 + q4 + 2.0 * q5 + q4 * q4 * (1.0 + qd + 2.0 * q2 + 2.0 * q5 + 2.0 * q4 * q4));
-    let w = DD {
-        hi: 4.0 * qd,
-        lo: 4.0 * q_lo + rest,
-    };
-    match kind {
-        // K = (π/2)(1 + w) = π/2 + (π/2) w, the product rounded (0.13 ulp) and the sum once
-        Kind::Real => {
-            let p = DD::FRAC_PI_2;
-            DD {
-                hi: p.hi,
-                lo: mad(p.hi, w.hi, p.lo + (p.hi * w.lo + p.lo * w.hi)),
-            }
-        }
-        Kind::Imag => {
-            if x == 0.0 {
-                return DD::from_f64(f64::INFINITY);
-            }
-            // K = (1 + w) L/2, L = ln(1/q) = (4 - e) ln 2 - ln(f Q) with x = f 2^e; f Q is
-            // formed exactly, so only the libm log of it (|ln(f Q)| < 0.7, L >= π) rounds
-            let (f, e) = frexp(x);
-            // (4 - e) ln 2 with ln 2 split so that the high product is exact (|4 - e| < 2^11)
-            const LN2_HI: f64 = 0.6931471803691238; // 0x3FE62E42_FEE00000
-            const LN2_LO: f64 = 1.9082149292705877e-10; // 0x3DEA39EF_35793C76
-            let n = (4 - e) as f64;
-            let (fq, fq_lo) = two_prod(f, qh.hi);
-            let fq_lo = mad(f, qh.lo, fq_lo);
-            let l = DD::new_fast(n * LN2_HI, n * LN2_LO)
-                .add_f64(-fq.ln())
-                .add_f64(-fq_lo / fq);
-            let h = 0.5 * l.hi;
-            DD {
-                hi: h,
-                lo: mad(h, w.hi, 0.5 * l.lo + (h * w.lo + 0.5 * l.lo * w.hi)),
-            }
-        }
-    }
-}
-
-/// E with table variable x in [0, 1/2].
 #[inline(always)]
 fn e_core(kind: Kind, x: f64) -> f64 {
-    e_core_dd(kind, x).to_f64()
-}
-
-/// As [`e_core`], unrounded.
-#[inline(always)]
-fn e_core_dd(kind: Kind, x: f64) -> DD {
-    match kind {
-        Kind::Real => poly::eval(&ECOMP, x),
-        Kind::Imag => {
-            if x == 0.0 {
-                return DD::ONE;
-            }
-            // E = 1 + x (C ln(1/k') + D), ln(1/k') = -ln(x)/2; C ln(1/k') and D are positive
-            let c = poly::eval(&ELOG_C, x);
-            let d = poly::eval(&ELOG_D, x);
-            let lp = -0.5 * x.ln();
-            let (p, pe) = two_prod(c.hi, lp);
-            let (b, be) = two_sum(p, d.hi);
-            let b_lo = be + pe + mad(c.lo, lp, d.lo);
-            let (t, te) = two_prod(x, b);
-            let (s, se) = two_sum(1.0, t);
-            DD {
-                hi: s,
-                lo: se + mad(x, b_lo, te),
-            }
-        }
-    }
+    let (hi, lo) = e_parts(kind, x);
+    hi + lo
 }
 
 /// Complete elliptic integral of the first kind K(m) = ∫₀^{π/2} dθ / sqrt(1 - m sin²θ),
@@ -159,7 +191,7 @@ fn e_core_dd(kind: Kind, x: f64) -> DD {
 /// assert!((complete_k(0.5) - 1.8540746773013719).abs() < 1e-15);
 /// ```
 ///
-/// Method and accuracy: module documentation of `complete.rs`; DLMF 19.2.8, 20.9.2.
+/// Method and accuracy: module documentation of `complete.rs`; DLMF 19.2.8, 19.12.1.
 pub fn complete_k(m: f64) -> f64 {
     if m <= 0.5 {
         if m >= 0.0 {
@@ -256,7 +288,11 @@ fn negative(m1: DD) -> (f64, f64) {
     } else {
         (Kind::Imag, mu1.hi)
     };
-    let (k, e) = (k_core_dd(kind, x), e_core_dd(kind, x));
+    let dd = |(hi, lo): (f64, f64)| {
+        let (hi, lo) = fast_two_sum(hi, lo);
+        DD { hi, lo }
+    };
+    let (k, e) = (dd(k_parts(kind, x)), dd(e_parts(kind, x)));
     let mu = 1.0 - mu1.hi;
     let rel = mu1.lo / mu1.hi; // δ/μ1
     // μ1 dK/dμ1 and μ1 dE/dμ1 (series below μ = 1e-4, where E - μ1 K cancels)

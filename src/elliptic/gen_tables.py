@@ -3,15 +3,27 @@
 
 Sixteen intervals [i/32, (i+1)/32], each fitted in t = x - c_i with c_i = (2i+1)/64 by
 interpolation at Chebyshev nodes (near-minimax), with mpmath at 80 digits. The degree is the
-smallest for which the relative error of the fit, sampled at 400 points per interval, is
-below 2^-64 (2^-76 for QHAT_FINE, which serves the argument reduction; the coefficients are stored as double-double pairs, so the stored polynomial
-is the fitted one to about 2^-100).
+smallest for which the error of the fit, sampled at 400 points per interval, is below the
+table's bound: for QHAT relative 2^-64, for QHAT_FINE 2^-76 (it serves the argument reduction;
+the coefficients are stored as double-double pairs, so the stored polynomial is the fitted one
+to about 2^-100), for the tables of complete.rs 2^-58 (below).
 
 Functions (the parameter x is m for m <= 1/2 and the complementary m1 for m > 1/2):
   QHAT(x) = 16 q(x) / x, with q the nome exp(-pi K(1-x)/K(x))         (DLMF 22.2.1)
   QHAT_FINE(x): the same to 2^-76
-  ECOMP(x) = E(x), the complete integral of the second kind           (DLMF 19.2.8)
-  ELOG_C(x), ELOG_D(x): E(1-x) = 1 + x (ELOG_C(x) ln(1/sqrt x) + ELOG_D(x))  (DLMF 19.12.2)
+
+and, for complete.rs, with L = ln(1/sqrt x) = ln(1/k'):
+  KCOMP(x) = K(x), ECOMP(x) = E(x)                                    (DLMF 19.2.8)
+  KLOG_A(x) = A(x) - 1, KLOG_B(x) = B(x) - ln 4, where K(1-x) = A(x) L + B(x) (DLMF 19.12.1:
+      A = sum ((1/2)_n/n!)^2 x^n = (2/pi) K(x), B = sum ((1/2)_n/n!)^2 d(n) x^n,
+      d(n) = psi(1+n) - psi(1/2+n), d(0) = ln 4)
+  ELOG_C(x) = C(x), ELOG_D(x) = 1 + x D(x), where E(1-x) = 1 + x (C(x) L + D(x))
+      (DLMF 19.12.2 split into its two analytic factors)
+These six are fitted only to 2^-58 (relative for KCOMP, ECOMP; absolute for the others, whose
+values enter a sum of size >= 1; ELOG_C is multiplied by x ln(1/sqrt x) <= 0.19), which is
+1/32 ulp of the result or less, with one common degree per table, and are printed as rows
+[c0_hi, c0_lo, c1, ..., cD]: the constant term as a double-double, the others in double
+(complete.rs evaluates them in double).
 
 Usage: python3 src/elliptic/gen_tables.py > src/elliptic/tables.rs
 """
@@ -25,10 +37,6 @@ WIDTH = mpf(1) / 32
 
 def qhat(x):
     return 16 * mpmath.qfrom(m=x) / x
-
-
-def ecomp(x):
-    return mpmath.ellipe(x)
 
 
 def elog_cd(x):
@@ -54,12 +62,44 @@ def elog_cd(x):
     return sc / 2, sd / 2
 
 
-def elog_c(x):
-    return elog_cd(x)[0]
+def k_series(x):
+    """Series of DLMF 19.12.1 with k'^2 = x: returns (A, B), K(1-x) = A ln(1/sqrt x) + B."""
+    c = mpf(1)
+    d = mpmath.log(4)
+    sa = mpf(0)
+    sb = mpf(0)
+    n = 0
+    xn = mpf(1)
+    while True:
+        ta = c * xn
+        sa += ta
+        sb += c * d * xn
+        if abs(ta) < mpf(10) ** -78 and n > 5:
+            break
+        c = c * ((n + mpf(1) / 2) / (n + 1)) ** 2
+        d = d + mpf(1) / (n + 1) - 1 / (n + mpf(1) / 2)
+        xn *= x
+        n += 1
+    return sa, sb
 
 
-def elog_d(x):
-    return elog_cd(x)[1]
+def memo(f):
+    cache = {}
+
+    def g(x):
+        if x not in cache:
+            cache[x] = f(x)
+        return cache[x]
+
+    return g
+
+
+klog_a = memo(lambda x: k_series(x)[0] - 1)
+klog_b = memo(lambda x: k_series(x)[1] - mpmath.log(4))
+kcomp = memo(mpmath.ellipk)
+ecomp_m = memo(mpmath.ellipe)
+elog_c = memo(lambda x: elog_cd(x)[0])
+elog_dx = memo(lambda x: 1 + x * elog_cd(x)[1])
 
 
 def fit(f, i, deg):
@@ -72,7 +112,7 @@ def fit(f, i, deg):
     return c, [coef[k] for k in range(deg + 1)]
 
 
-def max_rel_err(f, i, c, coef):
+def max_rel_err(f, i, c, coef, absolute=False):
     h = WIDTH / 2
     worst = mpf(0)
     for j in range(401):
@@ -85,7 +125,7 @@ def max_rel_err(f, i, c, coef):
         p = mpf(0)
         for a in reversed(coef):
             p = p * t + a
-        worst = max(worst, abs(p - v) / abs(v))
+        worst = max(worst, abs(p - v) if absolute else abs(p - v) / abs(v))
     return worst
 
 
@@ -124,12 +164,43 @@ def table(name, f, doc, bound_exp=64):
     return "\n".join(out)
 
 
+def table_rows(name, f, doc, absolute, bound_exp=58):
+    """One common degree (the smallest that meets the bound on every interval); rows
+    [c0_hi, c0_lo, c1, ..., cD]."""
+    bound = mpf(2) ** -bound_exp
+    deg = 4
+    while True:
+        fits = [fit(f, i, deg) for i in range(N_INT)]
+        if all(max_rel_err(f, i, c, coef, absolute) < bound for i, (c, coef) in enumerate(fits)):
+            break
+        deg += 1
+    kind = "absolute" if absolute else "relative"
+    out = [f"/// {doc}",
+           f"/// Degree {deg} in t = x - c_i on each of the {N_INT} intervals, {kind} fit error below 2^-{bound_exp};",
+           "/// rows [c0_hi, c0_lo, c1, ..., cD].",
+           f"pub(crate) const {name}: [[f64; {deg + 2}]; {N_INT}] = ["]
+    for i, (c, coef) in enumerate(fits):
+        hi, lo = dd(coef[0])
+        out.append(f"    // [{i}/32, {i + 1}/32], c = {2 * i + 1}/64")
+        out.append("    [")
+        out.append(f"        {hi!r},")
+        out.append(f"        {lo!r},")
+        for a in coef[1:]:
+            out.append(f"        {float(a)!r},")
+        out.append("    ],")
+    out.append("];")
+    return "\n".join(out)
+
+
 def main():
     # sanity: the DLMF 19.12.2 split reproduces E(1 - x)
     for x in (mpf(1) / 1000, mpf(1) / 7, mpf(1) / 2):
         cc, dd_ = elog_cd(x)
         e = 1 + x * (cc * (-mpmath.log(x) / 2) + dd_)
         assert abs(e - mpmath.ellipe(1 - x)) < mpf(10) ** -70, (x, e)
+        a, b = k_series(x)
+        k = a * (-mpmath.log(x) / 2) + b
+        assert abs(k - mpmath.ellipk(1 - x)) < mpf(10) ** -70, (x, k)
     print("// @generated by src/elliptic/gen_tables.py with mpmath %s at 80 digits; do not edit." % mpmath.__version__)
     print("//! Piecewise polynomial tables on x in [0, 1/2] (16 intervals of width 1/32, centre")
     print("//! c_i = (2i+1)/64). See gen_tables.py for the fitting method and error bounds.")
@@ -138,11 +209,17 @@ def main():
     print()
     print(table("QHAT_FINE", qhat, "16 q(x) / x to 2^-76, for the argument reduction without refinement.", 76))
     print()
-    print(table("ECOMP", ecomp, "E(x), complete elliptic integral of the second kind (DLMF 19.2.8)."))
+    print(table_rows("KCOMP", kcomp, "K(x), complete elliptic integral of the first kind (DLMF 19.2.8).", False))
     print()
-    print(table("ELOG_C", elog_c, "C(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2)."))
+    print(table_rows("KLOG_A", klog_a, "A(x) - 1 of K(1-x) = A(x) ln(1/sqrt x) + B(x) (DLMF 19.12.1).", True))
     print()
-    print(table("ELOG_D", elog_d, "D(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2)."))
+    print(table_rows("KLOG_B", klog_b, "B(x) - ln 4 of K(1-x) = A(x) ln(1/sqrt x) + B(x) (DLMF 19.12.1).", True))
+    print()
+    print(table_rows("ECOMP", ecomp_m, "E(x), complete elliptic integral of the second kind (DLMF 19.2.8).", False))
+    print()
+    print(table_rows("ELOG_C", elog_c, "C(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2).", True))
+    print()
+    print(table_rows("ELOG_D", elog_dx, "1 + x D(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2).", True))
 
 
 if __name__ == "__main__":
