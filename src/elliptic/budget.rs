@@ -8,10 +8,11 @@
 //!
 //! Between the rows, `tests/elliptic_properties.rs` compares with the independent
 //! double-double path (`hp.rs`). Randomized sweeps far beyond its case counts (1.5 million
-//! sn, cn, dn points and 6 million K points against `hp.rs`, 14000 Jacobi and 70000 K, E
-//! points against mpmath, m < 0 and m1 down to 1e-300 included) found no value over budget
-//! after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25,
-//! K 0.83, E 0.59 at most. Every point a sweep once found over budget is a hard case of the
+//! sn, cn, dn points against `hp.rs`, 14000 Jacobi points against mpmath) found no value over
+//! budget after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25
+//! at most. For K and E (piecewise polynomials, `complete.rs`), 30 million points against
+//! double-double AGMs (K against `hp.rs`), m1 down to 1e-300 and 2.9 million m < 0 included:
+//! K 0.68, E 0.74 at most. Every point a sweep once found over budget is a hard case of the
 //! reference data (`tests/data/elliptic_reference.py`).
 
 /// One routine's promise.
@@ -33,9 +34,9 @@ pub const CN_ULP: f64 = 2.0;
 pub const DN_ULP: f64 = 2.0;
 /// am(u|m), the smooth lift. Measured 1.06.
 pub const AM_ULP: f64 = 2.0;
-/// K(m) from m and from m1 (m < 0 rows included). Measured 0.83.
+/// K(m) from m and from m1 (m < 0 rows included). Measured 0.53.
 pub const K_ULP: f64 = 1.0;
-/// E(m) from m and from m1 (m < 0 rows included). Measured 0.51.
+/// E(m) from m and from m1 (m < 0 rows included). Measured 0.57.
 pub const E_ULP: f64 = 1.0;
 
 /// The baselines of `landen.rs` are measured, not promised: these only guard against
