@@ -12,8 +12,8 @@
 //! budget after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25
 //! at most. For K and E (piecewise polynomials, `complete.rs`), 30 million points against
 //! double-double AGMs (K against `hp.rs`), m1 down to 1e-300 and 2.9 million m < 0 included:
-//! K 0.68, E 0.74 at most. Every point a sweep once found over budget is a hard case of the
-//! reference data (`tests/data/elliptic_reference.py`).
+//! K 0.68, E 0.74 at most (both points are now hard cases). Every point a sweep once found
+//! over budget is a hard case of the reference data (`tests/data/elliptic_reference.py`).
 
 /// One routine's promise.
 #[derive(Clone, Copy, Debug)]
@@ -34,9 +34,9 @@ pub const CN_ULP: f64 = 2.0;
 pub const DN_ULP: f64 = 2.0;
 /// am(u|m), the smooth lift. Measured 1.06.
 pub const AM_ULP: f64 = 2.0;
-/// K(m) from m and from m1 (m < 0 rows included). Measured 0.53.
+/// K(m) from m and from m1 (m < 0 rows included). Measured 0.68.
 pub const K_ULP: f64 = 1.0;
-/// E(m) from m and from m1 (m < 0 rows included). Measured 0.57.
+/// E(m) from m and from m1 (m < 0 rows included). Measured 0.74.
 pub const E_ULP: f64 = 1.0;
 
 /// The baselines of `landen.rs` are measured, not promised: these only guard against

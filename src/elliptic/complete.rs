@@ -40,14 +40,17 @@
 //! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and
 //! for NaN; K(-inf) = 0, E(-inf) = +inf.
 //!
-//! Accuracy (measured against `tests/data/elliptic_complete.csv`, 636 rows from m and from
-//! m1, m1 down to 1e-300, m < 0 included): K 0.53 ulp, E 0.57 ulp at most (budgets `K_ULP`,
-//! `E_ULP` = 1 in `budget.rs`). Randomized, 30 million points against double-double AGMs
-//! (K: `hp.rs`; E: the AGM with the sum of DLMF 19.8.6, in a one-off sweep), 10 million each
-//! m1 uniform in (0, 1], m1 log-uniform in [1e-300, 1] and m uniform in [0, 1), and 2.9
-//! million m < 0 (1 - m log-uniform up to 1e6): K 0.68, E 0.74 (at m near 0.67, the log
-//! branch: the roundings of m1 C L, below 0.12, add up to 0.25 to the final 0.5), m < 0
-//! K 0.58, E 0.71; subnormal m1 K 0.33.
+//! Accuracy (measured against `tests/data/elliptic_complete.csv`, 640 rows from m and from
+//! m1, m1 down to 1e-300, m < 0 included): K 0.68 ulp, E 0.74 ulp at most
+//! (budgets `K_ULP`, `E_ULP` = 1 in `budget.rs`), both at hard cases taken from a randomized
+//! sweep: 30 million points against double-double AGMs (K: `hp.rs`; E: the AGM with the sum
+//! of DLMF 19.8.6, in a one-off sweep), 10 million each m1 uniform in (0, 1], m1
+//! log-uniform in [1e-300, 1] and m uniform in [0, 1), and 2.9 million m < 0 (1 - m
+//! log-uniform up to 1e6): K 0.68 (m near 0.61), E 0.74 (m near 0.67: in the log branch the
+//! roundings of m1 C L, below 0.12, add up to 0.25 to the final 0.5), m < 0 K 0.58, E 0.71;
+//! against mpmath on 24000 further random points (m uniform, m1 log-uniform, m < 0) K 0.63,
+//! E 0.65; subnormal m1 (5e-324, 1e-310, 2^-1022) against mpmath K 0.32, E 0.
+//! Median on the reference set: K 0.26, E 0.25.
 //!
 //! Cost (`ELLIPTIC.md`; sin about 8.2 ns): one table, 5.6 ns (0.7 sin-equivalents), for
 //! m <= 1/2; two tables at one t and a libm log (5.7 ns of it), 16 ns for K and 14.6 ns for E,

@@ -179,6 +179,13 @@ def main():
         jac.append(jacobi_row(u, "m1", m1, "hard"))
     for m1 in (0.5240505016190629, 0.4865019945722215, 0.49792248987639426):
         comp.append(complete_row("m1", m1, "hard"))
+    # the largest K, E errors of the piecewise-polynomial routines in a 30-million-point sweep
+    # against double-double AGMs (E 0.74 and K 0.68 ulp in the logarithmic branch near
+    # m = 0.67 and 0.61)
+    for m in (0.6738524350610743, 0.6134127010793708):
+        comp.append(complete_row("m", m, "hard"))
+    for m1 in (0.3393302745905994, 0.3577744399814643):
+        comp.append(complete_row("m1", m1, "hard"))
     for m in (-1e-8, -0.5, -3.0, -100.0,
               # K, E for m < 0 up to 1.8 ulp before 1 - m and 1/(1 - m) were carried exactly
               -5.39609023676766, -0.9235089584050394, -0.25449809754235586,
