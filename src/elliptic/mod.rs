@@ -10,7 +10,7 @@
 //!
 //! | file | contents |
 //! |------|----------|
-//! | `complete.rs` | K(m), E(m) from m or m1 (nome + piecewise polynomials) |
+//! | `complete.rs` | K(m), E(m) from m or m1 (piecewise polynomials, logarithmic form near m = 1) |
 //! | `jacobi.rs` | sn, cn, dn for all real m; [`JacobiFixedM`] |
 //! | `amplitude.rs` | am, the smooth lift |
 //! | `complex.rs` | sn, cn, dn of a complex argument |

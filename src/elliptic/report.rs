@@ -315,7 +315,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
     push(
         "complete_k / complete_k_from_m1",
         "fast",
-        "(pi/2) theta3(q)^2, q from table; ln(1/q) form near m = 1",
+        "piecewise polynomials; DLMF 19.12.1 split near m = 1",
         ns,
         vec![("K".to_string(), ek)],
         budget_for("K"),
