@@ -293,6 +293,22 @@ fn a_free_scale_of_any_name_is_solved_for() {
 }
 
 #[test]
+fn a_density_is_the_one_function_symbol_its_equation_defines() {
+    // the density may have any declared function name; an equation without one is refused
+    // with the reason in the note
+    let text = "declare constant c 0\ndeclare nonzero c\ndeclare function w -2\n\
+        entry dens\nprinted: w = 1/2*phi_s^2 + c*cos(phi)\nstep: given\n\
+        entry el\nprinted: phi_ss + c*sin(phi) = 0\nstep: euler-lagrange of dens\n\
+        entry nodens\nprinted: c = 1/2*phi_s^2\nstep: given\n\
+        entry el2\nprinted: phi_ss = 0\nstep: euler-lagrange of nodens\n";
+    let v = verdicts(text);
+    assert_eq!(get(&v, "el"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "el2"), (Verdict::Fails, Verdict::Fails));
+    let note = &v.iter().find(|e| e.0 == "el2").expect("el2").3;
+    assert!(note.contains("defines no density"), "{note}");
+}
+
+#[test]
 fn ledgers_that_would_loop_or_divide_by_zero_are_refused_not_run() {
     // mutually dependent relations would never reduce
     let e = ledger_error(

@@ -540,6 +540,36 @@ fn words(op: &str) -> Vec<&str> {
     op.split_whitespace().collect()
 }
 
+/// The density an equation defines and its value: the one declared function symbol (kind
+/// `Function`, such as the energy density h) that the equations solve for linearly.
+fn density_of(eqs: &[Expr], label: &str, ctx: &Context) -> Result<(Sym, Expr), String> {
+    let mut found: Vec<(Sym, Expr)> = Vec::new();
+    for e in eqs {
+        for x in e.symbols() {
+            if !matches!(ctx.kind(x), Some(Kind::Function)) || found.iter().any(|(y, _)| *y == x) {
+                continue;
+            }
+            if let Some(v) = solve_from(eqs, x, 1, ctx) {
+                found.push((x, v));
+            }
+        }
+    }
+    match found.len() {
+        1 => Ok(found.remove(0)),
+        0 => Err(format!(
+            "{label} defines no density: it must solve for one declared function symbol (such as h = …)"
+        )),
+        _ => Err(format!(
+            "{label} defines more than one function symbol ({}): a density equation names one",
+            found
+                .iter()
+                .map(|(x, _)| x.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
+}
+
 fn first(
     op: &str,
     entry: &Entry,
@@ -554,8 +584,7 @@ fn first(
         ["given"] => plain(printed.clone()),
         ["euler-lagrange", "of", label] => {
             let eqs = eqs_of(&env.value(label)?)?;
-            let h = solve_from(&eqs, Sym::new("h"), 1, ctx)
-                .ok_or(format!("{label} does not give the density h"))?;
+            let (_, h) = density_of(&eqs, label, ctx)?;
             plain(Value::Eqs(vec![euler_lagrange(&h, env.angle, ctx)?]))
         }
         ["model", "frenet"] => plain(Value::Eqs(first_principles::laws::frenet(ctx))),
@@ -860,20 +889,52 @@ fn first(
                 None => Err(format!("no {name} makes {profile} solve {label}")),
             }
         }
-        ["integrate", density, "over", "period", "of", profile] => {
+        [
+            "integrate",
+            density,
+            "over",
+            "period",
+            "of",
+            profile,
+            "as",
+            result,
+            "with",
+            "half-length",
+            l,
+            "and",
+            "twist-change",
+            dphi,
+        ] => {
             let Value::Profile(cf, _) = env.value(profile)? else {
                 return Err(format!("{profile} is not a profile"));
             };
             let eqs = eqs_of(&env.value(density)?)?;
-            let h = solve_from(&eqs, Sym::new("h"), 1, ctx)
-                .ok_or(format!("{density} does not give h"))?;
-            let e = energy_over_period(&h, &cf, ctx, env.angle)?;
-            plain(Value::Eqs(vec![ctx.reduce(&sym("E_twist").sub(&e))]))
+            let (_, h) = density_of(&eqs, density, ctx)?;
+            let names = [result, l, dphi].map(|n| Sym::new(n));
+            let e = energy_over_period(&h, &cf, names[1], names[2], ctx, env.angle)?;
+            plain(Value::Eqs(vec![
+                ctx.reduce(&Expr::symbol(names[0]).sub(&e)),
+            ]))
         }
-        ["integrate", density, "over", "2l", "at", "phi", "=", "0"] => {
+        [
+            "integrate",
+            density,
+            "over",
+            length,
+            "at",
+            "phi",
+            "=",
+            "0",
+            "as",
+            result,
+        ] => {
+            let Some(l) = length.strip_prefix('2') else {
+                return Err(format!(
+                    "`over {length}`: write the length as twice a declared constant, as 2l"
+                ));
+            };
             let eqs = eqs_of(&env.value(density)?)?;
-            let h = solve_from(&eqs, Sym::new("h"), 1, ctx)
-                .ok_or(format!("{density} does not give h"))?;
+            let (_, h) = density_of(&eqs, density, ctx)?;
             let (s, c) = ctx.sin_cos(env.angle).ok_or("no angle")?;
             let mut h0 = h.clone();
             for (x, v) in [(s, Expr::zero()), (c, Expr::int(1))] {
@@ -886,8 +947,9 @@ fn first(
                     .substitute(ctx.jet(env.angle, k), &Expr::zero(), &ctx.nonzero)
                     .map_err(|_| "division".to_string())?;
             }
+            let two_l = Expr::symbol(Sym::new(l)).scale(&q(2, 1));
             plain(Value::Eqs(vec![ctx.reduce(
-                &sym("E_notwist").sub(&h0.mul(&sym("l")).scale(&q(2, 1))),
+                &Expr::symbol(Sym::new(result)).sub(&h0.mul(&two_l)),
             )]))
         }
         [
@@ -1219,6 +1281,8 @@ pub fn solve_linear(
 fn energy_over_period(
     h: &Expr,
     cf: &ClosedForm,
+    half_length: Sym,
+    twist_change: Sym,
     ctx: &Context,
     angle: Sym,
 ) -> Result<Expr, String> {
@@ -1322,9 +1386,9 @@ fn energy_over_period(
     let inv_rate = ctx.invert(rate).ok_or("the rate is not invertible")?;
     let j = ctx.reduce(&total.scale(&q(half_periods, 1)).mul(&inv_rate));
     let e = constant
-        .mul(&sym("l"))
+        .mul(&Expr::symbol(half_length))
         .scale(&q(2, 1))
-        .add(&linear.mul(&sym("dphi")))
+        .add(&linear.mul(&Expr::symbol(twist_change)))
         .add(&j);
     Ok(ctx.reduce(&e))
 }
