@@ -550,19 +550,14 @@ fn judge(
     printed_values: &BTreeMap<String, Value>,
     st: &State,
 ) -> Judged {
-    let eval = |vals: &BTreeMap<String, Value>| {
-        ops::evaluate(
-            entry,
-            printed,
-            mode,
-            vals,
-            printed_values,
-            &st.ledger.definitions,
-            &st.ctx,
-            st.angle,
-        )
+    let base = ops::Inputs {
+        values,
+        printed: printed_values,
+        defs: &st.ledger.definitions,
+        ctx: &st.ctx,
+        angle: st.angle,
     };
-    let plain_result = eval(values);
+    let plain_result = ops::evaluate(entry, printed, mode, &base);
     let plain_cmp = match &plain_result {
         Ok(d) => Some(ops::compare_derived(printed, d, &st.ctx, st.angle)),
         Err(_) => None,
@@ -605,16 +600,11 @@ fn judge(
         } else {
             values.clone()
         };
-        let Ok(d) = ops::evaluate(
-            entry,
-            &read,
-            mode,
-            &vals,
-            printed_values,
-            &st.ledger.definitions,
-            &st.ctx,
-            st.angle,
-        ) else {
+        let with_vals = ops::Inputs {
+            values: &vals,
+            ..base
+        };
+        let Ok(d) = ops::evaluate(entry, &read, mode, &with_vals) else {
             continue;
         };
         let c = ops::compare_derived(&read, &d, &st.ctx, st.angle);

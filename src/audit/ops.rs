@@ -410,48 +410,40 @@ pub struct Derived {
     pub reading: Vec<(Sym, Expr)>,
 }
 
+/// What a step reads besides its entry: the predecessor values (true or printed, by the
+/// mode), the printed values (for `same as printed`), the ledger's substitution sets, the
+/// context and the twist angle.
+#[derive(Clone, Copy)]
+pub struct Inputs<'a> {
+    /// The predecessors' values the step runs on.
+    pub values: &'a BTreeMap<String, Value>,
+    /// Every entry's printed value.
+    pub printed: &'a BTreeMap<String, Value>,
+    /// The ledger's `define` lines: (name, substitutions, line).
+    pub defs: &'a [(String, String, usize)],
+    /// The symbols and relations.
+    pub ctx: &'a Context,
+    /// The twist angle φ.
+    pub angle: Sym,
+}
+
 /// Evaluate an entry's steps on the given predecessor values.
-#[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     entry: &Entry,
     printed: &Value,
     mode: Mode,
-    values: &BTreeMap<String, Value>,
-    printed_values: &BTreeMap<String, Value>,
-    defs: &[(String, String, usize)],
-    ctx: &Context,
-    angle: Sym,
+    inputs: &Inputs,
 ) -> Result<Derived, String> {
     let per_eq = entry.steps.iter().any(|s| s.0.is_some());
     if !per_eq {
-        return run_step(
-            &entry.steps[0].1,
-            entry,
-            printed,
-            mode,
-            values,
-            printed_values,
-            defs,
-            ctx,
-            angle,
-        );
+        return run_step(&entry.steps[0].1, entry, printed, mode, inputs);
     }
     let mut out = Vec::new();
     let mut reading = Vec::new();
     let mut steps: Vec<&(Option<usize>, String, usize)> = entry.steps.iter().collect();
     steps.sort_by_key(|s| s.0.unwrap_or(0));
     for s in steps {
-        let d = run_step(
-            &s.1,
-            entry,
-            printed,
-            mode,
-            values,
-            printed_values,
-            defs,
-            ctx,
-            angle,
-        )?;
+        let d = run_step(&s.1, entry, printed, mode, inputs)?;
         out.extend(eqs_of(&d.value)?);
         reading.extend(d.reading);
     }
@@ -461,25 +453,20 @@ pub fn evaluate(
     })
 }
 
-#[allow(clippy::too_many_arguments)]
 fn run_step(
     step: &str,
     entry: &Entry,
     printed: &Value,
     mode: Mode,
-    values: &BTreeMap<String, Value>,
-    printed_values: &BTreeMap<String, Value>,
-    defs: &[(String, String, usize)],
-    ctx: &Context,
-    angle: Sym,
+    inputs: &Inputs,
 ) -> Result<Derived, String> {
     let (on, body) = strip_on(step);
     let env = Env {
-        ctx,
-        angle,
-        values,
-        printed: printed_values,
-        defs,
+        ctx: inputs.ctx,
+        angle: inputs.angle,
+        values: inputs.values,
+        printed: inputs.printed,
+        defs: inputs.defs,
         on,
     };
     let ops: Vec<&str> = body.split(" then ").map(str::trim).collect();
