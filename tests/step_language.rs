@@ -282,6 +282,9 @@ step: solve w^2 of ode along kink
 entry width-wrong
 printed: w^2 = 2/g
 step: solve w^2 of ode along kink
+entry width-undeclared
+printed: w^2 = 1/g
+step: solve v^2 of ode along kink
 ";
 
 #[test]
@@ -290,6 +293,12 @@ fn a_free_scale_of_any_name_is_solved_for() {
     assert_eq!(get(&v, "kink"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "width-right"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "width-wrong"), (Verdict::Fails, Verdict::Fails));
+    let note = &v
+        .iter()
+        .find(|e| e.0 == "width-undeclared")
+        .expect("entry")
+        .3;
+    assert!(note.contains("`v` is not a declared symbol"), "{note}");
 }
 
 #[test]

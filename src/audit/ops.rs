@@ -24,7 +24,7 @@
 //! | `vanish LABEL in sin(phi)^2 powers P … for A B …` | the coefficients of the given powers, each = 0 |
 //! | `eliminate X in LABEL for A B …` | the equations with X eliminated, solved for the unknowns |
 //! | `solves LABEL` | a closed form that solves the equation, with the condition on its free scale (the one constant of its rate the equation lacks) |
-//! | `period of PROFILE` | the period of an elliptic profile (in K) |
+//! | `period of PROFILE as D` | D = the period of an elliptic profile (in K) |
 //! | `constant C of LABEL along PROFILE` | the value of C along the profile, refused if it varies |
 //! | `solve X^2 of LABEL along PROFILE` | the value of X² for which the profile solves the equation |
 //! | `integrate DENSITY over period of PROFILE as R with half-length L and twist-change D` | R = the energy over one period (exact, in K, E, π); DENSITY's equation defines one function symbol |
@@ -89,6 +89,17 @@ pub enum Value {
 
 fn sym(n: &str) -> Expr {
     Expr::symbol(Sym::new(n))
+}
+
+/// A name a step introduces (a result, a scale, a length): it must be declared.
+fn declared(name: &str, ctx: &Context) -> Result<Sym, String> {
+    let s = Sym::new(name);
+    match ctx.kind(s) {
+        Some(_) => Ok(s),
+        None => Err(format!(
+            "`{name}` is not a declared symbol: declare it (e.g. `declare constant {name} 0`)"
+        )),
+    }
 }
 
 // ---------------------------------------------------------------- reading printed forms
@@ -852,7 +863,7 @@ fn first(
                 "no integer multiple of this closed form solves {label}"
             ))
         }
-        ["period", "of", label] => {
+        ["period", "of", label, "as", name] => {
             let Value::Profile(cf, _) = env.value(label)? else {
                 return Err(format!("{label} is not a profile"));
             };
@@ -864,7 +875,8 @@ fn first(
                 .invert(rate)
                 .ok_or("the rate of the elliptic argument is not invertible")?;
             let d = ctx.reduce(&sym("K").scale(&q(4, cf.multiplier.abs())).mul(&inv_rate));
-            plain(Value::Eqs(vec![ctx.reduce(&sym("d").sub(&d))]))
+            let name = declared(name, ctx)?;
+            plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(name).sub(&d))]))
         }
         ["constant", c, "of", label, "along", profile] => {
             let Value::Profile(cf, _) = env.value(profile)? else {
@@ -904,7 +916,7 @@ fn first(
             let [e] = eqs.as_slice() else {
                 return Err(format!("{label} must be one equation"));
             };
-            let scale = Sym::new(name);
+            let scale = declared(name, ctx)?;
             match cond.or_else(|| solves(&cf, e, Some(scale), ctx, env.angle).ok().flatten()) {
                 Some(c) => plain(Value::Eqs(vec![c])),
                 None => Err(format!("no {name} makes {profile} solve {label}")),
@@ -931,7 +943,11 @@ fn first(
             };
             let eqs = eqs_of(&env.value(density)?)?;
             let (_, h) = density_of(&eqs, density, ctx)?;
-            let names = [result, l, dphi].map(|n| Sym::new(n));
+            let names = [
+                declared(result, ctx)?,
+                declared(l, ctx)?,
+                declared(dphi, ctx)?,
+            ];
             let e = energy_over_period(&h, &cf, names[1], names[2], ctx, env.angle)?;
             plain(Value::Eqs(vec![
                 ctx.reduce(&Expr::symbol(names[0]).sub(&e)),
@@ -968,9 +984,9 @@ fn first(
                     .substitute(ctx.jet(env.angle, k), &Expr::zero(), &ctx.nonzero)
                     .map_err(|_| "division".to_string())?;
             }
-            let two_l = Expr::symbol(Sym::new(l)).scale(&q(2, 1));
+            let two_l = Expr::symbol(declared(l, ctx)?).scale(&q(2, 1));
             plain(Value::Eqs(vec![ctx.reduce(
-                &Expr::symbol(Sym::new(result)).sub(&h0.mul(&two_l)),
+                &Expr::symbol(declared(result, ctx)?).sub(&h0.mul(&two_l)),
             )]))
         }
         [
