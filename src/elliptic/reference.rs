@@ -106,3 +106,101 @@ pub fn complete_rows() -> Vec<CompleteRow> {
         })
         .collect()
 }
+
+/// The reference CSV for real u and m < 0 or m > 1 (`tests/data/elliptic_extended.py`),
+/// embedded.
+pub const OUTSIDE_CSV: &str = include_str!("../../tests/data/elliptic_jacobi_outside.csv");
+/// The reference CSV for complex z and 0 <= m <= 1 (`tests/data/elliptic_extended.py`),
+/// embedded.
+pub const COMPLEX_CSV: &str = include_str!("../../tests/data/elliptic_jacobi_complex.csv");
+
+/// All rows for real u and m outside [0, 1] (same columns as [`jacobi_rows`]; am is the
+/// convention of `amplitude.rs`: the smooth lift for m < 0, atan2(sn, cn) for m > 1). Tags
+/// `bulk`, `hard`, `near_one` (m = 1 + 2^-e, given as m and as m1), `near_zero_m`.
+pub fn outside_rows() -> Vec<JacobiRow> {
+    data_lines(OUTSIDE_CSV)
+        .filter_map(|f| {
+            if f.len() != 8 {
+                return None;
+            }
+            Some(JacobiRow {
+                u: f[0].parse().ok()?,
+                given: given(f[1]),
+                value: f[2].parse().ok()?,
+                sn: parse_dd(f[3])?,
+                cn: parse_dd(f[4])?,
+                dn: parse_dd(f[5])?,
+                am: parse_dd(f[6])?,
+                tag: f[7].to_string(),
+            })
+        })
+        .collect()
+}
+
+/// A complex reference value: real and imaginary parts, each as double-double.
+#[derive(Clone, Copy, Debug)]
+pub struct ComplexDD {
+    pub re: DD,
+    pub im: DD,
+}
+
+/// One reference row for sn, cn, dn, am of a complex argument z = x + iy, 0 <= m <= 1.
+/// am is the continuation of the real am along the vertical segment from x to x + iy
+/// (see [`jacobi_am_complex`](super::jacobi_am_complex)).
+#[derive(Clone, Debug)]
+pub struct ComplexRow {
+    pub x: f64,
+    pub y: f64,
+    pub given: GivenAs,
+    /// The parameter value as given (m or m1).
+    pub value: f64,
+    pub sn: ComplexDD,
+    pub cn: ComplexDD,
+    pub dn: ComplexDD,
+    pub am: ComplexDD,
+    /// `bulk`, `beyond_strip`, `real_axis`, `imag_axis`, `pole`, `zero` or `hard`.
+    pub tag: String,
+}
+
+impl ComplexRow {
+    /// The parameter.
+    pub fn parameter(&self) -> Parameter {
+        match self.given {
+            GivenAs::M => Parameter::from_m_unchecked(self.value),
+            GivenAs::M1 => Parameter::from_m1_unchecked(self.value),
+        }
+    }
+
+    /// The argument z = x + iy.
+    pub fn z(&self) -> num_complex::Complex64 {
+        num_complex::Complex64::new(self.x, self.y)
+    }
+}
+
+/// All complex-argument rows.
+pub fn complex_rows() -> Vec<ComplexRow> {
+    data_lines(COMPLEX_CSV)
+        .filter_map(|f| {
+            if f.len() != 13 {
+                return None;
+            }
+            let c = |i: usize| -> Option<ComplexDD> {
+                Some(ComplexDD {
+                    re: parse_dd(f[i])?,
+                    im: parse_dd(f[i + 1])?,
+                })
+            };
+            Some(ComplexRow {
+                x: f[0].parse().ok()?,
+                y: f[1].parse().ok()?,
+                given: given(f[2]),
+                value: f[3].parse().ok()?,
+                sn: c(4)?,
+                cn: c(6)?,
+                dn: c(8)?,
+                am: c(10)?,
+                tag: f[12].to_string(),
+            })
+        })
+        .collect()
+}

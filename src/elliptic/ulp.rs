@@ -54,6 +54,44 @@ pub fn ulp_error(computed: f64, truth: DD) -> f64 {
     }
 }
 
+/// Error of a complex `computed` against the true value `re + i im` (each double-double),
+/// normwise: |computed - truth| in ulps of |truth|, or, where |truth| < [`NEAR_ZERO`], in
+/// ulps of 1 (2^-52) — the convention of [`ulp_error`], with the modulus in place of the
+/// absolute value. For a real truth and a real computed value (both imaginary parts zero)
+/// it is exactly [`ulp_error`]. A small component is thus measured against the modulus, not
+/// against itself (the componentwise error of a tiny real part can be large while the
+/// normwise error is small). NaN in the truth: 0 if `computed` has a NaN part, +inf
+/// otherwise; an infinite truth counts 0 only if `computed` equals it; any other
+/// non-finite `computed` counts +inf.
+pub fn ulp_error_complex(computed: num_complex::Complex64, re: DD, im: DD) -> f64 {
+    if re.hi.is_nan() || im.hi.is_nan() {
+        return if computed.re.is_nan() || computed.im.is_nan() {
+            0.0
+        } else {
+            f64::INFINITY
+        };
+    }
+    if re.hi.is_infinite() || im.hi.is_infinite() {
+        return if computed.re == re.hi && computed.im == im.hi {
+            0.0
+        } else {
+            f64::INFINITY
+        };
+    }
+    if !computed.re.is_finite() || !computed.im.is_finite() {
+        return f64::INFINITY;
+    }
+    let dre = DD::from_f64(computed.re).sub(re).to_f64();
+    let dim = DD::from_f64(computed.im).sub(im).to_f64();
+    let diff = dre.hypot(dim);
+    let modulus = re.hi.hypot(im.hi);
+    if modulus < NEAR_ZERO {
+        diff / f64::EPSILON
+    } else {
+        diff / ulp_of(modulus)
+    }
+}
+
 /// Parses a decimal number (as written by the reference generator, up to 40 significant
 /// digits, `inf`, `-inf`, `NaN`) to double-double; the low part is exact to about 2^-100
 /// relative for magnitudes above 1e-250 and zero below.
@@ -145,6 +183,26 @@ mod tests {
         let d = parse_dd(s).unwrap();
         assert_eq!(d.hi, s.parse::<f64>().unwrap());
         assert!(d.lo.abs() <= 0.5 * ulp_of(d.hi) && d.lo != 0.0);
+    }
+
+    #[test]
+    fn complex_measure_is_normwise_and_reduces_to_the_real_one() {
+        use num_complex::Complex64;
+        let t = DD::from_f64(1.5);
+        let c = 1.5 + 3.0 * f64::EPSILON;
+        assert_eq!(
+            ulp_error_complex(Complex64::new(c, 0.0), t, DD::ZERO),
+            ulp_error(c, t)
+        );
+        // a tiny imaginary part wrong by 1e-20 costs little against a modulus of 1.5
+        let e = ulp_error_complex(Complex64::new(1.5, 1e-20), t, DD::from_f64(2e-20));
+        assert!(e < 1e-3);
+        // near zero: ulps of 1
+        let e = ulp_error_complex(Complex64::new(3e-20, 4e-20), DD::ZERO, DD::ZERO);
+        assert_eq!(e, 5e-20 / f64::EPSILON);
+        let nan = DD::from_f64(f64::NAN);
+        assert_eq!(ulp_error_complex(Complex64::new(f64::NAN, 0.0), nan, nan), 0.0);
+        assert_eq!(ulp_error_complex(Complex64::new(f64::NAN, 0.0), t, t), f64::INFINITY);
     }
 
     #[test]
