@@ -27,7 +27,8 @@
 //! fresh m over the bulk, 17 with [`JacobiFixedM`] (18.6 and 9.0 before the theta corrections
 //! and e^{-y} were carried in double-double, which removed errors up to 2.08 ulp).
 
-use super::dd::DD;
+use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
+use super::dd::{DD, two_sum};
 use super::error::EllipticError;
 use super::parameter::Parameter;
 use super::theta::{Core, Kind, fast_sn_cn_dn};
@@ -63,25 +64,112 @@ fn any_parameter(u: DD, p: Parameter) -> (f64, f64, f64) {
     if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) {
         return unit_range(u, p);
     }
+    outside_unit_range(u, p)
+}
+
+/// Beyond this magnitude of m the double-double steps (Dekker's split) could overflow; there
+/// the transformation is formed in double.
+const HUGE_M: f64 = 1e290;
+
+/// m < 0 (DLMF 22.17.2) and m > 1 (DLMF 22.17.1), u >= 0 as double-double.
+///
+/// The parameter is taken exactly: for m < 0, m is exact (as given, or 1 - m1 formed
+/// exactly from a given 1 < m1 < 2^53) and a = 1 - m is formed as a double-double; for m > 1,
+/// m1 is exact in the same way and a = m = 1 - m1. With μ = -m/a, μ1 = 1/a (m < 0) or
+/// μ = 1/a, μ1 = -m1/a (m > 1), both in double-double, and v = u sqrt(a) in double-double,
+/// the kernel gets the smaller of μ, μ1 rounded to double (so the one the kernel uses,
+/// `split`, is exact) and v corrected for that rounding to first order (`transformed`).
+fn outside_unit_range(u: DD, p: Parameter) -> (f64, f64, f64) {
+    let (m, m1) = (p.m(), p.m1());
     if m < 0.0 {
-        // μ1 = 1/(1 - m), v = u sqrt(1 - m)
-        let s = DD::from_f64(m1).sqrt();
-        let mu1 = DD::ONE.div(DD::from_f64(m1));
-        let mu = Parameter::from_m1_unchecked(mu1.hi);
-        let (sn, cn, dn) = unit_range(u.mul(s), mu);
-        let sd = sn / dn;
-        return (sd / s.hi, cn / dn, 1.0 / dn);
+        let a = if -m < HUGE_M {
+            let (hi, lo) = two_sum(1.0, -m);
+            DD { hi, lo }
+        } else {
+            DD::from_f64(m1)
+        };
+        let (mu, v, s) = transformed(u, -m, 1.0, a);
+        let (sn, cn, dn) = unit_range(v, mu);
+        // sn(u|m) = sd(v|μ)/sqrt(a), cn = cd(v|μ), dn = nd(v|μ)
+        let sn = if a.hi < HUGE_M {
+            DD::from_f64(sn).div(s.mul_f64(dn)).to_f64()
+        } else {
+            sn / dn / s.hi
+        };
+        return (sn, cn / dn, 1.0 / dn);
     }
-    // m > 1: μ = 1/m, μ1 = (m - 1)/m = -m1/m
-    let s = DD::from_f64(m).sqrt();
-    let mu = Parameter::from_m_unchecked(1.0 / m);
-    let mu = if mu.m() > 0.5 {
-        Parameter::from_m1_unchecked(-m1 / m)
+    let a = if m < HUGE_M {
+        let (hi, lo) = two_sum(1.0, -m1);
+        DD { hi, lo }
     } else {
-        mu
+        DD::from_f64(m)
     };
-    let (sn, cn, dn) = unit_range(u.mul(s), mu);
-    (sn / s.hi, dn, cn)
+    let (mu, v, s) = transformed(u, 1.0, -m1, a);
+    let (sn, cn, dn) = unit_range(v, mu);
+    // sn(u|m) = sn(v|μ)/sqrt(m), cn = dn(v|μ), dn = cn(v|μ)
+    let sn = if a.hi < HUGE_M {
+        DD::from_f64(sn).div(s).to_f64()
+    } else {
+        sn / s.hi
+    };
+    (sn, dn, cn)
+}
+
+/// The transformed problem for μ = nu/a, μ1 = nu1/a (nu + nu1 = a >= 1 exactly): returns the
+/// kernel parameter, v = u sqrt(a) corrected for the rounding of the parameter, and sqrt(a).
+///
+/// The kernel parameter is μ rounded (μ <= 1/2) or μ1 rounded (otherwise); its rounding
+/// error ε (true μ = kernel μ + ε) is carried to first order in the phase: sn(v|μ + ε) =
+/// sn(v (1 - ε K_μ/K) | μ) + O(ε) with an O(ε) that does not grow with v, as the
+/// argument enters through v/K(μ) and dK/dμ = (E - μ1 K)/(2 μ μ1) (DLMF 19.4.1). Without it
+/// (μ rounded once, v = u sqrt(1 - m) with 1 - m rounded, as before) the errors grew with
+/// v to 2.8e4 ulp at m = -1e6, u = 1e3 and 190 ulp at m = -1e-16, u = 1e3.
+fn transformed(u: DD, nu: f64, nu1: f64, a: DD) -> (Parameter, DD, DD) {
+    if a.hi >= HUGE_M {
+        // μ1 < 1e-290: the rounding of μ1 moves v by about 2^-54 v/K(μ), K(μ) > 335
+        let mu1 = nu1 / a.hi;
+        let s = DD::from_f64(a.hi.sqrt());
+        let p = if nu1 <= nu {
+            Parameter::from_m1_unchecked(mu1)
+        } else {
+            Parameter::from_m_unchecked(nu / a.hi)
+        };
+        return (p, u.mul(s), s);
+    }
+    let s = a.sqrt();
+    let mu = DD::from_f64(nu).div(a);
+    let (p, phase) = if mu.hi <= 0.5 {
+        let r = mu.hi;
+        // ε K_μ/K = (ε/μ) g, g = μ K_μ/K = (E/K - μ1)/(2 μ1) = μ/4 + 7μ²/32 + O(μ³)
+        let rel = if r == 0.0 { 0.0 } else { mu.lo / r };
+        let g = if rel == 0.0 {
+            0.0
+        } else if r < 1e-4 {
+            r * (0.25 + 0.21875 * r)
+        } else {
+            let r1 = 1.0 - r;
+            (complete_e(r) / complete_k(r) - r1) / (2.0 * r1)
+        };
+        (Parameter::from_m_unchecked(r), -rel * g)
+    } else {
+        let mu1 = DD::from_f64(nu1).div(a);
+        let r = mu1.hi;
+        // ε = -δμ1: ε K_μ/K = -(δμ1/μ1) g, g = μ1 K_μ/K = (E/K - μ1)/(2 μ)
+        let rel = if r == 0.0 { 0.0 } else { mu1.lo / r };
+        let g = if rel == 0.0 {
+            0.0
+        } else {
+            (complete_e_from_m1(r) / complete_k_from_m1(r) - r) / (2.0 * (1.0 - r))
+        };
+        (Parameter::from_m1_unchecked(r), rel * g)
+    };
+    let v = u.mul(s);
+    let v = if phase == 0.0 {
+        v
+    } else {
+        v.add_f64(v.hi * phase)
+    };
+    (p, v, s)
 }
 
 /// Entry for all public real-argument functions.
