@@ -39,7 +39,10 @@ mod theta;
 
 pub use amplitude::{jacobi_am, jacobi_am_m1, jacobi_am_param};
 pub use complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
-pub use complex::{jacobi_sn_cn_dn_complex, jacobi_sn_cn_dn_complex_param};
+pub use complex::{
+    jacobi_am_complex, jacobi_am_complex_m1, jacobi_am_complex_param, jacobi_sn_cn_dn_complex,
+    jacobi_sn_cn_dn_complex_param,
+};
 pub use error::EllipticError;
 pub use jacobi::{JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_m1, jacobi_sn_cn_dn_param};
 pub use parameter::Parameter;
