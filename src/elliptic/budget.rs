@@ -13,6 +13,16 @@
 //! after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25,
 //! K 0.83, E 0.59 at most. Every point a sweep once found over budget is a hard case of the
 //! reference data (`tests/data/elliptic_reference.py`).
+//!
+//! Beyond 0 <= m <= 1 and real u (the second group of constants): `tests/elliptic_extended.rs`
+//! checks the `*_OUTSIDE_ULP` budgets (real u, m < 0 down to -1e6 and m > 1 up to 1e6) on
+//! every row of `tests/data/elliptic_jacobi_outside.csv` and the `*_COMPLEX_ULP` budgets
+//! (z = x + iy, 0 <= m <= 1, errors normwise: |computed - true| in ulps of |true|, ulps of 1
+//! below 1e-8, `ulp::ulp_error_complex`) on every row of
+//! `tests/data/elliptic_jacobi_complex.csv` (both from `tests/data/elliptic_extended.py`).
+//! Measured: outside sn 1.67, cn 1.64, dn 1.27, am 1.59; complex sn 2.94, cn 3.06, dn 3.26,
+//! am 2.59. Randomized against mpmath: 6000 real points outside [0, 1] 1.70, 1.91, 1.56,
+//! 1.88. Complex values with m < 0 or m > 1 have no budget.
 
 /// One routine's promise.
 #[derive(Clone, Copy, Debug)]
@@ -79,3 +89,28 @@ pub const BUDGETS: [Budget; 6] = [
         target_ulp: 1.0,
     },
 ];
+
+/// sn(u|m) for real u and m < 0 or m > 1 (`tests/data/elliptic_jacobi_outside.csv`,
+/// DLMF 22.17.1–2 in `jacobi.rs`, checked by `tests/elliptic_extended.rs`). Measured 1.67
+/// (m < 0; 1.35 for m > 1); 1.70 on 6000 random points against mpmath. (Before the exact
+/// parameter and the phase correction of the rounding of μ: 2.8e4.)
+pub const SN_OUTSIDE_ULP: f64 = 2.0;
+/// cn(u|m), m < 0 or m > 1 (cd(v|μ) for m < 0: two rounded kernel results and a quotient).
+/// Measured 1.64 (m < 0; 0.59 for m > 1); 1.91 on the random points.
+pub const CN_OUTSIDE_ULP: f64 = 2.5;
+/// dn(u|m), m < 0 or m > 1. Measured 1.27 (m < 0; 0.61 for m > 1); 1.56 on the random points.
+pub const DN_OUTSIDE_ULP: f64 = 2.0;
+/// am(u|m), m < 0 or m > 1 (`amplitude.rs`: atan2(sn, cn), lifted for m < 0). Measured 1.59
+/// (m < 0; 1.39 for m > 1); 1.88 on the random points.
+pub const AM_OUTSIDE_ULP: f64 = 2.5;
+/// sn(z|m), complex z = x + iy, 0 <= m <= 1 (`tests/data/elliptic_jacobi_complex.csv`:
+/// strip, beyond it, axes, poles, zeros), normwise (`ulp::ulp_error_complex`). Measured 2.94,
+/// median 0.50. (Before the scaling of δ near the poles: 1.1e11 at m = 1e-300.)
+pub const SN_COMPLEX_ULP: f64 = 4.0;
+/// cn(z|m), complex z. Measured 3.06, median 0.44.
+pub const CN_COMPLEX_ULP: f64 = 4.0;
+/// dn(z|m), complex z. Measured 3.26, median 0.45.
+pub const DN_COMPLEX_ULP: f64 = 4.0;
+/// am(z|m), complex z, the continuation of the real am along the vertical segment
+/// (`complex.rs`). Measured 2.59, median 0.38.
+pub const AM_COMPLEX_ULP: f64 = 4.0;

@@ -10,9 +10,22 @@
 //!   precomputes the double-double path once.
 //! * m < 0: DLMF 22.17.2 (A&S 16.10): with μ = -m/(1 - m), μ1 = 1/(1 - m), v = u sqrt(1 - m):
 //!   sn(u|m) = sd(v|μ)/sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
-//! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, v = u sqrt(m):
+//! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, μ1 = (m - 1)/m, v = u sqrt(m):
 //!   sn(u|m) = sn(v|μ)/sqrt(m), cn(u|m) = dn(v|μ), dn(u|m) = cn(v|μ).
-//!   (v is formed in double-double; μ is rounded once, which is not in the error budget.)
+//!   The parameter is taken exactly (for m < 0, m and 1 - m as a double-double; for m > 1,
+//!   m1 and m = 1 - m1 as a double-double, so m = 1 + 2^-52 given as m or as m1 = -2^-52 is
+//!   the same exact parameter); μ, μ1, sqrt and v are formed in double-double, the kernel
+//!   gets the smaller of μ, μ1 rounded, and that rounding ε is corrected to first order in
+//!   the phase, v (1 - ε K_μ/K) (DLMF 19.4.1); the quotient by sqrt is one double-double
+//!   division. (With 1 - m and μ rounded in double the errors grew with v: 2.8e4 ulp at
+//!   m = -1e6, u = 1e3, 190 ulp at m = -1e-16, u = 1e3, 310 ulp at m = 3.7, u = 1e3.)
+//!   Accuracy: on `tests/data/elliptic_jacobi_outside.csv` (1552 rows, m from -1e6 to
+//!   -2^-60 and from 1 + 2^-52 to 1e6, u up to 1e3 and near the quarter periods) sn 1.67,
+//!   cn 1.64, dn 1.27 ulp at most (median 0.22, 0.26, 0.20 for m < 0; 0.24, 0.21, 0.18 for
+//!   m > 1), budgets `SN_OUTSIDE_ULP`, `CN_OUTSIDE_ULP`, `DN_OUTSIDE_ULP` in `budget.rs`;
+//!   6000 random points against mpmath (u up to 1e3, m down to -1e6, m - 1 from 1e-15 to
+//!   1e6) 1.70, 1.91, 1.56. The remaining error is the kernel's (two rounded results enter
+//!   cd, nd and sd) plus the final division.
 //! * Special cases: m = 0 gives sin, cos, 1; m = 1 (or m1 = 0) gives tanh, sech, sech;
 //!   u = ±0 gives (±0, 1, 1); NaN in u or m gives NaN; u = ±inf gives NaN except for m = 1
 //!   (±1, 0, 0).
@@ -20,8 +33,8 @@
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
 //! 0 <= m <= 1 (random bulk plus hard cases) sn 0.56, cn 0.63, dn 0.55 ulp at most (budgets
 //! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound is checked up to |u| ≈ 3.7e7
-//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1 add the roundings of the
-//! transformation (not budgeted).
+//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1: see the
+//! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
 //! fresh m over the bulk, 17 with [`JacobiFixedM`] (18.6 and 9.0 before the theta corrections

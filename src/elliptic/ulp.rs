@@ -1,6 +1,7 @@
 //! The error measure of the elliptic module, as issue 3 states it: error in ulps of the true
 //! value, except where the true value is within 1e-8 of zero, where the absolute error is
-//! counted in ulps of 1 (2^-52).
+//! counted in ulps of 1 (2^-52). For complex values (`ulp_error_complex`) the same measure
+//! normwise: |computed - true| in ulps of |true|, in ulps of 1 where |true| < 1e-8.
 
 use super::dd::DD;
 
@@ -201,8 +202,14 @@ mod tests {
         let e = ulp_error_complex(Complex64::new(3e-20, 4e-20), DD::ZERO, DD::ZERO);
         assert_eq!(e, 5e-20 / f64::EPSILON);
         let nan = DD::from_f64(f64::NAN);
-        assert_eq!(ulp_error_complex(Complex64::new(f64::NAN, 0.0), nan, nan), 0.0);
-        assert_eq!(ulp_error_complex(Complex64::new(f64::NAN, 0.0), t, t), f64::INFINITY);
+        assert_eq!(
+            ulp_error_complex(Complex64::new(f64::NAN, 0.0), nan, nan),
+            0.0
+        );
+        assert_eq!(
+            ulp_error_complex(Complex64::new(f64::NAN, 0.0), t, t),
+            f64::INFINITY
+        );
     }
 
     #[test]
