@@ -585,10 +585,12 @@ pub fn run(
 ) -> Result<EllipticReport, super::EllipticError> {
     let io = |e: std::io::Error| super::EllipticError::Io(e.to_string());
     let r = measure(15);
+    let ext = measure_extended();
     if json {
-        writeln!(out, "{}", to_json(&r)).map_err(io)?;
+        writeln!(out, "{}", to_json_with_extended(&r, &ext)).map_err(io)?;
     } else {
-        std::fs::write(dir.join("ELLIPTIC.md"), to_markdown(&r)).map_err(io)?;
+        let md = to_markdown(&r) + &extended_markdown(&ext);
+        std::fs::write(dir.join("ELLIPTIC.md"), md).map_err(io)?;
         std::fs::write(dir.join("ELLIPTIC.svg"), to_svg(&r)).map_err(io)?;
         writeln!(
             out,
@@ -599,4 +601,193 @@ pub fn run(
         .map_err(io)?;
     }
     Ok(r)
+}
+
+// ---------------------------------------------------------------------------------------
+// Outside 0 <= m <= 1 and complex arguments (issue 3): errors only, against
+// `tests/data/elliptic_jacobi_outside.csv` and `tests/data/elliptic_jacobi_complex.csv`
+// (`tests/data/elliptic_extended.py`); complex values in the normwise measure of
+// `ulp::ulp_error_complex`.
+
+/// One line of the table "Outside 0 <= m <= 1 and complex arguments".
+#[derive(Clone, Debug, Serialize)]
+pub struct ExtendedRow {
+    /// `sn`, `cn`, `dn` or `am`, with the entry point.
+    pub routine: String,
+    /// `m < 0`, `m > 1` (real u) or `complex z, 0 <= m <= 1` (and the sub-regions).
+    pub region: String,
+    pub rows: usize,
+    pub max_ulp: f64,
+    pub median_ulp: f64,
+    /// The budget of `budget.rs` for the routine (the same for all its regions).
+    pub budget_ulp: f64,
+}
+
+/// The measurements outside 0 <= m <= 1 and for complex arguments.
+#[derive(Clone, Debug, Serialize)]
+pub struct ExtendedReport {
+    pub outside_reference_rows: usize,
+    pub complex_reference_rows: usize,
+    pub rows: Vec<ExtendedRow>,
+}
+
+/// Measures every row of the two extended reference files.
+pub fn measure_extended() -> ExtendedReport {
+    use super::budget::{
+        AM_COMPLEX_ULP, AM_OUTSIDE_ULP, CN_COMPLEX_ULP, CN_OUTSIDE_ULP, DN_COMPLEX_ULP,
+        DN_OUTSIDE_ULP, SN_COMPLEX_ULP, SN_OUTSIDE_ULP,
+    };
+    use super::reference::{complex_rows, outside_rows};
+    use super::ulp::ulp_error_complex;
+    use super::{jacobi_am_complex_param, jacobi_sn_cn_dn_complex_param};
+
+    let out = outside_rows();
+    let cx = complex_rows();
+    let mut rows = Vec::new();
+    let mut push = |routine: &str, region: &str, errs: &mut Vec<f64>, budget: f64| {
+        let s = summarize(routine, errs);
+        rows.push(ExtendedRow {
+            routine: routine.to_string(),
+            region: region.to_string(),
+            rows: errs.len(),
+            max_ulp: s.max_ulp,
+            median_ulp: s.median_ulp,
+            budget_ulp: budget,
+        });
+    };
+
+    // real u: jacobi_sn_cn_dn / _m1 and jacobi_am / _m1, as the rows give the parameter
+    let outside_budgets = [
+        SN_OUTSIDE_ULP,
+        CN_OUTSIDE_ULP,
+        DN_OUTSIDE_ULP,
+        AM_OUTSIDE_ULP,
+    ];
+    let real_names = [
+        "sn (jacobi_sn_cn_dn)",
+        "cn (jacobi_sn_cn_dn)",
+        "dn (jacobi_sn_cn_dn)",
+        "am (jacobi_am)",
+    ];
+    type ParameterFilter = fn(f64) -> bool;
+    let real_regions: [(&str, ParameterFilter); 2] =
+        [("m < 0", |m| m < 0.0), ("m > 1", |m| m > 1.0)];
+    for (region, pick) in real_regions {
+        let mut e: Vec<Vec<f64>> = vec![Vec::new(); 4];
+        for r in out.iter().filter(|r| pick(r.parameter().m())) {
+            let p = r.parameter();
+            let (sn, cn, dn) = jacobi_sn_cn_dn_param(r.u, p);
+            let am = jacobi_am_param(r.u, p);
+            for (k, (v, t)) in [(sn, r.sn), (cn, r.cn), (dn, r.dn), (am, r.am)]
+                .into_iter()
+                .enumerate()
+            {
+                e[k].push(ulp_error(v, t));
+            }
+        }
+        for k in 0..4 {
+            push(real_names[k], region, &mut e[k], outside_budgets[k]);
+        }
+    }
+
+    // complex z
+    let complex_budgets = [
+        SN_COMPLEX_ULP,
+        CN_COMPLEX_ULP,
+        DN_COMPLEX_ULP,
+        AM_COMPLEX_ULP,
+    ];
+    let complex_names = [
+        "sn (jacobi_sn_cn_dn_complex)",
+        "cn (jacobi_sn_cn_dn_complex)",
+        "dn (jacobi_sn_cn_dn_complex)",
+        "am (jacobi_am_complex)",
+    ];
+    type TagFilter = fn(&str) -> bool;
+    let regions: [(&str, TagFilter); 3] = [
+        ("complex z, 0 <= m <= 1: all rows", |_| true),
+        ("complex z: near poles and zeros", |t| {
+            t == "pole" || t == "zero"
+        }),
+        ("complex z: beyond the strip, K' < abs(y) < 3K'", |t| {
+            t == "beyond_strip"
+        }),
+    ];
+    for (region, pick) in regions {
+        let mut e: Vec<Vec<f64>> = vec![Vec::new(); 4];
+        for r in cx.iter().filter(|r| pick(&r.tag)) {
+            let p = r.parameter();
+            let (sn, cn, dn) = jacobi_sn_cn_dn_complex_param(r.z(), p);
+            let am = jacobi_am_complex_param(r.z(), p);
+            for (k, (v, t)) in [(sn, r.sn), (cn, r.cn), (dn, r.dn), (am, r.am)]
+                .into_iter()
+                .enumerate()
+            {
+                e[k].push(ulp_error_complex(v, t.re, t.im));
+            }
+        }
+        for k in 0..4 {
+            push(complex_names[k], region, &mut e[k], complex_budgets[k]);
+        }
+    }
+    ExtendedReport {
+        outside_reference_rows: out.len(),
+        complex_reference_rows: cx.len(),
+        rows,
+    }
+}
+
+/// The section "Outside 0 <= m <= 1 and complex arguments" of `ELLIPTIC.md`.
+pub fn extended_markdown(r: &ExtendedReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "\n## Outside 0 <= m <= 1 and complex arguments\n");
+    let _ = writeln!(
+        s,
+        "Against `tests/data/elliptic_jacobi_outside.csv` ({} rows: real u, m from -1e6 to \
+         -2^-60 and from 1 + 2^-52 to 1e6, given as m and as m1; random bulk u in [1e-3, 30] \
+         and hard cases: u = 1e-300, u near n K for n = 1..4 and 1000, u = ±1e3) and \
+         `tests/data/elliptic_jacobi_complex.csv` ({} rows: z = x + iy, m in [0, 1] given as m \
+         or m1 down to 1e-300; random bulk in the strip |y| < K', beyond it up to |y| = 3K', \
+         both axes, near the poles 2nK + iK' and the zeros of sn, cn, dn, tiny and large \
+         arguments), generated by `tests/data/elliptic_extended.py` (mpmath, 36 digits). \
+         Complex values: |computed - true| in ulps of |true| (ulps of 1 where |true| < 1e-8). \
+         am of a complex argument: the continuation of the real am along the vertical segment \
+         from x to x + iy.\n",
+        r.outside_reference_rows, r.complex_reference_rows
+    );
+    let _ = writeln!(
+        s,
+        "| routine | region | rows | max ulp | median ulp | budget |"
+    );
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|");
+    for x in &r.rows {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} |",
+            x.routine,
+            x.region,
+            x.rows,
+            fmt_ulp(x.max_ulp),
+            fmt_ulp(x.median_ulp),
+            x.budget_ulp
+        );
+    }
+    s
+}
+
+/// The JSON of [`to_json`] with the extended measurements under the key `extended`.
+pub fn to_json_with_extended(r: &EllipticReport, ext: &ExtendedReport) -> String {
+    let v = serde_json::to_value(r).and_then(|mut v| {
+        let e = serde_json::to_value(ext)?;
+        if let Some(o) = v.as_object_mut() {
+            o.insert("extended".to_string(), e);
+        }
+        Ok(v)
+    });
+    match v {
+        Ok(v) => {
+            serde_json::to_string_pretty(&v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+        }
+        Err(e) => format!("{{\"error\": \"{e}\"}}"),
+    }
 }
