@@ -1,0 +1,340 @@
+//! sn, cn, dn, am beyond 0 <= m <= 1 and real u, against the mpmath reference data of
+//! `tests/data/elliptic_extended.py` (`elliptic_jacobi_outside.csv`,
+//! `elliptic_jacobi_complex.csv`), within the budgets of `src/elliptic/budget.rs`; and the
+//! identities of the complex amplitude.
+
+use kirchhoff_audit::elliptic::budget::*;
+use kirchhoff_audit::elliptic::reference::{self, ComplexDD, GivenAs, complex_rows, outside_rows};
+use kirchhoff_audit::elliptic::ulp::{ulp_error, ulp_error_complex};
+use kirchhoff_audit::elliptic::*;
+use num_complex::Complex64;
+
+fn data_rows(csv: &str) -> usize {
+    csv.lines().filter(|l| !l.starts_with('#')).count() - 1
+}
+
+#[test]
+fn extended_reference_files_have_all_their_rows() {
+    assert_eq!(outside_rows().len(), data_rows(reference::OUTSIDE_CSV));
+    assert_eq!(complex_rows().len(), data_rows(reference::COMPLEX_CSV));
+    assert!(outside_rows().len() > 1500);
+    assert!(complex_rows().len() > 1400);
+    // the regions are there
+    let out = outside_rows();
+    assert!(out.iter().filter(|r| r.parameter().m() < 0.0).count() > 600);
+    assert!(out.iter().filter(|r| r.parameter().m() > 1.0).count() > 600);
+    assert!(out.iter().any(|r| r.given == GivenAs::M1));
+    let cx = complex_rows();
+    for tag in [
+        "bulk",
+        "beyond_strip",
+        "real_axis",
+        "imag_axis",
+        "pole",
+        "zero",
+        "hard",
+    ] {
+        assert!(cx.iter().any(|r| r.tag == tag), "no {tag} rows");
+    }
+}
+
+/// Max and median of a list of errors (NaN counts as +inf).
+fn stats(e: &[f64]) -> (f64, f64) {
+    let mut v: Vec<f64> = e
+        .iter()
+        .map(|x| if x.is_nan() { f64::INFINITY } else { *x })
+        .collect();
+    v.sort_by(|a, b| a.total_cmp(b));
+    (v.last().copied().unwrap_or(0.0), v[v.len() / 2])
+}
+
+#[test]
+fn sn_cn_dn_am_outside_unit_range_within_budget() {
+    let budget = [
+        SN_OUTSIDE_ULP,
+        CN_OUTSIDE_ULP,
+        DN_OUTSIDE_ULP,
+        AM_OUTSIDE_ULP,
+    ];
+    let names = ["sn", "cn", "dn", "am"];
+    let mut errs: [[Vec<f64>; 4]; 2] = Default::default();
+    let mut failures = Vec::new();
+    for r in outside_rows() {
+        let (sn, cn, dn) = match r.given {
+            GivenAs::M => jacobi_sn_cn_dn(r.u, r.value),
+            GivenAs::M1 => jacobi_sn_cn_dn_m1(r.u, r.value),
+        };
+        let am = match r.given {
+            GivenAs::M => jacobi_am(r.u, r.value),
+            GivenAs::M1 => jacobi_am_m1(r.u, r.value),
+        };
+        // the parameter-struct entry point gives the same values
+        assert_eq!(
+            (sn, cn, dn),
+            jacobi_sn_cn_dn_param(r.u, r.parameter()),
+            "u={:e}",
+            r.u
+        );
+        let e = [
+            ulp_error(sn, r.sn),
+            ulp_error(cn, r.cn),
+            ulp_error(dn, r.dn),
+            ulp_error(am, r.am),
+        ];
+        let region = usize::from(r.parameter().m() > 1.0);
+        for k in 0..4 {
+            errs[region][k].push(e[k]);
+            if e[k].is_nan() || e[k] > budget[k] {
+                failures.push(format!(
+                    "u={:e} {:?}={:e} ({}): {} {:.3} ulp",
+                    r.u, r.given, r.value, r.tag, names[k], e[k]
+                ));
+            }
+        }
+    }
+    for (region, name) in [(0, "m < 0"), (1, "m > 1")] {
+        for k in 0..4 {
+            let (max, med) = stats(&errs[region][k]);
+            eprintln!(
+                "{name}: {} max {max:.3} median {med:.3} ulp ({} rows)",
+                names[k],
+                errs[region][k].len()
+            );
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} over budget:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+fn cerr(v: Complex64, t: ComplexDD) -> f64 {
+    ulp_error_complex(v, t.re, t.im)
+}
+
+#[test]
+fn complex_sn_cn_dn_am_within_budget() {
+    let budget = [
+        SN_COMPLEX_ULP,
+        CN_COMPLEX_ULP,
+        DN_COMPLEX_ULP,
+        AM_COMPLEX_ULP,
+    ];
+    let names = ["sn", "cn", "dn", "am"];
+    let mut errs: [Vec<f64>; 4] = Default::default();
+    let mut failures = Vec::new();
+    for r in complex_rows() {
+        let p = r.parameter();
+        let (sn, cn, dn) = jacobi_sn_cn_dn_complex_param(r.z(), p);
+        let am = match r.given {
+            GivenAs::M => jacobi_am_complex(r.z(), r.value),
+            GivenAs::M1 => jacobi_am_complex_m1(r.z(), r.value),
+        };
+        assert_eq!(
+            am.re.to_bits(),
+            jacobi_am_complex_param(r.z(), p).re.to_bits()
+        );
+        let e = [
+            cerr(sn, r.sn),
+            cerr(cn, r.cn),
+            cerr(dn, r.dn),
+            cerr(am, r.am),
+        ];
+        for k in 0..4 {
+            errs[k].push(e[k]);
+            if e[k].is_nan() || e[k] > budget[k] {
+                failures.push(format!(
+                    "z={:e}{:+e}i {:?}={:e} ({}): {} {:.3} ulp",
+                    r.x, r.y, r.given, r.value, r.tag, names[k], e[k]
+                ));
+            }
+        }
+    }
+    for k in 0..4 {
+        let (max, med) = stats(&errs[k]);
+        eprintln!(
+            "complex: {} max {max:.3} median {med:.3} ulp ({} rows)",
+            names[k],
+            errs[k].len()
+        );
+    }
+    assert!(
+        failures.is_empty(),
+        "{} over budget:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// Rows strictly inside the strip |Im z| < K', away from the poles.
+fn strip_rows() -> Vec<reference::ComplexRow> {
+    complex_rows()
+        .into_iter()
+        .filter(|r| r.tag != "beyond_strip" && r.tag != "pole")
+        .collect()
+}
+
+#[test]
+fn complex_am_satisfies_sin_am_sn_and_cos_am_cn() {
+    let mut worst = 0.0f64;
+    for r in strip_rows() {
+        let p = r.parameter();
+        let (sn, cn, _) = jacobi_sn_cn_dn_complex_param(r.z(), p);
+        let a = jacobi_am_complex_param(r.z(), p);
+        // sin and cos of a carry its error times |a| (and e^|Im a|, in |sn|, |cn|)
+        let scale = 1.0 + a.norm();
+        let es = (a.sin() - sn).norm() / (scale * sn.norm().max(1.0));
+        let ec = (a.cos() - cn).norm() / (scale * cn.norm().max(1.0));
+        worst = worst.max(es).max(ec);
+        assert!(
+            es < 1e-14 && ec < 1e-14,
+            "z={} {:?}={}: {es:e} {ec:e}",
+            r.z(),
+            r.given,
+            r.value
+        );
+    }
+    eprintln!("sin am = sn, cos am = cn: worst relative residual {worst:e}");
+}
+
+#[test]
+fn complex_am_is_the_real_am_on_the_real_axis() {
+    for m in [0.0, 1e-300, 0.3, 0.5, 0.999, 1.0] {
+        for x in [0.0, 1e-300, 0.4, 1.7, -2.9, 31.0, 1e3, -1e6] {
+            let a = jacobi_am_complex(Complex64::new(x, 0.0), m);
+            assert_eq!(a.re.to_bits(), jacobi_am(x, m).to_bits(), "x={x} m={m}");
+            assert_eq!(a.im, 0.0);
+        }
+    }
+    for m1 in [1e-300, 1e-12, 0.25] {
+        let a = jacobi_am_complex_m1(Complex64::new(3.5, 0.0), m1);
+        assert_eq!(a.re, jacobi_am_m1(3.5, m1));
+    }
+}
+
+#[test]
+fn complex_am_symmetries_quasi_period_and_derivative() {
+    for m in [1e-12, 0.2, 0.5, 0.8, 1.0 - 1e-9] {
+        let k = complete_k(m);
+        let kp = complete_k_from_m1(m);
+        for (fx, fy) in [
+            (0.3, 0.2),
+            (1.1, -0.7),
+            (-2.6, 0.95),
+            (5.3, -0.4),
+            (0.0, 0.5),
+        ] {
+            let z = Complex64::new(fx * k, fy * kp);
+            let a = jacobi_am_complex(z, m);
+            // conjugate and odd symmetry: exact
+            assert_eq!(jacobi_am_complex(z.conj(), m), a.conj());
+            assert_eq!(jacobi_am_complex(-z, m), -a);
+            // am(z + 2K) = am(z) + π
+            let b = jacobi_am_complex(z + 2.0 * k, m);
+            let tol = 1e-14 * (1.0 + a.norm()) * (1.0 + k);
+            assert!(
+                (b - a - std::f64::consts::PI).norm() < tol,
+                "m={m} z={z}: {}",
+                (b - a - std::f64::consts::PI).norm()
+            );
+            // d am/dz = dn, along both directions (analytic: Cauchy-Riemann)
+            let (_, _, dn) = jacobi_sn_cn_dn_complex(z, m);
+            let h = 1e-5;
+            for dir in [Complex64::new(h, 0.0), Complex64::new(0.0, h)] {
+                let d =
+                    (jacobi_am_complex(z + dir, m) - jacobi_am_complex(z - dir, m)) / (2.0 * dir);
+                assert!(
+                    (d - dn).norm() < 1e-7 * (1.0 + dn.norm()),
+                    "m={m} z={z} dir={dir}: {d} vs {dn}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn complex_am_at_m_zero_and_one() {
+    for (x, y) in [(0.3, 0.2), (-4.0, 1.5), (20.0, -0.01), (0.0, 7.0)] {
+        let z = Complex64::new(x, y);
+        assert_eq!(jacobi_am_complex(z, 0.0), z);
+    }
+    // m = 1: the Gudermannian gd(z) = 2 atan(tanh(z/2)) in |Im z| < π/2
+    for (x, y) in [
+        (0.3, 0.2),
+        (-1.5, 1.2),
+        (4.0, -0.7),
+        (0.0, 1.5),
+        (1e-3, -1e-3),
+    ] {
+        let z = Complex64::new(x, y);
+        let gd = 2.0 * (z / 2.0).tanh().atan();
+        let a = jacobi_am_complex(z, 1.0);
+        // (the complex atan and tanh of num-complex lose about 2 ulp themselves)
+        assert!(
+            (a - gd).norm() < 2e-15 * (1.0 + gd.norm()),
+            "z={z}: {a} vs {gd}"
+        );
+    }
+}
+
+#[test]
+fn complex_am_bad_input_is_nan_not_a_panic() {
+    let nan = |a: Complex64| a.re.is_nan() && a.im.is_nan();
+    assert!(nan(jacobi_am_complex(Complex64::new(f64::NAN, 0.5), 0.5)));
+    assert!(nan(jacobi_am_complex(Complex64::new(0.5, f64::NAN), 0.5)));
+    assert!(nan(jacobi_am_complex(Complex64::new(0.5, 0.5), f64::NAN)));
+    assert!(nan(jacobi_am_complex(Complex64::new(0.5, 0.5), -0.5)));
+    assert!(nan(jacobi_am_complex(Complex64::new(0.5, 0.5), 1.5)));
+    assert!(nan(jacobi_am_complex(
+        Complex64::new(f64::INFINITY, 0.5),
+        0.5
+    )));
+    assert!(nan(jacobi_am_complex(
+        Complex64::new(0.5, f64::INFINITY),
+        0.5
+    )));
+    // on the real axis: the real am (am(inf | m < 1) = inf)
+    assert_eq!(
+        jacobi_am_complex(Complex64::new(f64::INFINITY, 0.0), 0.5).re,
+        f64::INFINITY
+    );
+    // at the pole iK' the imaginary part is infinite, not NaN
+    let kp = complete_k(0.5);
+    let a = jacobi_am_complex(Complex64::new(0.0, kp), 0.5);
+    assert!(a.im.is_infinite() || a.im > 30.0, "{a}");
+}
+
+#[test]
+fn report_section_and_json_key() {
+    use kirchhoff_audit::elliptic::report::{extended_markdown, measure_extended};
+    let ext = measure_extended();
+    assert_eq!(ext.outside_reference_rows, outside_rows().len());
+    assert_eq!(ext.rows.len(), 2 * 4 + 3 * 4);
+    for r in &ext.rows {
+        assert!(r.max_ulp <= r.budget_ulp, "{r:?}");
+        assert!(r.rows > 0);
+    }
+    let md = extended_markdown(&ext);
+    assert!(md.contains("## Outside 0 <= m <= 1 and complex arguments"));
+    assert!(md.contains("| am (jacobi_am_complex) |"));
+    let r = kirchhoff_audit::elliptic::report::measure(1);
+    let json = kirchhoff_audit::elliptic::report::to_json_with_extended(&r, &ext);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert!(v["routines"].is_array());
+    assert_eq!(
+        v["extended"]["rows"].as_array().unwrap().len(),
+        ext.rows.len()
+    );
+}
+
+#[test]
+#[ignore]
+fn print_extended_section() {
+    let ext = kirchhoff_audit::elliptic::report::measure_extended();
+    println!(
+        "{}",
+        kirchhoff_audit::elliptic::report::extended_markdown(&ext)
+    );
+}
