@@ -20,9 +20,10 @@
 //! (z = x + iy, 0 <= m <= 1, errors normwise: |computed - true| in ulps of |true|, ulps of 1
 //! below 1e-8, `ulp::ulp_error_complex`) on every row of
 //! `tests/data/elliptic_jacobi_complex.csv` (both from `tests/data/elliptic_extended.py`).
-//! Measured: outside sn 1.67, cn 1.64, dn 1.27, am 1.59; complex sn 2.94, cn 3.06, dn 3.26,
-//! am 2.59. Randomized against mpmath: 6000 real points outside [0, 1] 1.70, 1.91, 1.56,
-//! 1.88. Complex values with m < 0 or m > 1 have no budget.
+//! Measured: outside sn 1.67, cn 1.64, dn 1.27, am 1.59; complex sn 2.01, cn 2.09, dn 1.61,
+//! am 1.86. Randomized against mpmath: 6000 real points outside [0, 1] 1.70, 1.91, 1.56,
+//! 1.88; 1568 complex points (a fifth beyond the strip) 1.95, 1.60, 1.77, 2.86. Complex
+//! values with m < 0 or m > 1 have no budget.
 
 /// One routine's promise.
 #[derive(Clone, Copy, Debug)]
@@ -104,13 +105,16 @@ pub const DN_OUTSIDE_ULP: f64 = 2.0;
 /// (m < 0; 1.39 for m > 1); 1.88 on the random points.
 pub const AM_OUTSIDE_ULP: f64 = 2.5;
 /// sn(z|m), complex z = x + iy, 0 <= m <= 1 (`tests/data/elliptic_jacobi_complex.csv`:
-/// strip, beyond it, axes, poles, zeros), normwise (`ulp::ulp_error_complex`). Measured 2.94,
-/// median 0.50. (Before the scaling of δ near the poles: 1.1e11 at m = 1e-300.)
-pub const SN_COMPLEX_ULP: f64 = 4.0;
-/// cn(z|m), complex z. Measured 3.06, median 0.44.
-pub const CN_COMPLEX_ULP: f64 = 4.0;
-/// dn(z|m), complex z. Measured 3.26, median 0.45.
-pub const DN_COMPLEX_ULP: f64 = 4.0;
+/// strip, beyond it, axes, poles, zeros), normwise (`ulp::ulp_error_complex`). Measured 2.01,
+/// median 0.38; 1.95 on 1568 random points against mpmath. (Before the scaling of δ near
+/// the poles: 1.1e11 at m = 1e-300; with the products and δ in double: 2.94.)
+pub const SN_COMPLEX_ULP: f64 = 3.0;
+/// cn(z|m), complex z. Measured 2.09, median 0.33; 1.60 on the random points (3.61 with the
+/// products in double).
+pub const CN_COMPLEX_ULP: f64 = 3.0;
+/// dn(z|m), complex z. Measured 1.61, median 0.33; 1.77 on the random points.
+pub const DN_COMPLEX_ULP: f64 = 3.0;
 /// am(z|m), complex z, the continuation of the real am along the vertical segment
-/// (`complex.rs`). Measured 2.59, median 0.38.
+/// (`complex.rs`). Measured 1.86, median 0.33; 2.86 on the random points (beyond the strip,
+/// where c² c1 + s² d1 in Re am can cancel).
 pub const AM_COMPLEX_ULP: f64 = 4.0;

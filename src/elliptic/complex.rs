@@ -15,20 +15,23 @@
 //! poles (δ → 0) included; the one hazard was underflow: near the poles c1 and s s1 are both
 //! small and δ (and products such as m s) can be subnormal, which lost up to 1.1e11 ulp at
 //! m = 1e-300, y = K'(1 - 1e-12). δ is therefore scaled by a power of two σ² with
-//! σ ~ max(|c1|, |s s1|) and the factors of 1/σ applied to the small factors first. The
+//! σ ~ max(|c1|, |s s1|) and the factors of 1/σ applied to the small factors first; the
+//! numerators and δ are exact in double-double and each quotient is rounded once. The
 //! amplitude am(z) (the continuation of the real am along the vertical segment from x to
 //! x + iy, see [`jacobi_am_complex`]) comes from the same six values in closed form.
 //!
 //! Accuracy, normwise (|computed - true| in ulps of |true|, `ulp::ulp_error_complex`),
 //! 0 <= m <= 1, on `tests/data/elliptic_jacobi_complex.csv` (1457 rows: random bulk in the
 //! strip |y| < K', 120 rows with K' < |y| < 3K', both axes, near the poles 2nK + iK' and the
-//! zeros of sn, cn, dn, m from 0 to 1 with m or m1 down to 1e-300): sn 2.94, cn 3.06,
-//! dn 3.26, am 2.59 ulp at most, medians 0.50, 0.44, 0.45, 0.38 (budgets `SN_COMPLEX_ULP`,
-//! `CN_COMPLEX_ULP`, `DN_COMPLEX_ULP`, `AM_COMPLEX_ULP` = 4 in `budget.rs`). The error is the
-//! sum of the six real errors (about 0.6 ulp each) as they enter each product, and the
-//! roundings of the products, of δ and of the quotient. A component much smaller than the
-//! modulus is accurate relative to the modulus, not to itself. For m < 0 or m > 1 the same
-//! formulas are used (sn, cn, dn only) but δ can cancel; no budget there.
+//! zeros of sn, cn, dn, m from 0 to 1 with m or m1 down to 1e-300): sn 2.01, cn 2.09,
+//! dn 1.61, am 1.86 ulp at most, medians 0.38, 0.33, 0.33, 0.33 (near the poles and zeros
+//! 1.53, 1.70, 1.50, 0.73); on 1568 random points against mpmath 1.95, 1.60, 1.77, 2.86
+//! (budgets `SN_COMPLEX_ULP`, `CN_COMPLEX_ULP`, `DN_COMPLEX_ULP` = 3, `AM_COMPLEX_ULP` = 4 in
+//! `budget.rs`). The error is that of the six real values (about 0.6 ulp each) as they
+//! enter each quotient, plus its rounding (with the products and δ rounded in double:
+//! sn 2.94, cn 3.06 and 3.61 on the random points, dn 3.26). A component much smaller than
+//! the modulus is accurate relative to the modulus, not to itself. For m < 0 or m > 1 the
+//! same formulas are used (sn, cn, dn only) but δ can cancel; no budget there.
 //!
 //! Special cases: y = 0 gives the real functions; x = 0 gives sn = i sc(y|m1),
 //! cn = nc(y|m1), dn = dc(y|m1) (DLMF 22.6.12); NaN in either part gives NaN.
@@ -36,7 +39,7 @@
 use num_complex::Complex64;
 
 use super::amplitude::jacobi_am_param;
-use super::dd::frexp;
+use super::dd::{DD, frexp, two_prod};
 use super::jacobi::sn_cn_dn_param;
 use super::parameter::Parameter;
 
@@ -111,16 +114,49 @@ pub fn jacobi_sn_cn_dn_complex_param(
         ..
     } = parts(z.re, z.im, p);
     let m = p.m();
-    // N/δ = (N σ^-2)/δs with c1 = σ c1s and s s1 = σ ss1; the factors of σ^-1 are applied
-    // first to the small factors, so that no intermediate product is subnormal where it
-    // matters (m s at m = 1e-300 and x near 2K was, and cost 14 ulp in dn)
-    let q = |v: f64| v * inv / ds;
+    if inv > DD_SCALE_LIMIT {
+        // σ < 1e-270 (both c1 and s s1 that small): Dekker's split of the scaled factors
+        // could overflow; in double
+        let q = |v: f64| v * inv / ds;
+        return (
+            Complex64::new(q(s * (d1 * inv)), q(c * d * s1 * c1s)),
+            Complex64::new(q(c * c1s), -q(ss1 * d * d1)),
+            Complex64::new(q(d * c1s * d1), -q(m * (c * ss1))),
+        );
+    }
+    // N/δ = (N σ^-2)/δs with c1 = σ c1s and s s1 = σ ss1: each numerator and δs exact in
+    // double-double from the six real values (the factors of σ^-1 applied to the small
+    // factors first, so that no product is subnormal where it matters: m s at m = 1e-300 and
+    // x near 2K was, and cost 14 ulp in dn), one rounding of the quotient, then the exact
+    // scaling by σ^-1. (In double the products, δ and the quotient added up to about 2 ulp:
+    // cn reached 3.6 ulp on random points.)
+    let ss1 = prod(s, s1 * inv);
+    let delta = delta_dd(c1s, ss1, m);
+    let q = |n: DD| n.div(delta).to_f64() * inv;
     (
-        Complex64::new(q(s * (d1 * inv)), q(c * d * s1 * c1s)),
-        Complex64::new(q(c * c1s), -q(ss1 * d * d1)),
-        Complex64::new(q(d * c1s * d1), -q(m * (c * ss1))),
+        Complex64::new(q(prod(s, d1 * inv)), q(prod(c, d).mul_f64(s1).mul_f64(c1s))),
+        Complex64::new(q(prod(c, c1s)), -q(ss1.mul_f64(d).mul_f64(d1))),
+        Complex64::new(q(prod(d, c1s).mul_f64(d1)), -q(ss1.mul_f64(c).mul_f64(m))),
     )
 }
+
+/// a b exactly, as a double-double.
+#[inline(always)]
+fn prod(a: f64, b: f64) -> DD {
+    let (hi, lo) = two_prod(a, b);
+    DD { hi, lo }
+}
+
+/// δ/σ² = c1s² + m (s s1/σ)² in double-double (exact up to the last low-part roundings),
+/// with s s1/σ = `ss1`.
+#[inline(always)]
+fn delta_dd(c1s: f64, ss1: DD, m: f64) -> DD {
+    prod(c1s, c1s).add(ss1.sqr().mul_f64(m))
+}
+
+/// Above this σ^-1 the double-double products of the scaled factors could overflow in
+/// Dekker's split (2^996).
+const DD_SCALE_LIMIT: f64 = 1.0e270;
 
 /// (sn, cn, dn)(z | m) for complex z, parameter m = k².
 ///
@@ -185,8 +221,18 @@ pub fn jacobi_am_complex_param(z: Complex64, p: Parameter) -> Complex64 {
     let re = ax + (s * c * (gap * inv)).atan2(c * c * c1s + s * s * (d1 * inv));
     // sinh Im am = cos(Re am) Im sn - sin(Re am) Im cn = d s1 |(c c1, s d1)|/δ, scaled:
     // |(c c1, s d1)|/δ = |(c c1s, s d1/σ)|/δs σ^-1
-    let rho_s = (c * c1s).hypot(s * (d1 * inv));
-    let im = (d * s1 * (rho_s / delta_s * inv)).asinh();
+    let r = if inv > DD_SCALE_LIMIT {
+        let rho_s = (c * c1s).hypot(s * (d1 * inv));
+        d * s1 * (rho_s / delta_s * inv)
+    } else {
+        // in double-double, rounded once (in double: 2.59 ulp at most on the reference rows
+        // instead of 1.86)
+        let (a, b) = (prod(c, c1s), prod(s, d1 * inv));
+        let rho = a.sqr().add(b.sqr()).sqrt();
+        let delta = delta_dd(c1s, prod(s, s1 * inv), m);
+        prod(d, s1).mul(rho).div(delta).to_f64() * inv
+    };
+    let im = r.asinh();
     Complex64::new(re, im)
 }
 
@@ -214,14 +260,17 @@ pub fn jacobi_am_complex_param(z: Complex64, p: Parameter) -> Complex64 {
 /// Im am = asinh(d s1 hypot(c c1, s d1)/δ),
 /// ```
 ///
-/// products and quotients only (no cancellation), no logarithm of a number near 1.
+/// products and quotients only (no cancellation in the strip; beyond it c² c1 + s² d1 can
+/// cancel, c1 < 0), no logarithm of a number near 1; the argument of asinh is formed in
+/// double-double and rounded once.
 ///
 /// Special cases: m = 0 gives z; y = 0 gives [`jacobi_am`](super::jacobi_am); NaN in z or m gives NaN, and so
 /// does m outside [0, 1] (the sign arguments above need 0 <= m <= 1) and an infinite part
 /// with y != 0. At a pole (x = 2nK, y = ±K') the imaginary part is ±inf.
 ///
-/// Accuracy (module documentation): 2.59 ulp at most, median 0.38, normwise, on the
-/// reference rows (budget `AM_COMPLEX_ULP` = 4).
+/// Accuracy (module documentation): 1.86 ulp at most, median 0.33, normwise, on the
+/// reference rows, 2.86 on random points (budget `AM_COMPLEX_ULP` = 4); the atan2, asinh
+/// and real am each add their rounding to that of the six real values.
 ///
 /// ```
 /// use kirchhoff_audit::elliptic::{jacobi_am, jacobi_am_complex, jacobi_sn_cn_dn_complex};
