@@ -338,3 +338,63 @@ fn print_extended_section() {
         kirchhoff_audit::elliptic::report::extended_markdown(&ext)
     );
 }
+
+#[test]
+fn outside_extremes_are_finite_or_nan_without_panics() {
+    let ms = [
+        -f64::MAX,
+        -1e300,
+        -1e200,
+        -2f64.powi(60),
+        -1e-300,
+        -5e-324,
+        1.0 + f64::EPSILON,
+        2f64.powi(60),
+        1e200,
+        1e300,
+        f64::MAX,
+    ];
+    for m in ms {
+        for u in [0.0, 5e-324, 1e-300, 0.5, 1e3, 1e8, 1e300, f64::MAX] {
+            for u in [u, -u] {
+                let (sn, cn, dn) = jacobi_sn_cn_dn(u, m);
+                for v in [sn, cn, dn] {
+                    assert!(v.is_nan() || v.is_finite(), "u={u:e} m={m:e}: {v}");
+                }
+                if sn.is_finite() && m > 1.0 {
+                    assert!(
+                        sn.abs() <= 1.0 / m.sqrt() * (1.0 + 1e-15),
+                        "u={u:e} m={m:e}"
+                    );
+                    assert!(dn.abs() <= 1.0 && cn.abs() <= 1.0, "u={u:e} m={m:e}");
+                }
+                if cn.is_finite() && m < 0.0 {
+                    assert!(cn.abs() <= 1.0 && dn >= 1.0, "u={u:e} m={m:e}: {cn} {dn}");
+                }
+            }
+        }
+    }
+    // across the double-double limit of the parameter (|m| = 1e290): small u against the
+    // series sn = u (1 - (1 + m) u²/6), dn = 1 - m u²/2 + O(u^4 m²)
+    for m in [-1e289, -1e291, 1e289, 1e291] {
+        let u = 1e-150;
+        let (sn, cn, dn) = jacobi_sn_cn_dn(u, m);
+        let (ts, td) = (-(1.0 + m) * u * u / 6.0, -m * u * u / 2.0);
+        assert!(
+            (sn / u - 1.0 - ts).abs() < 1e-15 + 1e-6 * ts.abs(),
+            "m={m:e}: {sn:e}"
+        );
+        assert!(
+            (dn - 1.0 - td).abs() < 1e-15 + 1e-6 * td.abs(),
+            "m={m:e}: {dn}"
+        );
+        assert_eq!(cn, 1.0);
+    }
+    // m = 1 + 2^-52 given as m and as m1 = -2^-52: the same exact parameter
+    for u in [0.3, 7.0, 1e3] {
+        assert_eq!(
+            jacobi_sn_cn_dn(u, 1.0 + f64::EPSILON),
+            jacobi_sn_cn_dn_m1(u, -f64::EPSILON)
+        );
+    }
+}
