@@ -22,7 +22,7 @@
 //! `tests/data/elliptic_jacobi_complex.csv` (both from `tests/data/elliptic_extended.py`).
 //! Measured: outside sn 1.67, cn 1.64, dn 1.27, am 1.59; complex sn 2.01, cn 2.09, dn 1.61,
 //! am 1.86. Randomized against mpmath: 6000 real points outside [0, 1] 1.70, 1.91, 1.56,
-//! 1.88; 1568 complex points (a fifth beyond the strip) 1.95, 1.60, 1.77, 2.86. Complex
+//! 1.88; 2615 complex points (about 200 beyond the strip) 1.95, 1.63, 1.77, 2.86. Complex
 //! values with m < 0 or m > 1 have no budget.
 
 /// One routine's promise.
@@ -106,10 +106,10 @@ pub const DN_OUTSIDE_ULP: f64 = 2.0;
 pub const AM_OUTSIDE_ULP: f64 = 2.5;
 /// sn(z|m), complex z = x + iy, 0 <= m <= 1 (`tests/data/elliptic_jacobi_complex.csv`:
 /// strip, beyond it, axes, poles, zeros), normwise (`ulp::ulp_error_complex`). Measured 2.01,
-/// median 0.38; 1.95 on 1568 random points against mpmath. (Before the scaling of δ near
+/// median 0.38; 1.95 on 2615 random points against mpmath. (Before the scaling of δ near
 /// the poles: 1.1e11 at m = 1e-300; with the products and δ in double: 2.94.)
 pub const SN_COMPLEX_ULP: f64 = 3.0;
-/// cn(z|m), complex z. Measured 2.09, median 0.33; 1.60 on the random points (3.61 with the
+/// cn(z|m), complex z. Measured 2.09, median 0.33; 1.63 on the random points (3.61 with the
 /// products in double).
 pub const CN_COMPLEX_ULP: f64 = 3.0;
 /// dn(z|m), complex z. Measured 1.61, median 0.33; 1.77 on the random points.

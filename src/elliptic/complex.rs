@@ -25,7 +25,7 @@
 //! strip |y| < K', 120 rows with K' < |y| < 3K', both axes, near the poles 2nK + iK' and the
 //! zeros of sn, cn, dn, m from 0 to 1 with m or m1 down to 1e-300): sn 2.01, cn 2.09,
 //! dn 1.61, am 1.86 ulp at most, medians 0.38, 0.33, 0.33, 0.33 (near the poles and zeros
-//! 1.53, 1.70, 1.50, 0.73); on 1568 random points against mpmath 1.95, 1.60, 1.77, 2.86
+//! 1.53, 1.70, 1.50, 0.73); on 2615 random points against mpmath 1.95, 1.63, 1.77, 2.86
 //! (budgets `SN_COMPLEX_ULP`, `CN_COMPLEX_ULP`, `DN_COMPLEX_ULP` = 3, `AM_COMPLEX_ULP` = 4 in
 //! `budget.rs`). The error is that of the six real values (about 0.6 ulp each) as they
 //! enter each quotient, plus its rounding (with the products and δ rounded in double:
@@ -45,11 +45,11 @@ use super::parameter::Parameter;
 
 /// The real-argument values at x (parameter m) and y (parameter m1) and the common
 /// denominator δ = c1² + m s² s1², scaled: with σ = 2^k >= max(|c1|, |s s1|) > σ/2,
-/// `c1s` = c1/σ, `ss1` = s s1/σ, `delta_s` = δ/σ² = c1s² + m ss1² (between m/4 and 2), `inv` =
-/// 1/σ. Near the
-/// poles c1 and s s1 are both small and δ itself would be subnormal (c1 = 3e-160 at
-/// m = 1e-300, y = K'(1 - 1e-12): δ = 1e-319, 1e11 ulp lost); scaled by a power of two the
-/// quotients are exact up to the same roundings as elsewhere.
+/// `c1s` = c1/σ, `ss1` = s s1/σ, `delta_s` = δ/σ² = c1s² + m ss1² (between m/4 and 2, in
+/// double; the main paths form it again in double-double), `inv` = 1/σ. Near the poles c1
+/// and s s1 are both small and δ itself would be subnormal (c1 = 3e-160 at m = 1e-300,
+/// y = K'(1 - 1e-12): δ = 1e-319, 1e11 ulp lost); scaled by a power of two the quotients
+/// keep the roundings they have elsewhere.
 struct Parts {
     s: f64,
     c: f64,
