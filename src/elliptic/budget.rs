@@ -10,10 +10,22 @@
 //! double-double path (`hp.rs`). Randomized sweeps far beyond its case counts (1.5 million
 //! sn, cn, dn points against `hp.rs`, 14000 Jacobi points against mpmath) found no value over
 //! budget after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25
-//! at most. For K and E (piecewise polynomials, `complete.rs`), 30 million points against
+//! at most; the fixed-parameter tables (`piecewise.rs`) below 1 ulp on a million points
+//! (`examples/fixed_m_sweep.rs`). For K and E (piecewise polynomials, `complete.rs`), 30 million points against
 //! double-double AGMs (K against `hp.rs`), m1 down to 1e-300 and 2.9 million m < 0 included:
 //! K 0.68, E 0.74 at most (both points are now hard cases). Every point a sweep once found
 //! over budget is a hard case of the reference data (`tests/data/elliptic_reference.py`).
+//!
+//! Beyond 0 <= m <= 1 and real u (the second group of constants): `tests/elliptic_extended.rs`
+//! checks the `*_OUTSIDE_ULP` budgets (real u, m < 0 down to -1e6 and m > 1 up to 1e6) on
+//! every row of `tests/data/elliptic_jacobi_outside.csv` and the `*_COMPLEX_ULP` budgets
+//! (z = x + iy, 0 <= m <= 1, errors normwise: |computed - true| in ulps of |true|, ulps of 1
+//! below 1e-8, `ulp::ulp_error_complex`) on every row of
+//! `tests/data/elliptic_jacobi_complex.csv` (both from `tests/data/elliptic_extended.py`).
+//! Measured: outside sn 1.67, cn 1.64, dn 1.27, am 1.59; complex sn 2.01, cn 2.09, dn 1.61,
+//! am 1.86. Randomized against mpmath: 6000 real points outside [0, 1] 1.70, 1.91, 1.56,
+//! 1.88; 2615 complex points (about 200 beyond the strip) 1.95, 1.63, 1.77, 2.86. Complex
+//! values with m < 0 or m > 1 have no budget.
 
 /// One routine's promise.
 #[derive(Clone, Copy, Debug)]
@@ -26,13 +38,14 @@ pub struct Budget {
     pub target_ulp: f64,
 }
 
-/// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 0.56.
+/// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 0.56
+/// (fresh parameter; 0.86 with the fixed-parameter tables).
 pub const SN_ULP: f64 = 2.0;
-/// cn(u|m). Measured 0.63.
+/// cn(u|m). Measured 0.63 (0.79 fixed-parameter).
 pub const CN_ULP: f64 = 2.0;
-/// dn(u|m). Measured 0.55.
+/// dn(u|m). Measured 0.55 (0.51 fixed-parameter).
 pub const DN_ULP: f64 = 2.0;
-/// am(u|m), the smooth lift. Measured 1.06.
+/// am(u|m), the smooth lift. Measured 1.06 (0.76 fixed-parameter).
 pub const AM_ULP: f64 = 2.0;
 /// K(m) from m and from m1 (m < 0 rows included). Measured 0.68.
 pub const K_ULP: f64 = 1.0;
@@ -80,3 +93,31 @@ pub const BUDGETS: [Budget; 6] = [
         target_ulp: 1.0,
     },
 ];
+
+/// sn(u|m) for real u and m < 0 or m > 1 (`tests/data/elliptic_jacobi_outside.csv`,
+/// DLMF 22.17.1–2 in `jacobi.rs`, checked by `tests/elliptic_extended.rs`). Measured 1.67
+/// (m < 0; 1.35 for m > 1); 1.70 on 6000 random points against mpmath. (Before the exact
+/// parameter and the phase correction of the rounding of μ: 2.8e4.)
+pub const SN_OUTSIDE_ULP: f64 = 2.0;
+/// cn(u|m), m < 0 or m > 1 (cd(v|μ) for m < 0: two rounded kernel results and a quotient).
+/// Measured 1.64 (m < 0; 0.59 for m > 1); 1.91 on the random points.
+pub const CN_OUTSIDE_ULP: f64 = 2.5;
+/// dn(u|m), m < 0 or m > 1. Measured 1.27 (m < 0; 0.61 for m > 1); 1.56 on the random points.
+pub const DN_OUTSIDE_ULP: f64 = 2.0;
+/// am(u|m), m < 0 or m > 1 (`amplitude.rs`: atan2(sn, cn), lifted for m < 0). Measured 1.59
+/// (m < 0; 1.39 for m > 1); 1.88 on the random points.
+pub const AM_OUTSIDE_ULP: f64 = 2.5;
+/// sn(z|m), complex z = x + iy, 0 <= m <= 1 (`tests/data/elliptic_jacobi_complex.csv`:
+/// strip, beyond it, axes, poles, zeros), normwise (`ulp::ulp_error_complex`). Measured 2.01,
+/// median 0.38; 1.95 on 2615 random points against mpmath. (Before the scaling of δ near
+/// the poles: 1.1e11 at m = 1e-300; with the products and δ in double: 2.94.)
+pub const SN_COMPLEX_ULP: f64 = 3.0;
+/// cn(z|m), complex z. Measured 2.09, median 0.33; 1.63 on the random points (3.61 with the
+/// products in double).
+pub const CN_COMPLEX_ULP: f64 = 3.0;
+/// dn(z|m), complex z. Measured 1.61, median 0.33; 1.77 on the random points.
+pub const DN_COMPLEX_ULP: f64 = 3.0;
+/// am(z|m), complex z, the continuation of the real am along the vertical segment
+/// (`complex.rs`). Measured 1.86, median 0.33; 2.86 on the random points (beyond the strip,
+/// where c² c1 + s² d1 in Re am can cancel).
+pub const AM_COMPLEX_ULP: f64 = 4.0;

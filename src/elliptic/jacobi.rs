@@ -13,9 +13,22 @@
 //!   3e-34) and m = 1 it keeps the double-double theta path.
 //! * m < 0: DLMF 22.17.2 (A&S 16.10): with μ = -m/(1 - m), μ1 = 1/(1 - m), v = u sqrt(1 - m):
 //!   sn(u|m) = sd(v|μ)/sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
-//! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, v = u sqrt(m):
+//! * m > 1: DLMF 22.17.1 (A&S 16.11): with μ = 1/m, μ1 = (m - 1)/m, v = u sqrt(m):
 //!   sn(u|m) = sn(v|μ)/sqrt(m), cn(u|m) = dn(v|μ), dn(u|m) = cn(v|μ).
-//!   (v is formed in double-double; μ is rounded once, which is not in the error budget.)
+//!   The parameter is taken exactly (for m < 0, m and 1 - m as a double-double; for m > 1,
+//!   m1 and m = 1 - m1 as a double-double, so m = 1 + 2^-52 given as m or as m1 = -2^-52 is
+//!   the same exact parameter); μ, μ1, sqrt and v are formed in double-double, the kernel
+//!   gets the smaller of μ, μ1 rounded, and that rounding ε is corrected to first order in
+//!   the phase, v (1 - ε K_μ/K) (DLMF 19.4.1); the quotient by sqrt is one double-double
+//!   division. (With 1 - m and μ rounded in double the errors grew with v: 2.8e4 ulp at
+//!   m = -1e6, u = 1e3, 190 ulp at m = -1e-16, u = 1e3, 310 ulp at m = 3.7, u = 1e3.)
+//!   Accuracy: on `tests/data/elliptic_jacobi_outside.csv` (1552 rows, m from -1e6 to
+//!   -2^-60 and from 1 + 2^-52 to 1e6, u up to 1e3 and near the quarter periods) sn 1.67,
+//!   cn 1.64, dn 1.27 ulp at most (median 0.22, 0.26, 0.20 for m < 0; 0.24, 0.21, 0.18 for
+//!   m > 1), budgets `SN_OUTSIDE_ULP`, `CN_OUTSIDE_ULP`, `DN_OUTSIDE_ULP` in `budget.rs`;
+//!   6000 random points against mpmath (u up to 1e3, m down to -1e6, m - 1 from 1e-15 to
+//!   1e6) 1.70, 1.91, 1.56. The remaining error is the kernel's (two rounded results enter
+//!   cd, nd and sd) plus the final division.
 //! * Special cases: m = 0 gives sin, cos, 1; m = 1 (or m1 = 0) gives tanh, sech, sech;
 //!   u = ±0 gives (±0, 1, 1); NaN in u or m gives NaN; u = ±inf gives NaN except for m = 1
 //!   (±1, 0, 0).
@@ -23,15 +36,16 @@
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
 //! 0 <= m <= 1 (random bulk plus hard cases) sn 0.56, cn 0.63, dn 0.55 ulp at most (budgets
 //! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound is checked up to |u| ≈ 3.7e7
-//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1 add the roundings of the
-//! transformation (not budgeted).
+//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1: see the
+//! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
 //! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
 //! double-double, which removed errors up to 2.08 ulp); about 2 with [`JacobiFixedM`] (15.5
 //! with the theta path it used before the tables).
 
-use super::dd::DD;
+use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
+use super::dd::{DD, two_sum};
 use super::error::EllipticError;
 use super::parameter::Parameter;
 use super::piecewise::Tables;
@@ -68,25 +82,112 @@ fn any_parameter(u: DD, p: Parameter) -> (f64, f64, f64) {
     if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) {
         return unit_range(u, p);
     }
+    outside_unit_range(u, p)
+}
+
+/// Beyond this magnitude of m the double-double steps (Dekker's split) could overflow; there
+/// the transformation is formed in double.
+const HUGE_M: f64 = 1e290;
+
+/// m < 0 (DLMF 22.17.2) and m > 1 (DLMF 22.17.1), u >= 0 as double-double.
+///
+/// The parameter is taken exactly: for m < 0, m is exact (as given, or 1 - m1 formed
+/// exactly from a given 1 < m1 < 2^53) and a = 1 - m is formed as a double-double; for m > 1,
+/// m1 is exact in the same way and a = m = 1 - m1. With μ = -m/a, μ1 = 1/a (m < 0) or
+/// μ = 1/a, μ1 = -m1/a (m > 1), both in double-double, and v = u sqrt(a) in double-double,
+/// the kernel gets the smaller of μ, μ1 rounded to double (so the one the kernel uses,
+/// `split`, is exact) and v corrected for that rounding to first order (`transformed`).
+fn outside_unit_range(u: DD, p: Parameter) -> (f64, f64, f64) {
+    let (m, m1) = (p.m(), p.m1());
     if m < 0.0 {
-        // μ1 = 1/(1 - m), v = u sqrt(1 - m)
-        let s = DD::from_f64(m1).sqrt();
-        let mu1 = DD::ONE.div(DD::from_f64(m1));
-        let mu = Parameter::from_m1_unchecked(mu1.hi);
-        let (sn, cn, dn) = unit_range(u.mul(s), mu);
-        let sd = sn / dn;
-        return (sd / s.hi, cn / dn, 1.0 / dn);
+        let a = if -m < HUGE_M {
+            let (hi, lo) = two_sum(1.0, -m);
+            DD { hi, lo }
+        } else {
+            DD::from_f64(m1)
+        };
+        let (mu, v, s) = transformed(u, -m, 1.0, a);
+        let (sn, cn, dn) = unit_range(v, mu);
+        // sn(u|m) = sd(v|μ)/sqrt(a), cn = cd(v|μ), dn = nd(v|μ)
+        let sn = if a.hi < HUGE_M {
+            DD::from_f64(sn).div(s.mul_f64(dn)).to_f64()
+        } else {
+            sn / dn / s.hi
+        };
+        return (sn, cn / dn, 1.0 / dn);
     }
-    // m > 1: μ = 1/m, μ1 = (m - 1)/m = -m1/m
-    let s = DD::from_f64(m).sqrt();
-    let mu = Parameter::from_m_unchecked(1.0 / m);
-    let mu = if mu.m() > 0.5 {
-        Parameter::from_m1_unchecked(-m1 / m)
+    let a = if m < HUGE_M {
+        let (hi, lo) = two_sum(1.0, -m1);
+        DD { hi, lo }
     } else {
-        mu
+        DD::from_f64(m)
     };
-    let (sn, cn, dn) = unit_range(u.mul(s), mu);
-    (sn / s.hi, dn, cn)
+    let (mu, v, s) = transformed(u, 1.0, -m1, a);
+    let (sn, cn, dn) = unit_range(v, mu);
+    // sn(u|m) = sn(v|μ)/sqrt(m), cn = dn(v|μ), dn = cn(v|μ)
+    let sn = if a.hi < HUGE_M {
+        DD::from_f64(sn).div(s).to_f64()
+    } else {
+        sn / s.hi
+    };
+    (sn, dn, cn)
+}
+
+/// The transformed problem for μ = nu/a, μ1 = nu1/a (nu + nu1 = a >= 1 exactly): returns the
+/// kernel parameter, v = u sqrt(a) corrected for the rounding of the parameter, and sqrt(a).
+///
+/// The kernel parameter is μ rounded (μ <= 1/2) or μ1 rounded (otherwise); its rounding
+/// error ε (true μ = kernel μ + ε) is carried to first order in the phase: sn(v|μ + ε) =
+/// sn(v (1 - ε K_μ/K) | μ) + O(ε) with an O(ε) that does not grow with v, as the
+/// argument enters through v/K(μ) and dK/dμ = (E - μ1 K)/(2 μ μ1) (DLMF 19.4.1). Without it
+/// (μ rounded once, v = u sqrt(1 - m) with 1 - m rounded, as before) the errors grew with
+/// v to 2.8e4 ulp at m = -1e6, u = 1e3 and 190 ulp at m = -1e-16, u = 1e3.
+fn transformed(u: DD, nu: f64, nu1: f64, a: DD) -> (Parameter, DD, DD) {
+    if a.hi >= HUGE_M {
+        // μ1 < 1e-290: the rounding of μ1 moves v by about 2^-54 v/K(μ), K(μ) > 335
+        let mu1 = nu1 / a.hi;
+        let s = DD::from_f64(a.hi.sqrt());
+        let p = if nu1 <= nu {
+            Parameter::from_m1_unchecked(mu1)
+        } else {
+            Parameter::from_m_unchecked(nu / a.hi)
+        };
+        return (p, u.mul(s), s);
+    }
+    let s = a.sqrt();
+    let mu = DD::from_f64(nu).div(a);
+    let (p, phase) = if mu.hi <= 0.5 {
+        let r = mu.hi;
+        // ε K_μ/K = (ε/μ) g, g = μ K_μ/K = (E/K - μ1)/(2 μ1) = μ/4 + 7μ²/32 + O(μ³)
+        let rel = if r == 0.0 { 0.0 } else { mu.lo / r };
+        let g = if rel == 0.0 {
+            0.0
+        } else if r < 1e-4 {
+            r * (0.25 + 0.21875 * r)
+        } else {
+            let r1 = 1.0 - r;
+            (complete_e(r) / complete_k(r) - r1) / (2.0 * r1)
+        };
+        (Parameter::from_m_unchecked(r), -rel * g)
+    } else {
+        let mu1 = DD::from_f64(nu1).div(a);
+        let r = mu1.hi;
+        // ε = -δμ1: ε K_μ/K = -(δμ1/μ1) g, g = μ1 K_μ/K = (E/K - μ1)/(2 μ)
+        let rel = if r == 0.0 { 0.0 } else { mu1.lo / r };
+        let g = if rel == 0.0 {
+            0.0
+        } else {
+            (complete_e_from_m1(r) / complete_k_from_m1(r) - r) / (2.0 * (1.0 - r))
+        };
+        (Parameter::from_m1_unchecked(r), rel * g)
+    };
+    let v = u.mul(s);
+    let v = if phase == 0.0 {
+        v
+    } else {
+        v.add_f64(v.hi * phase)
+    };
+    (p, v, s)
 }
 
 /// Entry for all public real-argument functions.
