@@ -11,8 +11,8 @@
 //! sn, cn, dn points against `hp.rs`, 14000 Jacobi points against mpmath) found no value over
 //! budget after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25
 //! at most; the fixed-parameter tables (`piecewise.rs`) below 1 ulp on a million points
-//! (`examples/fixed_m_sweep.rs`). For K and E (piecewise polynomials, `complete.rs`), 30 million points against
-//! double-double AGMs (K against `hp.rs`), m1 down to 1e-300 and 2.9 million m < 0 included:
+//! (`examples/fixed_m_sweep.rs`). For K and E (piecewise polynomials, `complete.rs`),
+//! 30 million points against double-double AGMs (K against `hp.rs`), m1 down to 1e-300 and 2.9 million m < 0 included:
 //! K 0.68, E 0.74 at most (both points are now hard cases). Every point a sweep once found
 //! over budget is a hard case of the reference data (`tests/data/elliptic_reference.py`).
 //!

@@ -12,8 +12,9 @@
 //! |------|----------|
 //! | `complete.rs` | K(m), E(m) from m or m1 (piecewise polynomials, logarithmic form near m = 1) |
 //! | `jacobi.rs` | sn, cn, dn for all real m; [`JacobiFixedM`] |
+//! | `piecewise.rs` | the tables behind [`JacobiFixedM`] (Taylor pieces over a quarter period) |
 //! | `amplitude.rs` | am, the smooth lift |
-//! | `complex.rs` | sn, cn, dn of a complex argument |
+//! | `complex.rs` | sn, cn, dn and am of a complex argument |
 //! | `theta.rs` | the theta-quotient engine and the argument reduction |
 //! | `landen.rs` | classic baselines: AGM for K, E; descending Landen for sn, cn, dn |
 //! | `budget.rs` | the ulp budgets, one table |
