@@ -11,19 +11,12 @@
 
 use kirchhoff_audit::elliptic::dd::DD;
 use kirchhoff_audit::elliptic::hp::sn_cn_dn_dd;
+use kirchhoff_audit::elliptic::report::unit_stream;
 use kirchhoff_audit::elliptic::ulp::ulp_error;
 use kirchhoff_audit::elliptic::*;
 
 fn main() {
-    let mut state = 12345u64;
-    let mut next = move || {
-        // SplitMix64
-        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = unit_stream(12345);
     let count: usize = match std::env::args().nth(1).map(|s| s.parse()) {
         None => 300,
         Some(Ok(n)) => n,

@@ -41,10 +41,7 @@ pub struct JacobiRow {
 impl JacobiRow {
     /// The parameter.
     pub fn parameter(&self) -> Parameter {
-        match self.given {
-            GivenAs::M => Parameter::from_m_unchecked(self.value),
-            GivenAs::M1 => Parameter::from_m1_unchecked(self.value),
-        }
+        self.given.parameter(self.value)
     }
 }
 
@@ -63,6 +60,16 @@ fn given(s: &str) -> GivenAs {
     if s == "m1" { GivenAs::M1 } else { GivenAs::M }
 }
 
+impl GivenAs {
+    /// The parameter whose m (or m1) is `value`.
+    pub fn parameter(self, value: f64) -> Parameter {
+        match self {
+            GivenAs::M => Parameter::from_m_unchecked(value),
+            GivenAs::M1 => Parameter::from_m1_unchecked(value),
+        }
+    }
+}
+
 fn data_lines(csv: &str) -> impl Iterator<Item = Vec<&str>> {
     csv.lines()
         .filter(|l| !l.starts_with('#'))
@@ -70,10 +77,11 @@ fn data_lines(csv: &str) -> impl Iterator<Item = Vec<&str>> {
         .map(|l| l.split(',').collect())
 }
 
-/// All Jacobi rows. The embedded file is generated, so a malformed row is a build defect:
-/// it is skipped here and the count checked in the tests.
-pub fn jacobi_rows() -> Vec<JacobiRow> {
-    data_lines(JACOBI_CSV)
+/// The Jacobi-shaped rows of a CSV (u, given, value, sn, cn, dn, am, tag). The embedded
+/// files are generated, so a malformed row is a build defect: it is skipped here and the
+/// count checked in the tests.
+fn jacobi_shaped_rows(csv: &str) -> Vec<JacobiRow> {
+    data_lines(csv)
         .filter_map(|f| {
             if f.len() != 8 {
                 return None;
@@ -90,6 +98,11 @@ pub fn jacobi_rows() -> Vec<JacobiRow> {
             })
         })
         .collect()
+}
+
+/// All Jacobi rows (0 <= m <= 1).
+pub fn jacobi_rows() -> Vec<JacobiRow> {
+    jacobi_shaped_rows(JACOBI_CSV)
 }
 
 /// All complete-integral rows.
@@ -121,23 +134,7 @@ pub const COMPLEX_CSV: &str = include_str!("../../tests/data/elliptic_jacobi_com
 /// convention of `amplitude.rs`: the smooth lift for m < 0, atan2(sn, cn) for m > 1). Tags
 /// `bulk`, `hard`, `near_one` (m = 1 + 2^-e, given as m and as m1), `near_zero_m`.
 pub fn outside_rows() -> Vec<JacobiRow> {
-    data_lines(OUTSIDE_CSV)
-        .filter_map(|f| {
-            if f.len() != 8 {
-                return None;
-            }
-            Some(JacobiRow {
-                u: f[0].parse().ok()?,
-                given: given(f[1]),
-                value: f[2].parse().ok()?,
-                sn: parse_dd(f[3])?,
-                cn: parse_dd(f[4])?,
-                dn: parse_dd(f[5])?,
-                am: parse_dd(f[6])?,
-                tag: f[7].to_string(),
-            })
-        })
-        .collect()
+    jacobi_shaped_rows(OUTSIDE_CSV)
 }
 
 /// A complex reference value: real and imaginary parts, each as double-double.
@@ -168,10 +165,7 @@ pub struct ComplexRow {
 impl ComplexRow {
     /// The parameter.
     pub fn parameter(&self) -> Parameter {
-        match self.given {
-            GivenAs::M => Parameter::from_m_unchecked(self.value),
-            GivenAs::M1 => Parameter::from_m1_unchecked(self.value),
-        }
+        self.given.parameter(self.value)
     }
 
     /// The argument z = x + iy.

@@ -29,19 +29,23 @@ pub struct BenchPoint {
     pub param: Parameter,
 }
 
-/// `n` deterministic pseudo-random arguments like the reference bulk: u log-uniform in
-/// [1e-3, 30]; m uniform in [0, 1) for even indices, 1 - m log-uniform in [1e-12, 1] for odd
-/// (given as m1).
-pub fn bench_inputs(n: usize) -> Vec<BenchPoint> {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        // SplitMix64
+/// A deterministic stream of doubles uniform in [0, 1) (SplitMix64, 53 bits), from `seed`.
+pub fn unit_stream(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64.wrapping_add(seed);
+    move || {
         state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = state;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    }
+}
+
+/// `n` deterministic pseudo-random arguments like the reference bulk: u log-uniform in
+/// [1e-3, 30]; m uniform in [0, 1) for even indices, 1 - m log-uniform in [1e-12, 1] for odd
+/// (given as m1).
+pub fn bench_inputs(n: usize) -> Vec<BenchPoint> {
+    let mut next = unit_stream(0);
     (0..n)
         .map(|i| {
             let u = 10f64.powf(-3.0 + next() * (30f64.log10() + 3.0));
