@@ -330,16 +330,6 @@ fn report_section_and_json_key() {
 }
 
 #[test]
-#[ignore]
-fn print_extended_section() {
-    let ext = kirchhoff_audit::elliptic::report::measure_extended();
-    println!(
-        "{}",
-        kirchhoff_audit::elliptic::report::extended_markdown(&ext)
-    );
-}
-
-#[test]
 fn outside_extremes_are_finite_or_nan_without_panics() {
     let ms = [
         -f64::MAX,
