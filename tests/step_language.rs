@@ -318,6 +318,27 @@ fn a_density_is_the_one_function_symbol_its_equation_defines() {
 }
 
 #[test]
+fn positive_root_claims_take_the_unknown_and_the_unit_from_the_ledger() {
+    // b X² − y² X − y⁴ = 0 in X = x² (y, of the dimension of x, is the unit): the product
+    // of the roots is −1/b < 0, so a positive root exists for every b > 0; with a y⁴ for y⁴
+    // the discriminant 1 + 4ab is negative at a = −0.9, b = 3: no real root
+    let text = "declare constant x y -1\n\
+        entry always\nprinted: b*x^4 - y^2*x^2 - y^4 = 0\nstep: given\n\
+        entry sometimes\nprinted: b*x^4 - y^2*x^2 - a*y^4 = 0\nstep: given\n\
+        entry always-claim\nclaim: a positive x^2 for every a, b\nstep: positive-root of always in x^2 for a<1 b>0\n\
+        entry sometimes-claim\nclaim: a positive x^2 for every a, b\nstep: positive-root of sometimes in x^2 for a<1 b>0\n";
+    let v = verdicts(text);
+    assert_eq!(get(&v, "always-claim"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "sometimes-claim"), (Verdict::Fails, Verdict::Fails));
+    let note = &v
+        .iter()
+        .find(|e| e.0 == "sometimes-claim")
+        .expect("entry")
+        .3;
+    assert!(note.contains("y = 1") && note.contains("X = x²"), "{note}");
+}
+
+#[test]
 fn ledgers_that_would_loop_or_divide_by_zero_are_refused_not_run() {
     // mutually dependent relations would never reduce
     let e = ledger_error(

@@ -241,8 +241,11 @@ pub fn compatible_claim(
 
 /// Whether C0(k0, τ0) = α τ0² + β k0² with α, β > 0 for a < 1, b > 0 (so C0 = 0 forces
 /// k0 = τ0 = 0): each coefficient, written in ā = 1 − a and b, has only positive terms.
-pub fn positive_definite_claim(value: &Expr, ctx: &Context) -> Result<Value, String> {
-    let (k0, tau0) = (Sym::new("k0"), Sym::new("tau0"));
+pub fn positive_definite_claim(
+    value: &Expr,
+    (k0, tau0): (Sym, Sym),
+    ctx: &Context,
+) -> Result<Value, String> {
     if !value.denominator().is_empty() {
         // the sign of a denominator such as a − 1 would enter: not decided here
         return Err(format!(
@@ -257,8 +260,10 @@ pub fn positive_definite_claim(value: &Expr, ctx: &Context) -> Result<Value, Str
         let et = m.iter().find(|x| x.0 == tau0).map(|x| x.1).unwrap_or(0);
         if !((ek == 2 && et == 0) || (ek == 0 && et == 2)) {
             return Err(format!(
-                "cannot decide: {} is not a sum of k0² and τ0² terms",
-                print::plain(value)
+                "cannot decide: {} is not a sum of {}² and {}² terms",
+                print::plain(value),
+                k0.name(),
+                tau0.name()
             ));
         }
     }

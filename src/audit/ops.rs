@@ -30,8 +30,8 @@
 //! | `integrate DENSITY over period of PROFILE as R with half-length L and twist-change D` | R = the energy over one period (exact, in K, E, π); DENSITY's equation defines one function symbol |
 //! | `integrate DENSITY over 2L at phi = 0 as R` | R = the energy of the untwisted rod of length 2L |
 //! | `euler-lagrange of DENSITY` | the Euler–Lagrange equation of the density |
-//! | `positive-root of LABEL in k0^2 for a<1 b>0` | claim: a positive root exists on a rational grid of (a, b) |
-//! | `positive-definite C of LABEL in k0 tau0 for a<1 b>0` | claim: C has one sign |
+//! | `positive-root of LABEL in X^2 for a<1 b>0` | claim: a quadratic in X² has a positive root on a rational grid of (a, b) |
+//! | `positive-definite C of LABEL in X Y for a<1 b>0` | claim: C, a sum of X² and Y² terms, is positive |
 //! | `compatible …` | claim: the profile satisfies all six balance equations (`compat.rs`) |
 //! | `inequality …` | claim: an inequality between two printed entries |
 //!
@@ -994,16 +994,19 @@ fn first(
             "of",
             label,
             "in",
-            "k0^2",
+            square,
             "for",
             "a<1",
             "b>0",
         ] => {
+            let Some(name) = square.strip_suffix("^2") else {
+                return Err(format!("`in {square}`: write the unknown squared, as k0^2"));
+            };
             let eqs = eqs_of(&env.value(label)?)?;
             let [e] = eqs.as_slice() else {
                 return Err(format!("{label} must be one equation"));
             };
-            plain(positive_root_claim(e)?)
+            plain(positive_root_claim(e, declared(name, ctx)?, ctx)?)
         }
         ["compatible", rest @ ..] => plain(super::compat::compatible_claim(
             rest, env.values, ctx, env.angle,
@@ -1014,8 +1017,8 @@ fn first(
             "of",
             label,
             "in",
-            "k0",
-            "tau0",
+            x,
+            y,
             "for",
             "a<1",
             "b>0",
@@ -1024,7 +1027,8 @@ fn first(
             let cs = Sym::new(c);
             let value =
                 solve_from(&eqs, cs, 1, ctx).ok_or(format!("{label} cannot be solved for {c}"))?;
-            plain(super::compat::positive_definite_claim(&value, ctx)?)
+            let vars = (declared(x, ctx)?, declared(y, ctx)?);
+            plain(super::compat::positive_definite_claim(&value, vars, ctx)?)
         }
         ["inequality", ..] => plain(super::compat::inequality_claim(entry, ctx)?),
         _ => Err(format!("unknown operation `{op}`")),
@@ -1432,41 +1436,67 @@ fn energy_over_period(
 
 // ---------------------------------------------------------------- claims
 
-fn positive_root_claim(e: &Expr) -> Result<Value, String> {
-    let k0 = Sym::new("k0");
-    let c = e.numerator().coefficients_in(k0);
-    if c.iter()
-        .enumerate()
-        .any(|(k, ck)| k % 2 == 1 && !ck.is_zero())
+/// The claim that a quadratic in X = x² has a positive root at every sampled (a, b), a < 1,
+/// b > 0 (the model's stiffness ratios). Another symbol with the dimension of x may occur:
+/// it sets the unit of length and is taken as 1.
+fn positive_root_claim(e: &Expr, x: Sym, ctx: &Context) -> Result<Value, String> {
+    let xn = x.name();
+    let c = e.numerator().coefficients_in(x);
+    if c.len() > 5
+        || c.iter()
+            .enumerate()
+            .any(|(k, ck)| k % 2 == 1 && !ck.is_zero())
     {
-        return Err("the equation must be even in k0".into());
+        return Err(format!("the equation must be a quadratic in {xn}²"));
     }
     let coeff = |k: usize| c.get(k).cloned().unwrap_or_default();
     let (alpha, beta, gamma) = (coeff(4), coeff(2), coeff(0));
-    // sample a ∈ (−1, 1), b ∈ (0, 3) on a grid of rationals, tau0 = 1
+    let (sa, sb) = (
+        Sym::new(first_principles::names::A),
+        Sym::new(first_principles::names::B),
+    );
+    let mut others: Vec<Sym> = [&alpha, &beta, &gamma]
+        .iter()
+        .flat_map(|p| p.symbols())
+        .filter(|s| *s != sa && *s != sb)
+        .collect();
+    others.sort();
+    others.dedup();
+    let unit = match others.as_slice() {
+        [] => None,
+        [u] if ctx.dimension(*u).is_some() && ctx.dimension(*u) == ctx.dimension(x) => Some(*u),
+        _ => {
+            return Err(format!(
+                "the coefficients may involve only a, b and one constant with the dimension of {xn} (the unit of length), not {}",
+                others
+                    .iter()
+                    .map(|s| s.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+    };
+    let unit_note = unit
+        .map(|u| format!(", {} = 1", u.name()))
+        .unwrap_or_default();
+    // sample a ∈ (−1, 1), b ∈ (0, 3) on a grid of rationals
     for ia in 0..20 {
         for ib in 1..61 {
             let a = q(-10 + ia, 10);
             let b = q(ib, 20);
             let mut vals = std::collections::HashMap::new();
-            vals.insert(Sym::new("a"), a.clone());
-            vals.insert(Sym::new("b"), b.clone());
-            vals.insert(Sym::new("tau0"), Q::one());
-            let (al, be, ga) = (
-                alpha
-                    .eval_exact(&vals)
-                    .ok_or("coefficients must involve only a, b, tau0")?,
-                beta.eval_exact(&vals)
-                    .ok_or("coefficients must involve only a, b, tau0")?,
-                gamma
-                    .eval_exact(&vals)
-                    .ok_or("coefficients must involve only a, b, tau0")?,
-            );
+            vals.insert(sa, a.clone());
+            vals.insert(sb, b.clone());
+            if let Some(u) = unit {
+                vals.insert(u, Q::one());
+            }
+            let at = |p: &Poly| p.eval_exact(&vals).ok_or("a coefficient did not evaluate");
+            let (al, be, ga) = (at(&alpha)?, at(&beta)?, at(&gamma)?);
             if !positive_root_exists(&al, &be, &ga) {
                 return Ok(Value::Claim {
                     truth: false,
                     detail: format!(
-                        "at a = {a}, b = {b}, tau0 = 1 the quadratic {al}·X² + {be}·X + {ga} in X = k0² has no positive root (discriminant {})",
+                        "at a = {a}, b = {b}{unit_note} the quadratic {al}·X² + {be}·X + {ga} in X = {xn}² has no positive root (discriminant {})",
                         &be * &be - q(4, 1) * &al * &ga
                     ),
                 });
@@ -1475,9 +1505,11 @@ fn positive_root_claim(e: &Expr) -> Result<Value, String> {
     }
     Ok(Value::Claim {
         truth: true,
-        detail:
-            "a positive root k0² exists at every sampled a ∈ [−1, 0.9], b ∈ [0.05, 3] (tau0 = 1)"
-                .into(),
+        detail: format!(
+            "a positive root {xn}² exists at every sampled a ∈ [−1, 0.9], b ∈ [0.05, 3]{}",
+            unit.map(|u| format!(" ({} = 1)", u.name()))
+                .unwrap_or_default()
+        ),
     })
 }
 
