@@ -192,6 +192,11 @@ impl Context {
         &self.roots
     }
 
+    /// The side relations x² = r, as (x, r).
+    pub fn relations(&self) -> &[(Sym, Expr)] {
+        &self.relations
+    }
+
     /// Declare a quantity nonzero, so that it may be divided by.
     pub fn declare_nonzero(&mut self, p: &Poly) {
         self.nonzero.declare(p);

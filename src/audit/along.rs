@@ -2,7 +2,9 @@
 //! each equation entry, with the symbols given their values on a numerical twist profile
 //! (φ and its jets from the closed form, κᵢ and Fᵢ with their jets from the constitutive
 //! and balance equations, C0 as the profile's own first-integral constant, K and E of the
-//! profile's modulus). The residual is |Σ terms| / Σ |terms| of the numerator, maximised
+//! profile's modulus, the lengths under the names the ledger's steps give them, and what the
+//! declarations imply: substitution sets, square roots, side relations). C0, the energy
+//! density h and the modulus m are still read under the seed ledger's names. The residual is |Σ terms| / Σ |terms| of the numerator, maximised
 //! over sample points: rounding level where the form holds along this profile.
 
 use super::engine::{Audit, build_context};
@@ -47,7 +49,101 @@ fn scaled(e: &Expr, values: &HashMap<Sym, f64>) -> Option<f64> {
     Some(if mag == 0.0 { 0.0 } else { sum.abs() / mag })
 }
 
-fn point_values(profile: &TwistProfile, s: f64) -> HashMap<Sym, f64> {
+/// Values that the ledger's declarations imply, once the model's are known: the constant a
+/// substitution set names for a model quantity (`kappa = k0` gives k0 the curvature), each
+/// declared square root (`declare sqrt w = …`) and the positive root of each side relation
+/// x² = r (`mp^2 = 1 - m^2`), whenever the right side evaluates and is not negative.
+fn implied_values(v: &mut HashMap<Sym, f64>, ledger: &Ledger, ctx: &Context) {
+    for (_, spec, _) in &ledger.definitions {
+        for part in spec.split(',') {
+            let Some((lhs, rhs)) = part.split_once('=') else {
+                continue;
+            };
+            let (lhs, rhs) = (Sym::new(lhs.trim()), Sym::new(rhs.trim()));
+            if ctx.kind(rhs).is_some()
+                && !v.contains_key(&rhs)
+                && let Some(&x) = v.get(&lhs)
+            {
+                v.insert(rhs, x);
+            }
+        }
+    }
+    // roots of roots: as many passes as there are roots and relations
+    for _ in 0..(ctx.roots().len() + ctx.relations().len()) {
+        let pending: Vec<(Sym, &Expr)> = ctx
+            .roots()
+            .iter()
+            .map(|r| (r.sym, &r.radicand))
+            .chain(ctx.relations().iter().map(|(x, r)| (*x, r)))
+            .filter(|(x, _)| !v.contains_key(x))
+            .collect();
+        let mut progress = false;
+        for (x, r) in pending {
+            if let Some(r) = r.eval_f64(v)
+                && r >= 0.0
+            {
+                v.insert(x, r.sqrt());
+                progress = true;
+            }
+        }
+        if !progress {
+            break;
+        }
+    }
+}
+
+/// The names the ledger's steps give to the profile's lengths: `period of P as D`,
+/// `… with half-length L and twist-change T`, `solve X^2 of … along …` (the kink's width).
+#[derive(Default)]
+struct LengthNames {
+    period: Vec<String>,
+    half_length: Vec<String>,
+    twist_change: Vec<String>,
+    kink_width: Vec<String>,
+}
+
+impl LengthNames {
+    fn of(ledger: &Ledger) -> LengthNames {
+        let mut n = LengthNames::default();
+        for e in &ledger.entries {
+            for (_, step, _) in &e.steps {
+                let mut w: Vec<&str> = step.split_whitespace().collect();
+                if w.first() == Some(&"on") && w.get(1).is_some_and(|x| x.ends_with(':')) {
+                    w.drain(..2);
+                }
+                match w.as_slice() {
+                    ["period", "of", _, "as", d] => n.period.push(d.to_string()),
+                    [
+                        "integrate",
+                        _,
+                        "over",
+                        "period",
+                        "of",
+                        _,
+                        "as",
+                        _,
+                        "with",
+                        "half-length",
+                        l,
+                        "and",
+                        "twist-change",
+                        t,
+                    ] => {
+                        n.half_length.push(l.to_string());
+                        n.twist_change.push(t.to_string());
+                    }
+                    ["solve", square, "of", _, "along", _] => n
+                        .kink_width
+                        .extend(square.strip_suffix("^2").map(str::to_string)),
+                    _ => {}
+                }
+            }
+        }
+        n
+    }
+}
+
+fn point_values(profile: &TwistProfile, s: f64, names: &LengthNames) -> HashMap<Sym, f64> {
     let p = profile.params();
     let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
     let st = profile.state(s);
@@ -59,8 +155,6 @@ fn point_values(profile: &TwistProfile, s: f64) -> HashMap<Sym, f64> {
     for (n, x) in [
         ("a", a),
         ("b", b),
-        ("k0", k0),
-        ("tau0", tau0),
         ("kappa", k0),
         ("tau", tau0),
         ("kappa_s", 0.0),
@@ -95,13 +189,8 @@ fn point_values(profile: &TwistProfile, s: f64) -> HashMap<Sym, f64> {
             put(&n, jet.v[k]);
         }
     }
-    if a < 1.0 {
-        put("w", ((1.0 - a) / b).sqrt());
-    }
     if let Some(mu) = profile.modulus() {
-        let m = mu.modulus();
-        put("m", m);
-        put("mp", mu.complementary_modulus());
+        put("m", mu.modulus());
         put(
             "K",
             crate::elliptic::complete_k_from_m1(mu.complementary_parameter()),
@@ -111,18 +200,27 @@ fn point_values(profile: &TwistProfile, s: f64) -> HashMap<Sym, f64> {
             crate::elliptic::complete_e_from_m1(mu.complementary_parameter()),
         );
     }
-    // one period of the twist (2l = d) and the advance of φ over it; a kink's width
-    if let Some(d) = profile.length_scale() {
+    // one period of the twist, its half (the half-length of the integrals) and the advance
+    // of φ over it; a kink's width (named by the ledger's steps, `LengthNames`)
+    if let Some(len) = profile.length_scale() {
         match profile.modulus() {
             Some(_) => {
-                put("d", d);
-                put("l", d / 2.0);
-                put(
-                    "dphi",
-                    profile.state(d / 2.0).phi - profile.state(-d / 2.0).phi,
-                );
+                for n in &names.period {
+                    put(n, len);
+                }
+                for n in &names.half_length {
+                    put(n, len / 2.0);
+                }
+                let turn = profile.state(len / 2.0).phi - profile.state(-len / 2.0).phi;
+                for n in &names.twist_change {
+                    put(n, turn);
+                }
             }
-            None => put("s0", d),
+            None => {
+                for n in &names.kink_width {
+                    put(n, len);
+                }
+            }
         }
     }
     // the profile's own first-integral constant, in the meaning of eq:phi_s
@@ -148,9 +246,14 @@ pub fn entry_residuals(
     let Ok(ctx) = build_context(ledger) else {
         return Vec::new();
     };
+    let names = LengthNames::of(ledger);
     let points: Vec<HashMap<Sym, f64>> = sample_points(profile, 3.0, 24)
         .iter()
-        .map(|&s| point_values(profile, s))
+        .map(|&s| {
+            let mut v = point_values(profile, s, &names);
+            implied_values(&mut v, ledger, &ctx);
+            v
+        })
         .collect();
     let worst = |eqs: &Option<Vec<Expr>>| -> Option<f64> {
         let eqs = eqs.as_ref()?;
