@@ -165,3 +165,48 @@ fn amplitude_lift_passes_multiples_of_pi_at_multiples_of_2k() {
         );
     }
 }
+
+#[test]
+fn huge_arguments_stay_in_range_and_turn_nan_where_the_period_count_is_lost() {
+    for m in [0.0, 0.5, 0.9] {
+        let j = JacobiFixedM::new(m).unwrap();
+        let k = complete_k(m);
+        // below 2^52 quarter periods: in range, and the two forms agree (both reduce by K in
+        // double-double; the error grows like u 2^-104)
+        for u in [1e12, 1e15, 3e15 * k] {
+            let (s, c, d) = jacobi_sn_cn_dn(u, m);
+            let (s1, c1, d1) = j.sn_cn_dn(u);
+            assert!(
+                s.abs() <= 1.0 && c.abs() <= 1.0 && (0.0..=1.0).contains(&d),
+                "{u} {m}"
+            );
+            for (a, b) in [(s, s1), (c, c1), (d, d1)] {
+                assert!((a - b).abs() <= 1e-12, "u = {u}, m = {m}: {a} against {b}");
+            }
+        }
+        // from 2^52 quarter periods on: NaN for sn, cn, dn; am is π u / (2K) to rounding
+        for u in [5e15 * k, 1e18, 1e300] {
+            let fresh = jacobi_sn_cn_dn(u, m);
+            let fixed = j.sn_cn_dn(u);
+            for v in [fresh.0, fresh.1, fresh.2, fixed.0, fixed.1, fixed.2] {
+                assert!(v.is_nan(), "u = {u}, m = {m}: {v}");
+            }
+            let am = std::f64::consts::PI * u / (2.0 * k);
+            for a in [jacobi_am(u, m), j.am(u)] {
+                assert!(
+                    (a - am).abs() <= 4.0 * f64::EPSILON * am,
+                    "am({u}|{m}) = {a}, not {am}"
+                );
+            }
+        }
+    }
+    // a point of the review (fixed form off by 4.7e9 ulp before the quotient was corrected):
+    // m = 1/2, u = 4.2e15, cn = -0.31584795685723147 (mpmath)
+    let u = 4224449656710096.5;
+    let truth = -0.3158479568572315;
+    let fixed = JacobiFixedM::new(0.5).unwrap().sn_cn_dn(u).1;
+    let fresh = jacobi_sn_cn_dn(u, 0.5).1;
+    for c in [fixed, fresh] {
+        assert!((c - truth).abs() <= 1e-15, "cn = {c}");
+    }
+}

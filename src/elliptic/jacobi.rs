@@ -31,12 +31,15 @@
 //!   cd, nd and sd) plus the final division.
 //! * Special cases: m = 0 gives sin, cos, 1; m = 1 (or m1 = 0) gives tanh, sech, sech;
 //!   u = ±0 gives (±0, 1, 1); NaN in u or m gives NaN; u = ±inf gives NaN except for m = 1
-//!   (±1, 0, 0).
+//!   (±1, 0, 0); from 2^52 quarter periods on (|u| >= 2^52 K, about 7e15 at m = 0) NaN,
+//!   where the parity of the period count is no longer exact in a double (`theta.rs`,
+//!   `piecewise.rs`).
 //!
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
 //! 0 <= m <= 1 (random bulk plus hard cases) sn 0.56, cn 0.63, dn 0.55 ulp at most (budgets
 //! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound is checked up to |u| ≈ 3.7e7
-//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`). m < 0 and m > 1: see the
+//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`; the
+//! fixed-parameter tables have the same limit, `piecewise.rs`). m < 0 and m > 1: see the
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
@@ -304,12 +307,7 @@ impl JacobiFixedM {
         let (kind, x) = split(p);
         let core = Core::new(kind, x);
         let k_dd = core.quarter_period_dd();
-        // m in double-double as the theta engine sees it: m itself, or 1 - m1 exactly
-        let m = match kind {
-            Kind::Real => DD::from_f64(x),
-            Kind::Imag => DD::ONE.sub(DD::from_f64(x)),
-        };
-        let tables = Tables::new(m, k_dd);
+        let tables = Tables::new(core.parameter_dd(), k_dd);
         Ok(JacobiFixedM {
             param: p,
             core,

@@ -3,9 +3,11 @@
 //!
 //! # Method
 //!
-//! * Reduction: u >= 0 is reduced by the half period, r = u - n 2K with |r| <= K, in
-//!   double-double (Cody–Waite: 2K split into two 25-bit parts and a remainder, so that
-//!   n 2K_1 and n 2K_2 are exact for n < 2^28; beyond, one exact product). Then
+//! * Reduction: u >= 0 is reduced by the half period, r = u - n 2K with |r| <= K (1 + 2^-50),
+//!   in double-double (Cody–Waite: 2K split into three 25-bit parts and a remainder, so that
+//!   only the product with the remainder rounds for n < 2^28; beyond, the exact product
+//!   n 2K_hi and one correction of n, whose quotient is then off by up to n 2^-52). From
+//!   2^52 quarter periods on (as in `theta.rs`) sn, cn, dn are NaN and am is π u/(2K). Then
 //!   sn(u) = (-1)^n sn(r), cn(u) = (-1)^n cn(r), dn(u) = dn(r), am(u) = n π + am(r)
 //!   (DLMF 22.4.3, 22.16.2), and sn, am are odd, cn, dn even, so only x = |r| in [0, K] is
 //!   tabulated.
@@ -14,7 +16,9 @@
 //!   y <= K/2, i.e. (cd, k' sd, k' nd)(y) and π/2 - atan(k' sc y) (DLMF 22.4.3). y = K - x
 //!   is formed exactly in its leading part (Sterbenz), so the zero of sn (x = 0) and the zero
 //!   of cn (x = K) are each the centre of a piece, where the constant term is exactly zero:
-//!   both keep their relative accuracy down to the smallest arguments.
+//!   sn keeps its relative accuracy down to the smallest arguments in the first half period;
+//!   elsewhere a zero is known only as well as K (about 2^-104 relative), so very close to
+//!   it the error is absolute (the ulps-of-1 measure below 1e-8 of `ulp.rs`).
 //! * Each piece is the Taylor polynomial of degree [`DEG`] at its centre, evaluated at
 //!   t = x - c_j (exact: the centre comes from the 1.5·2^52 shifter, and Sterbenz) as
 //!   a0_hi + (a1_hi t + lo), lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t), Q = a2 + ... + a8 t^6
@@ -49,17 +53,21 @@
 //! Accuracy (reference set, hard cases included): sn 0.86, cn 0.79, dn 0.51, am 0.76 ulp at
 //! most; against the double-double path of `hp.rs` on a million points
 //! (`examples/fixed_m_sweep.rs`: 1500 parameters, m1 down to 1e-12, u up to 1e4 and within
-//! 5e-11 relative of the zeros n K for n up to 2000) sn 0.996, cn 0.997, dn 0.58. Large
-//! arguments are reduced as in `theta.rs` (2K to about 2^-102), so the same bound of about
-//! 2^26 quarter periods near the zeros applies.
+//! 5e-11 relative of the zeros n K for n up to 2000) sn 0.996, cn 0.997, dn 0.58. Largest
+//! argument: the reduced argument carries an absolute error of about |u| 2^-104 (from 2K),
+//! so a result of size y keeps the budget while |u| 2^-104 <~ y 2^-53: near the zeros (y
+//! just above 1e-8) up to |u| of about 1e7 to 1e8 whatever K (the reference set has such rows
+//! up to u = 3.4e8, found by a review at 8.5 ulp before the third Cody–Waite part), away from
+//! them much further (u = 1e10 rows).
 
 use super::dd::{DD, fast_two_sum, two_sum};
+use super::theta::nearest_integer;
 
 /// Polynomial degree of each piece.
 pub const DEG: usize = 8;
 /// Half-width of a piece.
 const H: f64 = 1.0 / 128.0;
-/// Largest quarter period for which the tables are built (0.4 MB at most).
+/// Largest quarter period for which the tables are built (0.9 MB at most).
 pub const MAX_K: f64 = 40.0;
 /// Largest dropped Taylor term, relative to its piece, for which the tables are used
 /// (measured at most 2^-61.5 over 0 <= m <= 1 - 1e-32, `tests`).
@@ -85,7 +93,8 @@ pub(crate) struct Tables {
     /// 2K split for Cody–Waite: two 25-bit parts and the rest (double-double).
     two_k1: f64,
     two_k2: f64,
-    two_k3: DD,
+    two_k3: f64,
+    two_k4: f64,
     /// 2K in double-double (for n >= 2^28).
     two_k: DD,
     inv_two_k: f64,
@@ -145,6 +154,50 @@ fn horner_dd(c: &[DD], t: f64) -> DD {
         .fold(DD::ZERO, |acc, &a| acc.mul_f64(t).add(a))
 }
 
+/// The pieces of one table from the values (s, c, d) at its centres, the amplitude at the
+/// first centre and the direction of its variable (sgn = 1 lower, -1 upper), with the
+/// largest dropped Taylor term relative to its piece's scale.
+fn pieces_of(vals: &[[DD; 3]], a_start: DD, sgn: f64, m: DD) -> (Vec<Piece>, f64) {
+    let step = 2.0 * H;
+    let mut tail: f64 = 0.0;
+    let mut am = a_start;
+    let mut out = Vec::with_capacity(vals.len());
+    for &[s, c, d] in vals {
+        // a1 in double-double: (c d, -s d, -m s c, d) times sgn
+        let a1 = [c.mul(d), s.mul(d).neg(), m.mul(s).mul(c).neg(), d]
+            .map(|x| if sgn < 0.0 { x.neg() } else { x });
+        let tf = taylor_f64([s.hi, c.hi, d.hi, am.hi], m.hi, sgn, DEG + CHECK);
+        let mut piece = Piece {
+            c: [[0.0; 4]; DEG + 1],
+            lo0: [s.lo, c.lo, d.lo, am.lo],
+            lo1: [0.0; 4],
+        };
+        piece.c.copy_from_slice(&tf[..=DEG]);
+        for (f, a) in a1.iter().enumerate() {
+            piece.c[1][f] = a.hi;
+            piece.lo1[f] = a.lo;
+        }
+        // truncation: the largest dropped term |a_n| h^n against the piece's scale
+        for f in 0..4 {
+            let scale = tf[0][f].abs().max(tf[1][f].abs() * H);
+            for (n, row) in tf.iter().enumerate().skip(DEG + 1) {
+                tail = tail.max(row[f].abs() * H.powi(n as i32) / scale);
+            }
+        }
+        // am at the next centre: its Taylor polynomial at t = step (a0, a1 in
+        // double-double; first dropped term (2h/K')^13 < 2^-86)
+        let mut next = am.add(a1[3].mul_f64(step));
+        let mut pw = step * step;
+        for row in &tf[2..] {
+            next = next.add_f64(row[3] * pw);
+            pw *= step;
+        }
+        am = next;
+        out.push(piece);
+    }
+    (out, tail)
+}
+
 impl Tables {
     /// Tables for the parameter m (double-double) with quarter period `k`; `None` when K is
     /// not finite or above [`MAX_K`], or when a dropped Taylor term exceeds 2^-60 of its
@@ -159,85 +212,42 @@ impl Tables {
         let half_k = 0.5 * k.hi;
         let n = (half_k / (2.0 * H)).floor() as usize + 3;
         // values at the grid points x_j = 2 j h, marched by the addition theorem
-        let step = 2.0 * H;
         let at0 = taylor_dd([DD::ZERO, DD::ONE, DD::ONE], m, 24);
         let (s2, c2, d2) = (
-            horner_dd(&at0.iter().map(|v| v[0]).collect::<Vec<_>>(), step),
-            horner_dd(&at0.iter().map(|v| v[1]).collect::<Vec<_>>(), step),
-            horner_dd(&at0.iter().map(|v| v[2]).collect::<Vec<_>>(), step),
+            horner_dd(&at0.iter().map(|v| v[0]).collect::<Vec<_>>(), 2.0 * H),
+            horner_dd(&at0.iter().map(|v| v[1]).collect::<Vec<_>>(), 2.0 * H),
+            horner_dd(&at0.iter().map(|v| v[2]).collect::<Vec<_>>(), 2.0 * H),
         );
-        let mut grid = Vec::with_capacity(n);
+        let mut grid: Vec<[DD; 3]> = Vec::with_capacity(n);
         let (mut s, mut c, mut d) = (DD::ZERO, DD::ONE, DD::ONE);
         for _ in 0..n {
-            grid.push((s, c, d));
+            grid.push([s, c, d]);
             let den = DD::ONE.sub(m.mul(s.sqr()).mul(s2.sqr()));
             let ns = s.mul(c2).mul(d2).add(s2.mul(c).mul(d)).div(den);
             let nc = c.mul(c2).sub(s.mul(d).mul(s2).mul(d2)).div(den);
             let nd = d.mul(d2).sub(m.mul(s).mul(c).mul(s2).mul(c2)).div(den);
             (s, c, d) = (ns, nc, nd);
         }
-        let mut tail: f64 = 0.0;
-        let mut build = |vals: &[[DD; 3]], a_start: DD, sgn: f64| -> Vec<Piece> {
-            let mut am = a_start;
-            let mut out = Vec::with_capacity(vals.len());
-            for v in vals {
-                let [s, c, d] = *v;
-                // a1 in double-double: (c d, -s d, -m s c, d) times sgn
-                let a1 = [c.mul(d), s.mul(d).neg(), m.mul(s).mul(c).neg(), d]
-                    .map(|x| if sgn < 0.0 { x.neg() } else { x });
-                let tf = taylor_f64([s.hi, c.hi, d.hi, am.hi], m.hi, sgn, DEG + CHECK);
-                let mut piece = Piece {
-                    c: [[0.0; 4]; DEG + 1],
-                    lo0: [s.lo, c.lo, d.lo, am.lo],
-                    lo1: [0.0; 4],
-                };
-                for (i, row) in piece.c.iter_mut().enumerate() {
-                    *row = tf[i];
-                }
-                for (f, a) in a1.iter().enumerate() {
-                    piece.c[1][f] = a.hi;
-                    piece.lo1[f] = a.lo;
-                }
-                // truncation: the largest dropped term against the piece's scale
-                for f in 0..4 {
-                    let scale = tf[0][f].abs().max(tf[1][f].abs() * H);
-                    for row in &tf[DEG + 1..] {
-                        let mut term = row[f].abs();
-                        for _ in 0..=DEG {
-                            term *= H;
-                        }
-                        tail = tail.max(term / scale);
-                    }
-                }
-                // am at the next centre: its Taylor polynomial at t = step (a0, a1 in
-                // double-double; truncation (2h/K')^14 < 2^-90)
-                let mut next = am.add(a1[3].mul_f64(step));
-                let mut pw = step * step;
-                for row in &tf[2..] {
-                    next = next.add_f64(row[3] * pw);
-                    pw *= step;
-                }
-                am = next;
-                out.push(piece);
-            }
-            out
-        };
-        let lower_vals: Vec<[DD; 3]> = grid.iter().map(|&(s, c, d)| [s, c, d]).collect();
         // upper: (sn, cn, dn)(K - y) = (c/d, k' s/d, k'/d)(y)
-        let upper_vals: Vec<[DD; 3]> = grid
+        let upper: Vec<[DD; 3]> = grid
             .iter()
-            .map(|&(s, c, d)| {
+            .map(|&[s, c, d]| {
                 let inv = DD::ONE.div(d);
                 [c.mul(inv), kp.mul(s).mul(inv), kp.mul(inv)]
             })
             .collect();
-        let mut pieces = build(&lower_vals, DD::ZERO, 1.0);
-        pieces.extend(build(&upper_vals, DD::FRAC_PI_2, -1.0));
+        let (mut pieces, tail_lower) = pieces_of(&grid, DD::ZERO, 1.0, m);
+        let (upper_pieces, tail_upper) = pieces_of(&upper, DD::FRAC_PI_2, -1.0, m);
+        pieces.extend(upper_pieces);
+        let tail = tail_lower.max(tail_upper);
         let two_k = k.scale(2.0);
+        // 2K = k1 + k2 + k3 + k4, three 25-bit parts and the rest (|k4| < 2K 2^-72)
         let two_k1 = truncate_bits(two_k.hi, 25);
         let rest = two_k.sub(DD::from_f64(two_k1));
         let two_k2 = truncate_bits(rest.hi, 25);
-        let two_k3 = rest.sub(DD::from_f64(two_k2));
+        let rest = rest.sub(DD::from_f64(two_k2));
+        let two_k3 = truncate_bits(rest.hi, 25);
+        let two_k4 = rest.sub(DD::from_f64(two_k3)).to_f64();
         if tail.is_nan() || tail > MAX_TAIL {
             return None;
         }
@@ -245,6 +255,7 @@ impl Tables {
             two_k1,
             two_k2,
             two_k3,
+            two_k4,
             two_k,
             inv_two_k: 1.0 / two_k.hi,
             k,
@@ -261,10 +272,12 @@ impl Tables {
         self.tail
     }
 
-    /// Reduction of u >= 0 (finite): (n, odd, r) with u = n 2K + r, |r| <~ K, r in
-    /// double-double, odd the parity of n as a sign bit.
+    /// Reduction of u >= 0 (finite): (n, odd, r) with u = n 2K + r, |r| <= K (1 + 2^-50),
+    /// r in double-double to about |u| 2^-104 (the accuracy of 2K itself), odd the parity
+    /// of n as a sign bit; `None` from 2^52 quarter periods on (as `theta.rs`: the parity
+    /// of the period count is no longer safe in a double).
     #[inline(always)]
-    fn reduce(&self, u: f64) -> (f64, u64, DD) {
+    fn reduce(&self, u: f64) -> Option<(f64, u64, DD)> {
         let z = u * self.inv_two_k;
         if z < 268435456.0 {
             // n = round(z) by the shifter, its parity from the low bit of the shifted sum
@@ -272,23 +285,31 @@ impl Tables {
             let n = sh - SHIFTER;
             let odd = sh.to_bits() << 63;
             if n == 0.0 {
-                return (0.0, 0, DD::from_f64(u));
+                return Some((0.0, 0, DD::from_f64(u)));
             }
-            // exact: n 2K1, n 2K2 (25-bit parts, n < 2^28), u - n 2K1 (Sterbenz)
+            // Cody–Waite: n k1, n k2, n k3 exact (25-bit parts, n < 2^28), u - n k1 exact
+            // (Sterbenz), the two subtractions after it error-free; only n k4 rounds
+            // (below |u| 2^-125)
             let r1 = u - n * self.two_k1;
-            let rest = -(n * self.two_k3.hi) - n * self.two_k3.lo;
             let (s, e) = two_sum(r1, -n * self.two_k2);
-            let (hi, lo) = two_sum(s, e + rest);
-            return (n, odd, DD { hi, lo });
+            let (s, e2) = two_sum(s, -n * self.two_k3);
+            let (hi, lo) = two_sum(s, (e + e2) - n * self.two_k4);
+            return Some((n, odd, DD { hi, lo }));
         }
-        let n = z.round();
-        // beyond 2^53 every double is even
-        let odd = if n < 9007199254740992.0 {
-            (n as u64) << 63
-        } else {
-            0
-        };
-        (n, odd, DD::from_f64(u).sub(self.two_k.mul_f64(n)))
+        if z >= 2251799813685248.0 {
+            // 2^51 half periods = 2^52 quarter periods, the limit of the theta engine too
+            return None;
+        }
+        // n >= 2^28: the exact product n 2K_hi, and one correction of n (z is off by up to
+        // z 2^-52 periods)
+        let mut n = nearest_integer(z);
+        let mut r = DD::from_f64(u).sub(self.two_k.mul_f64(n));
+        let c = nearest_integer(r.hi * self.inv_two_k);
+        if c != 0.0 {
+            n += c;
+            r = r.sub(self.two_k.mul_f64(c));
+        }
+        Some((n, (n as u64) << 63, r))
     }
 
     /// The piece for x = |r| in [0, K], and (t, t_lo) = x - centre (or K - x - centre).
@@ -313,7 +334,9 @@ impl Tables {
     /// (sn, cn, dn)(u) for finite u >= 0.
     #[inline(always)]
     pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
-        let (_, odd, r) = self.reduce(u);
+        let Some((_, odd, r)) = self.reduce(u) else {
+            return (f64::NAN, f64::NAN, f64::NAN);
+        };
         let neg = r.hi < 0.0;
         let (p, t, tl) = self.locate(r.abs());
         let v = eval4(p, t, tl);
@@ -326,7 +349,10 @@ impl Tables {
     /// am(u) for finite u >= 0 (the smooth lift).
     #[inline(always)]
     pub fn am(&self, u: f64) -> f64 {
-        let (n, _, r) = self.reduce(u);
+        let Some((n, _, r)) = self.reduce(u) else {
+            // am(u) = n π + am(r), |am(r)| <= π/2: π u/(2K) to relative 2^-53
+            return DD::PI.mul_f64(u).div(self.two_k).to_f64();
+        };
         let neg = r.hi < 0.0;
         let (p, t, tl) = self.locate(if neg { r.neg() } else { r });
         let a = eval_dd(p, 3, t, tl);
@@ -411,11 +437,7 @@ mod tests {
 
     fn tables(kind: Kind, x: f64) -> Tables {
         let core = Core::new(kind, x);
-        let m = match kind {
-            Kind::Real => DD::from_f64(x),
-            Kind::Imag => DD::ONE.sub(DD::from_f64(x)),
-        };
-        Tables::new(m, core.quarter_period_dd()).expect("K <= MAX_K")
+        Tables::new(core.parameter_dd(), core.quarter_period_dd()).expect("K <= MAX_K")
     }
 
     #[test]

@@ -56,13 +56,16 @@
 //! dn 0.55, am 1.06 ulp at most; against the double-double path of `hp.rs` on 1.2 million
 //! random points (|u| <= 200, m1 uniform in (0, 1] or log-uniform down to 1e-12, fresh and
 //! fixed-parameter forms) sn 0.70, cn 0.73, dn 0.58; against mpmath on 14000 points with
-//! |u| up to 1e4 and m1 down to 1e-300, sn 0.58, cn 0.68, dn 0.57, am 1.25. Largest argument for the bound: the reduced argument carries
-//! an absolute error of about |v| 2^-104 (path 3), so near a zero (|sn| or |cn| just above
-//! 1e-8, where the relative measure starts) the bound needs |v| <~ 2^26. The reference set
-//! checks it there up to n = 1e7 quarter-period pairs (u ≈ 3.7e7 at m = 1/2, 3e8 at
-//! m1 = 1e-12); at u = 3.7e8, m = 1/2, sn ≈ 1.5e-8 has 3.5 ulp. Away from the zeros the bound
-//! holds much further (u = 1e10 is in the reference set). Arguments beyond about 4e15
-//! quarter periods are not reduced exactly.
+//! |u| up to 1e4 and m1 down to 1e-300, sn 0.58, cn 0.68, dn 0.57, am 1.25. Largest
+//! argument for the bound: the reduced argument carries an absolute error of about
+//! |v| 2^-104 (path 3), so near a zero (|sn| or |cn| just above 1e-8, where the relative
+//! measure starts) the bound needs |v| <~ 2^26. The reference set checks it there up to
+//! n = 1e7 quarter-period pairs (u ≈ 3.7e7 at m = 1/2, 3e8 at m1 = 1e-12); at u = 3.7e8,
+//! m = 1/2, sn ≈ 1.5e-8 has 3.5 ulp. Away from the zeros the bound holds much further
+//! (u = 1e10 is in the reference set). The quotient v/P is corrected once (above about 2^51
+//! its rounding is off by a period or more); from 2^52 quarter periods on the parity that
+//! picks the octant is no longer exact in a double, and sn, cn, dn are NaN (am is
+//! (π/2) v/P, right to rounding). (Before, u = 1e18 gave sn = -6.3e8.)
 
 use super::dd::{DD, exp_neg, fast_two_sum, mad, two_prod, two_sum};
 use super::kernels::{cos_dd, sin_dd};
@@ -332,6 +335,14 @@ impl Core {
         }
     }
 
+    /// The parameter m as this core reads it: x itself, or 1 - x exactly (double-double).
+    pub fn parameter_dd(&self) -> DD {
+        match self.kind {
+            Kind::Real => DD::from_f64(self.x),
+            Kind::Imag => DD::ONE.sub(DD::from_f64(self.x)),
+        }
+    }
+
     /// K(x) in the real case, K(m) = K(1 - x) in the imaginary case, in double-double
     /// (about 2^-102).
     pub fn quarter_period_dd(&self) -> DD {
@@ -360,8 +371,10 @@ impl Core {
         if !self.needs_reduction(v) {
             return self.direct(v);
         }
-        let (j, r) = self.reduce(v);
-        self.at_octant(j, r)
+        match self.reduce(v) {
+            Some((j, r)) => self.at_octant(j, r),
+            None => (f64::NAN, f64::NAN, f64::NAN),
+        }
     }
 
     /// (sn, cn, dn) from the octant j and reduced r of [`Core::reduce`].
@@ -391,7 +404,7 @@ impl Core {
         if !self.needs_reduction(v) {
             return Some(self.direct(v));
         }
-        let (j, r) = self.reduce(v);
+        let (j, r) = self.reduce(v)?;
         if !Core::reduced_is_safe(v, r) {
             return None;
         }
@@ -411,8 +424,10 @@ impl Core {
         if !self.needs_reduction(v) {
             return Some(self.am_part(v, false));
         }
-        let m = nearest_integer(v.hi * self.inv_period);
-        let d = v.sub(self.period.mul_f64(m));
+        let Some((m, d)) = self.quotient(v) else {
+            // beyond 2^52 quarter periods: am = M π/2 + O(π/2) = (π/2) v/P to 2^-53
+            return Some(DD::FRAC_PI_2.mul(v).div(self.period).to_f64());
+        };
         if cheap && !Core::reduced_is_safe(v, d.abs()) {
             return None;
         }
@@ -422,18 +437,35 @@ impl Core {
         Some(DD::FRAC_PI_2.mul_f64(m).add_f64(part).to_f64())
     }
 
-    /// Octant j (0..8) and reduced |d| <= P/2 with v = M P + d.
+    /// (M, d) with v = M P + d, |d| <= P/2 (1 + 2^-50): M from v/P, then one correction
+    /// (for v/P above about 2^51 the rounded quotient is off by one or more); `None` from
+    /// 2^52 quarter periods on, where M is no longer an exact double and the parity that
+    /// picks the octant is lost.
     #[inline(always)]
-    pub fn reduce(&self, v: DD) -> (u32, DD) {
-        // any integer near v/P will do: |d| exceeds P/2 by at most a few ulps
-        let m = nearest_integer(v.hi * self.inv_period);
-        let d = v.sub(self.period.mul_f64(m));
+    fn quotient(&self, v: DD) -> Option<(f64, DD)> {
+        let mut m = nearest_integer(v.hi * self.inv_period);
+        if m >= 4503599627370496.0 {
+            return None;
+        }
+        let mut d = v.sub(self.period.mul_f64(m));
+        let c = nearest_integer(d.hi * self.inv_period);
+        if c != 0.0 {
+            m += c;
+            d = d.sub(self.period.mul_f64(c));
+        }
+        Some((m, d))
+    }
+
+    /// Octant j (0..8) and reduced |d| <= P/2 with v = M P + d (`None`: see `quotient`).
+    #[inline(always)]
+    pub fn reduce(&self, v: DD) -> Option<(u32, DD)> {
+        let (m, d) = self.quotient(v)?;
         let mm = ((m as i64).rem_euclid(4)) as u32;
-        if d.hi >= 0.0 {
+        Some(if d.hi >= 0.0 {
             ((2 * mm) % 8, d)
         } else {
             ((2 * mm + 7) % 8, d.neg())
-        }
+        })
     }
 
     /// (sn, cn, dn) at reduced r in [0, P/2].

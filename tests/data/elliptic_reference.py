@@ -179,6 +179,12 @@ def main():
         jac.append(jacobi_row(u, "m1", m1, "hard"))
     for m1 in (0.5240505016190629, 0.4865019945722215, 0.49792248987639426):
         comp.append(complete_row("m1", m1, "hard"))
+    # a review of the fixed-parameter tables: sn near its zeros at large u, where a rounded
+    # third Cody-Waite part cost up to 8.5 ulp (fixed form only)
+    for u, kind, p in [(48026962.03592914, "m", 0.7),
+                       (340426617.13541937, "m1", 1e-30),
+                       (34349633.551852554, "m1", 1e-12)]:
+        jac.append(jacobi_row(u, kind, p, "hard"))
     # the largest K, E errors of the piecewise-polynomial routines in a 30-million-point sweep
     # against double-double AGMs (E 0.74 and K 0.68 ulp in the logarithmic branch near
     # m = 0.67 and 0.61)
