@@ -19,7 +19,7 @@
 //! Accuracy (reference set, 0 <= m <= 1, hard cases included): 1.06 ulp at most, median
 //! 0.25 (budget `AM_ULP` = 2 in `budget.rs`): the rounding of t and the libm atan; 1.25
 //! against mpmath on 14000 random points; the fixed-parameter form ([`JacobiFixedM::am`],
-//! tables of `piecewise.rs`) 0.76. m < 0 and m > 1: the roundings of atan2 and of the
+//! tables of `piecewise.rs`) 0.81. m < 0 and m > 1: the roundings of atan2 and of the
 //! transformation, 1.59 ulp at most on `tests/data/elliptic_jacobi_outside.csv` (budget
 //! `AM_OUTSIDE_ULP` = 2.5). Complex argument: `complex.rs`.
 //!

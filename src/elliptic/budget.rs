@@ -39,13 +39,13 @@ pub struct Budget {
 }
 
 /// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 0.56
-/// (fresh parameter; 0.86 with the fixed-parameter tables).
+/// (fresh parameter; 1.22 with the fixed-parameter tables).
 pub const SN_ULP: f64 = 2.0;
 /// cn(u|m). Measured 0.63 (0.79 fixed-parameter).
 pub const CN_ULP: f64 = 2.0;
-/// dn(u|m). Measured 0.55 (0.51 fixed-parameter).
+/// dn(u|m). Measured 0.55 (0.50 fixed-parameter).
 pub const DN_ULP: f64 = 2.0;
-/// am(u|m), the smooth lift. Measured 1.06 (0.76 fixed-parameter).
+/// am(u|m), the smooth lift. Measured 1.06 (0.81 fixed-parameter).
 pub const AM_ULP: f64 = 2.0;
 /// K(m) from m and from m1 (m < 0 rows included). Measured 0.68.
 pub const K_ULP: f64 = 1.0;

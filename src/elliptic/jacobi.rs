@@ -9,7 +9,7 @@
 //!   cheapest of the three paths of `theta.rs` that keeps the budget.
 //! * [`JacobiFixedM`]: piecewise Taylor tables over one quarter period, built once for the
 //!   parameter (`piecewise.rs`: reduction by the half period in double-double, pieces of
-//!   width 1/64 centred on the zeros of sn and cn, degree 8); for K > 40 (m1 below about
+//!   width 1/128 centred on the zeros of sn and cn, degree 7); for K > 40 (m1 below about
 //!   3e-34) and m = 1 it keeps the double-double theta path.
 //! * m < 0: DLMF 22.17.2 (A&S 16.10): with μ = -m/(1 - m), μ1 = 1/(1 - m), v = u sqrt(1 - m):
 //!   sn(u|m) = sd(v|μ)/sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
@@ -254,8 +254,8 @@ pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 
 /// Jacobi functions for one parameter 0 <= m <= 1 and many arguments: the quarter period in
 /// double-double and piecewise Taylor tables of sn, cn, dn, am over one quarter period are
-/// built once (`piecewise.rs`; about 50 KB for moderate m), so that each call is a
-/// reduction, a table look-up and a degree-8 polynomial.
+/// built once (`piecewise.rs`; about 90 KB for moderate m), so that each call is a
+/// reduction, a table look-up and a degree-7 polynomial.
 ///
 /// ```
 /// use kirchhoff_audit::elliptic::{JacobiFixedM, jacobi_sn_cn_dn};

@@ -11,7 +11,7 @@
 //!   sn(u) = (-1)^n sn(r), cn(u) = (-1)^n cn(r), dn(u) = dn(r), am(u) = n π + am(r)
 //!   (DLMF 22.4.3, 22.16.2), and sn, am are odd, cn, dn even, so only x = |r| in [0, K] is
 //!   tabulated.
-//! * Two tables, each over [0, K/2] on the grid c_j = 2 j h (h = 2^-7): the lower one holds
+//! * Two tables, each over [0, K/2] on the grid c_j = 2 j h (h = 2^-8): the lower one holds
 //!   (sn, cn, dn, am)(x) for x <= K/2, the upper one the same functions at x = K - y,
 //!   y <= K/2, i.e. (cd, k' sd, k' nd)(y) and π/2 - atan(k' sc y) (DLMF 22.4.3). y = K - x
 //!   is formed exactly in its leading part (Sterbenz), so the zero of sn (x = 0) and the zero
@@ -21,7 +21,7 @@
 //!   it the error is absolute (the ulps-of-1 measure below 1e-8 of `ulp.rs`).
 //! * Each piece is the Taylor polynomial of degree [`DEG`] at its centre, evaluated at
 //!   t = x - c_j (exact: the centre comes from the 1.5·2^52 shifter, and Sterbenz) as
-//!   a0_hi + (a1_hi t + lo), lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t), Q = a2 + ... + a8 t^6
+//!   a0_hi + (a1_hi t + lo), lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t), Q = a2 + ... + a7 t^5
 //!   by Estrin's scheme on four lanes at once (the compiler pairs them into SSE2
 //!   operations; am alone uses Horner's rule); t_lo is the low part of the reduced argument.
 //!   Near a zero (a0 = 0) only the product a1 t and two sums round. (With a1 inside
@@ -36,8 +36,8 @@
 //!   by DLMF 22.4.3 (double-double quotients).
 //! * Truncation: the nearest singularities of sn, cn, dn off the real axis are at distance
 //!   K'(m) >= π/2 (DLMF 22.4.1, poles at 2jK + (2l+1) i K'), so the Taylor terms at |t| <= h
-//!   fall like (h/K')^n <= (0.005)^n; degree [`DEG`] = 8 leaves a largest dropped term of
-//!   2^-61.5 of the piece's scale over 0 <= m <= 1 - 1e-32 (computed at construction from
+//!   fall like (h/K')^n <= (0.0025)^n; degree [`DEG`] = 7 leaves a largest dropped term of
+//!   2^-66.3 of the piece's scale over 0 <= m <= 1 - 1e-32 (computed at construction from
 //!   four further coefficients; above 2^-60 the tables are refused, and the unit test sweeps
 //!   m).
 //!
@@ -45,15 +45,18 @@
 //! 245-260: precompute once per m, evaluate by short polynomials), with Taylor pieces
 //! instead of his duplication so that no per-call doubling error accumulates.
 //!
-//! Size: 2 (floor(K/4h) + 3) pieces of 352 bytes: 37 KB at m = 0, 49 KB at m = 0.7, 0.9 MB
+//! Size: 2 (floor(K/4h) + 3) pieces of 320 bytes: 66 KB at m = 0, 86 KB at m = 0.7, 1.6 MB
 //! at K = [`MAX_K`] = 40 (m1 ≈ 3e-34); beyond (and at m = 1) no table is built and the
-//! caller keeps the theta engine. Construction (criterion, release): about 0.1 ms at
-//! m = 0.7, 0.65 ms at m1 = 1e-12 (the tables grow with K).
+//! caller keeps the theta engine. Construction (criterion, release): about 0.12 ms at
+//! m = 0.7, 0.8 ms at m1 = 1e-12 (the tables grow with K). (Degree 8 on pieces twice as
+//! wide took half the memory and was 5 % slower per call; degree 6 on pieces half as wide
+//! misses the 2^-60 tail.)
 //!
-//! Accuracy (reference set, hard cases included): sn 0.86, cn 0.79, dn 0.51, am 0.76 ulp at
+//! Accuracy (reference set, hard cases included): sn 1.22 (at u = 3.4e8, m1 = 1e-30, a
+//! review's hard case; 0.86 elsewhere), cn 0.79, dn 0.50, am 0.81 ulp at
 //! most; against the double-double path of `hp.rs` on a million points
 //! (`examples/fixed_m_sweep.rs`: 1500 parameters, m1 down to 1e-12, u up to 1e4 and within
-//! 5e-11 relative of the zeros n K for n up to 2000) sn 0.996, cn 0.997, dn 0.58. Largest
+//! 5e-11 relative of the zeros n K for n up to 2000) sn 0.996, cn 0.999, dn 0.54. Largest
 //! argument: the reduced argument carries an absolute error of about |u| 2^-104 (from 2K),
 //! so a result of size y keeps the budget while |u| 2^-104 <~ y 2^-53: near the zeros (y
 //! just above 1e-8) up to |u| of about 1e7 to 1e8 whatever K (the reference set has such rows
@@ -64,13 +67,13 @@ use super::dd::{DD, fast_two_sum, two_sum};
 use super::theta::nearest_integer;
 
 /// Polynomial degree of each piece.
-pub const DEG: usize = 8;
+pub const DEG: usize = 7;
 /// Half-width of a piece.
-const H: f64 = 1.0 / 128.0;
-/// Largest quarter period for which the tables are built (0.9 MB at most).
+const H: f64 = 1.0 / 256.0;
+/// Largest quarter period for which the tables are built (1.6 MB at most).
 pub const MAX_K: f64 = 40.0;
 /// Largest dropped Taylor term, relative to its piece, for which the tables are used
-/// (measured at most 2^-61.5 over 0 <= m <= 1 - 1e-32, `tests`).
+/// (measured at most 2^-66.3 over 0 <= m <= 1 - 1e-32, `tests`).
 const MAX_TAIL: f64 = 1.0 / 1152921504606846976.0; // 2^-60
 /// 1.5 * 2^52: (z + SHIFTER) - SHIFTER rounds z to an integer for |z| < 2^51.
 const SHIFTER: f64 = 6755399441055744.0;
@@ -376,18 +379,17 @@ fn lin(a: &[f64; 4], b: &[f64; 4], t: [f64; 4]) -> [f64; 4] {
     ]
 }
 
-/// The tails Q(t) = a2 + a3 t + ... + a8 t^6 of the four lanes by Estrin's scheme.
+/// The tails Q(t) = a2 + a3 t + ... + a7 t^5 of the four lanes by Estrin's scheme.
 #[inline(always)]
 fn tails(p: &Piece, t: f64, t2: f64) -> [f64; 4] {
-    const _: () = assert!(DEG == 8, "tails() is written for degree 8");
+    const _: () = assert!(DEG == 7, "tails() is written for degree 7");
     let c = &p.c;
     let (t1, t2v, t4) = ([t; 4], [t2; 4], [t2 * t2; 4]);
     let p23 = lin(&c[2], &c[3], t1);
     let p45 = lin(&c[4], &c[5], t1);
     let p67 = lin(&c[6], &c[7], t1);
     let q0 = lin(&p23, &p45, t2v);
-    let q1 = lin(&p67, &c[8], t2v);
-    lin(&q0, &q1, t4)
+    lin(&q0, &p67, t4)
 }
 
 /// The four functions of a piece at t (+ t_lo), as a0 + (a1 t + lo) with

@@ -246,7 +246,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
     push(
         "JacobiFixedM::sn_cn_dn (fixed m = 0.7)",
         "fast",
-        "piecewise Taylor tables (degree 8, width 1/64), dd reduction",
+        "piecewise Taylor tables (degree 7, width 1/128), dd reduction",
         ns,
         take(&mut e, &[0, 1, 2]),
         snb,
@@ -255,7 +255,7 @@ pub fn measure(rounds: usize) -> EllipticReport {
     push(
         "JacobiFixedM::am (fixed m = 0.7)",
         "fast",
-        "piecewise Taylor table (degree 8, Horner) + n pi (dd)",
+        "piecewise Taylor table (degree 7, Horner) + n pi (dd)",
         ns,
         take(&mut e, &[3]),
         budget_for("am"),
