@@ -21,13 +21,16 @@
 //!   it the error is absolute (the ulps-of-1 measure below 1e-8 of `ulp.rs`).
 //! * Each piece is the Taylor polynomial of degree [`DEG`] at its centre, evaluated at
 //!   t = x - c_j (exact: the centre comes from the 1.5·2^52 shifter, and Sterbenz) as
-//!   a0_hi + (a1_hi t + lo), lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t), Q = a2 + ... + a7 t^5
+//!   a0_hi + ((a1_hi t + lo) + t² Q(t)), lo = a0_lo + a1_lo t + a1 t_lo, Q = a2 + ... + a7 t^5
 //!   by Estrin's scheme on four lanes at once (the compiler pairs them into SSE2
 //!   operations; am alone uses Horner's rule); t_lo is the low part of the reduced argument.
-//!   Near a zero (a0 = 0) only the product a1 t and two sums round. (With a1 inside
-//!   Estrin's first level, its roundings cost up to 2.57 ulp in cn near u = 7K.) The Taylor
-//!   coefficients follow from the differential equations sn' = cn dn, cn' = -sn dn,
-//!   dn' = -m sn cn, am' = dn by the Cauchy-product recurrence; a0 and a1 in
+//!   a1 t + lo is formed while Q is still being evaluated (the call is latency-bound): near a
+//!   zero (a0 = 0) the product a1 t and three sums round, sn 1.19 and cn 1.47 ulp at most on
+//!   the sweep below; adding t² Q into lo first (one level more on the critical path) gave
+//!   0.996 and 0.999 at 4 % more time, which left no margin to the 2-sin target. (With a1
+//!   inside Estrin's first level, its roundings cost up to 2.57 ulp in cn near u = 7K.) The
+//!   Taylor coefficients follow from the differential equations sn' = cn dn,
+//!   cn' = -sn dn, dn' = -m sn cn, am' = dn by the Cauchy-product recurrence; a0 and a1 in
 //!   double-double, the rest in double.
 //! * The values at the centres come from marching the addition theorem (DLMF 22.8.1–3) in
 //!   double-double from x = 0 by the step 2h, whose values come from the degree-24 Taylor
@@ -56,7 +59,7 @@
 //! review's hard case; 0.86 elsewhere), cn 0.79, dn 0.50, am 0.81 ulp at
 //! most; against the double-double path of `hp.rs` on a million points
 //! (`examples/fixed_m_sweep.rs`: 1500 parameters, m1 down to 1e-12, u up to 1e4 and within
-//! 5e-11 relative of the zeros n K for n up to 2000) sn 0.996, cn 0.999, dn 0.54. Largest
+//! 5e-11 relative of the zeros n K for n up to 2000) sn 1.19, cn 1.47, dn 0.53. Largest
 //! argument: the reduced argument carries an absolute error of about |u| 2^-104 (from 2K),
 //! so a result of size y keeps the budget while |u| 2^-104 <~ y 2^-53: near the zeros (y
 //! just above 1e-8) up to |u| of about 1e7 to 1e8 whatever K (the reference set has such rows
@@ -392,17 +395,17 @@ fn tails(p: &Piece, t: f64, t2: f64) -> [f64; 4] {
     lin(&q0, &p67, t4)
 }
 
-/// The four functions of a piece at t (+ t_lo), as a0 + (a1 t + lo) with
-/// lo = a0_lo + a1_lo t + a1 t_lo + t² Q(t): near a zero (a0 = 0) only the product a1 t and
-/// the last two sums round.
+/// The four functions of a piece at t (+ t_lo), as a0 + ((a1 t + lo) + t² Q(t)) with
+/// lo = a0_lo + a1_lo t + a1 t_lo (see the module header for the order of the sums).
 #[inline(always)]
 fn eval4(p: &Piece, t: f64, tl: f64) -> [f64; 4] {
     let t2 = t * t;
     let q = tails(p, t, t2);
     let lo = lin(&p.lo0, &p.lo1, [t; 4]);
     let lo = lin(&lo, &p.c[1], [tl; 4]);
-    let lo = lin(&lo, &q, [t2; 4]);
-    let first = lin(&lo, &p.c[1], [t; 4]);
+    // a1 t + lo does not wait for Q: one level less on the critical path
+    let lin1 = lin(&lo, &p.c[1], [t; 4]);
+    let first = lin(&lin1, &q, [t2; 4]);
     [
         p.c[0][0] + first[0],
         p.c[0][1] + first[1],
