@@ -3,6 +3,12 @@
 //! like the reference bulk (u log-uniform in [1e-3, 30]; m uniform in [0, 1), half of the
 //! points with 1 - m log-uniform in [1e-12, 1]). `kirchhoff-audit elliptic-report` prints
 //! the same comparison with the ratios computed.
+//!
+//! The inputs are made opaque once per iteration (`black_box(&pts)`), not argument by
+//! argument: `black_box` on each argument, a compiler barrier inside every call, added about
+//! 5.5 ns per call to the fixed-m form (21 against 15.5 ns, measured with both loop shapes)
+//! and nothing to `f64::sin` — a cost no caller pays. `elliptic-report` times the same way
+//! (opaque index, arguments loaded from memory).
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
@@ -14,13 +20,14 @@ fn benches(c: &mut Criterion) {
     let fixed = JacobiFixedM::new(0.7).expect("0.7 is a parameter");
     let mut g = c.benchmark_group("elliptic (512 calls per iteration)");
     g.bench_function("f64::sin (baseline)", |b| {
-        b.iter(|| pts.iter().map(|p| black_box(p.u).sin()).sum::<f64>())
+        b.iter(|| black_box(&pts).iter().map(|p| p.u.sin()).sum::<f64>())
     });
     g.bench_function("jacobi_sn_cn_dn (fresh m)", |b| {
         b.iter(|| {
-            pts.iter()
+            black_box(&pts)
+                .iter()
                 .map(|p| {
-                    let (s, c, d) = jacobi_sn_cn_dn_param(black_box(p.u), p.param);
+                    let (s, c, d) = jacobi_sn_cn_dn_param(p.u, p.param);
                     s + c + d
                 })
                 .sum::<f64>()
@@ -28,43 +35,48 @@ fn benches(c: &mut Criterion) {
     });
     g.bench_function("JacobiFixedM::sn_cn_dn (m = 0.7)", |b| {
         b.iter(|| {
-            pts.iter()
+            black_box(&pts)
+                .iter()
                 .map(|p| {
-                    let (s, c, d) = fixed.sn_cn_dn(black_box(p.u));
+                    let (s, c, d) = fixed.sn_cn_dn(p.u);
                     s + c + d
                 })
                 .sum::<f64>()
         })
     });
     g.bench_function("JacobiFixedM::am (m = 0.7)", |b| {
-        b.iter(|| pts.iter().map(|p| fixed.am(black_box(p.u))).sum::<f64>())
+        b.iter(|| black_box(&pts).iter().map(|p| fixed.am(p.u)).sum::<f64>())
     });
     g.bench_function("jacobi_am (fresh m)", |b| {
         b.iter(|| {
-            pts.iter()
-                .map(|p| jacobi_am_param(black_box(p.u), p.param))
+            black_box(&pts)
+                .iter()
+                .map(|p| jacobi_am_param(p.u, p.param))
                 .sum::<f64>()
         })
     });
     g.bench_function("complete_k", |b| {
         b.iter(|| {
-            pts.iter()
-                .map(|p| complete_k(black_box(p.param.m())))
+            black_box(&pts)
+                .iter()
+                .map(|p| complete_k(p.param.m()))
                 .sum::<f64>()
         })
     });
     g.bench_function("complete_e", |b| {
         b.iter(|| {
-            pts.iter()
-                .map(|p| complete_e(black_box(p.param.m())))
+            black_box(&pts)
+                .iter()
+                .map(|p| complete_e(p.param.m()))
                 .sum::<f64>()
         })
     });
     g.bench_function("baseline: AGM K and E", |b| {
         b.iter(|| {
-            pts.iter()
+            black_box(&pts)
+                .iter()
                 .map(|p| {
-                    let (k, e) = agm_complete_k_e(black_box(p.param));
+                    let (k, e) = agm_complete_k_e(p.param);
                     k + e
                 })
                 .sum::<f64>()
@@ -72,9 +84,10 @@ fn benches(c: &mut Criterion) {
     });
     g.bench_function("baseline: descending Landen sn, cn, dn, am", |b| {
         b.iter(|| {
-            pts.iter()
+            black_box(&pts)
+                .iter()
                 .map(|p| {
-                    let (s, c, d, a) = landen_sn_cn_dn_am(black_box(p.u), p.param);
+                    let (s, c, d, a) = landen_sn_cn_dn_am(p.u, p.param);
                     s + c + d + a
                 })
                 .sum::<f64>()
