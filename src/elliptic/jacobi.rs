@@ -44,8 +44,8 @@
 //!
 //! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
 //! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
-//! double-double, which removed errors up to 2.08 ulp); 1.9–2.0 with [`JacobiFixedM`] in
-//! `elliptic-report`, 2.1–2.2 under criterion (15.5 with the theta path it used before the
+//! double-double, which removed errors up to 2.08 ulp); about 1.85 with [`JacobiFixedM`] in
+//! `elliptic-report`, 2.1 under criterion (15.5 with the theta path it used before the
 //! tables). The fresh-parameter target of
 //! issue 3 (4 sin-equivalents at 2 ulp) is not met: even without a reduction (|u| <= K/2,
 //! m <= 1/2) the theta path costs about 16 (measured), and its floor in plain double

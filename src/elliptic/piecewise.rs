@@ -284,15 +284,18 @@ impl Tables {
     /// of the period count is no longer safe in a double).
     #[inline(always)]
     fn reduce(&self, u: f64) -> Option<(f64, u64, DD)> {
+        // within the first quarter period nothing to reduce (the common case: tested on u
+        // itself, so that it does not wait for the quotient)
+        if u <= self.k.hi {
+            return Some((0.0, 0, DD::from_f64(u)));
+        }
         let z = u * self.inv_two_k;
         if z < 268435456.0 {
             // n = round(z) by the shifter, its parity from the low bit of the shifted sum
+            // (n = 0 just above K is exact below as well)
             let sh = z + SHIFTER;
             let n = sh - SHIFTER;
             let odd = sh.to_bits() << 63;
-            if n == 0.0 {
-                return Some((0.0, 0, DD::from_f64(u)));
-            }
             // Cody–Waite: n k1, n k2, n k3 exact (25-bit parts, n < 2^28), u - n k1 exact
             // (Sterbenz), the two subtractions after it error-free; only n k4 rounds
             // (below |u| 2^-125)
