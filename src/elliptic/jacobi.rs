@@ -330,7 +330,7 @@ impl JacobiFixedM {
 
     /// (sn, cn, dn)(u | m), within the same ulp budgets as [`jacobi_sn_cn_dn`] (the values
     /// may differ from it in the last bit).
-    #[inline]
+    #[inline(always)]
     pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
         if !u.is_finite() {
             return sn_cn_dn_param(u, self.param);
