@@ -3,8 +3,9 @@
 //! (φ and its jets from the closed form, κᵢ and Fᵢ with their jets from the constitutive
 //! and balance equations, C0 as the profile's own first-integral constant, K and E of the
 //! profile's modulus, the lengths under the names the ledger's steps give them, and what the
-//! declarations imply: substitution sets, square roots, side relations). C0, the energy
-//! density h and the modulus m are still read under the seed ledger's names. The residual is |Σ terms| / Σ |terms| of the numerator, maximised
+//! declarations imply: substitution sets, square roots, side relations; the modulus under
+//! the name of the printed sn(…, M)). C0 and the energy density h are still read under the
+//! seed ledger's names. The residual is |Σ terms| / Σ |terms| of the numerator, maximised
 //! over sample points: rounding level where the form holds along this profile.
 
 use super::engine::{Audit, build_context};
@@ -92,20 +93,63 @@ fn implied_values(v: &mut HashMap<Sym, f64>, ledger: &Ledger, ctx: &Context) {
     }
 }
 
-/// The names the ledger's steps give to the profile's lengths: `period of P as D`,
-/// `… with half-length L and twist-change T`, `solve X^2 of … along …` (the kink's width).
+/// The names the ledger gives to the profile's constants: `period of P as D`,
+/// `… with half-length L and twist-change T`, `solve X^2 of … along …` (the kink's width),
+/// and the modulus M of each printed `sn(…, M)`.
 #[derive(Default)]
 struct LengthNames {
     period: Vec<String>,
     half_length: Vec<String>,
     twist_change: Vec<String>,
     kink_width: Vec<String>,
+    modulus: Vec<String>,
+}
+
+/// The last argument of each `sn(…, M)` in a printed text, when it is a plain name.
+fn sn_moduli(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for (i, _) in text.match_indices("sn(") {
+        if i > 0 && text[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_') {
+            continue; // part of a longer name
+        }
+        let mut depth = 0usize;
+        let mut last_comma = None;
+        for (j, ch) in text[i + 2..].char_indices() {
+            match ch {
+                '(' => depth += 1,
+                ')' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        if let Some(k) = last_comma {
+                            let arg = text[i + 2 + k + 1..i + 2 + j].trim();
+                            if !arg.is_empty()
+                                && arg.chars().all(|c| c.is_alphanumeric() || c == '_')
+                            {
+                                out.push(arg.to_string());
+                            }
+                        }
+                        break;
+                    }
+                }
+                ',' if depth == 1 => last_comma = Some(j),
+                _ => {}
+            }
+        }
+    }
+    out
 }
 
 impl LengthNames {
     fn of(ledger: &Ledger) -> LengthNames {
         let mut n = LengthNames::default();
         for e in &ledger.entries {
+            if let Some((text, _)) = &e.printed {
+                for m in sn_moduli(text) {
+                    if !n.modulus.contains(&m) {
+                        n.modulus.push(m);
+                    }
+                }
+            }
             for (_, step, _) in &e.steps {
                 let mut w: Vec<&str> = step.split_whitespace().collect();
                 if w.first() == Some(&"on") && w.get(1).is_some_and(|x| x.ends_with(':')) {
@@ -190,7 +234,9 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LengthNames) -> HashMap<
         }
     }
     if let Some(mu) = profile.modulus() {
-        put("m", mu.modulus());
+        for n in &names.modulus {
+            put(n, mu.modulus());
+        }
         put(
             "K",
             crate::elliptic::complete_k_from_m1(mu.complementary_parameter()),
@@ -298,4 +344,21 @@ pub fn entry_residuals(
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sn_moduli;
+
+    #[test]
+    fn the_modulus_is_the_last_argument_of_each_sn() {
+        assert_eq!(
+            sn_moduli("phi = 2*arccos(sn(kappa0/m*sqrt((1 - a)/b)*s, m))"),
+            vec!["m".to_string()]
+        );
+        assert_eq!(sn_moduli("x = sn(s, k1) + sn(2*s, k2)"), vec!["k1", "k2"]);
+        // not a plain name, not sn itself, no modulus at all
+        assert!(sn_moduli("x = sn(s, 1 - q)").is_empty());
+        assert!(sn_moduli("x = asn(s, m) + sn(s)").is_empty());
+    }
 }
