@@ -4,13 +4,14 @@
 //! and balance equations, C0 as the profile's own first-integral constant, K and E of the
 //! profile's modulus, the lengths under the names the ledger's steps give them, and what the
 //! declarations imply: substitution sets, square roots, side relations; the modulus under
-//! the name of the printed sn(…, M)). C0 and the energy density h are still read under the
-//! seed ledger's names. The residual is |Σ terms| / Σ |terms| of the numerator, maximised
+//! the name of the printed sn(…, M); what the true equations define: the integration
+//! constant of a first integral at s = 0, a density pointwise). The residual is |Σ terms| / Σ |terms| of the numerator, maximised
 //! over sample points: rounding level where the form holds along this profile.
 
 use super::engine::{Audit, build_context};
 use super::ledger::Ledger;
-use crate::algebra::{Context, Expr, Pos, Sym, parse_equations, poly::q_to_f64};
+use super::verdict::Verdict;
+use crate::algebra::{Context, Expr, Kind, Pos, Sym, parse_equations, poly::q_to_f64};
 use crate::rod::profiles::TwistProfile;
 use crate::rod::residuals::{forces, sample_points};
 use std::collections::HashMap;
@@ -187,6 +188,43 @@ impl LengthNames {
     }
 }
 
+/// Values the audit's own true equations define at a point: each symbol of the given kind
+/// still without a value that one of the equations determines linearly, all its other
+/// symbols known (the integration constant of a first integral; a density h = …). Returns
+/// the values it added.
+fn defined_values(
+    v: &mut HashMap<Sym, f64>,
+    eqs: &[&Vec<Expr>],
+    ctx: &Context,
+    kind: Kind,
+) -> Vec<(Sym, f64)> {
+    let mut added = Vec::new();
+    for e in eqs.iter().flat_map(|set| set.iter()) {
+        let unknown: Vec<Sym> = e
+            .symbols()
+            .into_iter()
+            .filter(|s| !v.contains_key(s))
+            .collect();
+        let [x] = unknown.as_slice() else {
+            continue;
+        };
+        if ctx.kind(*x) != Some(kind.clone()) {
+            continue;
+        }
+        let c = e.coefficients_in(*x);
+        let [a0, a1] = c.as_slice() else {
+            continue;
+        };
+        if let (Some(p), Some(q)) = (a0.eval_f64(v), a1.eval_f64(v))
+            && q != 0.0
+        {
+            v.insert(*x, -p / q);
+            added.push((*x, -p / q));
+        }
+    }
+    added
+}
+
 fn point_values(profile: &TwistProfile, s: f64, names: &LengthNames) -> HashMap<Sym, f64> {
     let p = profile.params();
     let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
@@ -269,17 +307,11 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LengthNames) -> HashMap<
             }
         }
     }
-    // the profile's own first-integral constant, in the meaning of eq:phi_s
-    let st0 = profile.state(0.0);
-    put(
-        "C0",
-        b * st0.phi_s * st0.phi_s - (1.0 - a) * k0 * k0 * st0.sin_phi * st0.sin_phi,
-    );
-    // the energy density along the rod
-    let h = 0.5
+    // the model's energy density along the rod (the ledger's own density symbol, such as h,
+    // is defined by its equations: `defined_values`)
+    let density = 0.5
         * (b * (tau0 + st.phi_s).powi(2) + (1.0 - a) * k0 * k0 * st.sin_phi.powi(2) + a * k0 * k0);
-    put("h", h);
-    put("H_s", h);
+    put("H_s", density);
     v
 }
 
@@ -293,11 +325,49 @@ pub fn entry_residuals(
         return Vec::new();
     };
     let names = LengthNames::of(ledger);
+    let evaluable = |t: &str| {
+        !t.contains("cross(") && !t.contains("arccos") && !t.contains("arctan") && !t.contains("<=")
+    };
+    let derived: Vec<Option<Vec<Expr>>> = audit
+        .entries
+        .iter()
+        .map(|e| {
+            e.derived_plain
+                .as_deref()
+                .filter(|t| {
+                    evaluable(t)
+                        && !t.contains("d1 = [")
+                        && !t.contains("const")
+                        && !t.starts_with("true")
+                        && !t.starts_with("false")
+                })
+                .and_then(|t| equations(t, &ctx))
+        })
+        .collect();
+    let at = |s: f64| {
+        let mut v = point_values(profile, s, &names);
+        implied_values(&mut v, ledger, &ctx);
+        v
+    };
+    // integration constants: the true first integral reads "… = const", so the constant's
+    // name comes from a printed first integral the audit found to hold globally; its value at
+    // s = 0 (constant along the profile, so the other points test it)
+    let mut origin = at(0.0);
+    let integrals: Vec<Vec<Expr>> = audit
+        .entries
+        .iter()
+        .filter(|e| e.global == Verdict::Holds && e.step.contains("first-integral"))
+        .filter_map(|e| equations(&e.printed_plain, &ctx))
+        .collect();
+    let integrals: Vec<&Vec<Expr>> = integrals.iter().collect();
+    let constants = defined_values(&mut origin, &integrals, &ctx, Kind::Constant);
+    let all: Vec<&Vec<Expr>> = derived.iter().flatten().collect();
     let points: Vec<HashMap<Sym, f64>> = sample_points(profile, 3.0, 24)
         .iter()
         .map(|&s| {
-            let mut v = point_values(profile, s, &names);
-            implied_values(&mut v, ledger, &ctx);
+            let mut v = at(s);
+            v.extend(constants.iter().copied());
+            defined_values(&mut v, &all, &ctx, Kind::Function);
             v
         })
         .collect();
@@ -314,33 +384,17 @@ pub fn entry_residuals(
     audit
         .entries
         .iter()
-        .map(|e| {
-            let evaluable = |t: &str| {
-                !t.contains("cross(")
-                    && !t.contains("arccos")
-                    && !t.contains("arctan")
-                    && !t.contains("<=")
-            };
+        .zip(&derived)
+        .map(|(e, derived)| {
             let printed = if e.printed_plain.is_empty() || !evaluable(&e.printed_plain) {
                 None
             } else {
                 equations(&e.printed_plain, &ctx)
             };
-            let derived = e
-                .derived_plain
-                .as_deref()
-                .filter(|t| {
-                    evaluable(t)
-                        && !t.contains("d1 = [")
-                        && !t.contains("const")
-                        && !t.starts_with("true")
-                        && !t.starts_with("false")
-                })
-                .and_then(|t| equations(t, &ctx));
             EntryResidual {
                 label: e.label.clone(),
                 printed: worst(&printed),
-                derived: worst(&derived),
+                derived: worst(derived),
             }
         })
         .collect()
