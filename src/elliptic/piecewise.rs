@@ -55,11 +55,11 @@
 //! wide took half the memory and was 5 % slower per call; degree 6 on pieces half as wide
 //! misses the 2^-60 tail.)
 //!
-//! Accuracy (reference set, hard cases included): sn 1.22 (at u = 3.4e8, m1 = 1e-30, a
-//! review's hard case; 0.86 elsewhere), cn 0.79, dn 0.50, am 0.81 ulp at
-//! most; against the double-double path of `hp.rs` on a million points
-//! (`examples/fixed_m_sweep.rs`: 1500 parameters, m1 down to 1e-12, u up to 1e4 and within
-//! 5e-11 relative of the zeros n K for n up to 2000) sn 1.19, cn 1.47, dn 0.53. Largest
+//! Accuracy (reference set, hard cases included): sn 1.22, cn 0.79, dn 0.50, am 0.81 ulp at
+//! most; against the double-double path of `hp.rs` on two million points
+//! (`examples/fixed_m_sweep.rs -- 1500`: m1 down to 1e-12, u up to 1e4 and within 5e-11
+//! relative of the zeros n K for n up to 2000; a third million with m1 down to 1e-32 is
+//! compared with the fresh routines) sn 1.19, cn 1.47, dn 0.53. Largest
 //! argument: the reduced argument carries an absolute error of about |u| 2^-104 (from 2K),
 //! so a result of size y keeps the budget while |u| 2^-104 <~ y 2^-53: near the zeros (y
 //! just above 1e-8) up to |u| of about 1e7 to 1e8 whatever K (the reference set has such rows

@@ -40,20 +40,18 @@ Complex file: `bulk` (random, inside the strip), `beyond_strip` (K' < |y| < 3K')
 
 Usage: python3 tests/data/elliptic_extended.py   (deterministic: fixed seed)
 """
+import os
 import random
 import sys
 import mpmath
 from mpmath import mp, mpf, mpc
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# the helpers shared with the first script: exact (m, m1), the agreement test of two
+# precisions, the 36-digit format
+from elliptic_reference import AGREE, DIGITS_WRITTEN, agree, exact_params, fmt  # noqa: E402
+
 SEED = 20261214
-DIGITS_WRITTEN = 36
-AGREE = mpf(10) ** -34
-
-
-def exact_params(kind, p):
-    """(m, m1) as exact mpf values from the given double."""
-    p = mpf(p)
-    return (p, 1 - p) if kind == "m" else (1 - p, p)
 
 
 def dps_for(kind, p, size):
@@ -66,14 +64,6 @@ def dps_for(kind, p, size):
         extra = max(0, int(-mpmath.log10(abs(p))) + 5) if abs(p) < 1e-30 else 0
     big = int(max(0, mpmath.log10(abs(size) + 1)))
     return 50 + extra + big
-
-
-def fmt(x):
-    if mpmath.isnan(x):
-        return "NaN"
-    if mpmath.isinf(x):
-        return "inf" if x > 0 else "-inf"
-    return mpmath.nstr(x, DIGITS_WRITTEN, min_fixed=1, max_fixed=0)
 
 
 def real_am(u, m, m1, sn, cn):
@@ -114,13 +104,6 @@ def outside_at(u, kind, p, dps):
                     raise SystemExit(f"DLMF 22.17.1 check failed at u={u} m={m}")
         am = real_am(u, m, m1, sn, cn)
         return sn, cn, dn, am
-
-
-def agree(a, b):
-    if mpmath.isnan(a) and mpmath.isnan(b):
-        return True
-    scale = max(abs(a), abs(b), mpf(10) ** -30)
-    return abs(a - b) <= AGREE * scale
 
 
 def outside_row(u, kind, p, tag):
