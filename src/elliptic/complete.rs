@@ -58,6 +58,7 @@
 //! m < 0 evaluates both kernels and divides in double-double.
 
 use super::dd::{DD, fast_two_sum};
+use super::poly;
 use super::tables::{ECOMP, ELOG_C, ELOG_D, KCOMP, KLOG_A, KLOG_B};
 use super::theta::Kind;
 
@@ -71,25 +72,14 @@ fn locate(x: f64) -> (usize, f64) {
 }
 
 /// c1 + c2 t + ... + cD t^(D-1) for a table row [c0_hi, c0_lo, c1, ..., cD], by Estrin's
-/// scheme (|t| <= 1/64: every level adds terms of decreasing size, so the rounding error is
-/// Horner's). Two rows evaluated at the same t share the powers of t after inlining.
+/// scheme (`poly::estrin`; multiply-adds fused only where the target has FMA). Two rows
+/// evaluated at the same t share the powers of t after inlining.
 #[inline(always)]
 fn tail<const W: usize>(c: &[f64; W], t: f64) -> f64 {
     let mut a = [0.0f64; 16];
     let n = W - 2;
     a[..n].copy_from_slice(&c[2..W]);
-    let mut len = n;
-    let mut tp = t;
-    while len > 1 {
-        let half = len.div_ceil(2);
-        for j in 0..half {
-            let hi = if 2 * j + 1 < len { a[2 * j + 1] } else { 0.0 };
-            a[j] = hi * tp + a[2 * j];
-        }
-        len = half;
-        tp *= tp;
-    }
-    a[0]
+    poly::estrin(&mut a, n, t)
 }
 
 /// x = f 2^e with f in [sqrt(1/2), sqrt(2)), for x > 0 finite (subnormals included); e as f64.

@@ -16,21 +16,12 @@ fn locate(x: f64) -> (usize, f64) {
     (i, x - c)
 }
 
-/// Value of table `tab` at `x` in [0, 1/2] as a double-double `hi + lo`.
-///
-/// The part t·P(t) beyond the constant term is evaluated by Estrin's scheme (pairs
-/// c_{2i+1} + c_{2i+2} t, then combined with t², t⁴, t⁸), which halves the dependency chain
-/// of Horner's rule; with |t| <= 1/64 every level adds terms of decreasing size, so the
-/// rounding error stays at Horner's level.
+/// a[0] + a[1] t + ... + a[n-1] t^(n-1) by Estrin's scheme (pairs a_{2j} + a_{2j+1} t, then
+/// combined with t², t⁴, t⁸, …), in place on the buffer; with |t| <= 1/64 every level adds
+/// terms of decreasing size, so the rounding error stays at Horner's level while the
+/// dependency chain is halved.
 #[inline(always)]
-pub fn eval<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
-    let (i, t) = locate(x);
-    let c = &tab[i];
-    let mut a = [0.0f64; 16];
-    let n = N - 1;
-    for j in 0..n {
-        a[j] = c[j + 1][0];
-    }
+pub fn estrin(a: &mut [f64; 16], n: usize, t: f64) -> f64 {
     let mut len = n;
     let mut tp = t;
     while len > 1 {
@@ -42,7 +33,22 @@ pub fn eval<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
         len = half;
         tp *= tp;
     }
-    let tail = mad(a[0], t, c[0][1]);
+    a[0]
+}
+
+/// Value of table `tab` at `x` in [0, 1/2] as a double-double `hi + lo`.
+///
+/// The part t·P(t) beyond the constant term is evaluated by Estrin's scheme ([`estrin`]).
+#[inline(always)]
+pub fn eval<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
+    let (i, t) = locate(x);
+    let c = &tab[i];
+    let mut a = [0.0f64; 16];
+    let n = N - 1;
+    for j in 0..n {
+        a[j] = c[j + 1][0];
+    }
+    let tail = mad(estrin(&mut a, n, t), t, c[0][1]);
     let (hi, lo) = fast_two_sum(c[0][0], tail);
     DD { hi, lo }
 }
@@ -65,24 +71,14 @@ pub fn eval_fine<const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
     for j in 0..n {
         a[j] = c[j + 4][0];
     }
-    let mut len = n;
-    let mut tp = t;
-    while len > 1 {
-        let half = len.div_ceil(2);
-        for j in 0..half {
-            let hi = if 2 * j + 1 < len { a[2 * j + 1] } else { 0.0 };
-            a[j] = mad(hi, tp, a[2 * j]);
-        }
-        len = half;
-        tp *= tp;
-    }
+    let a0 = estrin(&mut a, n, t);
     let dd = |j: usize| DD {
         hi: c[j][0],
         lo: c[j][1],
     };
     // |t c_{j+1}| <= |c_j|/2 for these tables (|t| <= 1/64, coefficient ratios below 16):
     // no cancellation, Dekker's add is exact enough
-    let mut acc = dd(3).add_f64(t * a[0]);
+    let mut acc = dd(3).add_f64(t * a0);
     acc = dd(2).add_same_sign(acc.mul_f64(t));
     acc = dd(1).add_same_sign(acc.mul_f64(t));
     // first-order correction P'(t) t_err
