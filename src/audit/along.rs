@@ -98,7 +98,7 @@ fn implied_values(v: &mut HashMap<Sym, f64>, ledger: &Ledger, ctx: &Context) {
 /// `… with half-length L and twist-change T`, `solve X^2 of … along …` (the kink's width),
 /// and the modulus M of each printed `sn(…, M)`.
 #[derive(Default)]
-struct LengthNames {
+struct LedgerNames {
     period: Vec<String>,
     half_length: Vec<String>,
     twist_change: Vec<String>,
@@ -140,9 +140,9 @@ fn sn_moduli(text: &str) -> Vec<String> {
     out
 }
 
-impl LengthNames {
-    fn of(ledger: &Ledger) -> LengthNames {
-        let mut n = LengthNames::default();
+impl LedgerNames {
+    fn of(ledger: &Ledger) -> LedgerNames {
+        let mut n = LedgerNames::default();
         for e in &ledger.entries {
             if let Some((text, _)) = &e.printed {
                 for m in sn_moduli(text) {
@@ -225,7 +225,7 @@ fn defined_values(
     added
 }
 
-fn point_values(profile: &TwistProfile, s: f64, names: &LengthNames) -> HashMap<Sym, f64> {
+fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<Sym, f64> {
     let p = profile.params();
     let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
     let st = profile.state(s);
@@ -285,7 +285,7 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LengthNames) -> HashMap<
         );
     }
     // one period of the twist, its half (the half-length of the integrals) and the advance
-    // of φ over it; a kink's width (named by the ledger's steps, `LengthNames`)
+    // of φ over it; a kink's width (named by the ledger's steps, `LedgerNames`)
     if let Some(len) = profile.length_scale() {
         match profile.modulus() {
             Some(_) => {
@@ -324,7 +324,7 @@ pub fn entry_residuals(
     let Ok(ctx) = build_context(ledger) else {
         return Vec::new();
     };
-    let names = LengthNames::of(ledger);
+    let names = LedgerNames::of(ledger);
     let evaluable = |t: &str| {
         !t.contains("cross(") && !t.contains("arccos") && !t.contains("arctan") && !t.contains("<=")
     };
