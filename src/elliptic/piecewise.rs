@@ -4,9 +4,12 @@
 //! # Method
 //!
 //! * Reduction: u >= 0 is reduced by the half period, r = u - n 2K with |r| <= K (1 + 2^-50),
-//!   in double-double (Cody–Waite: 2K split into three 25-bit parts and a remainder, so that
-//!   only the product with the remainder rounds for n < 2^28; beyond, the exact product
-//!   n 2K_hi and one correction of n, whose quotient is then off by up to n 2^-52). From
+//!   in double-double (Cody–Waite: for n < 2^11, 2K split into two 42-bit parts and a
+//!   remainder, the leading part of r one error-free subtraction after n (this halved what
+//!   a reduction adds to a call, 22 against 11 ns before, 17 after); up to n < 2^28 three
+//!   25-bit parts and a remainder, so that only the product with the remainder rounds;
+//!   beyond, the exact product n 2K_hi and one correction of n, whose quotient is then off
+//!   by up to n 2^-52). From
 //!   2^52 quarter periods on (as in `theta.rs`) sn, cn, dn are NaN and am is π u/(2K). Then
 //!   sn(u) = (-1)^n sn(r), cn(u) = (-1)^n cn(r), dn(u) = dn(r), am(u) = n π + am(r)
 //!   (DLMF 22.4.3, 22.16.2), and sn, am are odd, cn, dn even, so only x = |r| in [0, K] is
@@ -80,6 +83,10 @@ pub const MAX_K: f64 = 40.0;
 const MAX_TAIL: f64 = 1.0 / 1152921504606846976.0; // 2^-60
 /// 1.5 * 2^52: (z + SHIFTER) - SHIFTER rounds z to an integer for |z| < 2^51.
 const SHIFTER: f64 = 6755399441055744.0;
+/// Leading bits of 2K in the short reduction, and its limit on the quotient (2^11: n 2K_1
+/// exact in 53 bits).
+const SHORT_BITS: u32 = 42;
+const SHORT_LIMIT: f64 = 2047.5;
 /// Coefficients computed for the truncation check beyond [`DEG`].
 const CHECK: usize = 4;
 
@@ -96,7 +103,11 @@ struct Piece {
 /// The tables for one parameter.
 #[derive(Clone, Debug)]
 pub(crate) struct Tables {
-    /// 2K split for Cody–Waite: two 25-bit parts and the rest (double-double).
+    /// 2K split for the short reduction (n < 2^11): two 42-bit parts and the rest.
+    short1: f64,
+    short2: f64,
+    short3: f64,
+    /// 2K split for Cody–Waite: three 25-bit parts and the rest (double-double).
     two_k1: f64,
     two_k2: f64,
     two_k3: f64,
@@ -254,10 +265,18 @@ impl Tables {
         let rest = rest.sub(DD::from_f64(two_k2));
         let two_k3 = truncate_bits(rest.hi, 25);
         let two_k4 = rest.sub(DD::from_f64(two_k3)).to_f64();
+        // 2K = s1 + s2 + s3: two 42-bit parts and the rest rounded (|s3| < 2K 2^-82)
+        let short1 = truncate_bits(two_k.hi, SHORT_BITS);
+        let rest = two_k.sub(DD::from_f64(short1));
+        let short2 = truncate_bits(rest.hi, SHORT_BITS);
+        let short3 = rest.sub(DD::from_f64(short2)).to_f64();
         if tail.is_nan() || tail > MAX_TAIL {
             return None;
         }
         Some(Tables {
+            short1,
+            short2,
+            short3,
             two_k1,
             two_k2,
             two_k3,
@@ -290,20 +309,11 @@ impl Tables {
             return Some((0.0, 0, DD::from_f64(u)));
         }
         let z = u * self.inv_two_k;
+        if z < SHORT_LIMIT {
+            return Some(self.reduce_short(u, z));
+        }
         if z < 268435456.0 {
-            // n = round(z) by the shifter, its parity from the low bit of the shifted sum
-            // (n = 0 just above K is exact below as well)
-            let sh = z + SHIFTER;
-            let n = sh - SHIFTER;
-            let odd = sh.to_bits() << 63;
-            // Cody–Waite: n k1, n k2, n k3 exact (25-bit parts, n < 2^28), u - n k1 exact
-            // (Sterbenz), the two subtractions after it error-free; only n k4 rounds
-            // (below |u| 2^-125)
-            let r1 = u - n * self.two_k1;
-            let (s, e) = two_sum(r1, -n * self.two_k2);
-            let (s, e2) = two_sum(s, -n * self.two_k3);
-            let (hi, lo) = two_sum(s, (e + e2) - n * self.two_k4);
-            return Some((n, odd, DD { hi, lo }));
+            return Some(self.reduce_cody_waite(u, z));
         }
         if z >= 2251799813685248.0 {
             // 2^51 half periods = 2^52 quarter periods, the limit of the theta engine too
@@ -319,6 +329,50 @@ impl Tables {
             r = r.sub(self.two_k.mul_f64(c));
         }
         Some((n, (n as u64) << 63, r))
+    }
+
+    /// The reduction for a quotient z = u/2K below 2^11 (the common case, kept short: the
+    /// leading part of r is ready two operations after n). n s1 and n s2 are exact (42-bit
+    /// parts, n < 2^11), u - n s1 too (Sterbenz), the subtraction of n s2 is error-free, and
+    /// n s3 (below |u| 2^-82) enters only the low part, rounded: r carries |u| 2^-134 from
+    /// the split plus the accuracy of 2K itself, as the longer split (|u| 2^-125 from its
+    /// remainder). Its low part is not renormalized: it is
+    /// within an ulp of the leading one except where |r| < |u| 2^-30, i.e. next to the zero
+    /// of sn at r = 0, where the second-order terms in t that an unnormalized t_lo would
+    /// miss are below t t_lo (sn, am odd; cn, dn at their maximum).
+    #[inline(always)]
+    fn reduce_short(&self, u: f64, z: f64) -> (f64, u64, DD) {
+        let sh = z + SHIFTER;
+        let n = sh - SHIFTER;
+        let odd = sh.to_bits() << 63;
+        let r1 = u - n * self.short1;
+        let (hi, e) = two_sum(r1, -n * self.short2);
+        (
+            n,
+            odd,
+            DD {
+                hi,
+                lo: e - n * self.short3,
+            },
+        )
+    }
+
+    /// The reduction for 2^11 <= z < 2^28 (see [`Tables::reduce_short`] below 2^11).
+    #[inline(always)]
+    fn reduce_cody_waite(&self, u: f64, z: f64) -> (f64, u64, DD) {
+        // n = round(z) by the shifter, its parity from the low bit of the shifted sum
+        // (n = 0 just above K is exact below as well)
+        let sh = z + SHIFTER;
+        let n = sh - SHIFTER;
+        let odd = sh.to_bits() << 63;
+        // Cody–Waite: n k1, n k2, n k3 exact (25-bit parts, n < 2^28), u - n k1 exact
+        // (Sterbenz), the two subtractions after it error-free; only n k4 rounds
+        // (below |u| 2^-125)
+        let r1 = u - n * self.two_k1;
+        let (s, e) = two_sum(r1, -n * self.two_k2);
+        let (s, e2) = two_sum(s, -n * self.two_k3);
+        let (hi, lo) = two_sum(s, (e + e2) - n * self.two_k4);
+        (n, odd, DD { hi, lo })
     }
 
     /// The piece for x = |r| in [0, K], and (t, t_lo) = x - centre (or K - x - centre).
@@ -463,5 +517,45 @@ mod tests {
         }
         eprintln!("largest dropped term: 2^{:.1}", worst.log2());
         assert!(worst < 2f64.powi(-60), "tail 2^{}", worst.log2());
+    }
+
+    /// The short reduction (quotient below 2^11) gives the period count of the Cody–Waite
+    /// one and the same reduced argument to within both splits' remainders, near the zeros
+    /// (u = n K (1 ± 1e-15)) included.
+    #[test]
+    fn short_reduction_agrees_with_cody_waite() {
+        let mut next = crate::elliptic::report::unit_stream(7);
+        for (kind, x) in [
+            (Kind::Real, 0.0),
+            (Kind::Real, 0.3),
+            (Kind::Imag, 0.3),
+            (Kind::Imag, 1e-6),
+            (Kind::Imag, 1e-30),
+        ] {
+            let t = tables(kind, x);
+            for i in 0..20000 {
+                let z_max = SHORT_LIMIT * next();
+                let u = if i % 2 == 0 {
+                    z_max * t.two_k.hi
+                } else {
+                    let n = (2.0 * z_max).floor().max(1.0);
+                    n * t.k.hi * (1.0 + 1e-15 * (2.0 * next() - 1.0))
+                };
+                let z = u * t.inv_two_k;
+                if z >= SHORT_LIMIT {
+                    continue;
+                }
+                let (n1, odd1, r1) = t.reduce_short(u, z);
+                let (n2, odd2, r2) = t.reduce_cody_waite(u, z);
+                assert_eq!((n1, odd1), (n2, odd2), "u = {u:e}");
+                let d = r1.sub(r2).to_f64().abs();
+                let bound = u * 2f64.powi(-120) + r2.hi.abs() * 2f64.powi(-104);
+                assert!(d <= bound, "u = {u:e}, x = {x}: |dr| = {d:e} > {bound:e}");
+                assert!(
+                    r1.lo.abs() <= r1.hi.abs() * 2f64.powi(-52) || r1.hi.abs() < u * 2f64.powi(-30),
+                    "low part not within an ulp at u = {u:e}"
+                );
+            }
+        }
     }
 }
