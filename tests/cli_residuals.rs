@@ -1,12 +1,61 @@
 //! The `residuals` subcommand, run as a binary.
 
-use std::process::Command;
+use std::process::{Command, Output};
 
-fn run(args: &[&str]) -> std::process::Output {
+fn run(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_kirchhoff-audit"))
         .args(args)
         .output()
         .expect("binary runs")
+}
+
+/// The rod most tests start from, as flag and value of `residuals`.
+const BASE: [(&str, &str); 4] = [
+    ("--a", "0.5"),
+    ("--b", "1.3"),
+    ("--k0", "0.8"),
+    ("--tau0", "0.4"),
+];
+
+/// Runs `residuals` on the rod of `BASE` with the values in `changed` put in their place and
+/// the arguments `more` after it.
+fn residuals(changed: &[(&str, &str)], more: &[&str]) -> Output {
+    for (flag, _) in changed {
+        assert!(BASE.iter().any(|(f, _)| f == flag), "{flag} is not in BASE");
+    }
+    let mut args = vec!["residuals"];
+    for (flag, value) in BASE {
+        let value = changed
+            .iter()
+            .find(|(f, _)| *f == flag)
+            .map_or(value, |(_, v)| *v);
+        args.extend([flag, value]);
+    }
+    args.extend(more);
+    run(&args)
+}
+
+/// The JSON a run printed, after asserting that it succeeded (its stderr if not).
+fn json_of(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Asserts that a run failed, with exit code `code` where one is given, and that its stderr
+/// contains each of `needles`.
+fn assert_fails(out: &Output, code: Option<i32>, needles: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    if code.is_some() {
+        assert_eq!(out.status.code(), code, "{err}");
+    }
+    for needle in needles {
+        assert!(err.contains(needle), "{needle} missing in {err}");
+    }
 }
 
 const SIX: [&str; 6] = [
@@ -20,28 +69,10 @@ const SIX: [&str; 6] = [
 
 #[test]
 fn json_for_the_untwisted_helix_has_six_labels_at_rounding_level() {
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "1.3",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "-0.4",
-        "--modulus",
-        "0.6",
-        "--profile",
-        "constant",
-        "--json",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(&residuals(
+        &[("--tau0", "-0.4")],
+        &["--modulus", "0.6", "--profile", "constant", "--json"],
+    ));
     for label in SIX {
         let r = v[label]
             .as_f64()
@@ -55,19 +86,7 @@ fn json_for_the_untwisted_helix_has_six_labels_at_rounding_level() {
 
 #[test]
 fn table_marks_failures_of_the_corrected_kink() {
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "1.3",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-        "--profile",
-        "kink-corrected",
-    ]);
+    let out = residuals(&[], &["--profile", "kink-corrected"]);
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     let line = text
@@ -84,103 +103,41 @@ fn table_marks_failures_of_the_corrected_kink() {
 
 #[test]
 fn bad_value_is_named() {
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "-1",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-        "--modulus",
-        "0.5",
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("b = -1") && err.contains("b > 0"), "{err}");
+    let out = residuals(&[("--b", "-1")], &["--modulus", "0.5"]);
+    assert_fails(&out, Some(2), &["b = -1", "b > 0"]);
 }
 
 #[test]
 fn missing_and_unparsable_values_are_reported() {
     let out = run(&["residuals", "--a", "0.5", "--k0", "0.8", "--tau0", "0.4"]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--b"));
-    let out = run(&[
-        "residuals",
-        "--a",
-        "half",
-        "--b",
-        "1",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-    ]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("half"));
+    assert_fails(&out, None, &["--b"]);
+    let out = residuals(&[("--a", "half"), ("--b", "1")], &[]);
+    assert_fails(&out, None, &["half"]);
 }
 
 #[test]
 fn modulus_and_parameter_are_exclusive() {
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "1",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-        "--modulus",
-        "0.5",
-        "--parameter",
-        "0.25",
-    ]);
-    assert!(!out.status.success());
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "1",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-        "--modulus",
-        "1.5",
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("modulus = 1.5"));
+    let out = residuals(
+        &[("--b", "1")],
+        &["--modulus", "0.5", "--parameter", "0.25"],
+    );
+    assert_fails(&out, None, &[]);
+    let out = residuals(&[("--b", "1")], &["--modulus", "1.5"]);
+    assert_fails(&out, Some(2), &["modulus = 1.5"]);
 }
 
 #[test]
 fn smooth_lattice_near_modulus_one_from_the_complementary_parameter() {
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "1.3",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-        "--complementary-parameter",
-        "1e-14",
-        "--profile",
-        "smooth",
-        "--json",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(&residuals(
+        &[],
+        &[
+            "--complementary-parameter",
+            "1e-14",
+            "--profile",
+            "smooth",
+            "--json",
+        ],
+    ));
     let bound = kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND;
     assert!(v["eq:Krichhoff-helix-f3"].as_f64().unwrap() <= bound, "{v}");
     assert!(
@@ -192,19 +149,6 @@ fn smooth_lattice_near_modulus_one_from_the_complementary_parameter() {
 
 #[test]
 fn lattice_without_modulus_is_a_clear_error() {
-    let out = run(&[
-        "residuals",
-        "--a",
-        "0.5",
-        "--b",
-        "1",
-        "--k0",
-        "0.8",
-        "--tau0",
-        "0.4",
-        "--profile",
-        "printed",
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("needs an elliptic modulus"));
+    let out = residuals(&[("--b", "1")], &["--profile", "printed"]);
+    assert_fails(&out, Some(2), &["needs an elliptic modulus"]);
 }

@@ -457,18 +457,43 @@ mod tests {
         RodParams::new(a, 1.3, 0.8, tau0).unwrap()
     }
 
+    /// The twist equation, its sine-Gordon form and its first integral with the corrected C0.
+    const TWIST_FORMS: [Equation; 3] = [
+        Equation::F3,
+        Equation::SineGordon,
+        Equation::FirstIntegralCorrectedC0,
+    ];
+
+    /// Asserts that every equation in `equations` holds to rounding in `r`, naming `context`
+    /// and the equation if one does not.
+    fn assert_hold(r: &[EquationResidual], equations: &[Equation], context: &str) {
+        for &e in equations {
+            assert!(
+                residual_of(r, e) <= RESIDUAL_ROUNDING_BOUND,
+                "{context} {} {r:?}",
+                e.label()
+            );
+        }
+    }
+
+    /// Asserts that every equation in `equations` fails by at least the failure floor in `r`,
+    /// naming `context` and the equation if one does not.
+    fn assert_fail(r: &[EquationResidual], equations: &[Equation], context: &str) {
+        for &e in equations {
+            assert!(
+                residual_of(r, e) >= RESIDUAL_FAILURE_FLOOR,
+                "{context} {} {r:?}",
+                e.label()
+            );
+        }
+    }
+
     #[test]
     fn untwisted_helix_satisfies_all_six_equations() {
         for (a, tau0) in [(0.5, 0.4), (1.7, -2.0), (1.0, 0.0)] {
             let p = TwistProfile::constant(params(a, tau0));
             let r = max_residuals(&p, &sample_points(&p, 5.0, 20));
-            for e in Equation::KIRCHHOFF {
-                assert!(
-                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
-                    "{} {r:?}",
-                    e.label()
-                );
-            }
+            assert_hold(&r, &Equation::KIRCHHOFF, &format!("a={a} tau0={tau0}"));
         }
     }
 
@@ -488,34 +513,17 @@ mod tests {
         for a in [0.5, 1.7] {
             let p = TwistProfile::kink_corrected(params(a, 0.4)).unwrap();
             let r = max_residuals(&p, &sample_points(&p, 12.0, 40));
-            for e in [
-                Equation::F3,
-                Equation::SineGordon,
-                Equation::FirstIntegralCorrectedC0,
-            ] {
-                assert!(
-                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
-                    "a={a} {} {r:?}",
-                    e.label()
-                );
-            }
+            let case = format!("a={a}");
+            assert_hold(&r, &TWIST_FORMS, &case);
             // The paper's C0 (μ = 1: C0 = 0) is the kink's constant only for a < 1; for
             // a > 1 the turned kink has C0 = (a−1) k0² in the normalisation of eq:phi_s.
-            for e in [Equation::FirstIntegralPaperC0, Equation::Dens] {
-                let r = residual_of(&r, e);
-                if a < 1.0 {
-                    assert!(r <= RESIDUAL_ROUNDING_BOUND, "a={a} {} {r:?}", e.label());
-                } else {
-                    assert!(r >= RESIDUAL_FAILURE_FLOOR, "a={a} {} {r:?}", e.label());
-                }
+            let paper_c0 = [Equation::FirstIntegralPaperC0, Equation::Dens];
+            if a < 1.0 {
+                assert_hold(&r, &paper_c0, &case);
+            } else {
+                assert_fail(&r, &paper_c0, &case);
             }
-            for e in [Equation::F1s, Equation::F2s, Equation::F3s] {
-                assert!(
-                    residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
-                    "a={a} {} {r:?}",
-                    e.label()
-                );
-            }
+            assert_fail(&r, &[Equation::F1s, Equation::F2s, Equation::F3s], &case);
         }
     }
 
@@ -523,17 +531,15 @@ mod tests {
     fn printed_kink_fails_the_twist_equation() {
         let p = TwistProfile::kink_printed(params(0.5, 0.4)).unwrap();
         let r = max_residuals(&p, &sample_points(&p, 12.0, 40));
-        for e in [
-            Equation::F3,
-            Equation::SineGordon,
-            Equation::FirstIntegralPaperC0,
-        ] {
-            assert!(
-                residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
-                "{} {r:?}",
-                e.label()
-            );
-        }
+        assert_fail(
+            &r,
+            &[
+                Equation::F3,
+                Equation::SineGordon,
+                Equation::FirstIntegralPaperC0,
+            ],
+            "a=0.5",
+        );
     }
 
     #[test]
@@ -549,6 +555,30 @@ mod tests {
         TwistProfile::new(kind, params(a, tau0), Some(e)).unwrap()
     }
 
+    /// An equation's (value, scale) at s along the smooth lattice a = 0.5, tau0 = 0.4, μ = 0.6.
+    fn smooth_lattice_values() -> impl Fn(f64, Equation) -> (f64, f64) {
+        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
+        let c0 = IntegrationConstants::for_profile(&p);
+        move |s, e| point_values(p.params(), &c0, &p.state(s))[e.index()]
+    }
+
+    /// A zero of eq:comb-2 in [2.2, 3.7] by 200 bisections of its sign change there, `val`
+    /// giving an equation's (value, scale) at s.
+    fn comb2_zero(val: &dyn Fn(f64, Equation) -> (f64, f64)) -> f64 {
+        let comb2 = |s: f64| val(s, Equation::Comb2).0;
+        let (mut lo, mut hi) = (2.2, 3.7);
+        assert!(comb2(lo) * comb2(hi) < 0.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if comb2(mid) * comb2(lo) <= 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        lo
+    }
+
     #[test]
     fn smooth_lattice_solves_the_twist_equation_and_its_first_integral() {
         for (a, tau0, mu) in [
@@ -559,21 +589,11 @@ mod tests {
         ] {
             let p = lattice(ProfileKind::Smooth, a, tau0, mu);
             let r = max_residuals(&p, &sample_points(&p, 4.0, 200));
-            let mut holds = vec![
-                Equation::F3,
-                Equation::SineGordon,
-                Equation::FirstIntegralCorrectedC0,
-            ];
+            let mut holds = TWIST_FORMS.to_vec();
             if a < 1.0 {
                 holds.push(Equation::Dens);
             }
-            for e in holds {
-                assert!(
-                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
-                    "a={a} {} {r:?}",
-                    e.label()
-                );
-            }
+            assert_hold(&r, &holds, &format!("a={a} tau0={tau0} mu={mu}"));
         }
     }
 
@@ -588,13 +608,11 @@ mod tests {
         ] {
             let p = lattice(ProfileKind::Smooth, a, tau0, mu);
             let r = max_residuals(&p, &sample_points(&p, 4.0, 200));
-            for e in [Equation::F1s, Equation::F2s, Equation::F3s] {
-                assert!(
-                    residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
-                    "a={a} {} {r:?}",
-                    e.label()
-                );
-            }
+            assert_fail(
+                &r,
+                &[Equation::F1s, Equation::F2s, Equation::F3s],
+                &format!("a={a} tau0={tau0} mu={mu}"),
+            );
         }
     }
 
@@ -605,13 +623,11 @@ mod tests {
                 let pr = RodParams::new(a, b, k0, tau0).unwrap();
                 let p = TwistProfile::smooth_lattice(pr, e).unwrap();
                 let r = max_residuals(&p, &sample_points(&p, 2.0, 200));
+                let case = format!("a={a} b={b} k0={k0} tau0={tau0}");
                 // The paper's C0 and that of eq:compat-cond3 agree there by construction…
-                assert!(residual_of(&r, Equation::Dens) <= RESIDUAL_ROUNDING_BOUND);
+                assert_hold(&r, &[Equation::Dens], &case);
                 // … and still the force balance fails.
-                assert!(
-                    residual_of(&r, Equation::F1s) >= RESIDUAL_FAILURE_FLOOR,
-                    "{r:?}"
-                );
+                assert_fail(&r, &[Equation::F1s], &case);
             }
         }
     }
@@ -621,18 +637,16 @@ mod tests {
         for a in [0.5, 1.7] {
             let p = lattice(ProfileKind::Printed, a, 0.4, 0.6);
             let r = max_residuals(&p, &sample_points(&p, 4.0, 200));
-            for e in [
-                Equation::F3,
-                Equation::SineGordon,
-                Equation::FirstIntegralPaperC0,
-                Equation::Dens,
-            ] {
-                assert!(
-                    residual_of(&r, e) >= RESIDUAL_FAILURE_FLOOR,
-                    "a={a} {} {r:?}",
-                    e.label()
-                );
-            }
+            assert_fail(
+                &r,
+                &[
+                    Equation::F3,
+                    Equation::SineGordon,
+                    Equation::FirstIntegralPaperC0,
+                    Equation::Dens,
+                ],
+                &format!("a={a}"),
+            );
         }
     }
 
@@ -642,14 +656,8 @@ mod tests {
         let d = p.length_scale().unwrap();
         let pts: Vec<f64> = (0..200).map(|i| 1e6 * d + d * i as f64 / 50.0).collect();
         let r = max_residuals(&p, &pts);
-        assert!(
-            residual_of(&r, Equation::F3) <= RESIDUAL_ROUNDING_BOUND,
-            "{r:?}"
-        );
-        assert!(
-            residual_of(&r, Equation::F1s) >= RESIDUAL_FAILURE_FLOOR,
-            "{r:?}"
-        );
+        assert_hold(&r, &[Equation::F3], "s ≈ 1e6 d");
+        assert_fail(&r, &[Equation::F1s], "s ≈ 1e6 d");
     }
 
     #[test]
@@ -673,17 +681,7 @@ mod tests {
             let p = TwistProfile::smooth_lattice(pr, e).unwrap();
             let r = max_residuals(&p, &sample_points(&p, 2.0, 300));
             let case = format!("a={a} b={b} k0={k0} tau0={tau0} m1={m1}");
-            for eq in [
-                Equation::F3,
-                Equation::SineGordon,
-                Equation::FirstIntegralCorrectedC0,
-            ] {
-                assert!(
-                    residual_of(&r, eq) <= RESIDUAL_ROUNDING_BOUND,
-                    "{case} {} {r:?}",
-                    eq.label()
-                );
-            }
+            assert_hold(&r, &TWIST_FORMS, &case);
             // Near a = 1 the failure shrinks like |1 − a| (next test).
             let floor = RESIDUAL_FAILURE_FLOOR * (1.0 - a).abs().min(1.0);
             assert!(
@@ -694,13 +692,7 @@ mod tests {
             );
             let c = TwistProfile::constant(pr);
             let r = max_residuals(&c, &sample_points(&c, 2.0, 50));
-            for eq in Equation::KIRCHHOFF {
-                assert!(
-                    residual_of(&r, eq) <= RESIDUAL_ROUNDING_BOUND,
-                    "{case} {} {r:?}",
-                    eq.label()
-                );
-            }
+            assert_hold(&r, &Equation::KIRCHHOFF, &case);
         }
     }
 
@@ -737,20 +729,11 @@ mod tests {
                     && (f.f3.v[0] - 0.3 * 0.16).abs() < 1e-15
             );
             let r = max_residuals(&p, &sample_points(&p, 2.0, 10));
-            for e in Equation::KIRCHHOFF {
-                assert!(
-                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
-                    "{} {r:?}",
-                    e.label()
-                );
-            }
+            assert_hold(&r, &Equation::KIRCHHOFF, &format!("a={a} φ=π/2"));
             // φ ≡ π/4 fails the twist equation.
             let q = TwistProfile::constant_at(pr, FRAC_PI_4, FRAC_PI_4.sin(), FRAC_PI_4.cos());
             let r = max_residuals(&q, &sample_points(&q, 2.0, 10));
-            assert!(
-                residual_of(&r, Equation::F3) >= RESIDUAL_FAILURE_FLOOR,
-                "{r:?}"
-            );
+            assert_fail(&r, &[Equation::F3], &format!("a={a} φ=π/4"));
         }
         // The symmetric rod a = 1 takes any constant angle.
         let q = TwistProfile::constant_at(
@@ -760,13 +743,7 @@ mod tests {
             FRAC_PI_4.cos(),
         );
         let r = max_residuals(&q, &sample_points(&q, 2.0, 10));
-        for e in Equation::KIRCHHOFF {
-            assert!(
-                residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
-                "{} {r:?}",
-                e.label()
-            );
-        }
+        assert_hold(&r, &Equation::KIRCHHOFF, "a=1 φ=π/4");
     }
 
     #[test]
@@ -799,18 +776,17 @@ mod tests {
         for a in [0.5, 1.7] {
             let p = TwistProfile::constant(params(a, 0.4));
             let r = max_residuals(&p, &sample_points(&p, 1.0, 10));
-            for e in [Equation::Comb2, Equation::Comb3, Equation::Comb4] {
-                assert!(
-                    residual_of(&r, e) <= RESIDUAL_ROUNDING_BOUND,
-                    "a={a} {}",
-                    e.label()
-                );
-            }
+            let case = format!("a={a}");
+            assert_hold(
+                &r,
+                &[Equation::Comb2, Equation::Comb3, Equation::Comb4],
+                &case,
+            );
             // eq:comb-1 has F2 where sin φ·(f1s) + cos φ·(f2s) has F1 in the second
             // bracket: it fails on the exact solution.
-            assert!(residual_of(&r, Equation::Comb1) >= RESIDUAL_FAILURE_FLOOR);
+            assert_fail(&r, &[Equation::Comb1], &case);
             // eq:comb-5 comes from dividing eq:comb-4 by sin 2φ, which vanishes here.
-            assert!(residual_of(&r, Equation::Comb5) >= RESIDUAL_FAILURE_FLOOR);
+            assert_fail(&r, &[Equation::Comb5], &case);
         }
     }
 
@@ -833,19 +809,8 @@ mod tests {
         // If eq:comb-3 followed from eq:comb-2 with f1, f2, f3 substituted, it would vanish
         // at a zero of eq:comb-2 along a profile that satisfies f3. Find such a zero on the
         // smooth lattice by bisection and look at eq:comb-3 there.
-        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
-        let c0 = IntegrationConstants::for_profile(&p);
-        let val = |s: f64, e: Equation| point_values(p.params(), &c0, &p.state(s))[e.index()];
-        let (mut lo, mut hi) = (2.2, 3.7);
-        assert!(val(lo, Equation::Comb2).0 * val(hi, Equation::Comb2).0 < 0.0);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if val(mid, Equation::Comb2).0 * val(lo, Equation::Comb2).0 <= 0.0 {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
+        let val = smooth_lattice_values();
+        let lo = comb2_zero(&val);
         let (c2, w2) = val(lo, Equation::Comb2);
         let (c3, w3) = val(lo, Equation::Comb3);
         assert!(c2.abs() <= 1e-12 * w2, "not a zero of comb-2: {c2}");
@@ -884,18 +849,8 @@ mod tests {
     fn derived_steps_vanish_where_the_combination_does() {
         // At a zero of comb-2 on the smooth lattice (twist equation and first integral
         // hold), comb-4[derived] and comb-5[derived] vanish too; the printed ones do not.
-        let p = lattice(ProfileKind::Smooth, 0.5, 0.4, 0.6);
-        let c0 = IntegrationConstants::for_profile(&p);
-        let val = |s: f64, e: Equation| point_values(p.params(), &c0, &p.state(s))[e.index()];
-        let (mut lo, mut hi) = (2.2, 3.7);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if val(mid, Equation::Comb2).0 * val(lo, Equation::Comb2).0 <= 0.0 {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
+        let val = smooth_lattice_values();
+        let lo = comb2_zero(&val);
         for e in [
             Equation::Comb3Derived,
             Equation::Comb4Derived,
