@@ -848,7 +848,8 @@ mod tests {
     #[test]
     fn derived_steps_vanish_where_the_combination_does() {
         // At a zero of comb-2 on the smooth lattice (twist equation and first integral
-        // hold), comb-4[derived] and comb-5[derived] vanish too; the printed ones do not.
+        // hold), comb-3[derived], comb-4[derived] and comb-5[derived] vanish too; the printed
+        // comb-4 and comb-5 do not.
         let val = smooth_lattice_values();
         let lo = comb2_zero(&val);
         for e in [
