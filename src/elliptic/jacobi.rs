@@ -44,15 +44,21 @@
 //!
 //! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
 //! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
-//! double-double, which removed errors up to 2.08 ulp); about 1.85 with [`JacobiFixedM`] in
-//! `elliptic-report`, 2.1 under criterion (15.5 with the theta path it used before the
-//! tables). The fresh-parameter target of
-//! issue 3 (4 sin-equivalents at 2 ulp) is not met: even without a reduction (|u| <= K/2,
-//! m <= 1/2) the theta path costs about 16 (measured), and its floor in plain double
-//! (nome and K from tables, the reduction, one sine and cosine of the reduced argument)
-//! is already near 4 before the series and the compensated sums that 2 ulp needs (in
-//! plain double the errors reached 2.08 ulp); per-m tables cost 0.1 ms to build. A build
-//! with FMA (`-C target-cpu=native`) brings the fresh path to about 22.
+//! double-double, which removed errors up to 2.08 ulp); about 1.7 with [`JacobiFixedM`] in
+//! `elliptic-report`, 1.8 under criterion (15.5 with the theta path it used before the
+//! tables; 1.9 and 2.0–2.1 before the short reduction of `piecewise.rs`). The
+//! fresh-parameter target of issue 3 (4 sin-equivalents at 2 ulp) is not met. Without a
+//! reduction (|u| <= 1/2, bulk parameters) the theta path still costs about 20, and a
+//! profile puts half of all fresh-path time in the error-free sums and products of the
+//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`); the floor of the method in
+//! plain double (nome and K from tables, the reduction, one sine and cosine of the reduced
+//! argument) is already near 4 before the series and the compensated sums that 2 ulp needs
+//! (in plain double the errors reached 2.08 ulp). The fastest published double-precision
+//! method, Fukushima's conditional duplication (Numer. Math. 123 (2013) 585-605), reports
+//! errors of "less than a few machine epsilons", i.e. it trades away the 2 ulp; per-m tables
+//! cost 0.1 ms to build. A build with FMA (`-C target-cpu=native`) brings the fresh path to
+//! about 22 (a run-time FMA dispatch was tried on the tables and gained nothing measurable
+//! there, 2.0 with it against 1.9 without under criterion, so it was not kept).
 
 use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::dd::{DD, two_sum};
