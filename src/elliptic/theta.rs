@@ -471,29 +471,10 @@ impl Core {
     /// (sn, cn, dn) at reduced r in [0, P/2].
     #[inline(always)]
     fn direct(&self, r: DD) -> (f64, f64, f64) {
-        let g = &self.gamma;
+        let g = [self.gamma[SN], self.gamma[CN], self.gamma[DN]];
         match self.kind {
-            Kind::Real => {
-                let s = real_sums(r, self.q);
-                let (d4, i4) = s.den4();
-                (
-                    fin(s.sin, g[SN], rel_by_f64(s.e1, s.e4, d4, i4)),
-                    fin(s.cos, g[CN], rel_by_f64(s.e2, s.e4, d4, i4)),
-                    fin1(g[DN], rel_by(s.e3, s.e4, d4, i4)),
-                )
-            }
-            Kind::Imag => {
-                let h = imag_sums(r, self.q);
-                let inv = 1.0 / h.one_plus_e.hi;
-                let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
-                let sech = h.h.scale(2.0).div_lite(h.one_plus_e, inv);
-                let (dd1, id) = h.den_d1();
-                (
-                    fin(tanh, g[SN], DD::from_f64((h.n1 - h.d1) * id)),
-                    fin(sech, g[CN], rel_by(h.e4, DD::from_f64(h.d1), dd1, id)),
-                    fin(sech, g[DN], rel_by(h.e3, DD::from_f64(h.d1), dd1, id)),
-                )
-            }
+            Kind::Real => real_sn_cn_dn(&real_sums(r, self.q), g),
+            Kind::Imag => imag_sn_cn_dn(&imag_sums(r, self.q), g),
         }
     }
 
@@ -821,6 +802,33 @@ fn fin(lead: DD, gamma: DD, delta: DD) -> f64 {
     r + (re + (pe + mad(lead.hi, el, lead.lo)))
 }
 
+/// (sn, cn, dn) from the trigonometric sums at the reduced argument and the constants
+/// g = (γ_sn, γ_cn, γ_dn) (real case, DLMF 22.2.4-6).
+#[inline(always)]
+fn real_sn_cn_dn(s: &RealSums, g: [DD; 3]) -> (f64, f64, f64) {
+    let (d4, i4) = s.den4();
+    (
+        fin(s.sin, g[0], rel_by_f64(s.e1, s.e4, d4, i4)),
+        fin(s.cos, g[1], rel_by_f64(s.e2, s.e4, d4, i4)),
+        fin1(g[2], rel_by(s.e3, s.e4, d4, i4)),
+    )
+}
+
+/// (sn, cn, dn) from the hyperbolic sums at the reduced argument and the constants
+/// g = (γ_sn, γ_cn, γ_dn) (imaginary case, DLMF 22.6.12).
+#[inline(always)]
+fn imag_sn_cn_dn(h: &ImagSums, g: [DD; 3]) -> (f64, f64, f64) {
+    let inv = 1.0 / h.one_plus_e.hi;
+    let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
+    let sech = h.h.scale(2.0).div_lite(h.one_plus_e, inv);
+    let (dd1, id) = h.den_d1();
+    (
+        fin(tanh, g[0], DD::from_f64((h.n1 - h.d1) * id)),
+        fin(sech, g[1], rel_by(h.e4, DD::from_f64(h.d1), dd1, id)),
+        fin(sech, g[2], rel_by(h.e3, DD::from_f64(h.d1), dd1, id)),
+    )
+}
+
 /// (sn, cn, dn)(u) for 0 <= u within the first half quarter-period, from a fresh parameter
 /// (table variable x), with the constants from the coarse table; `None` if u needs
 /// reduction.
@@ -834,17 +842,12 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
                 return None;
             }
             let s = real_sums(v, l.q);
-            let (d4, i4) = s.den4();
             let ds = one_plus(l.sig);
             let is = 1.0 / ds.hi;
             let g_sn = rel_by(l.tau3, l.sig, ds, is); // θ3/S2 - 1
             let g_cn = rel_by(l.tau4, l.sig, ds, is); // θ4/S2 - 1
             let g_dn = rel(l.tau4, l.tau3); // θ4/θ3 - 1
-            Some((
-                fin(s.sin, g_sn, rel_by_f64(s.e1, s.e4, d4, i4)),
-                fin(s.cos, g_cn, rel_by_f64(s.e2, s.e4, d4, i4)),
-                fin1(g_dn, rel_by(s.e3, s.e4, d4, i4)),
-            ))
+            Some(real_sn_cn_dn(&s, [g_sn, g_cn, g_dn]))
         }
         Kind::Imag => {
             let h = imag_sums(v, l.q);
@@ -852,20 +855,12 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
             if e * e < l.q.hi {
                 return None; // beyond K/2: p = q e^{2y} > q^{1/2}
             }
-            let inv = 1.0 / h.one_plus_e.hi;
-            let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
-            let sech = h.h.scale(2.0).div_lite(h.one_plus_e, inv);
-            let (dd1, id) = h.den_d1();
             let d4 = one_plus(l.tau4);
             let i4 = 1.0 / d4.hi;
             let g_sn = rel_by(l.tau3, l.tau4, d4, i4); // θ3/θ4 - 1
             let g_cn = rel_by(l.sig, l.tau4, d4, i4); // S2/θ4 - 1
             let g_dn = rel(l.sig, l.tau3); // S2/θ3 - 1
-            Some((
-                fin(tanh, g_sn, DD::from_f64((h.n1 - h.d1) * id)),
-                fin(sech, g_cn, rel_by(h.e4, DD::from_f64(h.d1), dd1, id)),
-                fin(sech, g_dn, rel_by(h.e3, DD::from_f64(h.d1), dd1, id)),
-            ))
+            Some(imag_sn_cn_dn(&h, [g_sn, g_cn, g_dn]))
         }
     }
 }
