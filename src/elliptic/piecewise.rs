@@ -342,9 +342,7 @@ impl Tables {
     /// miss are below t t_lo (sn, am odd; cn, dn at their maximum).
     #[inline(always)]
     fn reduce_short(&self, u: f64, z: f64) -> (f64, u64, DD) {
-        let sh = z + SHIFTER;
-        let n = sh - SHIFTER;
-        let odd = sh.to_bits() << 63;
+        let (n, odd) = round_with_parity(z);
         let r1 = u - n * self.short1;
         let (hi, e) = two_sum(r1, -n * self.short2);
         (
@@ -360,11 +358,7 @@ impl Tables {
     /// The reduction for 2^11 <= z < 2^28 (see [`Tables::reduce_short`] below 2^11).
     #[inline(always)]
     fn reduce_cody_waite(&self, u: f64, z: f64) -> (f64, u64, DD) {
-        // n = round(z) by the shifter, its parity from the low bit of the shifted sum
-        // (n = 0 just above K is exact below as well)
-        let sh = z + SHIFTER;
-        let n = sh - SHIFTER;
-        let odd = sh.to_bits() << 63;
+        let (n, odd) = round_with_parity(z);
         // Cody–Waite: n k1, n k2, n k3 exact (25-bit parts, n < 2^28), u - n k1 exact
         // (Sterbenz), the two subtractions after it error-free; only n k4 rounds
         // (below |u| 2^-125)
@@ -425,6 +419,14 @@ impl Tables {
         }
         DD::PI.mul_f64(n).add(a).to_f64()
     }
+}
+
+/// n = round(z) for 0 <= z < 2^51 by the shifter, and its parity as a sign bit (the low bit
+/// of the shifted sum), so that n = 0 just above K needs no case of its own.
+#[inline(always)]
+fn round_with_parity(z: f64) -> (f64, u64) {
+    let sh = z + SHIFTER;
+    (sh - SHIFTER, sh.to_bits() << 63)
 }
 
 /// Lane-wise a + b t on four lanes (written on arrays so that the compiler's SLP
