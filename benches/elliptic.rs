@@ -2,7 +2,9 @@
 //! in sin-equivalents (robust on a shared, noisy machine). Inputs: 512 pseudo-random points
 //! like the reference bulk (u log-uniform in [1e-3, 30]; m uniform in [0, 1), half of the
 //! points with 1 - m log-uniform in [1e-12, 1]). `kirchhoff-audit elliptic-report` prints
-//! the same comparison with the ratios computed.
+//! the same comparison with the ratios computed. A second group times the fixed-parameter
+//! form within the first quarter period and beyond it (what the reduction adds), a third
+//! its construction.
 //!
 //! The inputs are made opaque once per iteration (`black_box(&pts)`), not argument by
 //! argument: `black_box` on each argument, a compiler barrier inside every call, added about
@@ -93,6 +95,29 @@ fn benches(c: &mut Criterion) {
                 .sum::<f64>()
         })
     });
+    g.finish();
+    // the fixed-parameter form by region: arguments within the first quarter period (no
+    // reduction) and beyond it (reduced by the half period), m = 0.7, K = 2.08
+    let mut g = c.benchmark_group("JacobiFixedM::sn_cn_dn by region (512 calls per iteration)");
+    let k = fixed.quarter_period();
+    let inside: Vec<f64> = pts.iter().map(|p| p.u.min(k)).collect();
+    let beyond: Vec<f64> = pts.iter().map(|p| p.u.max(k * (1.0 + 1e-9))).collect();
+    g.bench_function("f64::sin (baseline)", |b| {
+        b.iter(|| black_box(&pts).iter().map(|p| p.u.sin()).sum::<f64>())
+    });
+    for (name, us) in [("u <= K", &inside), ("u > K", &beyond)] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                black_box(us)
+                    .iter()
+                    .map(|&u| {
+                        let (s, c, d) = fixed.sn_cn_dn(u);
+                        s + c + d
+                    })
+                    .sum::<f64>()
+            })
+        });
+    }
     g.finish();
     // the one-off cost of the fixed-parameter form (tables of `piecewise.rs`), to weigh
     // against the per-call saving
