@@ -67,7 +67,11 @@
 //! so a result of size y keeps the budget while |u| 2^-104 <~ y 2^-53: near the zeros (y
 //! just above 1e-8) up to |u| of about 1e7 to 1e8 whatever K (the reference set has such rows
 //! up to u = 3.4e8, found by a review at 8.5 ulp before the third Cody–Waite part), away from
-//! them much further (u = 1e10 rows).
+//! them much further (u = 1e10 rows). The short reduction (n < 2^11) was reviewed on 355 000
+//! points per parameter (u within 1e-15 to 1e-9 of every zero n K up to n = 4094, at the
+//! table split, around the limit 2047.5 2K; m = 0, 0.3, m1 = 0.5 down to 1e-12): sn 1.04,
+//! cn 1.47, dn 0.52, am 0.50 ulp against `hp.rs`, and not one of 8.5 million values
+//! differs from the Cody–Waite split it replaced there.
 
 use super::dd::{DD, fast_two_sum, two_sum};
 use super::theta::nearest_integer;
@@ -335,11 +339,12 @@ impl Tables {
     /// leading part of r is ready two operations after n). n s1 and n s2 are exact (42-bit
     /// parts, n < 2^11), u - n s1 too (Sterbenz), the subtraction of n s2 is error-free, and
     /// n s3 (below |u| 2^-82) enters only the low part, rounded: r carries |u| 2^-134 from
-    /// the split plus the accuracy of 2K itself, as the longer split (|u| 2^-125 from its
-    /// remainder). Its low part is not renormalized: it is
-    /// within an ulp of the leading one except where |r| < |u| 2^-30, i.e. next to the zero
-    /// of sn at r = 0, where the second-order terms in t that an unnormalized t_lo would
-    /// miss are below t t_lo (sn, am odd; cn, dn at their maximum).
+    /// the split plus the accuracy of 2K itself (the longer split rounds its low parts, about
+    /// |r| 2^-106; a review found this one equal to u - n 2K, 2K the double-double, in exact
+    /// rationals on every sample). Its low part is not renormalized: it is within two ulps
+    /// of the leading one (|lo| <= ulp/2 + |u| 2^-82) except where |r| < |u| 2^-30, i.e. next
+    /// to the zero of sn at r = 0, where the second-order terms in t that an unnormalized
+    /// t_lo would miss are below t t_lo (sn, am odd; cn, dn at their maximum).
     #[inline(always)]
     fn reduce_short(&self, u: f64, z: f64) -> (f64, u64, DD) {
         let (n, odd) = round_with_parity(z);
@@ -360,8 +365,9 @@ impl Tables {
     fn reduce_cody_waite(&self, u: f64, z: f64) -> (f64, u64, DD) {
         let (n, odd) = round_with_parity(z);
         // Cody–Waite: n k1, n k2, n k3 exact (25-bit parts, n < 2^28), u - n k1 exact
-        // (Sterbenz), the two subtractions after it error-free; only n k4 rounds
-        // (below |u| 2^-125)
+        // (Sterbenz), the two subtractions after it error-free; n k4 rounds (below
+        // |u| 2^-125) and so does the sum of the low parts (about |r| 2^-106; measured
+        // against exact rationals at most |u| 2^-118.6)
         let r1 = u - n * self.two_k1;
         let (s, e) = two_sum(r1, -n * self.two_k2);
         let (s, e2) = two_sum(s, -n * self.two_k3);
@@ -554,8 +560,8 @@ mod tests {
                 let bound = u * 2f64.powi(-120) + r2.hi.abs() * 2f64.powi(-104);
                 assert!(d <= bound, "u = {u:e}, x = {x}: |dr| = {d:e} > {bound:e}");
                 assert!(
-                    r1.lo.abs() <= r1.hi.abs() * 2f64.powi(-52) || r1.hi.abs() < u * 2f64.powi(-30),
-                    "low part not within an ulp at u = {u:e}"
+                    r1.lo.abs() <= r1.hi.abs() * 2f64.powi(-51) || r1.hi.abs() < u * 2f64.powi(-30),
+                    "low part not within two ulps at u = {u:e}"
                 );
             }
         }
