@@ -50,13 +50,15 @@
 //! fresh-parameter target of issue 3 (4 sin-equivalents at 2 ulp) is not met. Without a
 //! reduction (|u| <= 1/2, bulk parameters) the theta path still costs about 20, and a
 //! profile puts half of all fresh-path time in the error-free sums and products of the
-//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`); the floor of the method in
-//! plain double (nome and K from tables, the reduction, one sine and cosine of the reduced
-//! argument) is already near 4 before the series and the compensated sums that 2 ulp needs
-//! (in plain double the errors reached 2.08 ulp). The fastest published double-precision
-//! method, Fukushima's conditional duplication (Numer. Math. 123 (2013) 585-605), reports
-//! errors of "less than a few machine epsilons", i.e. it trades away the 2 ulp; per-m tables
-//! cost 0.1 ms to build. A build with FMA (`-C target-cpu=native`) brings the fresh path to
+//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`). The method in plain double
+//! is measured by `examples/theta_floor.rs`: its easiest case alone (m <= 1/2, no
+//! reduction, the parameter constants given for free) costs 3.3 to 3.9 sin-equivalents at
+//! up to 1.3 ulp, before the constants (about 1.5), the reduction and the imaginary case
+//! (an exponential of the argument; ln m1 for the period) — so its floor over the bulk is
+//! above 4 (a plain-double version of the whole path reached 2.08 ulp). The fastest
+//! published double-precision method, Fukushima's conditional duplication (Numer. Math. 123
+//! (2013) 585-605), reports errors of "less than a few machine epsilons", i.e. it trades
+//! away the 2 ulp; per-m tables cost 0.1 ms to build. A build with FMA (`-C target-cpu=native`) brings the fresh path to
 //! about 22 (a run-time FMA dispatch was tried on the tables and gained nothing measurable
 //! there, 2.0 with it against 1.9 without under criterion, so it was not kept).
 

@@ -31,7 +31,7 @@ pub mod complex;
 pub mod dd;
 pub mod error;
 pub mod jacobi;
-mod kernels;
+pub mod kernels;
 pub mod landen;
 pub mod parameter;
 mod piecewise;
