@@ -485,7 +485,7 @@ impl Core {
         match self.kind {
             Kind::Real => {
                 let s = real_sums(r, self.q);
-                let (d3, i3) = s.den3();
+                let (d3, i3) = one_plus_recip(s.e3);
                 (
                     fin(s.cos, g[CD], rel_by_f64(s.e2, s.e3, d3, i3)),
                     fin(s.sin, g[KSD], rel_by_f64(s.e1, s.e3, d3, i3)),
@@ -499,7 +499,7 @@ impl Core {
                 let inv = 1.0 / two_h.hi;
                 let ksinh = self.k1.mul(h.one_minus_e).div_lite(two_h, inv);
                 let kcosh = self.k1.mul(h.one_plus_e).div_lite(two_h, inv);
-                let (d3, i3) = h.den3();
+                let (d3, i3) = one_plus_recip(h.e3);
                 (
                     fin1(g[CD], rel_by(h.e4, h.e3, d3, i3)),
                     fin(ksinh, g[KSD], rel_by_f64(h.n1, h.e3, d3, i3)),
@@ -554,22 +554,6 @@ struct RealSums {
     e4: DD,
 }
 
-impl RealSums {
-    /// 1 + e4 and the reciprocal of its high part.
-    #[inline(always)]
-    fn den4(&self) -> (DD, f64) {
-        let d = one_plus(self.e4);
-        (d, 1.0 / d.hi)
-    }
-
-    /// 1 + e3 and the reciprocal of its high part.
-    #[inline(always)]
-    fn den3(&self) -> (DD, f64) {
-        let d = one_plus(self.e3);
-        (d, 1.0 / d.hi)
-    }
-}
-
 #[inline(always)]
 fn real_sums(r: DD, q: DD) -> RealSums {
     let sin = sin_dd(r);
@@ -619,22 +603,6 @@ struct ImagSums {
     d1: f64,
     e3: DD,
     e4: DD,
-}
-
-impl ImagSums {
-    /// 1 + e3 and the reciprocal of its high part.
-    #[inline(always)]
-    fn den3(&self) -> (DD, f64) {
-        let d = one_plus(self.e3);
-        (d, 1.0 / d.hi)
-    }
-
-    /// 1 + d1 and the reciprocal of its high part.
-    #[inline(always)]
-    fn den_d1(&self) -> (DD, f64) {
-        let d = one_plus(DD::from_f64(self.d1));
-        (d, 1.0 / d.hi)
-    }
 }
 
 #[inline(always)]
@@ -699,6 +667,13 @@ fn one_plus(b: DD) -> DD {
         hi: s,
         lo: e + b.lo,
     }
+}
+
+/// 1 + b (as [`one_plus`]) and the reciprocal of its high part, for the divisions by it.
+#[inline(always)]
+fn one_plus_recip(b: DD) -> (DD, f64) {
+    let d = one_plus(b);
+    (d, 1.0 / d.hi)
 }
 
 /// a - b, unnormalised.
@@ -806,7 +781,7 @@ fn fin(lead: DD, gamma: DD, delta: DD) -> f64 {
 /// g = (γ_sn, γ_cn, γ_dn) (real case, DLMF 22.2.4-6).
 #[inline(always)]
 fn real_sn_cn_dn(s: &RealSums, g: [DD; 3]) -> (f64, f64, f64) {
-    let (d4, i4) = s.den4();
+    let (d4, i4) = one_plus_recip(s.e4);
     (
         fin(s.sin, g[0], rel_by_f64(s.e1, s.e4, d4, i4)),
         fin(s.cos, g[1], rel_by_f64(s.e2, s.e4, d4, i4)),
@@ -821,7 +796,7 @@ fn imag_sn_cn_dn(h: &ImagSums, g: [DD; 3]) -> (f64, f64, f64) {
     let inv = 1.0 / h.one_plus_e.hi;
     let tanh = h.one_minus_e.div_lite(h.one_plus_e, inv);
     let sech = h.h.scale(2.0).div_lite(h.one_plus_e, inv);
-    let (dd1, id) = h.den_d1();
+    let (dd1, id) = one_plus_recip(DD::from_f64(h.d1));
     (
         fin(tanh, g[0], DD::from_f64((h.n1 - h.d1) * id)),
         fin(sech, g[1], rel_by(h.e4, DD::from_f64(h.d1), dd1, id)),
@@ -842,8 +817,7 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
                 return None;
             }
             let s = real_sums(v, l.q);
-            let ds = one_plus(l.sig);
-            let is = 1.0 / ds.hi;
+            let (ds, is) = one_plus_recip(l.sig);
             let g_sn = rel_by(l.tau3, l.sig, ds, is); // θ3/S2 - 1
             let g_cn = rel_by(l.tau4, l.sig, ds, is); // θ4/S2 - 1
             let g_dn = rel(l.tau4, l.tau3); // θ4/θ3 - 1
@@ -855,8 +829,7 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
             if e * e < l.q.hi {
                 return None; // beyond K/2: p = q e^{2y} > q^{1/2}
             }
-            let d4 = one_plus(l.tau4);
-            let i4 = 1.0 / d4.hi;
+            let (d4, i4) = one_plus_recip(l.tau4);
             let g_sn = rel_by(l.tau3, l.tau4, d4, i4); // θ3/θ4 - 1
             let g_cn = rel_by(l.sig, l.tau4, d4, i4); // S2/θ4 - 1
             let g_dn = rel(l.sig, l.tau3); // S2/θ3 - 1
