@@ -210,3 +210,37 @@ fn huge_arguments_stay_in_range_and_turn_nan_where_the_period_count_is_lost() {
         assert!((c - truth).abs() <= 1e-15, "cn = {c}");
     }
 }
+
+/// For m < 0, am is increasing and unbounded as for 0 <= m < 1 (dn > 0): ±inf at u = ±inf, and
+/// π u/(2K(m)) from 2^52 quarter periods on, where sn and cn are NaN (the review found NaN
+/// there); for m > 1 it is bounded and periodic, so am(±inf) has no value.
+#[test]
+fn amplitude_for_negative_m_is_unbounded_up_to_infinity() {
+    for m in [-1e-300, -0.5, -3.0, -1e6] {
+        assert_eq!(jacobi_am(f64::INFINITY, m), f64::INFINITY, "m = {m}");
+        assert_eq!(
+            jacobi_am(f64::NEG_INFINITY, m),
+            f64::NEG_INFINITY,
+            "m = {m}"
+        );
+        let k = complete_k(m);
+        for u in [1e16 * k, -1e18, 1e300] {
+            let lin = std::f64::consts::PI * u / (2.0 * k);
+            let a = jacobi_am(u, m);
+            assert!(
+                (a - lin).abs() <= 4.0 * f64::EPSILON * lin.abs(),
+                "am({u}|{m}) = {a}, not {lin}"
+            );
+        }
+        // and below the limit the lift still meets the linear part at multiples of 2K
+        let a = jacobi_am(2e6 * k, m);
+        assert!(
+            (a - 1e6 * std::f64::consts::PI).abs() <= 1e-8,
+            "am(2e6 K|{m}) = {a}"
+        );
+    }
+    for m in [1.5, 4.0] {
+        assert!(jacobi_am(f64::INFINITY, m).is_nan());
+        assert!(jacobi_am(1e300, m).is_nan());
+    }
+}

@@ -14,7 +14,8 @@
 //! Other m: for m < 0 (dn > 0, am still increasing) am = atan2(sn, cn) lifted by the nearest
 //! multiple of 2π to πu/(2K(m)); for m > 1 am is periodic and bounded, am = asin(sn) =
 //! atan2(sn, cn) (cn > 0) (DLMF 22.16.1 with k > 1). NaN in → NaN; am(±inf | m <= 1) = ±inf
-//! except m = 1, where am(±inf) = ±π/2.
+//! except m = 1, where am(±inf) = ±π/2, and am(±inf | m > 1) = NaN (no limit); from 2^52
+//! quarter periods on (where sn, cn are NaN) am = π u/(2K) for every m <= 1.
 //!
 //! Accuracy (reference set, 0 <= m <= 1, hard cases included): 1.06 ulp at most, median
 //! 0.25 (budget `AM_ULP` = 2 in `budget.rs`): the rounding of t and the libm atan; 1.25
@@ -56,17 +57,25 @@ pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
         };
         return if u.is_sign_negative() { -a } else { a };
     }
-    if u.is_infinite() || m.is_infinite() || m1.is_infinite() {
+    if m.is_infinite() || m1.is_infinite() {
         return f64::NAN;
+    }
+    if u.is_infinite() {
+        // m < 0: increasing and unbounded; m > 1: bounded and periodic, no limit
+        return if m < 0.0 { u } else { f64::NAN };
     }
     let (sn, cn, _) = sn_cn_dn_param(u, p);
     let base = sn.atan2(cn);
     if m > 1.0 {
         return base;
     }
-    // m < 0: lift to the linear part π u /(2 K(m))
+    // m < 0: lift to the linear part π u /(2 K(m)); from 2^52 quarter periods on, where
+    // sn and cn are NaN, that linear part is am to its relative rounding (as for 0 <= m <= 1)
     let k = complete_k_from_m1(m1);
     let lin = std::f64::consts::FRAC_PI_2 * u / k;
+    if base.is_nan() {
+        return lin;
+    }
     let j = ((lin - base) / std::f64::consts::TAU).round();
     base + std::f64::consts::TAU * j
 }

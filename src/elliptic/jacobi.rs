@@ -38,7 +38,7 @@
 //! Accuracy (measured, see `budget.rs` and `ELLIPTIC.md`): on the reference set over
 //! 0 <= m <= 1 (random bulk plus hard cases) sn 0.56, cn 0.63, dn 0.55 ulp at most (budgets
 //! `SN_ULP`, `CN_ULP`, `DN_ULP` = 2); near the zeros the bound is checked up to |u| ≈ 3.7e7
-//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about 2^26 π/(2K) (`theta.rs`; the
+//! at m = 1/2 (3e8 at m1 = 1e-12) and fails beyond about |u| = 2^26 2K/π (`theta.rs`; the
 //! fixed-parameter tables have the same limit, `piecewise.rs`). m < 0 and m > 1: see the
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
