@@ -94,6 +94,37 @@ proptest! {
     }
 
     #[test]
+    fn addition_theorems_for_cn_and_dn(a in -4000i64..4000, b in -4000i64..4000, m in 0.0f64..0.999) {
+        // DLMF 22.8.2-3; u, v multiples of 2^-7, so u + v is exact
+        let (u, v) = (a as f64 / 128.0, b as f64 / 128.0);
+        let (su, cu, du) = jacobi_sn_cn_dn(u, m);
+        let (sv, cv, dv) = jacobi_sn_cn_dn(v, m);
+        let den = 1.0 - m * su * su * sv * sv;
+        let cn_rhs = (cu * cv - su * du * sv * dv) / den;
+        let dn_rhs = (du * dv - m * su * cu * sv * cv) / den;
+        let (_, cn, dn) = jacobi_sn_cn_dn(u + v, m);
+        let tol = ELLIPTIC_ADDITION_ABS / (1.0 - m);
+        prop_assert!((cn - cn_rhs).abs() <= tol, "cn({u} + {v}|{m}) = {cn} vs {cn_rhs}");
+        prop_assert!((dn - dn_rhs).abs() <= tol, "dn({u} + {v}|{m}) = {dn} vs {dn_rhs}");
+    }
+
+    #[test]
+    fn fresh_routines_are_periodic(u in -1e3f64..1e3, m1 in m1_strategy(), n in -50i32..50) {
+        // as am_gains_pi_over_each_half_period, for the fresh-parameter routines: over 2nK
+        // sn, cn take the sign (-1)^n, dn is unchanged, am gains nπ (DLMF 22.4.3, 22.16.2)
+        let k = complete_k_from_m1(m1);
+        let v = u + 2.0 * n as f64 * k;
+        let tol = ELLIPTIC_PERIOD_ULPS * f64::EPSILON * (v.abs() + u.abs() + 2.0 * k * n.abs() as f64 + 4.0);
+        let (s0, c0, d0) = jacobi_sn_cn_dn_m1(u, m1);
+        let (s1, c1, d1) = jacobi_sn_cn_dn_m1(v, m1);
+        let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
+        prop_assert!((s1 - sign * s0).abs() <= tol && (c1 - sign * c0).abs() <= tol && (d1 - d0).abs() <= tol,
+            "u={u} n={n} m1={m1}: ({s0}, {c0}, {d0}) and ({s1}, {c1}, {d1})");
+        let shift = jacobi_am_m1(v, m1) - jacobi_am_m1(u, m1) - n as f64 * std::f64::consts::PI;
+        prop_assert!(shift.abs() <= tol, "am shift {shift}, tol {tol}");
+    }
+
+    #[test]
     fn derivative_of_sn_is_cn_dn(u in -20.0f64..20.0, m in 0.0f64..0.99) {
         let h = 2f64.powi(-16);
         let (_, cn, dn) = jacobi_sn_cn_dn(u, m);
