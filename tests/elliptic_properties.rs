@@ -3,9 +3,9 @@
 //! budgets of `budget.rs`, and the identities of the functions (DLMF 22.6, 22.8, 22.13,
 //! 19.7.1), with the tolerances named in `tolerances.rs`.
 
-use kirchhoff_audit::elliptic::budget::{AM_ULP, CN_ULP, DN_ULP, K_ULP, SN_ULP};
+use kirchhoff_audit::elliptic::budget::{AM_ULP, CN_ULP, DN_ULP, E_ULP, K_ULP, SN_ULP};
 use kirchhoff_audit::elliptic::dd::DD;
-use kirchhoff_audit::elliptic::hp::{complete_k_dd, sn_cn_dn_dd};
+use kirchhoff_audit::elliptic::hp::{complete_e_dd, complete_k_dd, sn_cn_dn_dd};
 use kirchhoff_audit::elliptic::ulp::ulp_error;
 use kirchhoff_audit::elliptic::*;
 use kirchhoff_audit::tolerances::*;
@@ -68,6 +68,18 @@ proptest! {
         let k = complete_k_dd(DD::from_f64(m1));
         prop_assert!(ulp_error(complete_k_from_m1(m1), k) <= K_ULP);
         prop_assert!(ulp_error(JacobiFixedM::from_m1(m1).unwrap().quarter_period(), k) <= K_ULP);
+    }
+
+    #[test]
+    fn complete_e_matches_the_agm_in_double_double(m1 in m1_strategy()) {
+        let e = complete_e_dd(DD::from_f64(m1));
+        let err = ulp_error(complete_e_from_m1(m1), e);
+        prop_assert!(err <= E_ULP, "E from m1 = {m1}: {err} ulp");
+        // and from m where m is exact
+        if m1 >= 0.5 {
+            let err = ulp_error(complete_e(1.0 - m1), e);
+            prop_assert!(err <= E_ULP, "E from m = {}: {err} ulp", 1.0 - m1);
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 //! An independent high-precision path, used only by the tests: no table, no nome, no theta
 //! series, nothing shared with the fast routines except double-double arithmetic (`dd.rs`).
 //!
-//! * K(m) by the arithmetic-geometric mean in double-double (DLMF 19.8.1).
+//! * K(m) and E(m) by the arithmetic-geometric mean in double-double (DLMF 19.8.1, 19.8.6).
 //! * sn, cn, dn: u reduced modulo 2K to [-K, K] (double-double), then to [0, K/2] by the
 //!   quarter-period shift (DLMF 22.4.3), halved N times to |t| <= 1/32, the Taylor series at
 //!   t of the system sn' = cn dn, cn' = -sn dn, dn' = -m sn cn (DLMF 22.13.1) to order 24,
@@ -26,6 +26,31 @@ pub fn complete_k_dd(m1: DD) -> DD {
         }
     }
     DD::FRAC_PI_2.div(a)
+}
+
+/// E from m1 = 1 - m given as double-double by the same AGM (DLMF 19.8.6: with a0 = 1,
+/// b0 = k', c0 = k, c_{n+1} = (a_n - b_n)/2, E = K (1 - Σ_{n>=0} 2^{n-1} c_n²)); 1 for m1 = 0.
+pub fn complete_e_dd(m1: DD) -> DD {
+    if m1.hi == 0.0 {
+        return DD::ONE;
+    }
+    let mut a = DD::ONE;
+    let mut b = m1.sqrt();
+    // Σ 2^{n-1} c_n², c_0² = m = 1 - m1
+    let mut sum = DD::ONE.sub(m1).scale(0.5);
+    let mut pow = 1.0;
+    for _ in 0..60 {
+        let c = a.sub(b).scale(0.5);
+        let an = a.add(b).mul_f64(0.5);
+        b = a.mul(b).sqrt();
+        a = an;
+        sum = sum.add(c.sqr().scale(pow));
+        pow *= 2.0;
+        if c.hi.abs() <= 1e-33 * a.hi {
+            break;
+        }
+    }
+    DD::FRAC_PI_2.div(a).mul(DD::ONE.sub(sum))
 }
 
 /// Taylor coefficients (order 0..=ORDER) of sn, cn, dn at 0 for parameter m.
