@@ -5,6 +5,12 @@ use std::io::Write;
 use std::process::{Command, Stdio};
 
 fn run(args: &[&str], stdin: &str) -> (bool, String, String) {
+    let (code, out, err) = run_bytes(args, stdin.as_bytes());
+    (code == Some(0), out, err)
+}
+
+/// As `run`, for input that need not be UTF-8; returns the exit code itself.
+fn run_bytes(args: &[&str], stdin: &[u8]) -> (Option<i32>, String, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_kirchhoff-audit"))
         .args(args)
         .stdin(Stdio::piped())
@@ -16,15 +22,18 @@ fn run(args: &[&str], stdin: &str) -> (bool, String, String) {
         .stdin
         .take()
         .expect("stdin")
-        .write_all(stdin.as_bytes())
+        .write_all(stdin)
         .expect("write stdin");
     let out = child.wait_with_output().expect("the binary finishes");
     (
-        out.status.success(),
+        out.status.code(),
         String::from_utf8_lossy(&out.stdout).into_owned(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
 }
+
+/// The exit code of a malformed input (`ExitCode::FAILURE`).
+const MALFORMED: Option<i32> = Some(1);
 
 #[test]
 fn eval_jacobi_writes_one_row_per_input_with_17_digits() {
@@ -91,6 +100,79 @@ fn malformed_row_fails_naming_row_and_column_and_writes_nothing() {
     assert!(err.contains("row 3"), "{err}");
     let (ok, out, err) = run(&["eval", "complete"], "k\n0.5\n");
     assert!(!ok && out.is_empty() && err.contains("header"), "{err}");
+}
+
+#[test]
+fn non_utf8_row_fails_naming_row_and_column_and_writes_nothing() {
+    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n\xff,0.3\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(
+        err.contains("input row 3, column u:") && err.contains("not valid UTF-8"),
+        "{err}"
+    );
+    // The first field that is not UTF-8 is the one named, not the first field.
+    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n0.1,0.\xc3\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(err.contains("input row 3, column m:"), "{err}");
+}
+
+#[test]
+fn interior_blank_line_fails_naming_the_row_and_trailing_ones_are_ignored() {
+    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n\n0.2,0.1\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(
+        err.contains("input row 3,") && err.contains("the row is empty"),
+        "{err}"
+    );
+    // Whitespace only is blank too; the first blank line of a run is named.
+    let (code, out, err) = run_bytes(&["eval", "complete"], b"m\n0.5\n \t\n\n0.2\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(
+        err.contains("input row 3,") && err.contains("the row is empty"),
+        "{err}"
+    );
+    // Blank lines after the last row are ignored: one output row per input row.
+    let (ok, out, err) = run(&["eval", "complete"], "m\n0.5\n0.2\n\n \r\n\n");
+    assert!(ok, "{err}");
+    assert_eq!(out.lines().count(), 3, "{out}");
+}
+
+#[test]
+fn literal_out_of_the_double_range_fails_naming_row_and_column() {
+    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n1e400,0.3\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(
+        err.contains("input row 3, column u:") && err.contains("out of the double range"),
+        "{err}"
+    );
+    let (code, out, err) = run_bytes(&["eval", "complete"], b"m\n-1e400\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(
+        out.is_empty() && err.contains("input row 2, column m:"),
+        "{err}"
+    );
+    // A non-zero literal that rounds to zero is refused too.
+    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,1e-400\n");
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    assert!(
+        err.contains("input row 2, column m:") && err.contains("below the double range"),
+        "{err}"
+    );
+    // The explicit spellings of infinity and NaN, subnormals and zeros still go through.
+    let (ok, out, err) = run(
+        &["eval", "jacobi"],
+        "u,m\ninf,0.3\n-inf,0\ninfinity,NaN\n5e-324,0e400\n-0,0.000\n",
+    );
+    assert!(ok, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 6, "{out}");
+    assert!(lines[4].starts_with("4.9406564584124654e-324,"), "{out}");
 }
 
 #[test]

@@ -8,7 +8,22 @@
 //! All output is built in memory and written only when every row has been read: a
 //! malformed row returns `EllipticError::MalformedRow` naming the row (1-based, header =
 //! row 1) and the column, and nothing at all is written, so no partial result can pass for
-//! a complete one.
+//! a complete one. Malformed means any of:
+//!
+//! - a field that is not valid UTF-8 (the column named is the first such field; the
+//!   fields are found by splitting the raw bytes on commas);
+//! - an empty or whitespace-only line before the last non-blank line: it would break the
+//!   pairing of output rows with input rows, so it is an error, not skipped. Blank lines
+//!   at the very end of the input (after the last row) are ignored, since editors add
+//!   them; they produce no output row;
+//! - the wrong number of fields, or a field that is not a number;
+//! - a decimal literal whose magnitude is beyond the double range (it would round to
+//!   ±inf: from about 1.8e308 on, e.g. `1e400`): an infinity must be written `inf`, `-inf`
+//!   or `infinity` (the spellings `parse_field` lists);
+//! - a decimal literal with a non-zero digit that rounds to zero (below about 2.5e-324,
+//!   e.g. `1e-400`). A literal in the subnormal range (down to 5e-324) is accepted and
+//!   rounded to the nearest subnormal, as IEEE 754 parsing does; `0`, `0.0`, `-0`, `0e9`
+//!   are zeros.
 
 use std::io::{BufRead, Write};
 
@@ -33,6 +48,9 @@ pub fn format_value(x: f64) -> String {
 }
 
 /// Parses one field: a decimal number, `inf`, `-inf`, `+inf` or `NaN` (case-insensitive).
+///
+/// A decimal literal that rounds to ±inf (beyond the double range) or, having a non-zero
+/// digit, to zero (below the subnormal range) is an error, not a silent inf or 0.
 fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> {
     let t = s.trim();
     let v = match t.to_ascii_lowercase().as_str() {
@@ -41,15 +59,75 @@ fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> 
         "nan" => Some(f64::NAN),
         _ => t.parse::<f64>().ok(),
     };
-    v.ok_or_else(|| EllipticError::MalformedRow {
+    let malformed = |reason: String| EllipticError::MalformedRow {
         row,
         column: column.to_string(),
-        reason: if t.is_empty() {
+        reason,
+    };
+    let Some(v) = v else {
+        return Err(malformed(if t.is_empty() {
             "empty field".to_string()
         } else {
             format!("`{t}` is not a number")
-        },
+        }));
+    };
+    // A decimal literal (digits, not one of the spellings of inf or NaN that `parse` also
+    // takes): its value must be representable.
+    let body = t.strip_prefix(['+', '-']).unwrap_or(t);
+    if body.starts_with(|c: char| c.is_ascii_digit() || c == '.') {
+        if v.is_infinite() {
+            return Err(malformed(format!(
+                "`{t}` is out of the double range (|x| above about 1.8e308 rounds to \
+                 infinity; the largest double is {:e}); write `inf` or `-inf` for an infinity",
+                f64::MAX
+            )));
+        }
+        let mantissa = body.split(['e', 'E']).next().unwrap_or(body);
+        if v == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
+            return Err(malformed(format!(
+                "`{t}` is non-zero but below the double range (0 < |x| below about \
+                 2.5e-324 rounds to zero; the smallest non-zero double is {:e}); write `0` \
+                 for zero",
+                f64::from_bits(1)
+            )));
+        }
+    }
+    Ok(v)
+}
+
+/// Decodes one field (or the header line) as UTF-8, or says where it is not, with the
+/// bytes shown escaped and what was `expected` there.
+fn decode<'a>(
+    bytes: &'a [u8],
+    row: usize,
+    column: &str,
+    expected: &str,
+) -> Result<&'a str, EllipticError> {
+    std::str::from_utf8(bytes).map_err(|e| EllipticError::MalformedRow {
+        row,
+        column: column.to_string(),
+        reason: format!(
+            "`{}` is not valid UTF-8 (invalid byte at offset {}); expected {expected}",
+            bytes.escape_ascii(),
+            e.valid_up_to()
+        ),
     })
+}
+
+/// Reads the next line as raw bytes into `buf`, without its `\n` or `\r\n` (as
+/// `BufRead::lines` strips them, but without requiring UTF-8). `false` at the end of input.
+fn next_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<bool, EllipticError> {
+    buf.clear();
+    if input.read_until(b'\n', buf).map_err(io_err)? == 0 {
+        return Ok(false);
+    }
+    if buf.last() == Some(&b'\n') {
+        buf.pop();
+        if buf.last() == Some(&b'\r') {
+            buf.pop();
+        }
+    }
+    Ok(true)
 }
 
 fn io_err(e: std::io::Error) -> EllipticError {
@@ -58,20 +136,19 @@ fn io_err(e: std::io::Error) -> EllipticError {
 
 /// Reads the header and the rows; returns the header columns and the parsed rows.
 fn read_table(
-    input: impl BufRead,
+    mut input: impl BufRead,
     allowed: &[&[&str]],
 ) -> Result<(Vec<String>, Vec<Vec<f64>>), EllipticError> {
-    let mut lines = input.lines();
-    let header = match lines.next() {
-        Some(l) => l.map_err(io_err)?,
-        None => {
-            return Err(EllipticError::MalformedRow {
-                row: 1,
-                column: "header".to_string(),
-                reason: "empty input: expected a header line".to_string(),
-            });
-        }
-    };
+    let mut line = Vec::new();
+    if !next_line(&mut input, &mut line)? {
+        return Err(EllipticError::MalformedRow {
+            row: 1,
+            column: "header".to_string(),
+            reason: "empty input: expected a header line".to_string(),
+        });
+    }
+    let want: Vec<String> = allowed.iter().map(|a| a.join(",")).collect();
+    let header = decode(&line, 1, "header", &want.join(" or "))?.to_string();
     let cols: Vec<String> = header
         .trim()
         .split(',')
@@ -81,7 +158,6 @@ fn read_table(
         .iter()
         .any(|a| a.len() == cols.len() && a.iter().zip(&cols).all(|(x, y)| x == y))
     {
-        let want: Vec<String> = allowed.iter().map(|a| a.join(",")).collect();
         return Err(EllipticError::MalformedRow {
             row: 1,
             column: "header".to_string(),
@@ -93,13 +169,30 @@ fn read_table(
         });
     }
     let mut rows = Vec::new();
-    for (i, line) in lines.enumerate() {
-        let row = i + 2;
-        let line = line.map_err(io_err)?;
-        if line.trim().is_empty() {
+    // The first blank line not yet followed by a row: an error once a row follows it,
+    // ignored if only blank lines follow it up to the end of the input.
+    let mut blank: Option<usize> = None;
+    let mut row = 1;
+    while next_line(&mut input, &mut line)? {
+        row += 1;
+        if std::str::from_utf8(&line).is_ok_and(|l| l.trim().is_empty()) {
+            blank.get_or_insert(row);
             continue;
         }
-        let fields: Vec<&str> = line.split(',').collect();
+        if let Some(b) = blank {
+            return Err(EllipticError::MalformedRow {
+                row: b,
+                column: cols[0].clone(),
+                reason: format!(
+                    "the row is empty; every row needs {} field{} ({}), and blank lines are \
+                     allowed only at the end of the input",
+                    cols.len(),
+                    if cols.len() == 1 { "" } else { "s" },
+                    cols.join(",")
+                ),
+            });
+        }
+        let fields: Vec<&[u8]> = line.split(|&b| b == b',').collect();
         if fields.len() != cols.len() {
             return Err(EllipticError::MalformedRow {
                 row,
@@ -113,7 +206,8 @@ fn read_table(
         }
         let mut vals = Vec::with_capacity(cols.len());
         for (f, c) in fields.iter().zip(&cols) {
-            vals.push(parse_field(f, row, c)?);
+            let text = decode(f, row, c, "a decimal number, `inf`, `-inf` or `NaN`")?;
+            vals.push(parse_field(text, row, c)?);
         }
         rows.push(vals);
     }
@@ -186,6 +280,47 @@ mod tests {
                 row: 3,
                 column: "m".into(),
                 reason: "`abc` is not a number".into()
+            }
+        );
+        assert!(out.is_empty());
+    }
+
+    #[test]
+    fn range_checks_apply_to_decimal_literals_only() {
+        let bad = |s: &str| parse_field(s, 2, "u").unwrap_err().to_string();
+        assert!(bad("1e400").contains("out of the double range"));
+        assert!(bad("-1.7976931348623159e308").contains("out of the double range"));
+        assert!(bad("1e-400").contains("below the double range"));
+        assert!(bad("-.1e-330").contains("below the double range"));
+        let ok = |s: &str| parse_field(s, 2, "u").unwrap();
+        assert_eq!(ok("1.7976931348623157e308"), f64::MAX);
+        assert_eq!(ok("5e-324"), f64::from_bits(1));
+        assert_eq!(ok("0e400"), 0.0);
+        assert_eq!(ok("-0.000e-999"), 0.0);
+        assert_eq!(ok("+Infinity"), f64::INFINITY);
+        assert_eq!(ok("-inf"), f64::NEG_INFINITY);
+        assert!(ok("NaN").is_nan());
+    }
+
+    #[test]
+    fn blank_lines_only_at_the_end_and_utf8_checked_per_field() {
+        let mut out = Vec::new();
+        let (_, rows) = read_table("m\r\n0.5\r\n\r\n \n".as_bytes(), &[&["m"]]).unwrap();
+        assert_eq!(rows, [[0.5]]);
+        let err = eval_complete("m\n0.5\n\n0.2\n".as_bytes(), &mut out).unwrap_err();
+        assert!(
+            matches!(err, EllipticError::MalformedRow { row: 3, .. }),
+            "{err}"
+        );
+        let err = eval_jacobi(&b"u,m\n1,\xffa\n"[..], &mut out).unwrap_err();
+        assert_eq!(
+            err,
+            EllipticError::MalformedRow {
+                row: 2,
+                column: "m".into(),
+                reason: "`\\xffa` is not valid UTF-8 (invalid byte at offset 0); expected a \
+                         decimal number, `inf`, `-inf` or `NaN`"
+                    .into()
             }
         );
         assert!(out.is_empty());
