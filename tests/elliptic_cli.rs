@@ -97,7 +97,14 @@ fn malformed_row_fails_naming_row_and_column_and_writes_nothing() {
     assert!(err.contains("row 3") && err.contains("column m"), "{err}");
     let (ok, out, err) = run(&["eval", "complete"], "m\n0.5\n0.2,0.3\n");
     assert!(!ok && out.is_empty());
-    assert!(err.contains("row 3"), "{err}");
+    assert!(err.contains("row 3, column 2:"), "{err}");
+    // too many fields: the first extra one is named, counted from 1
+    let (ok, out, err) = run(&["eval", "jacobi"], "u,m\n1,2,3,4\n");
+    assert!(!ok && out.is_empty());
+    assert!(
+        err.contains("row 2, column 3:") && err.contains("found 4"),
+        "{err}"
+    );
     let (ok, out, err) = run(&["eval", "complete"], "k\n0.5\n");
     assert!(!ok && out.is_empty() && err.contains("header"), "{err}");
 }

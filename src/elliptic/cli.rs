@@ -47,7 +47,8 @@ pub fn format_value(x: f64) -> String {
     }
 }
 
-/// Parses one field: a decimal number, `inf`, `-inf`, `+inf` or `NaN` (case-insensitive).
+/// Parses one field: a decimal number, `inf`, `-inf`, `+inf`, `infinity` or `NaN` (any case,
+/// and a signed NaN, as Rust's `f64` parser reads them).
 ///
 /// A decimal literal that rounds to ±inf (beyond the double range) or, having a non-zero
 /// digit, to zero (below the subnormal range) is an error, not a silent inf or 0.
@@ -199,7 +200,8 @@ fn read_table(
                 column: if fields.len() < cols.len() {
                     cols[fields.len()].clone()
                 } else {
-                    format!("{}", fields.len())
+                    // the first extra field, counted from 1
+                    format!("{}", cols.len() + 1)
                 },
                 reason: format!("expected {} fields, found {}", cols.len(), fields.len()),
             });
