@@ -4,7 +4,12 @@
 //! points with 1 - m log-uniform in [1e-12, 1]). `kirchhoff-audit elliptic-report` prints
 //! the same comparison with the ratios computed. A second group times the fixed-parameter
 //! form within the first quarter period and beyond it (what the reduction adds), a third
-//! its construction.
+//! its construction. The `_m1` and `_from_m1` entry points run in the first group on the
+//! same points (m1 = 1 - m, exact where the point gives m1). Two more groups, each with its
+//! own sin baseline on its own arguments, time the real functions for m < 0 and m > 1 and
+//! the complex ones in the strip |y| < K', near the poles and zeros and beyond the strip,
+//! on `extended_bench_inputs` (like the extended reference data; the regions of the
+//! extended table of `elliptic-report`).
 //!
 //! The inputs are made opaque once per iteration (`black_box(&pts)`), not argument by
 //! argument: `black_box` on each argument, a compiler barrier inside every call, added about
@@ -14,7 +19,7 @@
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
-use kirchhoff_audit::elliptic::report::bench_inputs;
+use kirchhoff_audit::elliptic::report::{ExtendedRegion, bench_inputs, extended_bench_inputs};
 use kirchhoff_audit::elliptic::*;
 
 fn benches(c: &mut Criterion) {
@@ -73,6 +78,41 @@ fn benches(c: &mut Criterion) {
                 .sum::<f64>()
         })
     });
+    g.bench_function("jacobi_sn_cn_dn_m1 (fresh m1)", |b| {
+        b.iter(|| {
+            black_box(&pts)
+                .iter()
+                .map(|p| {
+                    let (s, c, d) = jacobi_sn_cn_dn_m1(p.u, p.param.m1());
+                    s + c + d
+                })
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("jacobi_am_m1 (fresh m1)", |b| {
+        b.iter(|| {
+            black_box(&pts)
+                .iter()
+                .map(|p| jacobi_am_m1(p.u, p.param.m1()))
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("complete_k_from_m1", |b| {
+        b.iter(|| {
+            black_box(&pts)
+                .iter()
+                .map(|p| complete_k_from_m1(p.param.m1()))
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("complete_e_from_m1", |b| {
+        b.iter(|| {
+            black_box(&pts)
+                .iter()
+                .map(|p| complete_e_from_m1(p.param.m1()))
+                .sum::<f64>()
+        })
+    });
     g.bench_function("baseline: AGM K and E", |b| {
         b.iter(|| {
             black_box(&pts)
@@ -127,6 +167,106 @@ fn benches(c: &mut Criterion) {
             b.iter(|| JacobiFixedM::from_m1(black_box(m1)).map(|j| j.quarter_period()))
         });
     }
+    g.finish();
+    // real u outside 0 <= m <= 1: u as above, m = -t or 1 + t with t log-uniform in
+    // [1e-3, 1e6]; each entry point on every point (by m: `jacobi_sn_cn_dn`, by m1: the
+    // `_m1` form)
+    let mut g = c.benchmark_group("elliptic, m < 0 and m > 1 (512 calls per iteration)");
+    let below = extended_bench_inputs(ExtendedRegion::NegativeM, 512);
+    let above = extended_bench_inputs(ExtendedRegion::AboveOne, 512);
+    g.bench_function("f64::sin (baseline)", |b| {
+        b.iter(|| black_box(&below).iter().map(|p| p.z.re.sin()).sum::<f64>())
+    });
+    for (region, pts) in [("m < 0", &below), ("m > 1", &above)] {
+        g.bench_function(format!("jacobi_sn_cn_dn ({region})"), |b| {
+            b.iter(|| {
+                black_box(pts)
+                    .iter()
+                    .map(|p| {
+                        let (s, c, d) = jacobi_sn_cn_dn(p.z.re, p.param.m());
+                        s + c + d
+                    })
+                    .sum::<f64>()
+            })
+        });
+        g.bench_function(format!("jacobi_sn_cn_dn_m1 ({region})"), |b| {
+            b.iter(|| {
+                black_box(pts)
+                    .iter()
+                    .map(|p| {
+                        let (s, c, d) = jacobi_sn_cn_dn_m1(p.z.re, p.param.m1());
+                        s + c + d
+                    })
+                    .sum::<f64>()
+            })
+        });
+        g.bench_function(format!("jacobi_am ({region})"), |b| {
+            b.iter(|| {
+                black_box(pts)
+                    .iter()
+                    .map(|p| jacobi_am(p.z.re, p.param.m()))
+                    .sum::<f64>()
+            })
+        });
+        g.bench_function(format!("jacobi_am_m1 ({region})"), |b| {
+            b.iter(|| {
+                black_box(pts)
+                    .iter()
+                    .map(|p| jacobi_am_m1(p.z.re, p.param.m1()))
+                    .sum::<f64>()
+            })
+        });
+    }
+    g.finish();
+    // complex z, 0 <= m <= 1, by region; the baseline is sin of the real parts of the strip
+    // points (x as u above)
+    let mut g = c.benchmark_group("elliptic, complex z (512 calls per iteration)");
+    let strip = extended_bench_inputs(ExtendedRegion::Strip, 512);
+    let poles = extended_bench_inputs(ExtendedRegion::PolesAndZeros, 512);
+    let beyond = extended_bench_inputs(ExtendedRegion::BeyondStrip, 512);
+    g.bench_function("f64::sin (baseline)", |b| {
+        b.iter(|| black_box(&strip).iter().map(|p| p.z.re.sin()).sum::<f64>())
+    });
+    for (region, pts) in [
+        ("strip", &strip),
+        ("near poles and zeros", &poles),
+        ("beyond the strip", &beyond),
+    ] {
+        g.bench_function(format!("jacobi_sn_cn_dn_complex ({region})"), |b| {
+            b.iter(|| {
+                black_box(pts)
+                    .iter()
+                    .map(|p| {
+                        let (s, c, d) = jacobi_sn_cn_dn_complex(p.z, p.param.m());
+                        let t = s + c + d;
+                        t.re + t.im
+                    })
+                    .sum::<f64>()
+            })
+        });
+        g.bench_function(format!("jacobi_am_complex ({region})"), |b| {
+            b.iter(|| {
+                black_box(pts)
+                    .iter()
+                    .map(|p| {
+                        let a = jacobi_am_complex(p.z, p.param.m());
+                        a.re + a.im
+                    })
+                    .sum::<f64>()
+            })
+        });
+    }
+    g.bench_function("jacobi_am_complex_m1 (strip)", |b| {
+        b.iter(|| {
+            black_box(&strip)
+                .iter()
+                .map(|p| {
+                    let a = jacobi_am_complex_m1(p.z, p.param.m1());
+                    a.re + a.im
+                })
+                .sum::<f64>()
+        })
+    });
     g.finish();
 }
 

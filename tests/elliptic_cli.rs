@@ -100,11 +100,28 @@ fn elliptic_report_json_has_every_routine_with_its_figures() {
     let v: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
     let routines = v["routines"].as_array().expect("routines");
     assert!(routines.len() >= 8);
-    for r in routines {
-        for key in ["ns_per_call", "sin_equivalents", "median_ulp"] {
-            assert!(r[key].is_number(), "{key} in {r}");
+    let extended = v["extended"]["rows"].as_array().expect("extended rows");
+    assert!(extended.len() >= 20);
+    // a NaN or an infinity is written as null, which `as_f64` rejects
+    let number = |r: &serde_json::Value, key: &str| -> f64 {
+        r[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{key} is not a number in {r}"))
+    };
+    for (unit, rows) in [
+        (number(&v, "sin_ns_per_call"), routines),
+        (number(&v["extended"], "sin_ns_per_call"), extended),
+    ] {
+        assert!(unit.is_finite() && unit > 0.0, "sin unit {unit}");
+        for r in rows {
+            let (ns, sin_eq) = (number(r, "ns_per_call"), number(r, "sin_equivalents"));
+            assert!(ns.is_finite() && ns > 0.0, "ns_per_call in {r}");
+            assert!(sin_eq.is_finite() && sin_eq > 0.0, "sin_equivalents in {r}");
+            assert!((sin_eq * unit / ns - 1.0).abs() < 1e-9, "sin unit of {r}");
+            let (max, median) = (number(r, "max_ulp"), number(r, "median_ulp"));
+            assert!(max.is_finite() && median.is_finite(), "errors in {r}");
+            assert!(0.0 <= median && median <= max, "median and max in {r}");
         }
-        assert!(r.get("max_ulp").is_some());
     }
     let fast = routines
         .iter()

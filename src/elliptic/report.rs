@@ -6,12 +6,15 @@
 //!
 //! Timing: each routine runs over the same 1024 bulk-like arguments (`bench_inputs`), in
 //! several rounds; the fastest round counts (the least disturbed by other load), and `sin`
-//! is timed the same way before and after, its faster figure being the unit.
+//! is timed the same way before and after, its faster figure being the unit. The routines
+//! outside 0 <= m <= 1 and of a complex argument are timed the same way, over 1024
+//! arguments per region of their table (`extended_bench_inputs`), with their own unit.
 
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::Instant;
 
+use num_complex::Complex64;
 use serde::Serialize;
 
 use super::budget::{BUDGETS, Budget};
@@ -55,6 +58,121 @@ pub fn bench_inputs(n: usize) -> Vec<BenchPoint> {
                 Parameter::from_m1_unchecked(10f64.powf(-12.0 * next()))
             };
             BenchPoint { u, param }
+        })
+        .collect()
+}
+
+/// The regions of the extended timing arguments, one per region of the extended table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExtendedRegion {
+    /// Real u, m < 0.
+    NegativeM,
+    /// Real u, m > 1.
+    AboveOne,
+    /// Complex z in the strip |y| < K', 0 <= m <= 1.
+    Strip,
+    /// Complex z near the poles 2nK + iK' and the zeros of sn, cn, dn, 0 <= m <= 1.
+    PolesAndZeros,
+    /// Complex z with K' < |y| < 3K', 0 <= m <= 1.
+    BeyondStrip,
+}
+
+/// One extended timing/benchmark argument: z = x + iy (y = 0 for real u) and the parameter.
+#[derive(Clone, Copy, Debug)]
+pub struct ExtendedPoint {
+    pub z: Complex64,
+    pub param: Parameter,
+}
+
+/// The value at `r` in [0, 1) of the log-uniform map onto [lo, hi].
+fn log_uniform(r: f64, lo: f64, hi: f64) -> f64 {
+    (lo.ln() + r * (hi.ln() - lo.ln())).exp()
+}
+
+/// `n` deterministic pseudo-random arguments in `region`, like the extended reference data
+/// (`tests/data/elliptic_extended.py`), half of them (odd indices) with the parameter given
+/// as m1.
+///
+/// Real u ([`ExtendedRegion::NegativeM`], [`ExtendedRegion::AboveOne`]): u as in
+/// [`bench_inputs`]; m = -t or 1 + t with t log-uniform in [1e-3, 1e6] (given as m1: 1 + t
+/// or -t). Complex z, m as in [`bench_inputs`]: in the strip, x as u and y uniform in
+/// (-0.98 K', 0.98 K'); near poles and zeros, in turn near iK', 2K + iK' and the zeros 2K
+/// (sn), K (cn), K + iK' (dn), offsets log-uniform in [1e-12, 1e-3] of either sign; beyond
+/// the strip, as the reference rows: m uniform in [0.05, 1) or m1 log-uniform in [1e-8, 1],
+/// x uniform in (-4K, 4K) at least K/8 from the lines x = 2nK, |y| uniform in
+/// (1.02 K', 2.98 K').
+pub fn extended_bench_inputs(region: ExtendedRegion, n: usize) -> Vec<ExtendedPoint> {
+    use ExtendedRegion::*;
+    let mut next = unit_stream(11 + region as u64);
+    let bulk_param = |i: usize, r: f64| {
+        if i.is_multiple_of(2) {
+            Parameter::from_m_unchecked(r)
+        } else {
+            Parameter::from_m1_unchecked(log_uniform(r, 1e-12, 1.0))
+        }
+    };
+    (0..n)
+        .map(|i| {
+            let (x, y, param) = match region {
+                NegativeM | AboveOne => {
+                    let u = log_uniform(next(), 1e-3, 30.0);
+                    let t = log_uniform(next(), 1e-3, 1e6);
+                    let param = match (region == NegativeM, i.is_multiple_of(2)) {
+                        (true, true) => Parameter::from_m_unchecked(-t),
+                        (true, false) => Parameter::from_m1_unchecked(1.0 + t),
+                        (false, true) => Parameter::from_m_unchecked(1.0 + t),
+                        (false, false) => Parameter::from_m1_unchecked(-t),
+                    };
+                    (u, 0.0, param)
+                }
+                Strip => {
+                    let u = log_uniform(next(), 1e-3, 30.0);
+                    let param = bulk_param(i, next());
+                    let kp = complete_k_from_m1(param.m());
+                    (u, (2.0 * next() - 1.0) * 0.98 * kp, param)
+                }
+                PolesAndZeros => {
+                    let param = bulk_param(i, next());
+                    let (k, kp) = (
+                        complete_k_from_m1(param.m1()),
+                        complete_k_from_m1(param.m()),
+                    );
+                    let e = log_uniform(next(), 1e-12, 1e-3);
+                    let se = if next() < 0.5 { -e } else { e };
+                    let (x, y) = match i % 5 {
+                        0 => (se, kp * (1.0 - e)),
+                        1 => (2.0 * k + se, kp * (1.0 - e)),
+                        2 => (2.0 * k * (1.0 + se), se),
+                        3 => (k * (1.0 + se), e),
+                        _ => (k + se, kp - e),
+                    };
+                    (x, y, param)
+                }
+                BeyondStrip => {
+                    let param = if i.is_multiple_of(2) {
+                        Parameter::from_m_unchecked(0.05 + 0.95 * next())
+                    } else {
+                        Parameter::from_m1_unchecked(log_uniform(next(), 1e-8, 1.0))
+                    };
+                    let (k, kp) = (
+                        complete_k_from_m1(param.m1()),
+                        complete_k_from_m1(param.m()),
+                    );
+                    let x = loop {
+                        let x = (8.0 * next() - 4.0) * k;
+                        let t = x / (2.0 * k);
+                        if (t - t.round()).abs() >= 1.0 / 16.0 {
+                            break x;
+                        }
+                    };
+                    let sign = if next() < 0.5 { -1.0 } else { 1.0 };
+                    (x, sign * (1.02 + 1.96 * next()) * kp, param)
+                }
+            };
+            ExtendedPoint {
+                z: Complex64::new(x, y),
+                param,
+            }
         })
         .collect()
 }
@@ -483,12 +601,97 @@ pub fn to_markdown(r: &EllipticReport) -> String {
     s
 }
 
-/// Time (sin-equivalents, linear) against max error (ulps, log scale) as a small SVG.
+/// Advance of one character at font size 11 as the SVG layout counts it, an upper estimate
+/// (digits are 7.0 in DejaVu Sans, 6.1 in Arial; most letters are narrower).
+const SVG_CHAR_W: f64 = 7.0;
+
+/// Radius of a point of the SVG plot.
+const SVG_MARKER_R: f64 = 4.0;
+
+/// A box on the SVG canvas: x0, y0, x1, y1 (y downwards).
+type SvgBox = [f64; 4];
+
+/// Whether two boxes share interior points.
+fn boxes_overlap(a: &SvgBox, b: &SvgBox) -> bool {
+    a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
+}
+
+/// The box of the text `label` centred at (`x`, `y`): the width at [`SVG_CHAR_W`], 10 high
+/// (a digit is about 8 above its baseline, and the baseline is drawn at `y` + 4).
+fn label_box(label: &str, x: f64, y: f64) -> SvgBox {
+    let hw = label.chars().count() as f64 * SVG_CHAR_W / 2.0;
+    [x - hw, y - 5.0, x + hw, y + 5.0]
+}
+
+/// The centres of the point numbers, one per point, in order: for each point the first
+/// centre, on rings of growing distance and over eight directions (right first), whose
+/// box lies inside `frame` and overlaps no marker and no number placed before; if there is
+/// none, the nearest centre to the right. The flag is true where the number is off the
+/// first ring (drawn with a leader line).
+fn place_labels(points: &[(f64, f64)], labels: &[String], frame: SvgBox) -> Vec<(f64, f64, bool)> {
+    const RINGS: [f64; 9] = [0.0, 7.0, 14.0, 22.0, 32.0, 44.0, 58.0, 74.0, 92.0];
+    const ANGLES: [f64; 8] = [0.0, -45.0, 45.0, -90.0, 90.0, -135.0, 135.0, 180.0];
+    let r = SVG_MARKER_R;
+    let markers: Vec<SvgBox> = points
+        .iter()
+        .map(|&(x, y)| [x - r, y - r, x + r, y + r])
+        .collect();
+    let mut placed: Vec<SvgBox> = Vec::new();
+    let mut centres = Vec::new();
+    for (&(x, y), label) in points.iter().zip(labels) {
+        let half = label_box(label, 0.0, 0.0)[2].max(5.0);
+        let base = r + 1.5 + half;
+        let fits = |b: &SvgBox| {
+            b[0] >= frame[0]
+                && b[1] >= frame[1]
+                && b[2] <= frame[2]
+                && b[3] <= frame[3]
+                && !markers.iter().chain(&placed).any(|m| boxes_overlap(b, m))
+        };
+        let found = RINGS.iter().enumerate().find_map(|(k, &d)| {
+            ANGLES.iter().find_map(|&a: &f64| {
+                let (cx, cy) = (
+                    x + (base + d) * a.to_radians().cos(),
+                    y + (base + d) * a.to_radians().sin(),
+                );
+                fits(&label_box(label, cx, cy)).then_some((cx, cy, k > 0))
+            })
+        });
+        let c = found.unwrap_or((x + base, y, false));
+        placed.push(label_box(label, c.0, c.1));
+        centres.push(c);
+    }
+    centres
+}
+
+/// Time (sin-equivalents, linear) against max error (ulps, log scale) as a small SVG: the
+/// points are numbered (numbers placed by [`place_labels`], clear of each other and of the
+/// points) and listed with their figures in a legend below the plot, the canvas as wide as
+/// its longest entry needs.
 pub fn to_svg(r: &EllipticReport) -> String {
-    let (w, h) = (760.0, 420.0);
-    let (left, right, top, bottom) = (70.0, 250.0, 20.0, 50.0);
-    let pw = w - left - right;
-    let ph = h - top - bottom;
+    let legend: Vec<String> = r
+        .routines
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            format!(
+                "{}. {} ({}): {:.2} sin-equivalents, {} ulp",
+                i + 1,
+                x.routine,
+                x.path,
+                x.sin_equivalents,
+                fmt_ulp(x.max_ulp)
+            )
+        })
+        .collect();
+    let longest = legend.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    let (left, top, ph) = (70.0, 20.0, 350.0);
+    let w = (left + longest as f64 * SVG_CHAR_W + 20.0)
+        .max(760.0)
+        .ceil();
+    let pw = w - left - 20.0;
+    let legend_top = top + ph + 62.0;
+    let h = legend_top + 14.0 * legend.len().saturating_sub(1) as f64 + 12.0;
     let xmax = r
         .routines
         .iter()
@@ -534,7 +737,7 @@ pub fn to_svg(r: &EllipticReport) -> String {
         s,
         r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">time per call (sin-equivalents)</text>"#,
         left + pw / 2.0,
-        h - 12.0
+        top + ph + 38.0
     );
     let _ = writeln!(
         s,
@@ -542,28 +745,55 @@ pub fn to_svg(r: &EllipticReport) -> String {
         top + ph / 2.0,
         top + ph / 2.0
     );
-    for (i, x) in r.routines.iter().enumerate() {
-        let colour = if x.path == "fast" {
+    let colour = |x: &RoutineReport| {
+        if x.path == "fast" {
             "#1f77b4"
         } else {
             "#d62728"
-        };
-        let (cx, cy) = (px(x.sin_equivalents.min(xmax)), py(x.max_ulp));
+        }
+    };
+    let points: Vec<(f64, f64)> = r
+        .routines
+        .iter()
+        .map(|x| (px(x.sin_equivalents.min(xmax)), py(x.max_ulp)))
+        .collect();
+    let numbers: Vec<String> = (1..=points.len()).map(|i| i.to_string()).collect();
+    let frame = [left + 1.0, top + 1.0, left + pw - 1.0, top + ph - 1.0];
+    let centres = place_labels(&points, &numbers, frame);
+    // leader lines under the points, the numbers on top
+    for (&(cx, cy), (&(lx, ly, leader), label)) in points.iter().zip(centres.iter().zip(&numbers)) {
+        if leader {
+            let b = label_box(label, lx, ly);
+            let _ = writeln!(
+                s,
+                r##"<line x1="{cx:.1}" y1="{cy:.1}" x2="{:.1}" y2="{:.1}" stroke="#888" stroke-width="0.8"/>"##,
+                cx.clamp(b[0], b[2]),
+                cy.clamp(b[1], b[3])
+            );
+        }
+    }
+    for (x, &(cx, cy)) in r.routines.iter().zip(&points) {
         let _ = writeln!(
             s,
-            r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="5" fill="{colour}"/><text x="{:.1}" y="{:.1}">{}</text>"#,
-            cx + 7.0,
-            cy + 4.0,
-            i + 1
+            r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="{SVG_MARKER_R}" fill="{}" stroke="white" stroke-width="1"/>"#,
+            colour(x)
         );
+    }
+    for (&(lx, ly, _), label) in centres.iter().zip(&numbers) {
         let _ = writeln!(
             s,
-            r#"<text x="{:.1}" y="{:.1}" fill="{colour}">{}. {} ({})</text>"#,
-            left + pw + 10.0,
-            top + 14.0 * (i as f64 + 1.0),
-            i + 1,
-            xml_escape(&x.routine),
-            x.path
+            r#"<text x="{lx:.1}" y="{:.1}" text-anchor="middle">{label}</text>"#,
+            ly + 4.0
+        );
+    }
+    for (i, (x, entry)) in r.routines.iter().zip(&legend).enumerate() {
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" fill="{}">{}</text>"#,
+            left,
+            legend_top + 14.0 * i as f64,
+            colour(x),
+            xml_escape(entry)
         );
     }
     let _ = writeln!(s, "</svg>");
@@ -608,10 +838,10 @@ pub fn run(
 }
 
 // ---------------------------------------------------------------------------------------
-// Outside 0 <= m <= 1 and complex arguments (issue 3): errors only, against
+// Outside 0 <= m <= 1 and complex arguments (issue 3): errors against
 // `tests/data/elliptic_jacobi_outside.csv` and `tests/data/elliptic_jacobi_complex.csv`
-// (`tests/data/elliptic_extended.py`); complex values in the normwise measure of
-// `ulp::ulp_error_complex`.
+// (`tests/data/elliptic_extended.py`), complex values in the normwise measure of
+// `ulp::ulp_error_complex`; time per call as in `measure`, over `extended_bench_inputs`.
 
 /// One line of the table "Outside 0 <= m <= 1 and complex arguments".
 #[derive(Clone, Debug, Serialize)]
@@ -621,6 +851,11 @@ pub struct ExtendedRow {
     /// `m < 0`, `m > 1` (real u) or `complex z, 0 <= m <= 1` (and the sub-regions).
     pub region: String,
     pub rows: usize,
+    /// Time per call of the entry point (one call gives sn, cn and dn) over the timing
+    /// arguments of the region (`extended_bench_inputs`; for all complex rows, the strip).
+    pub ns_per_call: f64,
+    /// `ns_per_call` in units of [`ExtendedReport::sin_ns_per_call`].
+    pub sin_equivalents: f64,
     pub max_ulp: f64,
     pub median_ulp: f64,
     /// The budget of `budget.rs` for the routine (the same for all its regions).
@@ -632,11 +867,22 @@ pub struct ExtendedRow {
 pub struct ExtendedReport {
     pub outside_reference_rows: usize,
     pub complex_reference_rows: usize,
+    /// One `f64::sin` call on the arguments of [`bench_inputs`], timed before and after the
+    /// extended routines (the faster figure), in ns.
+    pub sin_ns_per_call: f64,
+    /// Timing arguments per region.
+    pub timing_arguments: usize,
     pub rows: Vec<ExtendedRow>,
 }
 
-/// Measures every row of the two extended reference files.
+/// Measures every row of the two extended reference files and the time per call in each
+/// region, with 15 timing rounds (as `run`).
 pub fn measure_extended() -> ExtendedReport {
+    measure_extended_rounds(15)
+}
+
+/// [`measure_extended`] with `rounds` timing rounds per routine and region.
+pub fn measure_extended_rounds(rounds: usize) -> ExtendedReport {
     use super::budget::{
         AM_COMPLEX_ULP, AM_OUTSIDE_ULP, CN_COMPLEX_ULP, CN_OUTSIDE_ULP, DN_COMPLEX_ULP,
         DN_OUTSIDE_ULP, SN_COMPLEX_ULP, SN_OUTSIDE_ULP,
@@ -647,13 +893,18 @@ pub fn measure_extended() -> ExtendedReport {
 
     let out = outside_rows();
     let cx = complex_rows();
+    let n = 1024;
+    let base = bench_inputs(n);
+    let sin_before = time_ns(n, rounds, |i| base[i].u.sin());
     let mut rows = Vec::new();
-    let mut push = |routine: &str, region: &str, errs: &mut Vec<f64>, budget: f64| {
+    let mut push = |routine: &str, region: &str, errs: &mut Vec<f64>, budget: f64, ns: f64| {
         let s = summarize(routine, errs);
         rows.push(ExtendedRow {
             routine: routine.to_string(),
             region: region.to_string(),
             rows: errs.len(),
+            ns_per_call: ns,
+            sin_equivalents: f64::NAN,
             max_ulp: s.max_ulp,
             median_ulp: s.median_ulp,
             budget_ulp: budget,
@@ -674,9 +925,11 @@ pub fn measure_extended() -> ExtendedReport {
         "am (jacobi_am)",
     ];
     type ParameterFilter = fn(f64) -> bool;
-    let real_regions: [(&str, ParameterFilter); 2] =
-        [("m < 0", |m| m < 0.0), ("m > 1", |m| m > 1.0)];
-    for (region, pick) in real_regions {
+    let real_regions: [(&str, ParameterFilter, ExtendedRegion); 2] = [
+        ("m < 0", |m| m < 0.0, ExtendedRegion::NegativeM),
+        ("m > 1", |m| m > 1.0, ExtendedRegion::AboveOne),
+    ];
+    for (region, pick, timing) in real_regions {
         let mut e: Vec<Vec<f64>> = vec![Vec::new(); 4];
         for r in out.iter().filter(|r| pick(r.parameter().m())) {
             let p = r.parameter();
@@ -689,8 +942,15 @@ pub fn measure_extended() -> ExtendedReport {
                 e[k].push(ulp_error(v, t));
             }
         }
+        let pts = extended_bench_inputs(timing, n);
+        let sn_ns = time_ns(n, rounds, |i| {
+            let (s, c, d) = jacobi_sn_cn_dn_param(pts[i].z.re, pts[i].param);
+            s + c + d
+        });
+        let am_ns = time_ns(n, rounds, |i| jacobi_am_param(pts[i].z.re, pts[i].param));
+        let ns = [sn_ns, sn_ns, sn_ns, am_ns];
         for k in 0..4 {
-            push(real_names[k], region, &mut e[k], outside_budgets[k]);
+            push(real_names[k], region, &mut e[k], outside_budgets[k], ns[k]);
         }
     }
 
@@ -708,16 +968,24 @@ pub fn measure_extended() -> ExtendedReport {
         "am (jacobi_am_complex)",
     ];
     type TagFilter = fn(&str) -> bool;
-    let regions: [(&str, TagFilter); 3] = [
-        ("complex z, 0 <= m <= 1: all rows", |_| true),
-        ("complex z: near poles and zeros", |t| {
-            t == "pole" || t == "zero"
-        }),
-        ("complex z: beyond the strip, K' < abs(y) < 3K'", |t| {
-            t == "beyond_strip"
-        }),
+    let regions: [(&str, TagFilter, ExtendedRegion); 3] = [
+        (
+            "complex z, 0 <= m <= 1: all rows",
+            |_| true,
+            ExtendedRegion::Strip,
+        ),
+        (
+            "complex z: near poles and zeros",
+            |t| t == "pole" || t == "zero",
+            ExtendedRegion::PolesAndZeros,
+        ),
+        (
+            "complex z: beyond the strip, K' < abs(y) < 3K'",
+            |t| t == "beyond_strip",
+            ExtendedRegion::BeyondStrip,
+        ),
     ];
-    for (region, pick) in regions {
+    for (region, pick, timing) in regions {
         let mut e: Vec<Vec<f64>> = vec![Vec::new(); 4];
         for r in cx.iter().filter(|r| pick(&r.tag)) {
             let p = r.parameter();
@@ -730,13 +998,37 @@ pub fn measure_extended() -> ExtendedReport {
                 e[k].push(ulp_error_complex(v, t.re, t.im));
             }
         }
+        let pts = extended_bench_inputs(timing, n);
+        let sn_ns = time_ns(n, rounds, |i| {
+            let (s, c, d) = jacobi_sn_cn_dn_complex_param(pts[i].z, pts[i].param);
+            let t = s + c + d;
+            t.re + t.im
+        });
+        let am_ns = time_ns(n, rounds, |i| {
+            let a = jacobi_am_complex_param(pts[i].z, pts[i].param);
+            a.re + a.im
+        });
+        let ns = [sn_ns, sn_ns, sn_ns, am_ns];
         for k in 0..4 {
-            push(complex_names[k], region, &mut e[k], complex_budgets[k]);
+            push(
+                complex_names[k],
+                region,
+                &mut e[k],
+                complex_budgets[k],
+                ns[k],
+            );
         }
+    }
+    let sin_after = time_ns(n, rounds, |i| base[i].u.sin());
+    let sin_ns = sin_before.min(sin_after);
+    for r in &mut rows {
+        r.sin_equivalents = r.ns_per_call / sin_ns;
     }
     ExtendedReport {
         outside_reference_rows: out.len(),
         complex_reference_rows: cx.len(),
+        sin_ns_per_call: sin_ns,
+        timing_arguments: n,
         rows,
     }
 }
@@ -761,16 +1053,32 @@ pub fn extended_markdown(r: &ExtendedReport) -> String {
     );
     let _ = writeln!(
         s,
-        "| routine | region | rows | max ulp | median ulp | budget |"
+        "Time: as in the first table, fastest of several rounds over {} pseudo-random \
+         arguments per region, shaped like its rows (`extended_bench_inputs`), in \
+         ns per call and in units of one `f64::sin` call timed in the same way around \
+         this table ({:.2} ns on this run). Real u: u log-uniform in [1e-3, 30], m = -t \
+         (m < 0) or 1 + t (m > 1) with t log-uniform in [1e-3, 1e6], half given as m1. \
+         Complex z: x log-uniform in [1e-3, 30] and y uniform in (-0.98 K', 0.98 K') for \
+         all rows; offsets from 1e-12 to 1e-3 to the poles iK', 2K + iK' and the zeros \
+         2K, K, K + iK' for the rows near poles and zeros; K' < |y| < 3K' as in the \
+         reference rows beyond the strip. The sn, cn and dn rows share one figure: one \
+         call gives all three.\n",
+        r.timing_arguments, r.sin_ns_per_call
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|");
+    let _ = writeln!(
+        s,
+        "| routine | region | rows | ns/call | sin-equivalents | max ulp | median ulp | budget |"
+    );
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|");
     for x in &r.rows {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {:.1} | {:.2} | {} | {} | {} |",
             x.routine,
             x.region,
             x.rows,
+            x.ns_per_call,
+            x.sin_equivalents,
             fmt_ulp(x.max_ulp),
             fmt_ulp(x.median_ulp),
             x.budget_ulp
@@ -793,5 +1101,139 @@ pub fn to_json_with_extended(r: &EllipticReport, ext: &ExtendedReport) -> String
             serde_json::to_string_pretty(&v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
         }
         Err(e) => format!("{{\"error\": \"{e}\"}}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A report line with the given time and error, the rest empty.
+    fn line(routine: &str, path: &str, sin_equivalents: f64, max_ulp: f64) -> RoutineReport {
+        RoutineReport {
+            routine: routine.to_string(),
+            path: path.to_string(),
+            method: String::new(),
+            ns_per_call: sin_equivalents * 8.0,
+            sin_equivalents,
+            max_ulp,
+            median_ulp: 0.2,
+            reference_rows: 0,
+            outputs: Vec::new(),
+            budget_ulp: None,
+            target_ulp: None,
+            target_sin_equivalents: None,
+        }
+    }
+
+    /// The x, y and content of every `<text>` without a transform, from an SVG of [`to_svg`].
+    fn texts(svg: &str) -> Vec<(f64, f64, String)> {
+        let attr = |tag: &str, name: &str| -> f64 {
+            let tag = format!(" {tag}");
+            let from = tag.find(&format!(" {name}=\"")).expect("attribute") + name.len() + 3;
+            let len = tag[from..].find('"').expect("closing quote");
+            tag[from..from + len].parse().expect("number")
+        };
+        svg.split("<text ")
+            .skip(1)
+            .filter(|t| !t.starts_with("x=\"15\""))
+            .map(|t| {
+                let (tag, rest) = t.split_once('>').expect("tag");
+                let content = rest.split("</text>").next().expect("content");
+                (attr(tag, "x"), attr(tag, "y"), content.to_string())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn extended_inputs_are_finite_and_in_their_regions() {
+        use ExtendedRegion::*;
+        for region in [NegativeM, AboveOne, Strip, PolesAndZeros, BeyondStrip] {
+            let pts = extended_bench_inputs(region, 1024);
+            assert_eq!(pts.len(), 1024);
+            for p in &pts {
+                let (m, m1) = (p.param.m(), p.param.m1());
+                assert!(p.z.re.is_finite() && p.z.im.is_finite(), "{region:?} {p:?}");
+                let kp = complete_k_from_m1(m);
+                match region {
+                    NegativeM => assert!(m < 0.0 && p.z.im == 0.0, "{p:?}"),
+                    AboveOne => assert!(m > 1.0 && p.z.im == 0.0, "{p:?}"),
+                    Strip => assert!((0.0..1.0).contains(&m) && p.z.im.abs() < kp, "{p:?}"),
+                    PolesAndZeros => assert!((0.0..1.0).contains(&m) && m1 > 0.0, "{p:?}"),
+                    BeyondStrip => {
+                        let y = p.z.im.abs();
+                        assert!(y > kp && y < 3.0 * kp, "{p:?}");
+                    }
+                }
+            }
+        }
+        // the poles and zeros are approached to within 1e-3 (relative)
+        let pz = extended_bench_inputs(PolesAndZeros, 5);
+        let p = pz[0].param;
+        let kp = complete_k_from_m1(p.m());
+        assert!(pz[0].z.re.abs() <= 1e-3 && (pz[0].z.im / kp - 1.0).abs() <= 1e-3);
+    }
+
+    #[test]
+    fn svg_numbers_clear_of_each_other_and_legend_on_the_canvas() {
+        // the crowded corner of ELLIPTIC.svg (points 2, 3, 6, 7 within 5 px) and, harder,
+        // eight points at one spot
+        let crowded = [
+            ("a", 31.0, 0.63),
+            ("b", 1.69, 1.22),
+            ("c", 1.34, 0.81),
+            ("d", 29.4, 1.06),
+            ("e", 25.8, 3.5e22),
+            ("f", 1.61, 0.68),
+            ("g", 1.48, 0.74),
+            ("h", 3.65, 61.0),
+        ];
+        let same = [("x", 1.0, 1.0); 8];
+        let long = "agm_complete_k_e (K and E together), a long name for a wide legend entry";
+        for set in [&crowded[..], &same[..]] {
+            let mut routines: Vec<RoutineReport> =
+                set.iter().map(|&(n, t, e)| line(n, "fast", t, e)).collect();
+            routines.push(line(long, "baseline", 0.5, 0.4));
+            let r = EllipticReport {
+                sin_ns_per_call: 8.0,
+                timing_arguments: 0,
+                jacobi_reference_rows: 0,
+                complete_reference_rows: 0,
+                routines,
+            };
+            let svg = to_svg(&r);
+            let width = svg
+                .split("width=\"")
+                .nth(1)
+                .and_then(|t| t.split('"').next())
+                .and_then(|t| t.parse::<f64>().ok())
+                .expect("width");
+            let height = svg
+                .split("height=\"")
+                .nth(1)
+                .and_then(|t| t.split('"').next())
+                .and_then(|t| t.parse::<f64>().ok())
+                .expect("height");
+            let texts = texts(&svg);
+            let numbers: Vec<SvgBox> = texts
+                .iter()
+                .filter(|(_, _, c)| c.parse::<usize>().is_ok())
+                .map(|(x, y, c)| label_box(c, *x, y - 4.0))
+                .collect();
+            assert_eq!(numbers.len(), r.routines.len());
+            for (i, a) in numbers.iter().enumerate() {
+                assert!(a[0] >= 70.0 && a[1] >= 20.0 && a[3] <= 370.0, "{a:?}");
+                for b in &numbers[i + 1..] {
+                    assert!(!boxes_overlap(a, b), "{a:?} {b:?}");
+                }
+            }
+            for (x, y, c) in texts.iter().filter(|(_, _, c)| c.contains(". ")) {
+                let right = x + c.chars().count() as f64 * SVG_CHAR_W;
+                assert!(
+                    right <= width && *y <= height,
+                    "{c} ends at {right} of {width}"
+                );
+            }
+        }
     }
 }
