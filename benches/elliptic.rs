@@ -22,119 +22,58 @@ use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
 use kirchhoff_audit::elliptic::report::{ExtendedRegion, bench_inputs, extended_bench_inputs};
 use kirchhoff_audit::elliptic::*;
 
+/// One benchmark: the closure on every point of `pts` per iteration, the points made opaque
+/// once per iteration (see the module comment) and the results summed. A macro, so that each
+/// loop is compiled as if written out (a generic function in its place timed 2 to 8 % slower
+/// on the fixed-m form, in noisy runs).
+macro_rules! per_call {
+    ($g:expr, $name:expr, $pts:expr, $f:expr $(,)?) => {
+        $g.bench_function($name, |b| {
+            b.iter(|| black_box($pts).iter().map($f).sum::<f64>())
+        })
+    };
+}
+
 fn benches(c: &mut Criterion) {
     let pts = bench_inputs(512);
     let fixed = JacobiFixedM::new(0.7).expect("0.7 is a parameter");
     let mut g = c.benchmark_group("elliptic (512 calls per iteration)");
-    g.bench_function("f64::sin (baseline)", |b| {
-        b.iter(|| black_box(&pts).iter().map(|p| p.u.sin()).sum::<f64>())
+    per_call!(g, "f64::sin (baseline)", &pts, |p| p.u.sin());
+    per_call!(g, "jacobi_sn_cn_dn (fresh m)", &pts, |p| {
+        let (s, c, d) = jacobi_sn_cn_dn_param(p.u, p.param);
+        s + c + d
     });
-    g.bench_function("jacobi_sn_cn_dn (fresh m)", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| {
-                    let (s, c, d) = jacobi_sn_cn_dn_param(p.u, p.param);
-                    s + c + d
-                })
-                .sum::<f64>()
-        })
+    per_call!(g, "JacobiFixedM::sn_cn_dn (m = 0.7)", &pts, |p| {
+        let (s, c, d) = fixed.sn_cn_dn(p.u);
+        s + c + d
     });
-    g.bench_function("JacobiFixedM::sn_cn_dn (m = 0.7)", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| {
-                    let (s, c, d) = fixed.sn_cn_dn(p.u);
-                    s + c + d
-                })
-                .sum::<f64>()
-        })
+    per_call!(g, "JacobiFixedM::am (m = 0.7)", &pts, |p| { fixed.am(p.u) });
+    per_call!(g, "jacobi_am (fresh m)", &pts, |p| {
+        jacobi_am_param(p.u, p.param)
     });
-    g.bench_function("JacobiFixedM::am (m = 0.7)", |b| {
-        b.iter(|| black_box(&pts).iter().map(|p| fixed.am(p.u)).sum::<f64>())
+    per_call!(g, "complete_k", &pts, |p| complete_k(p.param.m()));
+    per_call!(g, "complete_e", &pts, |p| complete_e(p.param.m()));
+    per_call!(g, "jacobi_sn_cn_dn_m1 (fresh m1)", &pts, |p| {
+        let (s, c, d) = jacobi_sn_cn_dn_m1(p.u, p.param.m1());
+        s + c + d
     });
-    g.bench_function("jacobi_am (fresh m)", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| jacobi_am_param(p.u, p.param))
-                .sum::<f64>()
-        })
+    per_call!(g, "jacobi_am_m1 (fresh m1)", &pts, |p| {
+        jacobi_am_m1(p.u, p.param.m1())
     });
-    g.bench_function("complete_k", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| complete_k(p.param.m()))
-                .sum::<f64>()
-        })
+    per_call!(g, "complete_k_from_m1", &pts, |p| {
+        complete_k_from_m1(p.param.m1())
     });
-    g.bench_function("complete_e", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| complete_e(p.param.m()))
-                .sum::<f64>()
-        })
+    per_call!(g, "complete_e_from_m1", &pts, |p| {
+        complete_e_from_m1(p.param.m1())
     });
-    g.bench_function("jacobi_sn_cn_dn_m1 (fresh m1)", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| {
-                    let (s, c, d) = jacobi_sn_cn_dn_m1(p.u, p.param.m1());
-                    s + c + d
-                })
-                .sum::<f64>()
-        })
+    per_call!(g, "baseline: AGM K and E", &pts, |p| {
+        let (k, e) = agm_complete_k_e(p.param);
+        k + e
     });
-    g.bench_function("jacobi_am_m1 (fresh m1)", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| jacobi_am_m1(p.u, p.param.m1()))
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("complete_k_from_m1", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| complete_k_from_m1(p.param.m1()))
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("complete_e_from_m1", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| complete_e_from_m1(p.param.m1()))
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("baseline: AGM K and E", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| {
-                    let (k, e) = agm_complete_k_e(p.param);
-                    k + e
-                })
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("baseline: descending Landen sn, cn, dn, am", |b| {
-        b.iter(|| {
-            black_box(&pts)
-                .iter()
-                .map(|p| {
-                    let (s, c, d, a) = landen_sn_cn_dn_am(p.u, p.param);
-                    s + c + d + a
-                })
-                .sum::<f64>()
-        })
-    });
+    per_call!(g, "baseline: descending Landen sn, cn, dn, am", &pts, |p| {
+        let (s, c, d, a) = landen_sn_cn_dn_am(p.u, p.param);
+        s + c + d + a
+    },);
     g.finish();
     // the fixed-parameter form by region: arguments within the first quarter period (no
     // reduction) and beyond it (reduced by the half period), m = 0.7, K = 2.08
@@ -142,20 +81,11 @@ fn benches(c: &mut Criterion) {
     let k = fixed.quarter_period();
     let inside: Vec<f64> = pts.iter().map(|p| p.u.min(k)).collect();
     let beyond: Vec<f64> = pts.iter().map(|p| p.u.max(k * (1.0 + 1e-9))).collect();
-    g.bench_function("f64::sin (baseline)", |b| {
-        b.iter(|| black_box(&pts).iter().map(|p| p.u.sin()).sum::<f64>())
-    });
+    per_call!(g, "f64::sin (baseline)", &pts, |p| p.u.sin());
     for (name, us) in [("u <= K", &inside), ("u > K", &beyond)] {
-        g.bench_function(name, |b| {
-            b.iter(|| {
-                black_box(us)
-                    .iter()
-                    .map(|&u| {
-                        let (s, c, d) = fixed.sn_cn_dn(u);
-                        s + c + d
-                    })
-                    .sum::<f64>()
-            })
+        per_call!(g, name, us, |&u| {
+            let (s, c, d) = fixed.sn_cn_dn(u);
+            s + c + d
         });
     }
     g.finish();
@@ -174,47 +104,21 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("elliptic, m < 0 and m > 1 (512 calls per iteration)");
     let below = extended_bench_inputs(ExtendedRegion::NegativeM, 512);
     let above = extended_bench_inputs(ExtendedRegion::AboveOne, 512);
-    g.bench_function("f64::sin (baseline)", |b| {
-        b.iter(|| black_box(&below).iter().map(|p| p.z.re.sin()).sum::<f64>())
-    });
+    per_call!(g, "f64::sin (baseline)", &below, |p| p.z.re.sin());
     for (region, pts) in [("m < 0", &below), ("m > 1", &above)] {
-        g.bench_function(format!("jacobi_sn_cn_dn ({region})"), |b| {
-            b.iter(|| {
-                black_box(pts)
-                    .iter()
-                    .map(|p| {
-                        let (s, c, d) = jacobi_sn_cn_dn(p.z.re, p.param.m());
-                        s + c + d
-                    })
-                    .sum::<f64>()
-            })
+        per_call!(g, format!("jacobi_sn_cn_dn ({region})"), pts, |p| {
+            let (s, c, d) = jacobi_sn_cn_dn(p.z.re, p.param.m());
+            s + c + d
         });
-        g.bench_function(format!("jacobi_sn_cn_dn_m1 ({region})"), |b| {
-            b.iter(|| {
-                black_box(pts)
-                    .iter()
-                    .map(|p| {
-                        let (s, c, d) = jacobi_sn_cn_dn_m1(p.z.re, p.param.m1());
-                        s + c + d
-                    })
-                    .sum::<f64>()
-            })
+        per_call!(g, format!("jacobi_sn_cn_dn_m1 ({region})"), pts, |p| {
+            let (s, c, d) = jacobi_sn_cn_dn_m1(p.z.re, p.param.m1());
+            s + c + d
         });
-        g.bench_function(format!("jacobi_am ({region})"), |b| {
-            b.iter(|| {
-                black_box(pts)
-                    .iter()
-                    .map(|p| jacobi_am(p.z.re, p.param.m()))
-                    .sum::<f64>()
-            })
+        per_call!(g, format!("jacobi_am ({region})"), pts, |p| {
+            jacobi_am(p.z.re, p.param.m())
         });
-        g.bench_function(format!("jacobi_am_m1 ({region})"), |b| {
-            b.iter(|| {
-                black_box(pts)
-                    .iter()
-                    .map(|p| jacobi_am_m1(p.z.re, p.param.m1()))
-                    .sum::<f64>()
-            })
+        per_call!(g, format!("jacobi_am_m1 ({region})"), pts, |p| {
+            jacobi_am_m1(p.z.re, p.param.m1())
         });
     }
     g.finish();
@@ -224,48 +128,25 @@ fn benches(c: &mut Criterion) {
     let strip = extended_bench_inputs(ExtendedRegion::Strip, 512);
     let poles = extended_bench_inputs(ExtendedRegion::PolesAndZeros, 512);
     let beyond = extended_bench_inputs(ExtendedRegion::BeyondStrip, 512);
-    g.bench_function("f64::sin (baseline)", |b| {
-        b.iter(|| black_box(&strip).iter().map(|p| p.z.re.sin()).sum::<f64>())
-    });
+    per_call!(g, "f64::sin (baseline)", &strip, |p| p.z.re.sin());
     for (region, pts) in [
         ("strip", &strip),
         ("near poles and zeros", &poles),
         ("beyond the strip", &beyond),
     ] {
-        g.bench_function(format!("jacobi_sn_cn_dn_complex ({region})"), |b| {
-            b.iter(|| {
-                black_box(pts)
-                    .iter()
-                    .map(|p| {
-                        let (s, c, d) = jacobi_sn_cn_dn_complex(p.z, p.param.m());
-                        let t = s + c + d;
-                        t.re + t.im
-                    })
-                    .sum::<f64>()
-            })
-        });
-        g.bench_function(format!("jacobi_am_complex ({region})"), |b| {
-            b.iter(|| {
-                black_box(pts)
-                    .iter()
-                    .map(|p| {
-                        let a = jacobi_am_complex(p.z, p.param.m());
-                        a.re + a.im
-                    })
-                    .sum::<f64>()
-            })
+        per_call!(g, format!("jacobi_sn_cn_dn_complex ({region})"), pts, |p| {
+            let (s, c, d) = jacobi_sn_cn_dn_complex(p.z, p.param.m());
+            let t = s + c + d;
+            t.re + t.im
+        },);
+        per_call!(g, format!("jacobi_am_complex ({region})"), pts, |p| {
+            let a = jacobi_am_complex(p.z, p.param.m());
+            a.re + a.im
         });
     }
-    g.bench_function("jacobi_am_complex_m1 (strip)", |b| {
-        b.iter(|| {
-            black_box(&strip)
-                .iter()
-                .map(|p| {
-                    let a = jacobi_am_complex_m1(p.z, p.param.m1());
-                    a.re + a.im
-                })
-                .sum::<f64>()
-        })
+    per_call!(g, "jacobi_am_complex_m1 (strip)", &strip, |p| {
+        let a = jacobi_am_complex_m1(p.z, p.param.m1());
+        a.re + a.im
     });
     g.finish();
 }
