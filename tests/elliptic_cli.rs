@@ -109,38 +109,44 @@ fn malformed_row_fails_naming_row_and_column_and_writes_nothing() {
     assert!(!ok && out.is_empty() && err.contains("header"), "{err}");
 }
 
+/// Runs `args` on `input` and checks the malformed-input exit, an empty stdout and that
+/// stderr contains every one of `needles`.
+fn assert_malformed(args: &[&str], input: &[u8], needles: &[&str]) {
+    let (code, out, err) = run_bytes(args, input);
+    assert_eq!(code, MALFORMED, "{err}");
+    assert!(out.is_empty(), "partial output: {out}");
+    for n in needles {
+        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
+    }
+}
+
 #[test]
 fn non_utf8_row_fails_naming_row_and_column_and_writes_nothing() {
-    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n\xff,0.3\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(out.is_empty(), "partial output: {out}");
-    assert!(
-        err.contains("input row 3, column u:") && err.contains("not valid UTF-8"),
-        "{err}"
+    assert_malformed(
+        &["eval", "jacobi"],
+        b"u,m\n0.5,0.3\n\xff,0.3\n",
+        &["input row 3, column u:", "not valid UTF-8"],
     );
     // The first field that is not UTF-8 is the one named, not the first field.
-    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n0.1,0.\xc3\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(out.is_empty(), "partial output: {out}");
-    assert!(err.contains("input row 3, column m:"), "{err}");
+    assert_malformed(
+        &["eval", "jacobi"],
+        b"u,m\n0.5,0.3\n0.1,0.\xc3\n",
+        &["input row 3, column m:"],
+    );
 }
 
 #[test]
 fn interior_blank_line_fails_naming_the_row_and_trailing_ones_are_ignored() {
-    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n\n0.2,0.1\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(out.is_empty(), "partial output: {out}");
-    assert!(
-        err.contains("input row 3,") && err.contains("the row is empty"),
-        "{err}"
+    assert_malformed(
+        &["eval", "jacobi"],
+        b"u,m\n0.5,0.3\n\n0.2,0.1\n",
+        &["input row 3,", "the row is empty"],
     );
     // Whitespace only is blank too; the first blank line of a run is named.
-    let (code, out, err) = run_bytes(&["eval", "complete"], b"m\n0.5\n \t\n\n0.2\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(out.is_empty(), "partial output: {out}");
-    assert!(
-        err.contains("input row 3,") && err.contains("the row is empty"),
-        "{err}"
+    assert_malformed(
+        &["eval", "complete"],
+        b"m\n0.5\n \t\n\n0.2\n",
+        &["input row 3,", "the row is empty"],
     );
     // Blank lines after the last row are ignored: one output row per input row.
     let (ok, out, err) = run(&["eval", "complete"], "m\n0.5\n0.2\n\n \r\n\n");
@@ -150,26 +156,21 @@ fn interior_blank_line_fails_naming_the_row_and_trailing_ones_are_ignored() {
 
 #[test]
 fn literal_out_of_the_double_range_fails_naming_row_and_column() {
-    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,0.3\n1e400,0.3\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(out.is_empty(), "partial output: {out}");
-    assert!(
-        err.contains("input row 3, column u:") && err.contains("out of the double range"),
-        "{err}"
+    assert_malformed(
+        &["eval", "jacobi"],
+        b"u,m\n0.5,0.3\n1e400,0.3\n",
+        &["input row 3, column u:", "out of the double range"],
     );
-    let (code, out, err) = run_bytes(&["eval", "complete"], b"m\n-1e400\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(
-        out.is_empty() && err.contains("input row 2, column m:"),
-        "{err}"
+    assert_malformed(
+        &["eval", "complete"],
+        b"m\n-1e400\n",
+        &["input row 2, column m:"],
     );
     // A non-zero literal that rounds to zero is refused too.
-    let (code, out, err) = run_bytes(&["eval", "jacobi"], b"u,m\n0.5,1e-400\n");
-    assert_eq!(code, MALFORMED, "{err}");
-    assert!(out.is_empty(), "partial output: {out}");
-    assert!(
-        err.contains("input row 2, column m:") && err.contains("below the double range"),
-        "{err}"
+    assert_malformed(
+        &["eval", "jacobi"],
+        b"u,m\n0.5,1e-400\n",
+        &["input row 2, column m:", "below the double range"],
     );
     // The explicit spellings of infinity and NaN, subnormals and zeros still go through.
     let (ok, out, err) = run(
