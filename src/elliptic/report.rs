@@ -1202,18 +1202,15 @@ mod tests {
                 routines,
             };
             let svg = to_svg(&r);
-            let width = svg
-                .split("width=\"")
-                .nth(1)
-                .and_then(|t| t.split('"').next())
-                .and_then(|t| t.parse::<f64>().ok())
-                .expect("width");
-            let height = svg
-                .split("height=\"")
-                .nth(1)
-                .and_then(|t| t.split('"').next())
-                .and_then(|t| t.parse::<f64>().ok())
-                .expect("height");
+            // the first width="…" / height="…" attribute: the canvas
+            let attr = |name: &str| {
+                svg.split(&format!("{name}=\""))
+                    .nth(1)
+                    .and_then(|t| t.split('"').next())
+                    .and_then(|t| t.parse::<f64>().ok())
+                    .expect(name)
+            };
+            let (width, height) = (attr("width"), attr("height"));
             let texts = texts(&svg);
             let numbers: Vec<SvgBox> = texts
                 .iter()
