@@ -382,13 +382,22 @@ proptest! {
 
 #[test]
 fn huge_exponents_and_multiples_are_refused_not_computed() {
+    // refused by the size bound before any arithmetic, or by the exponent check
     assert!(matches!(
         parse_err("a^999999999"),
-        ParseErrorKind::BadArgument { .. }
+        ParseErrorKind::BadArgument { .. } | ParseErrorKind::TooLarge { .. }
     ));
     assert!(matches!(
         parse_err("sin(100000*phi)"),
-        ParseErrorKind::BadArgument { .. }
+        ParseErrorKind::BadArgument { .. } | ParseErrorKind::TooLarge { .. }
+    ));
+    assert!(matches!(
+        parse_err("((kappa + tau)^64)^64"),
+        ParseErrorKind::TooLarge { .. }
+    ));
+    assert!(matches!(
+        parse_err("sin(32*phi)^32"),
+        ParseErrorKind::TooLarge { .. }
     ));
     assert!(matches!(parse_err("1/0"), ParseErrorKind::NotInvertible(_)));
 }

@@ -22,6 +22,24 @@ use std::fmt;
 /// a handful; the bound keeps a typo like `x^99999999` from hanging the audit.
 pub const MAX_EXPONENT: u64 = 64;
 
+/// The most tokens one transcribed expression may have (the paper's longest has about 90):
+/// the bound keeps the syntax tree's depth, and so the recursion that reads it, small.
+pub const MAX_TOKENS: usize = 1000;
+
+/// The deepest nesting of brackets, function calls and unary minus signs in one expression.
+pub const MAX_NESTING: usize = 64;
+
+/// The most digits one numeric literal may have.
+pub const MAX_DIGITS: usize = 100;
+
+/// The largest total degree an expression may reach when expanded (estimated from the
+/// syntax tree before any arithmetic, so that `((x+y)^64)^64` is refused at once).
+pub const MAX_DEGREE: u64 = 64;
+
+/// The most terms an expression may reach when expanded (an upper bound from the syntax
+/// tree: a sum of t terms to the power n has at most C(n+t−1, t−1) terms).
+pub const MAX_TERMS: u64 = 5000;
+
 /// A position in the source: 1-based line and column.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct Pos {
@@ -59,6 +77,13 @@ pub enum ParseErrorKind {
     UnknownFunction(String),
     /// A division by something not declared nonzero.
     NotInvertible(String),
+    /// A size limit of the transcription syntax (tokens, nesting, digits, degree, terms).
+    TooLarge {
+        /// What was counted.
+        what: &'static str,
+        /// The limit.
+        limit: u64,
+    },
     /// A function applied to an argument it cannot take.
     BadArgument {
         /// The function.
@@ -108,6 +133,10 @@ impl fmt::Display for ParseError {
             ParseErrorKind::NotInvertible(d) => write!(
                 f,
                 "division by `{d}`, which is not a product of quantities declared nonzero"
+            ),
+            ParseErrorKind::TooLarge { what, limit } => write!(
+                f,
+                "the expression exceeds the limit of {limit} {what}; split it into smaller entries"
             ),
             ParseErrorKind::BadArgument { function, needed } => {
                 write!(f, "bad argument of {function}: it must be {needed}")
@@ -173,11 +202,29 @@ fn lex(src: &str, start: Pos) -> Result<Lexer, ParseError> {
             col += 1;
             continue;
         }
+        if toks.len() >= MAX_TOKENS {
+            return Err(ParseError {
+                pos,
+                kind: ParseErrorKind::TooLarge {
+                    what: "tokens",
+                    limit: MAX_TOKENS as u64,
+                },
+            });
+        }
         if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
         {
             let st = i;
             while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
                 i += 1;
+            }
+            if i - st > MAX_DIGITS {
+                return Err(ParseError {
+                    pos,
+                    kind: ParseErrorKind::TooLarge {
+                        what: "digits in one number",
+                        limit: MAX_DIGITS as u64,
+                    },
+                });
             }
             let text: String = chars[st..i].iter().collect();
             col += i - st;
@@ -214,6 +261,8 @@ struct Parser {
     toks: Vec<(Tok, Pos)>,
     at: usize,
     end: Pos,
+    /// Current nesting of brackets, calls and unary minus signs.
+    depth: usize,
 }
 
 fn describe(t: &Tok) -> String {
@@ -280,9 +329,27 @@ impl Parser {
         }
     }
 
+    /// Enter one level of nesting, refusing past [`MAX_NESTING`].
+    fn enter(&mut self) -> Result<(), ParseError> {
+        self.depth += 1;
+        if self.depth > MAX_NESTING {
+            return Err(ParseError {
+                pos: self.pos(),
+                kind: ParseErrorKind::TooLarge {
+                    what: "levels of nesting (brackets, calls, unary minus)",
+                    limit: MAX_NESTING as u64,
+                },
+            });
+        }
+        Ok(())
+    }
+
     fn unary(&mut self) -> Result<Node, ParseError> {
         if self.eat('-') {
-            return Ok(Node::Neg(Box::new(self.unary()?)));
+            self.enter()?;
+            let inner = self.unary()?;
+            self.depth -= 1;
+            return Ok(Node::Neg(Box::new(inner)));
         }
         self.power()
     }
@@ -338,6 +405,7 @@ impl Parser {
                 self.at += 1;
                 if self.peek() == Some(&Tok::Op('(')) {
                     self.at += 1;
+                    self.enter()?;
                     let mut args = vec![self.expr()?];
                     while self.eat(',') {
                         args.push(self.expr()?);
@@ -345,6 +413,7 @@ impl Parser {
                     if !self.eat(')') {
                         return Err(self.close_error('(', p));
                     }
+                    self.depth -= 1;
                     Ok(Node::Call(name, args, p))
                 } else {
                     Ok(Node::Name(name, p))
@@ -352,7 +421,9 @@ impl Parser {
             }
             Some(Tok::Op(c @ ('(' | '['))) => {
                 self.at += 1;
+                self.enter()?;
                 let inner = self.expr()?;
+                self.depth -= 1;
                 let close = if c == '(' { ')' } else { ']' };
                 if !self.eat(close) {
                     return Err(self.close_error(c, p));
@@ -428,10 +499,32 @@ pub fn parse_equation(src: &str, start: Pos) -> Result<Vec<Node>, ParseError> {
         toks: lexer.toks,
         at: 0,
         end,
+        depth: 0,
     };
     let mut sides = vec![p.expr()?];
     while p.eat('=') {
         sides.push(p.expr()?);
+    }
+    for side in &sides {
+        let (degree, terms) = side.expansion_bound();
+        if degree > MAX_DEGREE {
+            return Err(ParseError {
+                pos: start,
+                kind: ParseErrorKind::TooLarge {
+                    what: "in total degree when expanded",
+                    limit: MAX_DEGREE,
+                },
+            });
+        }
+        if terms > MAX_TERMS {
+            return Err(ParseError {
+                pos: start,
+                kind: ParseErrorKind::TooLarge {
+                    what: "terms when expanded",
+                    limit: MAX_TERMS,
+                },
+            });
+        }
     }
     if p.at < p.toks.len() {
         if let Some(Tok::Op(c @ (')' | ']'))) = p.peek() {
@@ -448,7 +541,68 @@ pub fn parse_equation(src: &str, start: Pos) -> Result<Vec<Node>, ParseError> {
     Ok(sides)
 }
 
+/// C(n + t − 1, t − 1), the number of monomials of degree n in t variables: the most terms
+/// a sum of t terms can have at the power n (saturating).
+fn multinomial_terms(t: u64, n: u64) -> u64 {
+    if t <= 1 || n == 0 {
+        return 1;
+    }
+    let k = (t - 1).min(n);
+    let mut acc: u128 = 1;
+    for i in 1..=k as u128 {
+        acc = acc * (n as u128 + t as u128 - 1 - k as u128 + i) / i;
+        if acc > u64::MAX as u128 {
+            return u64::MAX;
+        }
+    }
+    acc as u64
+}
+
 impl Node {
+    /// An upper bound on the total degree and the number of terms of the expanded value,
+    /// from the tree alone (saturating), so that a size limit is checked before any work.
+    pub fn expansion_bound(&self) -> (u64, u64) {
+        match self {
+            Node::Num(..) => (0, 1),
+            Node::Name(..) => (1, 1),
+            Node::Neg(x) | Node::Group(x, _) => x.expansion_bound(),
+            Node::Add(a, b) | Node::Sub(a, b) => {
+                let ((da, ta), (db, tb)) = (a.expansion_bound(), b.expansion_bound());
+                (da.max(db), ta.saturating_add(tb))
+            }
+            Node::Mul(a, b) | Node::Div(a, b, _) => {
+                let ((da, ta), (db, tb)) = (a.expansion_bound(), b.expansion_bound());
+                (da.saturating_add(db), ta.saturating_mul(tb))
+            }
+            Node::Pow(b, n, _) => {
+                let (d, t) = b.expansion_bound();
+                let n = n.unsigned_abs();
+                (d.saturating_mul(n), multinomial_terms(t, n))
+            }
+            Node::Call(f, args, _) => match (f.as_str(), args.as_slice()) {
+                // sin(k x), cos(k x): a polynomial of degree |k| in sin x, cos x
+                ("sin" | "cos", [arg]) => {
+                    let k = match arg {
+                        Node::Mul(c, _) => match &**c {
+                            Node::Num(q, _) => q
+                                .to_integer()
+                                .magnitude()
+                                .to_u64_digits()
+                                .first()
+                                .copied()
+                                .unwrap_or(0)
+                                .max(1),
+                            _ => 1,
+                        },
+                        _ => 1,
+                    };
+                    (k, k + 1)
+                }
+                _ => (1, 1),
+            },
+        }
+    }
+
     /// Evaluate into an exact expression, reduced modulo the context's relations.
     pub fn eval(&self, ctx: &Context) -> Result<Expr, ParseError> {
         Ok(ctx.reduce(&self.eval_raw(ctx)?))

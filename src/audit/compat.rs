@@ -5,7 +5,7 @@
 //! combination R₁, the third force equation R₂ with F₃ substituted, and the twist
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
-use super::ops::Value;
+use super::ops::{Value, Values};
 use crate::algebra::{Context, Expr, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, names};
@@ -89,7 +89,7 @@ pub fn residuals(frame: &Frame, subs: &[(Sym, Expr)], ctx: &Context) -> Result<R
 
 fn frame_and_subs(
     spec: &str,
-    values: &BTreeMap<String, Value>,
+    values: &Values,
     ctx: &Context,
 ) -> Result<(Frame, Vec<(Sym, Expr)>), String> {
     let (frame_label, subs) = match spec.split_once(" with ") {
@@ -109,13 +109,13 @@ fn frame_and_subs(
             crate::algebra::parse(r.trim(), ctx).map_err(|e| e.to_string())?,
         ));
     }
-    Ok(((**frame).clone(), out))
+    Ok((*frame, out))
 }
 
 fn vanish_along(
     r: &Residuals,
     family: &str,
-    values: &BTreeMap<String, Value>,
+    values: &Values,
     ctx: &Context,
     angle: Sym,
 ) -> Result<(bool, String), String> {
@@ -199,7 +199,7 @@ fn vanish_along(
             let Some(Value::Profile(cf, _)) = values.get(label) else {
                 return Err(format!("{label} is not a profile"));
             };
-            let res = check(all, &|e| profile_residual(cf, e, ctx, angle))?;
+            let res = check(all, &|e| profile_residual(&cf, e, ctx, angle))?;
             let ok = res.iter().all(Expr::is_zero);
             Ok((
                 ok,
@@ -216,7 +216,7 @@ fn profile_residual(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Res
 /// `compatible A and B … on FRAME with kappa = k0, tau = tau0`.
 pub fn compatible_claim(
     rest: &[&str],
-    values: &BTreeMap<String, Value>,
+    values: &Values,
     ctx: &Context,
     angle: Sym,
 ) -> Result<Value, String> {
@@ -430,7 +430,7 @@ fn obstruction(
     let lead = coeffs.last().cloned().ok_or("empty")?;
     let deg = coeffs.len() - 1;
     let invertible = ctx.nonzero.factorize(lead.numerator()).is_some();
-    let constants_ok = vanish_along(&r, "constant", values, ctx, angle)
+    let constants_ok = vanish_along(&r, "constant", &Values::of(values), ctx, angle)
         .map(|x| x.0)
         .unwrap_or(false);
     let tail = if constants_ok {

@@ -5,7 +5,7 @@
 //! printed form, trying the entry's declared conventions where the plain reading fails.
 
 use super::ledger::{Entry, Ledger, LedgerError};
-use super::ops::{self, Mode, Value};
+use super::ops::{self, Mode, Value, Values};
 use super::verdict::Verdict;
 use crate::algebra::{Context, Expr, Sym, print};
 use crate::rod::first_principles;
@@ -97,6 +97,10 @@ struct State<'a> {
     angle: Sym,
     /// predecessors that already have a successor audited
     successors_seen: BTreeSet<String>,
+    /// every entry's printed value, read once for the whole audit
+    printed_values: BTreeMap<String, Value>,
+    /// every entry's label
+    labels: BTreeSet<String>,
 }
 
 fn lerr(entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
@@ -273,53 +277,61 @@ fn order(ledger: &Ledger) -> Result<Vec<usize>, LedgerError> {
             }
         }
     }
+    // depth-first, with an explicit stack: a long chain of entries must not overflow
+    // the call stack (the ledger's length is the user's)
+    let refs: Vec<Vec<usize>> = ledger
+        .entries
+        .iter()
+        .map(|e| {
+            references(e, &labels, &ledger.definitions)
+                .iter()
+                .map(|r| index[r.as_str()])
+                .collect()
+        })
+        .collect();
     let mut state = vec![0u8; ledger.entries.len()];
-    let mut out = Vec::new();
-    fn visit(
-        i: usize,
-        ledger: &Ledger,
-        index: &BTreeMap<&str, usize>,
-        labels: &BTreeSet<String>,
-        state: &mut [u8],
-        out: &mut Vec<usize>,
-        path: &mut Vec<String>,
-    ) -> Result<(), LedgerError> {
-        let e = &ledger.entries[i];
-        match state[i] {
-            2 => return Ok(()),
-            1 => {
-                path.push(e.label.clone());
-                return Err(lerr(
-                    e,
-                    e.line,
-                    format!("its steps form a cycle: {}", path.join(" → ")),
-                ));
-            }
-            _ => {}
+    let mut out = Vec::with_capacity(ledger.entries.len());
+    for root in 0..ledger.entries.len() {
+        if state[root] != 0 {
+            continue;
         }
-        state[i] = 1;
-        path.push(e.label.clone());
-        for r in references(e, labels, &ledger.definitions) {
-            if r == e.label {
+        // (entry, next reference to visit)
+        let mut stack: Vec<(usize, usize)> = vec![(root, 0)];
+        state[root] = 1;
+        while let Some(&mut (i, ref mut next)) = stack.last_mut() {
+            let Some(&r) = refs[i].get(*next) else {
+                state[i] = 2;
+                out.push(i);
+                stack.pop();
+                continue;
+            };
+            *next += 1;
+            let e = &ledger.entries[i];
+            if r == i {
                 return Err(lerr(e, e.line, "a step refers to its own entry"));
             }
-            visit(index[r.as_str()], ledger, index, labels, state, out, path)?;
+            match state[r] {
+                2 => {}
+                1 => {
+                    let from = stack.iter().position(|(j, _)| *j == r).unwrap_or(0);
+                    let mut path: Vec<&str> = stack[from..]
+                        .iter()
+                        .map(|(j, _)| ledger.entries[*j].label.as_str())
+                        .collect();
+                    path.push(ledger.entries[r].label.as_str());
+                    let first = &ledger.entries[r];
+                    return Err(lerr(
+                        first,
+                        first.line,
+                        format!("its steps form a cycle: {}", path.join(" → ")),
+                    ));
+                }
+                _ => {
+                    state[r] = 1;
+                    stack.push((r, 0));
+                }
+            }
         }
-        path.pop();
-        state[i] = 2;
-        out.push(i);
-        Ok(())
-    }
-    for i in 0..ledger.entries.len() {
-        visit(
-            i,
-            ledger,
-            &index,
-            &labels,
-            &mut state,
-            &mut out,
-            &mut Vec::new(),
-        )?;
     }
     Ok(out)
 }
@@ -338,7 +350,20 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         results: BTreeMap::new(),
         angle,
         successors_seen: BTreeSet::new(),
+        printed_values: BTreeMap::new(),
+        labels: ledger.entries.iter().map(|e| e.label.clone()).collect(),
     };
+    // each printed form is read once; an entry that cannot be read is reported when its
+    // turn comes (with its line), so that the error names the entry in ledger order
+    st.printed_values = ledger
+        .entries
+        .iter()
+        .filter_map(|e| {
+            ops::read_printed(e, &st.ctx, st.angle)
+                .ok()
+                .map(|v| (e.label.clone(), v))
+        })
+        .collect();
     for i in order(ledger)? {
         audit_entry(&mut st, &ledger.entries[i])?;
     }
@@ -361,36 +386,29 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
 }
 
 fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
-    let labels: BTreeSet<String> = st.ledger.entries.iter().map(|e| e.label.clone()).collect();
-    let refs = references(entry, &labels, &st.ledger.definitions);
+    let refs = references(entry, &st.labels, &st.ledger.definitions);
     for (_, step, line) in &entry.steps {
         ops::check_step_syntax(step).map_err(|m| lerr(entry, *line, m))?;
     }
-    let printed = ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
-        lerr(
-            entry,
-            entry.printed.as_ref().map(|p| p.1).unwrap_or(entry.line),
-            m,
-        )
-    })?;
-    let printed_values: BTreeMap<String, Value> = st
-        .ledger
-        .entries
-        .iter()
-        .filter_map(|e| {
-            ops::read_printed(e, &st.ctx, st.angle)
-                .ok()
-                .map(|v| (e.label.clone(), v))
-        })
-        .collect();
-    let attempt = |mode: Mode, values: &BTreeMap<String, Value>| -> Judged {
-        judge(entry, &printed, mode, values, &printed_values, st)
+    let printed = match st.printed_values.get(&entry.label) {
+        Some(v) => v.clone(),
+        None => ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
+            lerr(
+                entry,
+                entry.printed.as_ref().map(|p| p.1).unwrap_or(entry.line),
+                m,
+            )
+        })?,
+    };
+    let attempt = |mode: Mode, values: Values| -> Judged {
+        judge(entry, &printed, mode, values, &st.printed_values, st)
     };
 
-    let (g_verdict, g_conv, g_cmp, derived_global) = attempt(Mode::Global, &st.global_values);
+    let (g_verdict, g_conv, g_cmp, derived_global) =
+        attempt(Mode::Global, Values::of(&st.global_values));
     let derived_global = derived_global.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
     let (mut l_verdict, mut l_conv, mut l_cmp, mut derived_local) =
-        attempt(Mode::Local, &st.local_values);
+        attempt(Mode::Local, Values::of(&st.local_values));
     derived_local = derived_local.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
     let mut typo_of: Option<(String, Value)> = None;
     // a claim about a predecessor is about its printed form: it cannot show a typo there
@@ -411,9 +429,11 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
                 fixes.push(f.clone());
             }
             for fix in fixes {
-                let mut alt = st.local_values.clone();
-                alt.insert(r.clone(), fix.clone());
-                let (v, c, cmp, d) = attempt(Mode::Local, &alt);
+                let alt = Values {
+                    overlay: Some((r.as_str(), &fix)),
+                    ..Values::of(&st.local_values)
+                };
+                let (v, c, cmp, d) = attempt(Mode::Local, alt);
                 if v == Verdict::Holds {
                     l_verdict = v;
                     l_conv = c;
@@ -546,7 +566,7 @@ fn judge(
     entry: &Entry,
     printed: &Value,
     mode: Mode,
-    values: &BTreeMap<String, Value>,
+    values: Values,
     printed_values: &BTreeMap<String, Value>,
     st: &State,
 ) -> Judged {
@@ -585,23 +605,18 @@ fn judge(
             .copied()
             .filter(|c| c.action.starts_with("halve-profile"))
             .collect();
-        let vals: BTreeMap<String, Value> = if mode == Mode::Local && !reread.is_empty() {
-            values
-                .iter()
-                .map(|(k, v)| {
-                    let v2 = match v {
-                        Value::Profile(..) => ops::apply_conventions(v, &reread, &st.ctx, st.angle)
-                            .unwrap_or(v.clone()),
-                        other => other.clone(),
-                    };
-                    (k.clone(), v2)
-                })
-                .collect()
+        let reread_profile =
+            |v: &Value| ops::apply_conventions(v, &reread, &st.ctx, st.angle).unwrap_or(v.clone());
+        let vals = if mode == Mode::Local && !reread.is_empty() {
+            Values {
+                reread: Some(&reread_profile),
+                ..values
+            }
         } else {
-            values.clone()
+            values
         };
         let with_vals = ops::Inputs {
-            values: &vals,
+            values: vals,
             ..base
         };
         let Ok(d) = ops::evaluate(entry, &read, mode, &with_vals) else {

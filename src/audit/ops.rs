@@ -91,6 +91,42 @@ fn sym(n: &str) -> Expr {
     Expr::symbol(Sym::new(n))
 }
 
+/// The predecessor values a step reads: a map shared by every entry, seen through an
+/// optional replacement of one label (a typo's corrected form) and an optional re-reading
+/// of every profile (a convention), so that trying an alternative costs nothing per entry.
+#[derive(Clone, Copy)]
+pub struct Values<'a> {
+    /// The values, by label.
+    pub base: &'a BTreeMap<String, Value>,
+    /// One label read with another value.
+    pub overlay: Option<(&'a str, &'a Value)>,
+    /// Applied to every profile that is looked up.
+    pub reread: Option<&'a dyn Fn(&Value) -> Value>,
+}
+
+impl<'a> Values<'a> {
+    /// The plain view of a map.
+    pub fn of(base: &'a BTreeMap<String, Value>) -> Values<'a> {
+        Values {
+            base,
+            overlay: None,
+            reread: None,
+        }
+    }
+
+    /// The value of a label, if it has one.
+    pub fn get(&self, label: &str) -> Option<Value> {
+        let v = match self.overlay {
+            Some((l, v)) if l == label => Some(v),
+            _ => self.base.get(label),
+        }?;
+        Some(match (self.reread, v) {
+            (Some(f), Value::Profile(..)) => f(v),
+            _ => v.clone(),
+        })
+    }
+}
+
 /// A name a step introduces (a result, a scale, a length): it must be declared.
 fn declared(name: &str, ctx: &Context) -> Result<Sym, String> {
     let s = Sym::new(name);
@@ -222,7 +258,7 @@ fn frame_from_eqs(eqs: &[Expr], ctx: &Context) -> Result<Frame, String> {
 struct Env<'a> {
     ctx: &'a Context,
     angle: Sym,
-    values: &'a BTreeMap<String, Value>,
+    values: Values<'a>,
     printed: &'a BTreeMap<String, Value>,
     defs: &'a [(String, String, usize)],
     on: Option<String>,
@@ -245,7 +281,6 @@ impl Env<'_> {
         let v = self
             .values
             .get(l)
-            .cloned()
             .ok_or_else(|| format!("no value for {l}"))?;
         let v = match k {
             None => v,
@@ -427,7 +462,7 @@ pub struct Derived {
 #[derive(Clone, Copy)]
 pub struct Inputs<'a> {
     /// The predecessors' values the step runs on.
-    pub values: &'a BTreeMap<String, Value>,
+    pub values: Values<'a>,
     /// Every entry's printed value.
     pub printed: &'a BTreeMap<String, Value>,
     /// The ledger's `define` lines: (name, substitutions, line).
@@ -1009,7 +1044,10 @@ fn first(
             plain(positive_root_claim(e, declared(name, ctx)?, ctx)?)
         }
         ["compatible", rest @ ..] => plain(super::compat::compatible_claim(
-            rest, env.values, ctx, env.angle,
+            rest,
+            &env.values,
+            ctx,
+            env.angle,
         )?),
         [
             "positive-definite",
