@@ -55,7 +55,7 @@ fn equations(text: &str, ctx: &Context) -> Option<Vec<Expr>> {
 #[test]
 fn numbers_and_algebra_agree_on_every_equation_entry() {
     let ledger = parse_ledger(SEED_LEDGER).expect("ledger");
-    let ctx = build_context(&ledger).expect("context");
+    let (ctx, _) = build_context(&ledger).expect("context");
     let audit = run(&ledger).expect("audit");
     let mut rng = Lcg(0x5eed);
     let mut checked = 0;

@@ -51,6 +51,8 @@ pub struct Context {
     angle_aliases: HashMap<Sym, (i64, Sym)>,
     roots: Vec<Root>,
     aliases: HashMap<Sym, Sym>,
+    /// Constants given a fixed value (a = 1 for an isotropic rod), substituted by `reduce`.
+    values: Vec<(Sym, Expr)>,
 }
 
 fn jet_name(base: &str, order: u32) -> String {
@@ -306,9 +308,55 @@ impl Context {
         Ok(self.reduce(&out))
     }
 
-    /// The canonical form modulo the side relations: every relation symbol to degree ≤ 1.
+    /// Give the constant `sym` the fixed value `value` (free of `sym` and of every other
+    /// fixed constant): `reduce` replaces it from then on. Refused where a quantity declared
+    /// nonzero would vanish.
+    pub fn fix_value(&mut self, sym: Sym, value: Expr) -> Result<(), AlgebraError> {
+        let wrong = |needed: &str| AlgebraError::WrongShape {
+            operation: format!("fix {} = {}", sym.name(), print::plain(&value)),
+            needed: needed.into(),
+        };
+        if !matches!(self.kinds.get(&sym), Some(Kind::Constant)) {
+            return Err(wrong("a value for a declared constant"));
+        }
+        if value.contains(sym) || self.values.iter().any(|(x, _)| value.contains(*x)) {
+            return Err(wrong(
+                "a value free of the constant itself and of other fixed constants",
+            ));
+        }
+        for f in self.nonzero.factors() {
+            let fp = Expr::from_poly(f.poly());
+            if fp.contains(sym)
+                && fp
+                    .substitute(sym, &value, &self.nonzero)
+                    .is_ok_and(|v| v.is_zero())
+            {
+                return Err(wrong(&format!(
+                    "a value that keeps {} nonzero, as it is declared",
+                    print::poly_plain(&f.poly())
+                )));
+            }
+        }
+        self.values.push((sym, value));
+        Ok(())
+    }
+
+    /// The constants given fixed values, with their values.
+    pub fn fixed_values(&self) -> &[(Sym, Expr)] {
+        &self.values
+    }
+
+    /// The canonical form modulo the side relations: every relation symbol to degree ≤ 1,
+    /// and every constant with a fixed value replaced by it.
     pub fn reduce(&self, e: &Expr) -> Expr {
         let mut cur = e.clone();
+        for (x, v) in &self.values {
+            if cur.contains(*x)
+                && let Ok(r) = cur.substitute(*x, v, &self.nonzero)
+            {
+                cur = r;
+            }
+        }
         loop {
             let mut changed = false;
             for (x, rhs) in &self.relations {

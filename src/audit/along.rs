@@ -321,7 +321,7 @@ pub fn entry_residuals(
     audit: &Audit,
     profile: &TwistProfile,
 ) -> Vec<EntryResidual> {
-    let Ok(ctx) = build_context(ledger) else {
+    let Ok((ctx, _)) = build_context(ledger) else {
         return Vec::new();
     };
     let names = LedgerNames::of(ledger);

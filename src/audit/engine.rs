@@ -5,10 +5,12 @@
 //! printed form, trying the entry's declared conventions where the plain reading fails.
 
 use super::ledger::{Entry, Ledger, LedgerError};
-use super::ops::{self, Mode, Value, Values};
+use super::ops::{self, Mode, StepError, Value, Values};
 use super::verdict::Verdict;
-use crate::algebra::{Context, Expr, Sym, print};
+use crate::algebra::parser::MAX_EXPONENT;
+use crate::algebra::{Context, Expr, Kind, Q, Sym, print};
 use crate::rod::first_principles;
+use num_traits::Zero;
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The outcome of comparing a printed form with a derived one.
@@ -117,9 +119,11 @@ fn is_identifier(name: &str) -> bool {
         && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
-/// Build the context: the model's base declarations extended by the ledger's.
-pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
+/// Build the context: the model's base declarations extended by the ledger's; and the
+/// twist angle (the one the ledger declares, else the model's φ).
+pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
     let mut ctx = first_principles::base_context();
+    let mut angle: Option<(String, usize)> = None;
     for d in &ledger.declarations {
         let e = |m: &str| LedgerError {
             line: d.line,
@@ -138,8 +142,10 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
                         "write `constant NAME… DIMENSION` with identifiers as names",
                     ));
                 }
+                let d = dim(last)?;
                 for n in names {
-                    ctx.constant(n, dim(last)?);
+                    fresh(&ctx, n, Some((Kind::Constant, d))).map_err(|m| e(&m))?;
+                    ctx.constant(n, d);
                 }
             }
             ["function", names @ .., last] if last.parse::<i32>().is_ok() => {
@@ -148,20 +154,64 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
                         "write `function NAME… DIMENSION` with identifiers as names",
                     ));
                 }
+                let d = dim(last)?;
                 for n in names {
-                    ctx.function(n, dim(last)?);
+                    fresh(&ctx, n, Some((Kind::Function, d))).map_err(|m| e(&m))?;
+                    ctx.function(n, d);
                 }
             }
             ["arclength", name] => {
+                fresh(&ctx, name, None).map_err(|m| e(&m))?;
                 ctx.ruled(name, 1, Expr::int(1));
             }
             ["angle", name] => {
-                ctx.angle(name);
+                if *name != first_principles::names::PHI {
+                    fresh(&ctx, name, None).map_err(|m| e(&m))?;
+                    ctx.angle(name);
+                }
+                if let Some((other, line)) = angle
+                    && other != *name
+                {
+                    return Err(e(&format!(
+                        "the ledger already declares the twist angle `{other}` (line {line}); a derivation has one twist angle (write another spelling as `alias`)"
+                    )));
+                }
+                angle = Some((name.to_string(), d.line));
             }
-            ["alias", alias, target] => ctx.alias(alias, Sym::new(target)),
-            ["angle-alias", alias, n, angle] => {
-                let n: i64 = n.parse().map_err(|_| e("the multiple is an integer"))?;
-                ctx.angle_alias(alias, n, Sym::new(angle));
+            ["alias", alias, target] => {
+                fresh(&ctx, alias, None).map_err(|m| e(&m))?;
+                let t = ctx.resolve_alias(Sym::new(target));
+                if !ctx.is_known(t) {
+                    return Err(e(&format!(
+                        "`{target}` is not declared: an alias names a symbol the model or an earlier line declares"
+                    )));
+                }
+                ctx.alias(alias, t)
+            }
+            ["angle-alias", alias, n, target] => {
+                fresh(&ctx, alias, None).map_err(|m| e(&m))?;
+                let n: i64 = n
+                    .parse()
+                    .ok()
+                    .filter(|n: &i64| *n != 0 && n.unsigned_abs() <= MAX_EXPONENT)
+                    .ok_or_else(|| {
+                        e(&format!(
+                            "the multiple is a nonzero integer of at most {MAX_EXPONENT} in size"
+                        ))
+                    })?;
+                let t = Sym::new(target);
+                if ctx.sin_cos(t).is_none() {
+                    return Err(e(&format!(
+                        "`{target}` is not a declared angle: write `declare angle-alias {alias} {n} ANGLE` with the twist angle"
+                    )));
+                }
+                ctx.angle_alias(alias, n, t);
+            }
+            ["value", name, "=", ..] => {
+                let body = d.text.split_once('=').map(|x| x.1).unwrap_or("").trim();
+                let value = crate::algebra::parse(body, &ctx).map_err(|x| e(&x.to_string()))?;
+                let x = ctx.resolve_alias(Sym::new(name));
+                ctx.fix_value(x, value).map_err(|x| e(&x.to_string()))?;
             }
             ["nonzero", ..] => {
                 let src = d.text.trim_start_matches("nonzero").trim();
@@ -200,6 +250,12 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
                             "the radicand must be a product of quantities declared nonzero",
                         ));
                     }
+                    if value.as_constant().is_some_and(|c| c <= Q::zero()) {
+                        return Err(e(
+                            "the radicand is a number that is not positive: a declared root is real",
+                        ));
+                    }
+                    fresh(&ctx, name, None).map_err(|m| e(&m))?;
                     let s = ctx.constant(name, dd);
                     ctx.try_relation(s, value.clone())
                         .map_err(|x| e(&x.to_string()))?;
@@ -214,12 +270,41 @@ pub fn build_context(ledger: &Ledger) -> Result<Context, LedgerError> {
             }
             _ => {
                 return Err(e(
-                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, nonzero, relation or sqrt",
+                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, nonzero, relation or sqrt",
                 ));
             }
         }
     }
-    Ok(ctx)
+    let angle = Sym::new(
+        angle
+            .as_ref()
+            .map_or(first_principles::names::PHI, |(n, _)| n.as_str()),
+    );
+    Ok((ctx, angle))
+}
+
+/// A name a declaration introduces must be an identifier and new; redeclaring a symbol
+/// with the same kind and dimension is allowed (and changes nothing).
+fn fresh(ctx: &Context, name: &str, same: Option<(Kind, i32)>) -> Result<(), String> {
+    if !is_identifier(name) {
+        return Err(format!(
+            "`{name}` is not an identifier (letters, digits, _)"
+        ));
+    }
+    let s = Sym::new(name);
+    let taken = ctx.is_known(s) || ctx.resolve_alias(s) != s || ctx.angle_alias_of(s).is_some();
+    if !taken {
+        return Ok(());
+    }
+    if let Some((k, d)) = same
+        && ctx.kind(s) == Some(k)
+        && ctx.dimension(s) == Some(d)
+    {
+        return Ok(());
+    }
+    Err(format!(
+        "`{name}` is already declared (by the model or an earlier line) as something else"
+    ))
 }
 
 /// Labels an entry's steps refer to.
@@ -338,8 +423,7 @@ fn order(ledger: &Ledger) -> Result<Vec<usize>, LedgerError> {
 
 /// Audit a ledger.
 pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
-    let ctx = build_context(ledger)?;
-    let angle = Sym::new(first_principles::names::PHI);
+    let (ctx, angle) = build_context(ledger)?;
     let mut st = State {
         ledger,
         ctx,
@@ -400,15 +484,15 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
             )
         })?,
     };
-    let attempt = |mode: Mode, values: Values| -> Judged {
+    let attempt = |mode: Mode, values: Values| -> Result<Judged, LedgerError> {
         judge(entry, &printed, mode, values, &st.printed_values, st)
     };
 
     let (g_verdict, g_conv, g_cmp, derived_global) =
-        attempt(Mode::Global, Values::of(&st.global_values));
+        attempt(Mode::Global, Values::of(&st.global_values))?;
     let derived_global = derived_global.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
     let (mut l_verdict, mut l_conv, mut l_cmp, mut derived_local) =
-        attempt(Mode::Local, Values::of(&st.local_values));
+        attempt(Mode::Local, Values::of(&st.local_values))?;
     derived_local = derived_local.map(|d| ops::normalise_to(&printed, &d, &st.ctx));
     let mut typo_of: Option<(String, Value)> = None;
     // a claim about a predecessor is about its printed form: it cannot show a typo there
@@ -433,7 +517,7 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
                     overlay: Some((r.as_str(), &fix)),
                     ..Values::of(&st.local_values)
                 };
-                let (v, c, cmp, d) = attempt(Mode::Local, alt);
+                let (v, c, cmp, d) = attempt(Mode::Local, alt)?;
                 if v == Verdict::Holds {
                     l_verdict = v;
                     l_conv = c;
@@ -546,6 +630,7 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
 
 type Judged = (Verdict, Vec<String>, Comparison, Option<Value>);
 
+/// A computed impossibility: the paper's step cannot be taken on these predecessors.
 fn failed(msg: String) -> Judged {
     (
         Verdict::Fails,
@@ -554,7 +639,7 @@ fn failed(msg: String) -> Judged {
             agrees: false,
             factor: None,
             difference: None,
-            note: format!("The step cannot be carried out: {msg}."),
+            note: format!("The paper's step is impossible on these predecessors: {msg}."),
         },
         None,
     )
@@ -569,7 +654,7 @@ fn judge(
     values: Values,
     printed_values: &BTreeMap<String, Value>,
     st: &State,
-) -> Judged {
+) -> Result<Judged, LedgerError> {
     let base = ops::Inputs {
         values,
         printed: printed_values,
@@ -585,7 +670,7 @@ fn judge(
     if let (Some(c), Ok(d)) = (&plain_cmp, &plain_result)
         && c.agrees
     {
-        return (Verdict::Holds, vec![], c.clone(), Some(d.value.clone()));
+        return Ok((Verdict::Holds, vec![], c.clone(), Some(d.value.clone())));
     }
     let names = &entry.conventions;
     let mut tries: Vec<Vec<String>> = names.iter().map(|n| vec![n.clone()]).collect();
@@ -639,7 +724,7 @@ fn judge(
                 .as_ref()
                 .and_then(|p| p.difference.clone())
                 .or(c.difference.clone());
-            return (
+            return Ok((
                 Verdict::Convention,
                 t,
                 Comparison {
@@ -648,7 +733,7 @@ fn judge(
                     ..c
                 },
                 Some(d.value),
-            );
+            ));
         }
     }
     if let Ok(d) = &plain_result {
@@ -667,7 +752,7 @@ fn judge(
                 "{base} Each equation holds, some only when read under {}.",
                 used.join(" and ")
             );
-            return (
+            return Ok((
                 Verdict::Convention,
                 used,
                 Comparison {
@@ -677,12 +762,27 @@ fn judge(
                     note,
                 },
                 Some(d.value.clone()),
-            );
+            ));
         }
     }
-    match (plain_result, plain_cmp) {
+    Ok(match (plain_result, plain_cmp) {
         (Ok(d), Some(c)) => (Verdict::Fails, vec![], c, Some(d.value)),
-        (Err(m), _) => failed(m),
+        (Err(StepError::Finding(m)), _) => failed(m),
+        (Err(StepError::Limitation(m)), _) => {
+            let line = entry.steps.first().map_or(entry.line, |s| s.2);
+            return Err(lerr(
+                entry,
+                line,
+                format!(
+                    "the {} step cannot be carried out: {m}",
+                    if mode == Mode::Local {
+                        "local (on the printed predecessors)"
+                    } else {
+                        "global (on the true predecessors)"
+                    }
+                ),
+            ));
+        }
         (Ok(d), None) => (
             Verdict::Fails,
             vec![],
@@ -694,5 +794,5 @@ fn judge(
             },
             Some(d.value),
         ),
-    }
+    })
 }

@@ -101,11 +101,63 @@ fn err(line: usize, entry: Option<&str>, message: impl Into<String>) -> LedgerEr
     }
 }
 
+/// The lines of a text whose lines end in LF, CRLF or a lone CR (old Mac files), each
+/// without its ending.
+fn lines_any_ending(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = Some(text);
+    std::iter::from_fn(move || {
+        let t = rest?;
+        match t.find(['\n', '\r']) {
+            Some(i) => {
+                let skip = if t[i..].starts_with("\r\n") { 2 } else { 1 };
+                rest = Some(&t[i + skip..]).filter(|r| !r.is_empty());
+                Some(&t[..i])
+            }
+            None => {
+                rest = None;
+                Some(t)
+            }
+        }
+    })
+}
+
+/// Read a ledger file's bytes: UTF-8 (a leading byte-order mark is skipped), lines ending
+/// in LF, CRLF or CR. Invalid UTF-8 is an error naming its line and byte.
+pub fn parse_ledger_bytes(bytes: &[u8]) -> Result<Ledger, LedgerError> {
+    match std::str::from_utf8(bytes) {
+        Ok(text) => parse_ledger(text),
+        Err(e) => {
+            let at = e.valid_up_to();
+            let before = &bytes[..at];
+            // line endings before the bad byte: LF, and CR not followed by LF
+            let line = 1 + before
+                .iter()
+                .enumerate()
+                .filter(|(i, b)| **b == b'\n' || (**b == b'\r' && bytes.get(i + 1) != Some(&b'\n')))
+                .count();
+            let line_start = before
+                .iter()
+                .rposition(|b| *b == b'\n' || *b == b'\r')
+                .map_or(0, |p| p + 1);
+            Err(LedgerError {
+                line,
+                entry: None,
+                message: format!(
+                    "the file is not valid UTF-8: byte {} of this line (byte {} of the file) starts an invalid sequence; save the ledger as UTF-8",
+                    at - line_start + 1,
+                    at + 1
+                ),
+            })
+        }
+    }
+}
+
 /// Read a ledger.
 pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut ledger = Ledger::default();
     let mut current: Option<Entry> = None;
-    for (i, raw) in text.lines().enumerate() {
+    for (i, raw) in lines_any_ending(text).enumerate() {
         let line = i + 1;
         let trimmed = raw.trim();
         if trimmed.is_empty() || trimmed.starts_with('#') {

@@ -8,5 +8,5 @@ pub mod ops;
 pub mod verdict;
 
 pub use engine::{Audit, AuditedEntry, run};
-pub use ledger::{Ledger, LedgerError, parse_ledger};
+pub use ledger::{Ledger, LedgerError, parse_ledger, parse_ledger_bytes};
 pub use verdict::Verdict;

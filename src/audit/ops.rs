@@ -48,6 +48,46 @@ use crate::rod::first_principles::{self, Frame, Vec3};
 use num_traits::{One, Signed, Zero};
 use std::collections::BTreeMap;
 
+/// Why a step could not be carried out.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// Computed: the paper's step is impossible on these predecessors (no s0 makes the
+    /// printed kink solve the equation; the true chain gives two equations where the paper
+    /// has one). The entry's verdict is `fails`, with this reason.
+    Finding(String),
+    /// The engine cannot express or carry out the operation (a ledger error, never a
+    /// verdict).
+    Limitation(String),
+}
+
+impl From<String> for StepError {
+    fn from(m: String) -> StepError {
+        StepError::Limitation(m)
+    }
+}
+
+impl From<&str> for StepError {
+    fn from(m: &str) -> StepError {
+        StepError::Limitation(m.to_string())
+    }
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::Finding(m) | StepError::Limitation(m) => f.write_str(m),
+        }
+    }
+}
+
+fn lim<T>(m: impl Into<String>) -> Result<T, StepError> {
+    Err(StepError::Limitation(m.into()))
+}
+
+fn finding<T>(m: impl Into<String>) -> Result<T, StepError> {
+    Err(StepError::Finding(m.into()))
+}
+
 /// Which predecessors a step is run on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
@@ -303,6 +343,32 @@ impl Env<'_> {
         })
     }
 
+    /// The one equation of a label's value. Where the label is printed as one equation
+    /// but its value has several (the true chain gave more conditions than the paper
+    /// wrote), the step is impossible: a finding, not an engine limitation.
+    fn one_equation(&self, label: &str) -> Result<Expr, StepError> {
+        let eqs = eqs_of(&self.value(label)?)?;
+        if let [e] = eqs.as_slice() {
+            return Ok(e.clone());
+        }
+        let printed_one = self
+            .printed
+            .get(label.split('#').next().unwrap_or(label))
+            .and_then(|v| eqs_of(v).ok())
+            .is_some_and(|p| p.len() == 1);
+        if printed_one {
+            finding(format!(
+                "{label} is printed as one equation, but the step's input is {} equations, so there is no single equation to take it on",
+                eqs.len()
+            ))
+        } else {
+            lim(format!(
+                "{label} holds {} equations; this operation takes one (name it as {label}#1, {label}#2, …)",
+                eqs.len()
+            ))
+        }
+    }
+
     fn apply_on(&self, e: &Expr) -> Result<Expr, String> {
         let Some(name) = &self.on else {
             return Ok(e.clone());
@@ -479,7 +545,7 @@ pub fn evaluate(
     printed: &Value,
     mode: Mode,
     inputs: &Inputs,
-) -> Result<Derived, String> {
+) -> Result<Derived, StepError> {
     let per_eq = entry.steps.iter().any(|s| s.0.is_some());
     if !per_eq {
         return run_step(&entry.steps[0].1, entry, printed, mode, inputs);
@@ -505,7 +571,7 @@ fn run_step(
     printed: &Value,
     mode: Mode,
     inputs: &Inputs,
-) -> Result<Derived, String> {
+) -> Result<Derived, StepError> {
     let (on, body) = strip_on(step);
     let env = Env {
         ctx: inputs.ctx,
@@ -596,7 +662,7 @@ pub fn check_step_syntax(step: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn plain(value: Value) -> Result<Derived, String> {
+fn plain(value: Value) -> Result<Derived, StepError> {
     Ok(Derived {
         value,
         reading: vec![],
@@ -643,7 +709,7 @@ fn first(
     printed: &Value,
     mode: Mode,
     env: &Env,
-) -> Result<Derived, String> {
+) -> Result<Derived, StepError> {
     let ctx = env.ctx;
     let w = words(op);
     match w.as_slice() {
@@ -664,7 +730,7 @@ fn first(
         }
         ["model", "frame"] => {
             let Value::Frame(f) = printed else {
-                return Err("not a frame".into());
+                return lim("not a frame");
             };
             let facts = f.facts(ctx).map_err(|e| e.to_string())?;
             let good = |facts: &first_principles::FrameFacts| {
@@ -676,7 +742,7 @@ fn first(
             // the model needs a right-handed orthonormal frame: use the ledger's proposed
             // correction if it is one
             let Some((src, line)) = &entry.correction else {
-                return Err(format!(
+                return finding(format!(
                     "the printed frame is not right-handed and orthonormal ((d1 × d2)·d3 = {})",
                     print::plain(&facts.orientation)
                 ));
@@ -684,13 +750,15 @@ fn first(
             let fixed = frame_from_eqs(&parse_eqs(src, *line, ctx)?, ctx)?;
             let ff = fixed.facts(ctx).map_err(|e| e.to_string())?;
             if !good(&ff) {
-                return Err("neither the printed frame nor the proposed correction is right-handed and orthonormal".into());
+                return lim(
+                    "neither the printed frame nor the proposed correction is right-handed and orthonormal",
+                );
             }
             plain(Value::Frame(Box::new(fixed)))
         }
         ["twist", "of", label] => {
             let Value::Frame(f) = env.value(label)? else {
-                return Err(format!("{label} is not a frame"));
+                return lim(format!("{label} is not a frame"));
             };
             let facts = f.facts(ctx).map_err(|e| e.to_string())?;
             let eqs = (0..3)
@@ -712,10 +780,10 @@ fn first(
                 .parse()
                 .map_err(|_| "the component is 1, 2 or 3".to_string())?;
             if !(1..=3).contains(&j) {
-                return Err("the component is 1, 2 or 3".into());
+                return lim("the component is 1, 2 or 3");
             }
             let Value::Frame(f) = env.value(frame)? else {
-                return Err(format!("{frame} is not a frame"));
+                return lim(format!("{frame} is not a frame"));
             };
             let bal = first_principles::balance(&f, ctx).map_err(|e| e.to_string())?;
             let e = if *kind == "force" {
@@ -757,11 +825,8 @@ fn first(
                     .rsplit_once(' ')
                     .ok_or("write `combine COEF LABEL, COEF LABEL`")?;
                 let c = crate::algebra::parse(coef.trim(), ctx).map_err(|e| e.to_string())?;
-                let eqs = eqs_of(&env.value(label.trim())?)?;
-                if eqs.len() != 1 {
-                    return Err(format!("{label} must be a single equation"));
-                }
-                acc = acc.add(&c.mul(&eqs[0]));
+                let eq = env.one_equation(label.trim())?;
+                acc = acc.add(&c.mul(&eq));
             }
             plain(Value::Eqs(vec![ctx.reduce(&acc)]))
         }
@@ -774,16 +839,11 @@ fn first(
         ["same", "as", label] => plain(env.value(label)?),
         ["from", label] => plain(env.value(label)?),
         ["first-integral", "of", label] => {
-            let eqs = eqs_of(&env.value(label)?)?;
-            let [src] = eqs.as_slice() else {
-                return Err(format!("{label} must be one equation"));
-            };
-            first_integral(src, env.angle, ctx).map(|(h, s)| Derived {
-                value: Value::FirstIntegral {
-                    integral: h,
-                    source: s,
-                },
-                reading: vec![],
+            let src = &env.one_equation(label)?;
+            let (h, s) = first_integral(src, env.angle, ctx)?;
+            plain(Value::FirstIntegral {
+                integral: h,
+                source: s,
             })
         }
         [
@@ -791,14 +851,14 @@ fn first(
             "of",
             label,
             "in",
-            "cos(2*phi)",
+            basis,
             "for",
             unknowns @ ..,
-        ] => {
+        ] if *basis == format!("cos(2*{})", env.angle.name()) => {
             let (pattern, all_unknowns) = match env.printed.get(*label) {
                 Some(Value::Pattern(p, u)) => (p.clone(), u.clone()),
                 _ => {
-                    return Err(format!(
+                    return lim(format!(
                         "{label} is not a printed pattern with unknown coefficients"
                     ));
                 }
@@ -815,7 +875,9 @@ fn first(
                 .collect::<Result<_, String>>()?;
             plain(Value::Eqs(eqs))
         }
-        ["vanish", label, "in", "sin(phi)^2", "powers", rest @ ..] => {
+        ["vanish", label, "in", basis, "powers", rest @ ..]
+            if *basis == format!("sin({})^2", env.angle.name()) =>
+        {
             let split = rest
                 .iter()
                 .position(|w| *w == "for")
@@ -828,10 +890,7 @@ fn first(
                 })
                 .collect::<Result<_, _>>()?;
             let unknowns: Vec<Sym> = rest[split + 1..].iter().map(|u| Sym::new(u)).collect();
-            let eqs = eqs_of(&env.value(label)?)?;
-            let [e] = eqs.as_slice() else {
-                return Err(format!("{label} must be one equation"));
-            };
+            let e = &env.one_equation(label)?;
             let coeffs = trig::in_sin_squared(e, env.angle, ctx).map_err(|e| e.to_string())?;
             let mut conds: Vec<Expr> = powers
                 .iter()
@@ -850,10 +909,10 @@ fn first(
             let pos = conds
                 .iter()
                 .position(|c| solve_from(std::slice::from_ref(c), x, 1, ctx).is_some())
-                .ok_or(format!(
+                .ok_or(StepError::Finding(format!(
                     "no condition of {label} can be solved for {}",
                     x.name()
-                ))?;
+                )))?;
             let value = solve_from(std::slice::from_ref(&conds[pos]), x, 1, ctx).expect("checked");
             let out = conds
                 .iter()
@@ -872,12 +931,9 @@ fn first(
         }
         ["solves", label] => {
             let Value::Profile(cf, _) = printed else {
-                return Err("not a profile".into());
+                return lim("not a profile");
             };
-            let eqs = eqs_of(&env.value(label)?)?;
-            let [e] = eqs.as_slice() else {
-                return Err(format!("{label} must be one equation"));
-            };
+            let e = &env.one_equation(label)?;
             let source = cf.clone();
             // the multiplier for which the closed form solves the equation (the printed
             // one first), and the condition it puts on free constants (s0)
@@ -894,16 +950,16 @@ fn first(
                     return plain(Value::Profile(candidate, cond));
                 }
             }
-            Err(format!(
+            finding(format!(
                 "no integer multiple of this closed form solves {label}"
             ))
         }
         ["period", "of", label, "as", name] => {
             let Value::Profile(cf, _) = env.value(label)? else {
-                return Err(format!("{label} is not a profile"));
+                return lim(format!("{label} is not a profile"));
             };
             let Family::ArccosSn { rate, .. } = &cf.family else {
-                return Err("only the elliptic profile is periodic".into());
+                return lim("only the elliptic profile is periodic");
             };
             // φ = N(π/2 − am(r s)) advances by 2π when r s advances by 4K/N
             let inv_rate = ctx
@@ -915,7 +971,7 @@ fn first(
         }
         ["constant", c, "of", label, "along", profile] => {
             let Value::Profile(cf, _) = env.value(profile)? else {
-                return Err(format!("{profile} is not a profile"));
+                return lim(format!("{profile} is not a profile"));
             };
             let eqs = eqs_of(&env.value(label)?)?;
             let cs = Sym::new(c);
@@ -931,7 +987,7 @@ fn first(
                 .iter()
                 .any(|s| matches!(pctx.kind(*s), Some(Kind::Ruled)))
             {
-                return Err(format!(
+                return finding(format!(
                     "{c} is not constant along {profile}: it varies as {}",
                     print::plain(&along)
                 ));
@@ -940,21 +996,18 @@ fn first(
         }
         ["solve", square, "of", label, "along", profile] => {
             let Some(name) = square.strip_suffix("^2") else {
-                return Err(format!(
+                return lim(format!(
                     "`solve {square}`: write the constant squared, as s0^2"
                 ));
             };
             let Value::Profile(cf, cond) = env.value(profile)? else {
-                return Err(format!("{profile} is not a profile"));
+                return lim(format!("{profile} is not a profile"));
             };
-            let eqs = eqs_of(&env.value(label)?)?;
-            let [e] = eqs.as_slice() else {
-                return Err(format!("{label} must be one equation"));
-            };
+            let e = &env.one_equation(label)?;
             let scale = declared(name, ctx)?;
             match cond.or_else(|| solves(&cf, e, Some(scale), ctx, env.angle).ok().flatten()) {
                 Some(c) => plain(Value::Eqs(vec![c])),
-                None => Err(format!("no {name} makes {profile} solve {label}")),
+                None => finding(format!("no {name} makes {profile} solve {label}")),
             }
         }
         [
@@ -974,7 +1027,7 @@ fn first(
             dphi,
         ] => {
             let Value::Profile(cf, _) = env.value(profile)? else {
-                return Err(format!("{profile} is not a profile"));
+                return lim(format!("{profile} is not a profile"));
             };
             let eqs = eqs_of(&env.value(density)?)?;
             let (_, h) = density_of(&eqs, density, ctx)?;
@@ -994,14 +1047,14 @@ fn first(
             "over",
             length,
             "at",
-            "phi",
+            at_angle,
             "=",
             "0",
             "as",
             result,
-        ] => {
+        ] if *at_angle == env.angle.name() => {
             let Some(l) = length.strip_prefix('2') else {
-                return Err(format!(
+                return lim(format!(
                     "`over {length}`: write the length as twice a declared constant, as 2l"
                 ));
             };
@@ -1035,12 +1088,9 @@ fn first(
             "b>0",
         ] => {
             let Some(name) = square.strip_suffix("^2") else {
-                return Err(format!("`in {square}`: write the unknown squared, as k0^2"));
+                return lim(format!("`in {square}`: write the unknown squared, as k0^2"));
             };
-            let eqs = eqs_of(&env.value(label)?)?;
-            let [e] = eqs.as_slice() else {
-                return Err(format!("{label} must be one equation"));
-            };
+            let e = &env.one_equation(label)?;
             plain(positive_root_claim(e, declared(name, ctx)?, ctx)?)
         }
         ["compatible", rest @ ..] => plain(super::compat::compatible_claim(
@@ -1069,11 +1119,11 @@ fn first(
             plain(super::compat::positive_definite_claim(&value, vars, ctx)?)
         }
         ["inequality", ..] => plain(super::compat::inequality_claim(entry, ctx)?),
-        _ => Err(format!("unknown operation `{op}`")),
+        _ => lim(format!("unknown operation `{op}`")),
     }
 }
 
-fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
+fn then(op: &str, v: Value, env: &Env) -> Result<Value, StepError> {
     let ctx = env.ctx;
     let w = words(op);
     let eqs = eqs_of(&v)?;
@@ -1092,7 +1142,10 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
                 eqs.iter()
                     .map(|e| {
                         ctx.divide_exact(e, &d).ok_or_else(|| {
-                            format!("{} does not divide the equation", print::plain(&d))
+                            StepError::Finding(format!(
+                                "{} does not divide the equation",
+                                print::plain(&d)
+                            ))
                         })
                     })
                     .collect::<Result<_, _>>()?,
@@ -1121,7 +1174,10 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
         ["solve", "for", x] => {
             let x = Sym::new(x);
             let value =
-                solve_from(&eqs, x, 1, ctx).ok_or(format!("cannot solve for {}", x.name()))?;
+                solve_from(&eqs, x, 1, ctx).ok_or(StepError::Finding(format!(
+                    "the equation cannot be solved for {}: it is not linear in it with an invertible coefficient",
+                    x.name()
+                )))?;
             Ok(Value::Eqs(vec![ctx.reduce(&Expr::symbol(x).sub(&value))]))
         }
         ["fit", ..] => Ok(Value::Eqs(eqs)),
@@ -1134,18 +1190,15 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
                 .map_err(|_| "the power is a whole number".to_string())?;
             let x = Sym::new(name);
             let z = Sym::new(&format!("{name}_pow{power}"));
-            let other = eqs_of(&env.value(label)?)?;
-            let [o] = other.as_slice() else {
-                return Err(format!("{label} must be one equation"));
-            };
-            let lift = |e: &Expr| -> Result<Expr, String> {
+            let o = &env.one_equation(label)?;
+            let lift = |e: &Expr| -> Result<Expr, StepError> {
                 let n = Expr::from_poly(e.numerator().clone()).substitute_power(
                     x,
                     power,
                     &Expr::symbol(z),
                 );
                 if n.contains(x) {
-                    return Err(format!(
+                    return lim(format!(
                         "{} occurs in a power that is not a multiple of {power}",
                         x.name()
                     ));
@@ -1157,9 +1210,10 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
                 eqs.iter()
                     .map(|e| {
                         let le = lift(e)?;
-                        crate::algebra::resultant(&le, &lo, z, ctx).map_err(|e| e.to_string())
+                        crate::algebra::resultant(&le, &lo, z, ctx)
+                            .map_err(|e| StepError::Limitation(e.to_string()))
                     })
-                    .collect::<Result<_, _>>()?,
+                    .collect::<Result<_, StepError>>()?,
             ))
         }
         ["clear", "denominators"] => Ok(Value::Eqs(
@@ -1167,7 +1221,7 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, String> {
                 .map(|e| Expr::from_poly(e.numerator().clone()))
                 .collect(),
         )),
-        _ => Err(format!("unknown operation `{op}`")),
+        _ => lim(format!("unknown operation `{op}`")),
     }
 }
 

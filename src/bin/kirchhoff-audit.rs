@@ -209,9 +209,9 @@ fn report(
     let (text, default_out) = match ledger {
         Some(dir) => {
             let path = dir.join("ledger.txt");
-            let text = std::fs::read_to_string(&path)
-                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-            (text, dir.join("REPORT.md"))
+            let bytes =
+                std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            (Some((bytes, path)), dir.join("REPORT.md"))
         }
         None => {
             let seed_dir = std::path::Path::new(report::SEED_REPORT_PATH)
@@ -223,11 +223,22 @@ fn report(
             } else {
                 std::path::PathBuf::from("REPORT.md")
             };
-            (report::SEED_LEDGER.to_string(), out)
+            (None, out)
         }
     };
-    let parsed = kirchhoff_audit::audit::parse_ledger(&text).map_err(|e| e.to_string())?;
-    let audit = kirchhoff_audit::audit::run(&parsed).map_err(|e| e.to_string())?;
+    let (parsed, source) = match &text {
+        Some((bytes, path)) => (
+            kirchhoff_audit::audit::parse_ledger_bytes(bytes),
+            path.display().to_string(),
+        ),
+        None => (
+            kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER),
+            "the embedded seed ledger".to_string(),
+        ),
+    };
+    let parsed = parsed.map_err(|e| format!("{source}: {e} (no report written)"))?;
+    let audit = kirchhoff_audit::audit::run(&parsed)
+        .map_err(|e| format!("{source}: {e} (no report written)"))?;
     let out_path = out.clone().unwrap_or(default_out);
     let md = report::markdown::render(&audit, &report::numerical_section(ledger.is_none()));
     std::fs::write(&out_path, md).map_err(|e| {
