@@ -32,7 +32,7 @@ step: same as e1
 conventions: half
 entry e7
 printed: phi_ss*cos(phi) = c*sin(phi)*cos(phi)^2
-step: from e1 then divide by 1/cos(phi)
+step: from e1 then divide by cos(phi)
 entry e8
 printed: phi_s = c
 step: from e2 then square phi_s
@@ -88,13 +88,24 @@ fn a_form_that_holds_only_under_a_declared_convention_says_so() {
 
 #[test]
 fn division_by_a_trigonometric_factor_is_exact() {
-    // e1 / (1/cos) = e1 * cos: dividing by 1/cos(phi) is refused (not a monomial), so the
-    // step cannot be carried out and the verdict is fails, not a silent pass
-    assert_eq!(get(&verdicts(TOY), "e7"), (Verdict::Fails, Verdict::Fails));
-    let text = TOY.replace("divide by 1/cos(phi)", "divide by 1");
+    // phi_ss - c sin cos is not divisible by cos(phi) (its phi_ss term): the paper's step
+    // is impossible, a computed finding, so the verdict is fails with that reason
+    let v = verdicts(TOY);
+    assert_eq!(get(&v, "e7"), (Verdict::Fails, Verdict::Fails));
+    let note = &v.iter().find(|e| e.0 == "e7").expect("e7").3;
+    assert!(note.contains("does not divide"), "{note}");
+    let text = TOY.replace("divide by cos(phi)", "divide by 1");
     let v = verdicts(&text);
     // phi_ss cos = c sin cos^2 is e1 times cos: not a nonzero-constant multiple of e1
     assert_eq!(get(&v, "e7"), (Verdict::Fails, Verdict::Fails));
+    // dividing by 1/cos(phi) cannot even be written (cos(phi) is not declared nonzero): a
+    // ledger error at the divisor's column, not a verdict
+    let e = ledger_error(&TOY.replace("divide by cos(phi)", "divide by 1/cos(phi)"));
+    assert!(
+        e.contains("line 27, column 30")
+            && e.contains("not a product of quantities declared nonzero"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -282,9 +293,6 @@ step: solve w^2 of ode along kink
 entry width-wrong
 printed: w^2 = 2/g
 step: solve w^2 of ode along kink
-entry width-undeclared
-printed: w^2 = 1/g
-step: solve v^2 of ode along kink
 ";
 
 #[test]
@@ -293,12 +301,14 @@ fn a_free_scale_of_any_name_is_solved_for() {
     assert_eq!(get(&v, "kink"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "width-right"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "width-wrong"), (Verdict::Fails, Verdict::Fails));
-    let note = &v
-        .iter()
-        .find(|e| e.0 == "width-undeclared")
-        .expect("entry")
-        .3;
-    assert!(note.contains("`v` is not a declared symbol"), "{note}");
+    // an undeclared scale is a ledger error at its column, not a verdict
+    let e = ledger_error(&format!(
+        "{TOY3}entry width-undeclared\nprinted: w^2 = 1/g\nstep: solve v^2 of ode along kink\n"
+    ));
+    assert!(
+        e.contains("column 13") && e.contains("`v` is not a declared symbol"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -308,13 +318,18 @@ fn a_density_is_the_one_function_symbol_its_equation_defines() {
     let text = "declare constant c 0\ndeclare nonzero c\ndeclare function w -2\n\
         entry dens\nprinted: w = 1/2*phi_s^2 + c*cos(phi)\nstep: given\n\
         entry el\nprinted: phi_ss + c*sin(phi) = 0\nstep: euler-lagrange of dens\n\
-        entry nodens\nprinted: c = 1/2*phi_s^2\nstep: given\n\
-        entry el2\nprinted: phi_ss = 0\nstep: euler-lagrange of nodens\n";
+        entry nodens\nprinted: c = 1/2*phi_s^2\nstep: given\n";
     let v = verdicts(text);
     assert_eq!(get(&v, "el"), (Verdict::Holds, Verdict::Holds));
-    assert_eq!(get(&v, "el2"), (Verdict::Fails, Verdict::Fails));
-    let note = &v.iter().find(|e| e.0 == "el2").expect("el2").3;
-    assert!(note.contains("defines no density"), "{note}");
+    // the Euler-Lagrange equation of something that is no density cannot be taken: a
+    // ledger error naming the step's line, not a verdict
+    let e = ledger_error(&format!(
+        "{text}entry el2\nprinted: phi_ss = 0\nstep: euler-lagrange of nodens\n"
+    ));
+    assert!(
+        e.contains("line 15") && e.contains("defines no density"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -362,10 +377,11 @@ fn ledgers_that_would_loop_or_divide_by_zero_are_refused_not_run() {
 #[test]
 fn equation_zero_of_a_label_is_an_error_not_a_panic() {
     let text = "entry e0\nprinted: phi_s = 0\nstep: given\nentry e1\nprinted: phi_s = 0\nstep: from e0#0\n";
-    let v = verdicts(text);
-    assert_eq!(get(&v, "e1"), (Verdict::Fails, Verdict::Fails));
-    let note = &v.iter().find(|e| e.0 == "e1").expect("e1").3;
-    assert!(note.contains("numbered from 1"), "{note}");
+    let e = ledger_error(text);
+    assert!(
+        e.contains("line 6, column 12") && e.contains("numbered from 1"),
+        "{e}"
+    );
 }
 
 #[test]

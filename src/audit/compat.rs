@@ -320,13 +320,17 @@ pub fn inequality_claim(entry: &super::ledger::Entry, ctx: &Context) -> Result<V
     let (lhs, rhs) = src
         .split_once("<=")
         .ok_or("an inequality reads `lhs <= rhs`")?;
-    let l = crate::algebra::parser::parse_expr(lhs, crate::algebra::Pos { line, col: 1 })
+    let col = entry.printed_column;
+    let l = crate::algebra::parser::parse_expr(lhs, crate::algebra::Pos { line, col })
         .map_err(|e| e.to_string())?
         .eval(ctx)
         .map_err(|e| e.to_string())?;
     let r = crate::algebra::parser::parse_expr(
         rhs.trim_end_matches("< 0").trim_end_matches('<'),
-        crate::algebra::Pos { line, col: 1 },
+        crate::algebra::Pos {
+            line,
+            col: col + lhs.chars().count() + 2,
+        },
     )
     .map_err(|e| e.to_string())?
     .eval(ctx)

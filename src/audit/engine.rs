@@ -4,6 +4,7 @@
 //! predecessors chained from first principles — and compares each result with the
 //! printed form, trying the entry's declared conventions where the plain reading fails.
 
+use super::grammar;
 use super::ledger::{Entry, Ledger, LedgerError};
 use super::ops::{self, Mode, StepError, Value, Values};
 use super::verdict::Verdict;
@@ -108,6 +109,7 @@ struct State<'a> {
 fn lerr(entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
     LedgerError {
         line,
+        column: 0,
         entry: Some(entry.label.clone()),
         message: message.into(),
     }
@@ -127,6 +129,7 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
     for d in &ledger.declarations {
         let e = |m: &str| LedgerError {
             line: d.line,
+            column: 0,
             entry: None,
             message: format!("declaration `{}`: {m}", d.text),
         };
@@ -307,6 +310,54 @@ fn fresh(ctx: &Context, name: &str, same: Option<(Kind, i32)>) -> Result<(), Str
     ))
 }
 
+/// Check every step of the ledger against the grammar, and every convention's action,
+/// before any entry is audited.
+fn check_steps(
+    ledger: &Ledger,
+    ctx: &Context,
+    angle: Sym,
+    labels: &BTreeSet<String>,
+) -> Result<(), LedgerError> {
+    for c in &ledger.conventions {
+        ops::check_convention_action(&c.action, ctx).map_err(|m| LedgerError {
+            line: c.line,
+            column: 0,
+            entry: None,
+            message: format!("convention `{}`: {m}", c.name),
+        })?;
+    }
+    let scope = grammar::Scope {
+        labels,
+        ctx,
+        definitions: &ledger.definitions,
+        angle,
+    };
+    for e in &ledger.entries {
+        for (i, (_, step, line)) in e.steps.iter().enumerate() {
+            grammar::check_step(step, grammar::step_column(e, i), &scope).map_err(
+                |(column, message)| LedgerError {
+                    line: *line,
+                    column,
+                    entry: Some(e.label.clone()),
+                    message,
+                },
+            )?;
+        }
+        if let Some((src, line)) = &e.correction {
+            ops::parse_printed_equations(src, *line, e.correction_column, ctx)
+                .map_err(|m| lerr(e, *line, format!("the correction cannot be read: {m}")))?;
+        }
+        if e.claim.is_some() && e.steps.iter().any(|s| s.1.trim() == "given") {
+            return Err(lerr(
+                e,
+                e.steps[0].2,
+                "a claim cannot be `given`: an axiom of the ledger is a printed equation; give a claim a step that checks it",
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Labels an entry's steps refer to.
 pub fn references(
     entry: &Entry,
@@ -448,6 +499,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
                 .map(|v| (e.label.clone(), v))
         })
         .collect();
+    check_steps(ledger, &st.ctx, angle, &st.labels)?;
     for i in order(ledger)? {
         audit_entry(&mut st, &ledger.entries[i])?;
     }
@@ -471,9 +523,6 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
 
 fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
     let refs = references(entry, &st.labels, &st.ledger.definitions);
-    for (_, step, line) in &entry.steps {
-        ops::check_step_syntax(step).map_err(|m| lerr(entry, *line, m))?;
-    }
     let printed = match st.printed_values.get(&entry.label) {
         Some(v) => v.clone(),
         None => ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {

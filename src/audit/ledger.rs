@@ -40,10 +40,16 @@ pub struct Entry {
     pub line: usize,
     /// The printed form, transcribed, and its line.
     pub printed: Option<(String, usize)>,
+    /// The column (from 1) at which the printed form starts in its line.
+    pub printed_column: usize,
+    /// The column (from 1) at which the correction starts in its line.
+    pub correction_column: usize,
     /// For claims: the claim in words (LaTeX allowed).
     pub claim: Option<String>,
     /// The step, and per-equation steps (`step 2: …`), with their lines.
     pub steps: Vec<(Option<usize>, String, usize)>,
+    /// The column (from 1) at which each step's text starts in its line.
+    pub step_columns: Vec<usize>,
     /// Conventions under which the printed form may be read.
     pub conventions: Vec<String>,
     /// A corrected form proposed for a definition (verified, not trusted).
@@ -74,6 +80,8 @@ pub struct Ledger {
 pub struct LedgerError {
     /// The line (1-based; 0 when not tied to a line).
     pub line: usize,
+    /// The column in that line (1-based; 0 when not known).
+    pub column: usize,
     /// The entry, if any.
     pub entry: Option<String>,
     /// What is wrong.
@@ -82,11 +90,15 @@ pub struct LedgerError {
 
 impl fmt::Display for LedgerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (&self.entry, self.line) {
-            (Some(e), 0) => write!(f, "ledger entry {e}: {}", self.message),
-            (Some(e), l) => write!(f, "ledger line {l}, entry {e}: {}", self.message),
-            (None, 0) => write!(f, "ledger: {}", self.message),
-            (None, l) => write!(f, "ledger line {l}: {}", self.message),
+        let at = match (self.line, self.column) {
+            (0, _) => String::new(),
+            (l, 0) => format!(" line {l}"),
+            (l, c) => format!(" line {l}, column {c}"),
+        };
+        match &self.entry {
+            Some(e) if at.is_empty() => write!(f, "ledger entry {e}: {}", self.message),
+            Some(e) => write!(f, "ledger{at}, entry {e}: {}", self.message),
+            None => write!(f, "ledger{at}: {}", self.message),
         }
     }
 }
@@ -96,6 +108,7 @@ impl std::error::Error for LedgerError {}
 fn err(line: usize, entry: Option<&str>, message: impl Into<String>) -> LedgerError {
     LedgerError {
         line,
+        column: 0,
         entry: entry.map(str::to_string),
         message: message.into(),
     }
@@ -141,6 +154,7 @@ pub fn parse_ledger_bytes(bytes: &[u8]) -> Result<Ledger, LedgerError> {
                 .map_or(0, |p| p + 1);
             Err(LedgerError {
                 line,
+                column: 0,
                 entry: None,
                 message: format!(
                     "the file is not valid UTF-8: byte {} of this line (byte {} of the file) starts an invalid sequence; save the ledger as UTF-8",
@@ -197,8 +211,11 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
                 label,
                 line,
                 printed: None,
+                printed_column: 1,
+                correction_column: 1,
                 claim: None,
                 steps: Vec::new(),
+                step_columns: Vec::new(),
                 conventions: Vec::new(),
                 correction: None,
                 remark: None,
@@ -262,12 +279,24 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
         let (key, value) = trimmed.split_once(':').ok_or_else(|| {
             err(line, Some(&label), format!("expected `key: value` (printed, claim, step, conventions, correction, remark, expect), found `{trimmed}`"))
         })?;
+        let value_col = {
+            // `value` is a slice of `raw`: its offset there, past leading blanks
+            let start = value.as_ptr() as usize - raw.as_ptr() as usize;
+            let lead = value.len() - value.trim_start().len();
+            raw[..start + lead].chars().count() + 1
+        };
         let value = value.trim().to_string();
         let key = key.trim();
         match key {
-            "printed" => entry.printed = Some((value, line)),
+            "printed" => {
+                entry.printed = Some((value, line));
+                entry.printed_column = value_col;
+            }
             "claim" => entry.claim = Some(value),
-            "step" => entry.steps.push((None, value, line)),
+            "step" => {
+                entry.steps.push((None, value, line));
+                entry.step_columns.push(value_col);
+            }
             "conventions" => {
                 entry.conventions = value
                     .split(',')
@@ -275,7 +304,10 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
                     .filter(|s| !s.is_empty())
                     .collect()
             }
-            "correction" => entry.correction = Some((value, line)),
+            "correction" => {
+                entry.correction = Some((value, line));
+                entry.correction_column = value_col;
+            }
             "remark" => entry.remark = Some(value),
             "expect" => {
                 let words: Vec<&str> = value.split_whitespace().collect();
@@ -309,6 +341,7 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
                     return Err(err(line, Some(&label), "equations are numbered from 1"));
                 }
                 entry.steps.push((Some(n), value, line));
+                entry.step_columns.push(value_col);
             }
             other => {
                 return Err(err(

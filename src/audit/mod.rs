@@ -3,6 +3,7 @@
 pub mod along;
 pub mod compat;
 pub mod engine;
+pub mod grammar;
 pub mod ledger;
 pub mod ops;
 pub mod verdict;

@@ -197,9 +197,9 @@ fn strip_on(step: &str) -> (Option<String>, &str) {
     (None, step.trim())
 }
 
-fn parse_eqs(src: &str, line: usize, ctx: &Context) -> Result<Vec<Expr>, String> {
+fn parse_eqs(src: &str, line: usize, col0: usize, ctx: &Context) -> Result<Vec<Expr>, String> {
     let mut out = Vec::new();
-    let mut col = 1;
+    let mut col = col0;
     for part in src.split(';') {
         let (_, eqs) = crate::algebra::parse_equations(part, Pos { line, col }, ctx)
             .map_err(|e| e.to_string())?;
@@ -207,6 +207,16 @@ fn parse_eqs(src: &str, line: usize, ctx: &Context) -> Result<Vec<Expr>, String>
         col += part.chars().count() + 1;
     }
     Ok(out)
+}
+
+/// Read `;`-separated printed equations (for a correction, checked at load).
+pub fn parse_printed_equations(
+    src: &str,
+    line: usize,
+    col: usize,
+    ctx: &Context,
+) -> Result<Vec<Expr>, String> {
+    parse_eqs(src, line, col, ctx)
 }
 
 /// The printed form of an entry as a value.
@@ -230,15 +240,16 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, S
             Some((p, c)) => (p, Some(c)),
             None => (src.as_str(), None),
         };
-        let cf = ClosedForm::parse(profile, Pos { line, col: 1 }, ctx, angle)
-            .map_err(|e| e.to_string())?;
+        let col = entry.printed_column;
+        let cf =
+            ClosedForm::parse(profile, Pos { line, col }, ctx, angle).map_err(|e| e.to_string())?;
         let cond = match cond {
-            Some(c) => Some(parse_eqs(c, line, ctx)?.remove(0)),
+            Some(c) => Some(parse_eqs(c, line, col + profile.chars().count() + 1, ctx)?.remove(0)),
             None => None,
         };
         return Ok(Value::Profile(cf, cond));
     }
-    let eqs = parse_eqs(&src, line, ctx)?;
+    let eqs = parse_eqs(&src, line, entry.printed_column, ctx)?;
     if op == "model frame" {
         return frame_from_eqs(&eqs, ctx).map(|f| Value::Frame(Box::new(f)));
     }
@@ -366,6 +377,17 @@ impl Env<'_> {
                 "{label} holds {} equations; this operation takes one (name it as {label}#1, {label}#2, …)",
                 eqs.len()
             ))
+        }
+    }
+
+    fn apply_on_value(&self, v: Value) -> Result<Value, String> {
+        match (&self.on, v) {
+            (Some(_), Value::Eqs(e)) => Ok(Value::Eqs(
+                e.iter()
+                    .map(|x| self.apply_on(x))
+                    .collect::<Result<_, _>>()?,
+            )),
+            (_, v) => Ok(v),
         }
     }
 
@@ -583,83 +605,61 @@ fn run_step(
     };
     let ops: Vec<&str> = body.split(" then ").map(str::trim).collect();
     let mut d = first(ops[0], entry, printed, mode, &env)?;
+    check_size(&d.value, ops[0])?;
     for op in &ops[1..] {
+        // `on NAME:` holds for the whole step: between operations too
+        d.value = env.apply_on_value(d.value)?;
         d.value = then(op, d.value, &env)?;
+        check_size(&d.value, op)?;
     }
-    if env.on.is_some()
-        && let Value::Eqs(e) = &d.value
-    {
-        d.value = Value::Eqs(
-            e.iter()
-                .map(|x| env.apply_on(x))
-                .collect::<Result<_, _>>()?,
-        );
-    }
+    d.value = env.apply_on_value(d.value)?;
     Ok(d)
 }
 
-const FIRST_OPS: [&str; 21] = [
-    "given",
-    "euler-lagrange",
-    "model",
-    "twist",
-    "project",
-    "substitute",
-    "combine",
-    "same",
-    "from",
-    "first-integral",
-    "coefficients",
-    "vanish",
-    "eliminate",
-    "solves",
-    "period",
-    "constant",
-    "solve",
-    "integrate",
-    "positive-root",
-    "compatible",
-    "positive-definite",
-];
-const THEN_OPS: [&str; 7] = [
-    "substitute",
-    "divide",
-    "square",
-    "solve",
-    "fit",
-    "clear",
-    "eliminate",
-];
+/// The most terms an intermediate result of a step may have.
+pub const MAX_STEP_TERMS: usize = 20_000;
+/// The largest total degree an intermediate result of a step may have.
+pub const MAX_STEP_DEGREE: u32 = 256;
 
-/// Check that every operation of a step is one the language knows (before running it), so
-/// that a misspelt step is a ledger error rather than a failing verdict.
-pub fn check_step_syntax(step: &str) -> Result<(), String> {
-    let (_, body) = strip_on(step);
-    for (i, op) in body.split(" then ").enumerate() {
-        let head = op.split_whitespace().next().unwrap_or("");
-        let known = if i == 0 {
-            FIRST_OPS.contains(&head) || head == "inequality"
-        } else {
-            THEN_OPS.contains(&head)
-        };
-        if !known {
-            let list = if i == 0 {
-                FIRST_OPS.join(", ")
-            } else {
-                THEN_OPS.join(", ")
-            };
-            return Err(format!(
-                "unknown operation `{}`: a step {} with one of {list}",
-                op.trim(),
-                if i == 0 {
-                    "starts"
-                } else {
-                    "continues after `then`"
-                }
+/// Refuse a result past the size limits, naming the operation, so that a chain of
+/// squarings or substitutions cannot run away with time or memory.
+fn check_size(v: &Value, op: &str) -> Result<(), StepError> {
+    let Ok(eqs) = eqs_of(v) else {
+        return Ok(());
+    };
+    for e in &eqs {
+        let n = e.numerator();
+        if n.len() > MAX_STEP_TERMS || n.total_degree() > MAX_STEP_DEGREE {
+            return lim(format!(
+                "`{op}` gives an equation of {} terms and total degree {}, past the limits of {MAX_STEP_TERMS} terms and degree {MAX_STEP_DEGREE}",
+                n.len(),
+                n.total_degree()
             ));
         }
     }
     Ok(())
+}
+
+/// Check a convention's action: `halve-profile` or `substitute X = EXPR`.
+pub fn check_convention_action(action: &str, ctx: &Context) -> Result<(), String> {
+    let w = words(action);
+    match w.as_slice() {
+        ["halve-profile"] => Ok(()),
+        ["substitute", ..] => {
+            let spec = action.trim_start_matches("substitute").trim();
+            let (lhs, rhs) = spec
+                .split_once('=')
+                .ok_or("a substitution convention reads `substitute X = value`")?;
+            if !ctx.is_known(Sym::new(lhs.trim())) {
+                return Err(format!("`{}` is not a declared symbol", lhs.trim()));
+            }
+            crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+            Ok(())
+        }
+        _ => Err(format!(
+            "unknown action `{action}`: a convention's action is `halve-profile` (the printed profile is twice the angle) or `substitute X = value`"
+        )),
+    }
 }
 
 fn plain(value: Value) -> Result<Derived, StepError> {
@@ -747,7 +747,7 @@ fn first(
                     print::plain(&facts.orientation)
                 ));
             };
-            let fixed = frame_from_eqs(&parse_eqs(src, *line, ctx)?, ctx)?;
+            let fixed = frame_from_eqs(&parse_eqs(src, *line, entry.correction_column, ctx)?, ctx)?;
             let ff = fixed.facts(ctx).map_err(|e| e.to_string())?;
             if !good(&ff) {
                 return lim(
@@ -1153,6 +1153,12 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, StepError> {
         }
         ["square", x] => {
             let x = Sym::new(x);
+            let terms: usize = eqs.iter().map(|e| e.numerator().len()).sum();
+            if terms.saturating_mul(terms) > 4 * MAX_STEP_TERMS {
+                return lim(format!(
+                    "squaring {terms} terms would pass the limit of {MAX_STEP_TERMS} terms"
+                ));
+            }
             Ok(Value::Eqs(
                 eqs.iter()
                     .map(|e| {

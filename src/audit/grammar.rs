@@ -1,0 +1,669 @@
+//! The step language's grammar, in one table: every operation's form, where it may stand
+//! (first in a step, or after `then`) and what it gives. The syntax check, the reference
+//! table of the documentation (`docs/STEP_LANGUAGE.md`, tested against [`reference`]) and
+//! the error messages are all read from [`GRAMMAR`].
+//!
+//! A form is a sequence of words: a literal (`of`, `into`), alternatives (`force|moment`)
+//! or a slot in capitals: `LABEL` an entry label (`LABEL#k` its k-th equation), `NAME` a
+//! declared symbol, `NAME^2` a declared symbol squared, `NAME^K` a symbol to an integer
+//! power, `NAMES` one or more declared names, `INT` / `INTS` whole numbers, `ANGLE` the
+//! twist angle, `2NAME` twice a declared length, `BASIS` a power or multiple of the angle
+//! (`cos(2*phi)`, `sin(phi)^2`), `EXPR` an expression (the rest of the operation),
+//! `SUBS` a list `X from LABEL, X^2 from LABEL, X = EXPR`, `TERMS` a list `EXPR LABEL, …`,
+//! `FAMILIES` a list `constant`, `linear a=1` or `LABEL`, joined by `and`, and
+//! `CONDITIONS` the domain words of the claim (`a<1 b>0`).
+
+use super::ledger::Entry;
+use crate::algebra::{Context, Sym};
+use std::collections::BTreeSet;
+
+/// Where an operation may stand in a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Place {
+    /// First: it takes labels.
+    First,
+    /// After `then`: it transforms the current equations.
+    Then,
+}
+
+/// One operation of the step language.
+#[derive(Clone, Copy, Debug)]
+pub struct Form {
+    /// Where it may stand.
+    pub place: Place,
+    /// Its words.
+    pub pattern: &'static str,
+    /// What it gives.
+    pub meaning: &'static str,
+}
+
+const fn first(pattern: &'static str, meaning: &'static str) -> Form {
+    Form {
+        place: Place::First,
+        pattern,
+        meaning,
+    }
+}
+
+const fn then(pattern: &'static str, meaning: &'static str) -> Form {
+    Form {
+        place: Place::Then,
+        pattern,
+        meaning,
+    }
+}
+
+/// The step language.
+pub const GRAMMAR: &[Form] = &[
+    first(
+        "given",
+        "the printed equation, taken as true (an axiom of the ledger; not for claims)",
+    ),
+    first(
+        "model frenet|frame|torque|energy|balance",
+        "the model's laws, built from first principles",
+    ),
+    first(
+        "twist of LABEL",
+        "the twist vector of a printed frame, by components",
+    ),
+    first(
+        "project force|moment INT on LABEL reading from LABEL",
+        "component INT of the force or moment balance on a frame, the twist read from an entry",
+    ),
+    first(
+        "substitute SUBS into LABEL",
+        "the entry with each symbol (or its power) replaced by its value from an entry",
+    ),
+    first(
+        "combine TERMS",
+        "the linear combination of single equations",
+    ),
+    first("same as printed LABEL", "the printed value of an entry"),
+    first(
+        "same as LABEL",
+        "the value of an entry (printed locally, true globally)",
+    ),
+    first("from LABEL", "the value of an entry"),
+    first(
+        "first-integral of LABEL",
+        "the first integral of α φ_ss + f(φ) = 0, with the integration constant of the printed form",
+    ),
+    first(
+        "coefficients of LABEL in BASIS for NAMES",
+        "the fitted coefficients of a printed pattern",
+    ),
+    first(
+        "vanish LABEL in BASIS powers INTS for NAMES",
+        "the coefficients of the given powers, each = 0",
+    ),
+    first(
+        "eliminate NAME in LABEL for NAMES",
+        "the conditions with one unknown eliminated",
+    ),
+    first(
+        "solves LABEL",
+        "a closed form that solves the equation (its multiplier determined), with the condition on its free scale",
+    ),
+    first(
+        "period of LABEL as NAME",
+        "the period of an elliptic profile",
+    ),
+    first(
+        "constant NAME of LABEL along LABEL",
+        "the value of a constant along a profile (a finding where it varies)",
+    ),
+    first(
+        "solve NAME^2 of LABEL along LABEL",
+        "the square of a scale for which the profile solves the equation",
+    ),
+    first(
+        "integrate LABEL over period of LABEL as NAME with half-length NAME and twist-change NAME",
+        "the energy over one period of a profile (exact, in K, E, π)",
+    ),
+    first(
+        "integrate LABEL over 2NAME at ANGLE = 0 as NAME",
+        "the energy of the untwisted rod of that length",
+    ),
+    first(
+        "euler-lagrange of LABEL",
+        "the Euler–Lagrange equation of a density",
+    ),
+    first(
+        "positive-root of LABEL in NAME^2 for CONDITIONS",
+        "claim: a quadratic in the square has a positive root over the domain",
+    ),
+    first(
+        "positive-definite NAME of LABEL in NAME NAME for CONDITIONS",
+        "claim: a sum of two squares' terms is positive",
+    ),
+    first(
+        "compatible FAMILIES on LABEL with SUBS",
+        "claim: the profiles satisfy all six balance equations",
+    ),
+    first(
+        "inequality at samples",
+        "claim: the printed inequality between entries, at sample points",
+    ),
+    then(
+        "substitute SUBS",
+        "the current equations with the substitutions",
+    ),
+    then(
+        "divide by EXPR",
+        "the equations divided exactly (a finding where it does not divide)",
+    ),
+    then(
+        "square NAME",
+        "odd part squared minus even part squared in the symbol",
+    ),
+    then("solve for NAME", "the equation solved for the symbol"),
+    then(
+        "fit NAMES",
+        "the printed pattern's unknown coefficients, fitted",
+    ),
+    then("clear denominators", "the numerators"),
+    then(
+        "eliminate NAME^K with LABEL",
+        "the resultant with an entry's equation in that power",
+    ),
+];
+
+/// The reference table of the step language, in Markdown.
+pub fn reference() -> String {
+    let mut s = String::from("| where | operation | gives |\n|---|---|---|\n");
+    for f in GRAMMAR {
+        let place = match f.place {
+            Place::First => "first",
+            Place::Then => "after `then`",
+        };
+        s.push_str(&format!("| {place} | `{}` | {} |\n", f.pattern, f.meaning));
+    }
+    s
+}
+
+/// What a step check can see: the labels, the symbols, the definitions, the angle.
+pub struct Scope<'a> {
+    /// Every entry's label.
+    pub labels: &'a BTreeSet<String>,
+    /// The declared symbols.
+    pub ctx: &'a Context,
+    /// The `define` names.
+    pub definitions: &'a [(String, String, usize)],
+    /// The twist angle.
+    pub angle: Sym,
+}
+
+/// A word of a step with its column in the ledger line (from 1).
+#[derive(Clone, Copy, Debug)]
+struct Word<'s> {
+    text: &'s str,
+    col: usize,
+}
+
+fn words_with_columns(text: &str, col0: usize) -> Vec<Word<'_>> {
+    let mut out = Vec::new();
+    let mut start: Option<usize> = None;
+    for (i, c) in text
+        .char_indices()
+        .chain(std::iter::once((text.len(), ' ')))
+    {
+        if c.is_whitespace() {
+            if let Some(st) = start.take() {
+                out.push(Word {
+                    text: &text[st..i],
+                    col: col0 + text[..st].chars().count(),
+                });
+            }
+        } else if start.is_none() {
+            start = Some(i);
+        }
+    }
+    out
+}
+
+/// A step error: the column in the ledger line and what is wrong.
+pub type StepSyntaxError = (usize, String);
+
+impl Scope<'_> {
+    fn label(&self, w: Word) -> Result<(), StepSyntaxError> {
+        let t = w.text.trim_end_matches(',');
+        let (l, k) = match t.split_once('#') {
+            Some((l, k)) => (l, Some(k)),
+            None => (t, None),
+        };
+        if !self.labels.contains(l) {
+            return Err((w.col, format!("`{l}` is not the label of any entry")));
+        }
+        if let Some(k) = k
+            && k.parse::<usize>().map_or(true, |k| k == 0)
+        {
+            return Err((
+                w.col,
+                format!("`{t}`: equations of an entry are numbered from 1, as {l}#2"),
+            ));
+        }
+        Ok(())
+    }
+
+    fn name(&self, w: Word) -> Result<(), StepSyntaxError> {
+        let s = self.ctx.resolve_alias(Sym::new(w.text));
+        if self.ctx.is_known(s) || self.ctx.angle_alias_of(s).is_some() {
+            Ok(())
+        } else {
+            Err((
+                w.col,
+                format!("`{}` is not a declared symbol (declare it first)", w.text),
+            ))
+        }
+    }
+
+    fn power(&self, w: Word, fixed: Option<u32>) -> Result<(), StepSyntaxError> {
+        let Some((base, p)) = w.text.split_once('^') else {
+            return Err((
+                w.col,
+                format!("`{}`: write the symbol with its power, as k0^2", w.text),
+            ));
+        };
+        let ok = p
+            .parse::<u32>()
+            .is_ok_and(|p| p >= 1 && fixed.is_none_or(|f| f == p));
+        if !ok {
+            return Err((
+                w.col,
+                format!(
+                    "`{}`: the power must be {}",
+                    w.text,
+                    fixed.map_or("a whole number".to_string(), |f| f.to_string())
+                ),
+            ));
+        }
+        self.name(Word {
+            text: base,
+            col: w.col,
+        })
+    }
+
+    fn basis(&self, w: Word) -> Result<(), StepSyntaxError> {
+        let a = self.angle.name();
+        let allowed = [format!("cos(2*{a})"), format!("sin({a})^2")];
+        if allowed.iter().any(|x| x == w.text) {
+            Ok(())
+        } else {
+            Err((
+                w.col,
+                format!(
+                    "`{}`: a basis is {} or {} (the twist angle is {a})",
+                    w.text, allowed[0], allowed[1]
+                ),
+            ))
+        }
+    }
+
+    /// `X from LABEL, X^2 from LABEL, X = EXPR` (the text from column `col`).
+    fn subs(&self, text: &str, col: usize) -> Result<(), StepSyntaxError> {
+        if text.trim().is_empty() {
+            return Err((
+                col,
+                "the substitutions are missing (write `X from LABEL` or `X = value`)".into(),
+            ));
+        }
+        let mut offset = 0;
+        for item in split_top_level(text, ',') {
+            let c = col + text[..offset].chars().count();
+            offset += item.len() + 1;
+            let ws = words_with_columns(item, c);
+            match ws.as_slice() {
+                [x, from, l] if from.text == "from" => {
+                    if x.text.contains('^') {
+                        self.power(*x, None)?;
+                    } else {
+                        self.name(*x)?;
+                    }
+                    self.label(*l)?;
+                }
+                [x, ..] if item.contains('=') => {
+                    let lhs = item.split_once('=').map_or("", |p| p.0).trim();
+                    self.name(Word {
+                        text: lhs,
+                        col: x.col,
+                    })?;
+                }
+                _ => {
+                    let first = ws.first().map_or(c, |w| w.col);
+                    return Err((
+                        first,
+                        format!(
+                            "`{}`: a substitution reads `X from LABEL`, `X^2 from LABEL` or `X = value`",
+                            item.trim()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `EXPR LABEL, EXPR LABEL, …`.
+    fn terms(&self, text: &str, col: usize) -> Result<(), StepSyntaxError> {
+        let mut offset = 0;
+        let items = split_top_level(text, ',');
+        if items.is_empty() {
+            return Err((col, "`combine` needs terms `COEF LABEL, COEF LABEL`".into()));
+        }
+        for item in items {
+            let c = col + text[..offset].chars().count();
+            offset += item.len() + 1;
+            let ws = words_with_columns(item, c);
+            match ws.as_slice() {
+                [_, .., l] if ws.len() >= 2 => self.label(*l)?,
+                _ => {
+                    return Err((c, format!("`{}`: a term reads `COEF LABEL`", item.trim())));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Split at `sep` outside brackets, keeping the pieces' positions (by length).
+fn split_top_level(s: &str, sep: char) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut depth = 0i32;
+    let mut start = 0;
+    for (i, c) in s.char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            c if c == sep && depth == 0 => {
+                out.push(&s[start..i]);
+                start = i + c.len_utf8();
+            }
+            _ => {}
+        }
+    }
+    out.push(&s[start..]);
+    if out.iter().all(|p| p.trim().is_empty()) {
+        return Vec::new();
+    }
+    out
+}
+
+/// Match one operation against one form; `Ok(true)` when it matches, `Ok(false)` when its
+/// literal words differ (another form may match), an error when the literal words match
+/// but a slot is wrong.
+fn match_form(
+    form: &Form,
+    op: &[Word],
+    text: &str,
+    text_col: usize,
+    scope: &Scope,
+) -> Result<bool, StepSyntaxError> {
+    let pat: Vec<&str> = form.pattern.split_whitespace().collect();
+    // rest-of-operation slots: the text from that word on
+    let rest_from = |i: usize| -> (&str, usize) {
+        match op.get(i) {
+            Some(w) => {
+                let byte = text
+                    .char_indices()
+                    .nth(w.col - text_col)
+                    .map_or(text.len(), |(b, _)| b);
+                (&text[byte..], w.col)
+            }
+            None => ("", text_col + text.chars().count()),
+        }
+    };
+    // literal words must agree first (so that errors speak of the right form)
+    let literal = |p: &str| !p.chars().any(|c| c.is_ascii_uppercase());
+    let lead: Vec<&str> = pat.iter().take_while(|p| literal(p)).copied().collect();
+    for (i, p) in lead.iter().enumerate() {
+        match op.get(i) {
+            Some(w) if p.split('|').any(|alt| alt == w.text) => {}
+            _ => return Ok(false),
+        }
+    }
+    let mut i = 0;
+    for (k, p) in pat.iter().enumerate() {
+        let next_literal = pat[k + 1..].iter().find(|p| literal(p)).copied();
+        match *p {
+            "SUBS" | "TERMS" | "EXPR" | "FAMILIES" => {
+                // up to the next literal word (` into `, ` on `, ` with `) or the end
+                let end = match next_literal {
+                    Some(lit) => op[i..]
+                        .iter()
+                        .rposition(|w| w.text == lit)
+                        .map(|j| i + j)
+                        .ok_or((
+                            rest_from(i).1,
+                            format!("`{}` expects `{lit}` here: {}", form.pattern, form.pattern),
+                        ))?,
+                    None => op.len(),
+                };
+                let (t, c) = rest_from(i);
+                let (t_end, _) = rest_from(end);
+                let slot = &t[..t.len() - t_end.len()];
+                match *p {
+                    "SUBS" => scope.subs(slot, c)?,
+                    "TERMS" => scope.terms(slot, c)?,
+                    "EXPR" => {
+                        if slot.trim().is_empty() {
+                            return Err((c, format!("an expression is missing: {}", form.pattern)));
+                        }
+                        if let Err(e) = crate::algebra::parse(slot, scope.ctx) {
+                            return Err((c, format!("`{}`: {e}", slot.trim())));
+                        }
+                    }
+                    "FAMILIES" => {
+                        for fam in slot.split(" and ") {
+                            let ws = words_with_columns(fam, c);
+                            match ws.as_slice() {
+                                [w] if w.text == "constant" => {}
+                                [w, x] if w.text == "linear" && x.text == "a=1" => {}
+                                [w] => scope.label(*w)?,
+                                _ => {
+                                    return Err((
+                                        c,
+                                        format!(
+                                            "`{}`: a family is `constant`, `linear a=1` or a label",
+                                            fam.trim()
+                                        ),
+                                    ));
+                                }
+                            }
+                        }
+                    }
+                    _ => {}
+                }
+                i = end;
+            }
+            "NAMES" | "INTS" => {
+                let end = match next_literal {
+                    Some(lit) => op[i..]
+                        .iter()
+                        .position(|w| w.text == lit)
+                        .map_or(op.len(), |j| i + j),
+                    None => op.len(),
+                };
+                if end == i {
+                    return Err((
+                        rest_from(i).1,
+                        format!("{} missing: {}", p.to_lowercase(), form.pattern),
+                    ));
+                }
+                for w in &op[i..end] {
+                    if *p == "NAMES" {
+                        scope.name(*w)?;
+                    } else if w.text.parse::<u32>().is_err() {
+                        return Err((w.col, format!("`{}` is not a whole number", w.text)));
+                    }
+                }
+                i = end;
+            }
+            slot => {
+                let Some(w) = op.get(i).copied() else {
+                    return Err((
+                        rest_from(i).1,
+                        format!(
+                            "the operation ends early: `{}` is missing in `{}`",
+                            slot, form.pattern
+                        ),
+                    ));
+                };
+                match slot {
+                    "LABEL" => scope.label(w)?,
+                    "NAME" => scope.name(w)?,
+                    "NAME^2" => scope.power(w, Some(2))?,
+                    "NAME^K" => scope.power(w, None)?,
+                    "INT" => {
+                        if w.text.parse::<u32>().is_err() {
+                            return Err((w.col, format!("`{}` is not a whole number", w.text)));
+                        }
+                    }
+                    "ANGLE" => {
+                        if w.text != scope.angle.name() {
+                            return Err((
+                                w.col,
+                                format!("`{}`: the twist angle is {}", w.text, scope.angle.name()),
+                            ));
+                        }
+                    }
+                    "2NAME" => match w.text.strip_prefix('2') {
+                        Some(n) if !n.is_empty() => scope.name(Word {
+                            text: n,
+                            col: w.col + 1,
+                        })?,
+                        _ => {
+                            return Err((
+                                w.col,
+                                format!("`{}`: write twice a declared length, as 2l", w.text),
+                            ));
+                        }
+                    },
+                    "BASIS" => scope.basis(w)?,
+                    "CONDITIONS" => {
+                        let rest: Vec<&str> = op[i..].iter().map(|w| w.text).collect();
+                        if rest != ["a<1", "b>0"] {
+                            return Err((
+                                w.col,
+                                format!(
+                                    "`{}`: the domain this claim is checked on is written `a<1 b>0`",
+                                    rest.join(" ")
+                                ),
+                            ));
+                        }
+                        i = op.len();
+                        continue;
+                    }
+                    lit => {
+                        if !lit.split('|').any(|alt| alt == w.text) {
+                            return Err((
+                                w.col,
+                                format!(
+                                    "found `{}` where `{}` belongs: {}",
+                                    w.text, lit, form.pattern
+                                ),
+                            ));
+                        }
+                    }
+                }
+                i += 1;
+            }
+        }
+    }
+    if let Some(w) = op.get(i) {
+        return Err((
+            w.col,
+            format!(
+                "unexpected `{}` after a complete operation `{}`",
+                w.text, form.pattern
+            ),
+        ));
+    }
+    Ok(true)
+}
+
+/// Check a whole step (`on NAME: op then op …`) against the grammar. `col` is the column of
+/// the step's first character in its ledger line; errors carry the column of the word
+/// that is wrong.
+pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<(), StepSyntaxError> {
+    let mut body = step;
+    let mut body_col = col;
+    if let Some(rest) = step.strip_prefix("on ") {
+        let Some((name, after)) = rest.split_once(':') else {
+            return Err((col, "`on NAME:` needs its colon".into()));
+        };
+        let name = name.trim();
+        if !scope.definitions.iter().any(|d| d.0 == name) {
+            return Err((
+                col + 3,
+                format!(
+                    "`on {name}:` names no definition (write `define {name} = …` above the entries)"
+                ),
+            ));
+        }
+        let skip = step.len() - after.len();
+        body_col = col + step[..skip].chars().count();
+        body = after;
+    }
+    let mut offset = 0;
+    for (k, op) in body.split(" then ").enumerate() {
+        let op_col = body_col + body[..offset].chars().count();
+        offset += op.len() + " then ".len();
+        let lead = op.len() - op.trim_start().len();
+        let op_col = op_col + lead;
+        let op = op.trim();
+        let ws = words_with_columns(op, op_col);
+        if ws.is_empty() {
+            return Err((
+                op_col,
+                "an empty operation (two `then` in a row, or a step ending in `then`)".into(),
+            ));
+        }
+        let place = if k == 0 { Place::First } else { Place::Then };
+        let mut matched = false;
+        // of the forms whose leading words fit, the error of the one read furthest
+        let mut best: Option<StepSyntaxError> = None;
+        for form in GRAMMAR.iter().filter(|f| f.place == place) {
+            match match_form(form, &ws, op, op_col, scope) {
+                Ok(true) => {
+                    matched = true;
+                    break;
+                }
+                Ok(false) => {}
+                Err(e) => {
+                    if best.as_ref().is_none_or(|b| e.0 > b.0) {
+                        best = Some(e);
+                    }
+                }
+            }
+        }
+        if !matched && let Some(e) = best {
+            return Err(e);
+        }
+        if !matched {
+            let list: Vec<&str> = GRAMMAR
+                .iter()
+                .filter(|f| f.place == place)
+                .map(|f| f.pattern)
+                .collect();
+            return Err((
+                op_col,
+                format!(
+                    "unknown operation `{op}`: {} is one of: {}",
+                    if k == 0 {
+                        "a step starts with an operation that"
+                    } else {
+                        "an operation after `then`"
+                    },
+                    list.join("; ")
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The column of an entry's step value in its line (after `step:` or `step N:`).
+pub fn step_column(entry: &Entry, index: usize) -> usize {
+    entry.step_columns.get(index).copied().unwrap_or(1)
+}
