@@ -169,9 +169,20 @@ pub const GRAMMAR: &[Form] = &[
     ),
 ];
 
+/// The operations whose result is a claim (true or false), which `not` may negate.
+pub const CLAIMS: [&str; 4] = [
+    "compatible",
+    "positive-root",
+    "positive-definite",
+    "inequality",
+];
+
 /// The reference table of the step language, in Markdown.
 pub fn reference() -> String {
     let mut s = String::from("| where | operation | gives |\n|---|---|---|\n");
+    s.push_str(
+        "| first | `not CLAIM` | the claim negated (CLAIM: an operation that gives a claim) |\n",
+    );
     for f in GRAMMAR {
         let place = match f.place {
             Place::First => "first",
@@ -604,6 +615,19 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<(), StepSynta
         let skip = step.len() - after.len();
         body_col = col + step[..skip].chars().count();
         body = after;
+    }
+    // `not CLAIM`
+    let lead = body.len() - body.trim_start().len();
+    if let Some(rest) = body.trim_start().strip_prefix("not ") {
+        body_col += body[..lead].chars().count() + 4;
+        let first_word = rest.split_whitespace().next().unwrap_or("");
+        if !CLAIMS.contains(&first_word) {
+            return Err((
+                body_col,
+                format!("`not` negates a claim: one of {}", CLAIMS.join(", ")),
+            ));
+        }
+        body = rest;
     }
     let mut offset = 0;
     for (k, op) in body.split(" then ").enumerate() {

@@ -603,8 +603,27 @@ fn run_step(
         defs: inputs.defs,
         on,
     };
+    // `not CLAIM`: the claim negated
+    let (negated, body) = match body.strip_prefix("not ") {
+        Some(rest) => (true, rest.trim_start()),
+        None => (false, body),
+    };
     let ops: Vec<&str> = body.split(" then ").map(str::trim).collect();
     let mut d = first(ops[0], entry, printed, mode, &env)?;
+    if negated {
+        let Value::Claim { truth, detail } = d.value else {
+            return lim(
+                "`not` negates a claim (compatible, positive-root, positive-definite, inequality)",
+            );
+        };
+        d.value = Value::Claim {
+            truth: !truth,
+            detail: format!(
+                "the negated claim is {}: {detail}",
+                if truth { "false" } else { "true" }
+            ),
+        };
+    }
     check_size(&d.value, ops[0])?;
     for op in &ops[1..] {
         // `on NAME:` holds for the whole step: between operations too
