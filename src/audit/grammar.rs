@@ -188,7 +188,12 @@ pub fn reference() -> String {
             Place::First => "first",
             Place::Then => "after `then`",
         };
-        s.push_str(&format!("| {place} | `{}` | {} |\n", f.pattern, f.meaning));
+        // `|` inside a table cell is escaped, even in code (GitHub splits cells on it)
+        s.push_str(&format!(
+            "| {place} | `{}` | {} |\n",
+            f.pattern.replace('|', "\\|"),
+            f.meaning
+        ));
     }
     s
 }

@@ -5,39 +5,8 @@
 //! named substitution set (e.g. constant curvature and torsion) to every input and to the
 //! result. The first op takes labels; later ops transform the current equations.
 //!
-//! # Reference
-//!
-//! LABEL is an entry label (`LABEL#k` its k-th equation, from 1); X a declared symbol;
-//! EXPR an expression in the ledger's symbols. First operations:
-//!
-//! | operation | result |
-//! |---|---|
-//! | `given` | the printed form, taken as true (an axiom of the ledger) |
-//! | `model frenet` / `frame` / `torque` / `energy` / `balance` | the model's laws, built in `rod::first_principles` |
-//! | `twist of LABEL` | the twist ½ Σ d_i × d_i' of a printed frame, by components |
-//! | `project force\|moment J on FRAME reading from TWIST` | component J of the force or moment balance |
-//! | `substitute X from LABEL, … into LABEL` | each X (or X^k) replaced by its value from its label |
-//! | `combine EXPR LABEL, EXPR LABEL, …` | the linear combination of single equations |
-//! | `same as LABEL`, `same as printed LABEL`, `from LABEL` | the true (or printed) value of a label |
-//! | `first-integral of LABEL` | the first integral of α φ_ss + f(φ) = 0, with the integration constant of the printed form |
-//! | `coefficients of LABEL in cos(2*phi) for A B …` | the coefficients of a fitted pattern |
-//! | `vanish LABEL in sin(phi)^2 powers P … for A B …` | the coefficients of the given powers, each = 0 |
-//! | `eliminate X in LABEL for A B …` | the equations with X eliminated, solved for the unknowns |
-//! | `solves LABEL` | a closed form that solves the equation, with the condition on its free scale (the one constant of its rate the equation lacks) |
-//! | `period of PROFILE as D` | D = the period of an elliptic profile (in K) |
-//! | `constant C of LABEL along PROFILE` | the value of C along the profile, refused if it varies |
-//! | `solve X^2 of LABEL along PROFILE` | the value of X² for which the profile solves the equation |
-//! | `integrate DENSITY over period of PROFILE as R with half-length L and twist-change D` | R = the energy over one period (exact, in K, E, π); DENSITY's equation defines one function symbol |
-//! | `integrate DENSITY over 2L at phi = 0 as R` | R = the energy of the untwisted rod of length 2L |
-//! | `euler-lagrange of DENSITY` | the Euler–Lagrange equation of the density |
-//! | `positive-root of LABEL in X^2 for a<1 b>0` | claim: a quadratic in X² has a positive root on a rational grid of (a, b) |
-//! | `positive-definite C of LABEL in X Y for a<1 b>0` | claim: C, a sum of X² and Y² terms, is positive |
-//! | `compatible …` | claim: the profile satisfies all six balance equations (`compat.rs`) |
-//! | `inequality …` | claim: an inequality between two printed entries |
-//!
-//! Then-operations: `substitute X from LABEL, …`, `divide by EXPR`, `square X`,
-//! `solve for X`, `fit A B …` (the pattern's unknowns), `clear denominators`,
-//! `eliminate X^2 with LABEL`.
+//! The grammar of the operations (one table, which the syntax check, the documentation
+//! `docs/STEP_LANGUAGE.md` and the error messages read) is in `grammar.rs`.
 
 use super::engine::Comparison;
 use super::ledger::{Convention, Entry};
