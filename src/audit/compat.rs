@@ -5,7 +5,7 @@
 //! combination R₁, the third force equation R₂ with F₃ substituted, and the twist
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
-use super::ops::{Value, Values};
+use super::value::{Value, Values};
 use crate::algebra::{Context, Expr, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, names};
@@ -26,11 +26,11 @@ pub struct Residuals {
 }
 
 fn subst_jets(e: &Expr, x: Sym, v: &Expr, ctx: &Context) -> Result<Expr, String> {
-    super::ops::substitute_with_jets(e, x, v, ctx)
+    super::solve::substitute_with_jets(e, x, v, ctx)
 }
 
 fn solve_linear_in(e: &Expr, x: Sym, ctx: &Context) -> Option<Expr> {
-    super::ops::solve_from(std::slice::from_ref(e), x, 1, ctx)
+    super::solve::solve_from(std::slice::from_ref(e), x, 1, ctx)
 }
 
 /// Eliminate the forces from the model's six equations on `frame`, after the

@@ -7,25 +7,13 @@
 use super::grammar;
 use super::ledger::{Entry, Ledger, LedgerError};
 use super::ops::{self, Mode, StepError, Value, Values};
+pub use super::value::Comparison;
 use super::verdict::Verdict;
 use crate::algebra::parser::MAX_EXPONENT;
 use crate::algebra::{Context, Expr, Kind, Q, Sym, print};
 use crate::rod::first_principles;
 use num_traits::Zero;
 use std::collections::{BTreeMap, BTreeSet};
-
-/// The outcome of comparing a printed form with a derived one.
-#[derive(Clone, Debug)]
-pub struct Comparison {
-    /// Whether they agree (up to a nonzero factor).
-    pub agrees: bool,
-    /// printed = factor · derived, where they agree and a factor is meaningful.
-    pub factor: Option<String>,
-    /// printed − derived (normalised to the printed form's leading coefficient), exact.
-    pub difference: Option<Expr>,
-    /// A one-line account.
-    pub note: String,
-}
 
 /// One audited entry: everything the report shows.
 #[derive(Clone, Debug)]

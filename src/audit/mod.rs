@@ -1,11 +1,18 @@
 //! The ledger, the step language and the two verdicts.
 
 pub mod along;
+pub mod calculus;
+pub mod claims;
+pub mod compare;
 pub mod compat;
 pub mod engine;
 pub mod grammar;
 pub mod ledger;
 pub mod ops;
+pub mod read;
+pub mod solve;
+pub mod texts;
+pub mod value;
 pub mod verdict;
 
 pub use engine::{Audit, AuditedEntry, run};

@@ -1,0 +1,276 @@
+//! The calculus behind the operations: Euler–Lagrange equations, first integrals, closed
+//! forms that solve an equation, fitted coefficients, and energies over a period.
+
+use super::solve::*;
+use super::value::*;
+use crate::algebra::{Context, Expr, Kind, Poly, Q, Sym, q, trig};
+use crate::rod::closed_form::{ClosedForm, Family};
+use num_traits::One;
+use std::collections::BTreeMap;
+
+/// ∂h/∂φ − d/ds ∂h/∂φ_s for a density h(sin φ, cos φ, φ_s), with
+/// ∂/∂φ = cos φ ∂/∂(sin φ) − sin φ ∂/∂(cos φ).
+pub(crate) fn euler_lagrange(h: &Expr, angle: Sym, ctx: &Context) -> Result<Expr, String> {
+    let (s, c) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let phi_s = ctx.jet(angle, 1);
+    for x in [s, c, phi_s] {
+        if h.denominator().keys().any(|f| f.poly().contains(x)) {
+            return Err("the density's denominator must not depend on the angle".into());
+        }
+    }
+    let part = |x: Sym| Expr::from_parts(h.numerator().partial(x), h.denominator().clone());
+    let d_phi = Expr::symbol(c)
+        .mul(&part(s))
+        .sub(&Expr::symbol(s).mul(&part(c)));
+    let momentum = part(phi_s);
+    let d_mom = ctx.d_ds(&momentum).map_err(|e| e.to_string())?;
+    Ok(ctx.reduce(&d_phi.sub(&d_mom)))
+}
+
+/// H with dH/ds = φ_s · source for `source` = α φ_ss + f(φ) (α free of the angle).
+pub(crate) fn first_integral(
+    source: &Expr,
+    angle: Sym,
+    ctx: &Context,
+) -> Result<(Expr, Expr), String> {
+    let phi_ss = ctx.jet(angle, 2);
+    let c = source.coefficients_in(phi_ss);
+    if c.len() != 2 {
+        return Err("the equation must be linear in the second derivative of the angle".into());
+    }
+    let (f, alpha) = (&c[0], &c[1]);
+    let (s, co) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let jets_free = |e: &Expr| {
+        !e.symbols()
+            .iter()
+            .any(|x| matches!(ctx.kind(*x), Some(Kind::Jet { .. })))
+    };
+    if !jets_free(f) || !jets_free(alpha) || alpha.contains(s) || alpha.contains(co) {
+        return Err("the equation must be α φ_ss + f(φ) with α constant".into());
+    }
+    let phi_s = Expr::symbol(ctx.jet(angle, 1));
+    let h = alpha
+        .mul(&phi_s.pow(2))
+        .scale(&q(1, 2))
+        .add(&trig::integrate_dangle(f, angle, ctx));
+    Ok((ctx.reduce(&h), source.clone()))
+}
+
+/// The free scale of a closed form against an equation: the one constant of the profile's
+/// rate (not its modulus) that the equation does not contain (the kink's s0 in
+/// φ = arctan exp(s/s0)); `None` if there is none or more than one.
+pub(crate) fn free_scale(cf: &ClosedForm, e: &Expr, ctx: &Context) -> Option<Sym> {
+    let (rate, modulus) = match &cf.family {
+        Family::ArccosSn { rate, modulus } => (rate, Some(*modulus)),
+        Family::ArctanExp { rate } => (rate, None),
+    };
+    let free: Vec<Sym> = rate
+        .symbols()
+        .into_iter()
+        .filter(|s| Some(*s) != modulus && !e.contains(*s))
+        .filter(|s| matches!(ctx.kind(*s), Some(Kind::Constant)))
+        .collect();
+    match free.as_slice() {
+        [s] => Some(*s),
+        _ => None,
+    }
+}
+
+/// Whether the closed form solves `e`: `Ok(None)` identically, `Ok(Some(c))` under the
+/// condition c = 0 on the free scale `scale` (x² = value), `Err` otherwise.
+pub(crate) fn solves(
+    cf: &ClosedForm,
+    e: &Expr,
+    scale: Option<Sym>,
+    ctx: &Context,
+    angle: Sym,
+) -> Result<Option<Expr>, String> {
+    let r = cf.substitute(e, ctx, angle).map_err(|e| e.to_string())?;
+    if r.is_zero() {
+        return Ok(None);
+    }
+    // a free constant may still make it vanish: every coefficient (in the profile's own
+    // symbols) must vanish for one value of its square
+    let Some(s0) = scale.filter(|s| r.contains(*s)) else {
+        return Err("residual does not vanish".into());
+    };
+    let name = s0.name();
+    let pctx = cf.context(ctx);
+    let aux: Vec<Sym> = r
+        .symbols()
+        .into_iter()
+        .filter(|s| matches!(pctx.kind(*s), Some(Kind::Ruled)))
+        .collect();
+    let mut coeffs = vec![Expr::from_poly(r.numerator().clone())];
+    for a in aux {
+        coeffs = coeffs
+            .iter()
+            .flat_map(|c| c.coefficients_in(a))
+            .filter(|c| !c.is_zero())
+            .collect();
+    }
+    let mut value: Option<Expr> = None;
+    for c in &coeffs {
+        if let Some(v) = solve_from(std::slice::from_ref(c), s0, 2, ctx) {
+            value = Some(v);
+            break;
+        }
+    }
+    let v = value.ok_or(format!("residual does not vanish for any {name}"))?;
+    for c in &coeffs {
+        if !ctx.reduce(&c.substitute_power(s0, 2, &v)).is_zero() {
+            return Err(format!("residual does not vanish for any {name}"));
+        }
+    }
+    Ok(Some(ctx.reduce(&Expr::symbol(s0).pow(2).sub(&v))))
+}
+
+/// Fit the unknown coefficients of `pattern` (linear in them) so that it equals `value`
+/// as a polynomial in cos 2φ.
+pub(crate) fn fit_pattern(
+    pattern: &[Expr],
+    value: &[Expr],
+    unknowns: &[Sym],
+    angle: Sym,
+    ctx: &Context,
+) -> Result<BTreeMap<Sym, Expr>, String> {
+    let ([p], [v]) = (pattern, value) else {
+        return Err("a single equation is fitted".into());
+    };
+    let pc = trig::in_cos_2angle(p, angle, ctx).map_err(|e| e.to_string())?;
+    let vc = trig::in_cos_2angle(v, angle, ctx).map_err(|e| e.to_string())?;
+    let n = pc.len().max(vc.len());
+    let mut conds = Vec::new();
+    for k in 0..n {
+        let a = pc.get(k).cloned().unwrap_or_else(Expr::zero);
+        let b = vc.get(k).cloned().unwrap_or_else(Expr::zero);
+        conds.push(ctx.reduce(&a.sub(&b)));
+    }
+    let (solved, residual) = solve_linear(&conds, unknowns, ctx)?;
+    if residual.iter().any(|r| !r.is_zero()) {
+        return Err("the derived polynomial does not have the printed shape".into());
+    }
+    Ok(solved)
+}
+
+// ---------------------------------------------------------------- energy integrals
+
+/// ∫ over one period of φ of the density `h`: the constant part gives 2l·h₀, the part
+/// linear in φ_s gives its coefficient times φ(l) − φ(−l) (`dphi`), the rest is integrated
+/// exactly along the elliptic profile with ∫₀^{2K} sn^{2n} (recurrence
+/// (2n+1)m² Iₙ₊₁ = 2n(1+m²) Iₙ − (2n−1) Iₙ₋₁, I₀ = K, I₁ = (K − E)/m² on [0, K]) and
+/// ∫₀^{2K} dn sn^{2n} = π (2n−1)!!/(2n)!!; odd parts vanish over whole half-periods.
+pub(crate) fn energy_over_period(
+    h: &Expr,
+    cf: &ClosedForm,
+    half_length: Sym,
+    twist_change: Sym,
+    ctx: &Context,
+    angle: Sym,
+) -> Result<Expr, String> {
+    let Family::ArccosSn { rate, modulus } = &cf.family else {
+        return Err("only the elliptic profile is integrated".into());
+    };
+    let (s, c) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let phi_s = ctx.jet(angle, 1);
+    let by_ps = h.coefficients_in(phi_s);
+    let mut constant = Expr::zero();
+    let mut linear = Expr::zero();
+    let mut oscillating = Expr::zero();
+    for (k, ck) in by_ps.iter().enumerate() {
+        let term = ck.mul(&Expr::symbol(phi_s).pow(k as u32));
+        let trig_free = !ck.contains(s) && !ck.contains(c);
+        match k {
+            0 if trig_free => constant = constant.add(ck),
+            // the twist does not turn uniformly: every φ-dependent term is integrated
+            // along the profile, none is replaced by its average over φ; the terms free
+            // of φ give 2l times themselves
+            0 => {
+                let free = ck.coefficients_in(s)[0].coefficients_in(c)[0].clone();
+                constant = constant.add(&free);
+                oscillating = oscillating.add(&ctx.reduce(&ck.sub(&free)));
+            }
+            1 if trig_free => linear = linear.add(ck),
+            _ => oscillating = oscillating.add(&term),
+        }
+    }
+    // length of one period of φ: 2l = d = 4K/(N r); in x = r s the period is 4K/N
+    let n = cf.multiplier.abs();
+    if 4 % n != 0 || (4 / n) % 2 != 0 {
+        return Err("the period is not a whole number of half-periods 2K".into());
+    }
+    let half_periods = 4 / n / 2; // number of 2K intervals
+    let along = cf
+        .substitute(&oscillating, ctx, angle)
+        .map_err(|e| e.to_string())?;
+    let pctx = cf.context(ctx);
+    let along = pctx.reduce(&along);
+    let (sn, cn, dn) = (Sym::new("sn"), Sym::new("cn"), Sym::new("dn"));
+    let m = Expr::symbol(*modulus);
+    let m2 = m.pow(2);
+    let inv_m2 = ctx
+        .invert(&m2)
+        .ok_or("the modulus must be declared nonzero")?;
+    // I_n on [0, K]
+    let mut i_n = vec![sym("K"), ctx.reduce(&sym("K").sub(&sym("E")).mul(&inv_m2))];
+    let mut total = Expr::zero();
+    for (mono, coeff) in along.numerator().terms() {
+        let (mut esn, mut ecn, mut edn) = (0u32, 0u32, 0u32);
+        let mut rest = Vec::new();
+        for &(x, e) in mono {
+            if x == sn {
+                esn = e;
+            } else if x == cn {
+                ecn = e;
+            } else if x == dn {
+                edn = e;
+            } else {
+                rest.push((x, e));
+            }
+        }
+        if ecn % 2 == 1 {
+            continue; // odd about x = K: integrates to zero over every 2K interval
+        }
+        if esn % 2 == 1 {
+            if half_periods % 2 == 0 {
+                continue; // sn(x + 2K) = −sn(x): zero over an even number of 2K intervals
+            }
+            return Err("an odd power of sn over a single half-period is not in the table of period integrals".into());
+        }
+        let nn = (esn / 2) as usize;
+        while i_n.len() <= nn + 1 {
+            let k = i_n.len() - 1; // compute I_{k+1}
+            let kq = k as i64;
+            let next = i_n[k]
+                .scale(&q(2 * kq, 1))
+                .mul(&Expr::int(1).add(&m2))
+                .sub(&i_n[k - 1].scale(&q(2 * kq - 1, 1)))
+                .mul(&inv_m2)
+                .scale(&q(1, 2 * kq + 1));
+            i_n.push(ctx.reduce(&next));
+        }
+        let over_2k = if edn == 0 {
+            i_n[nn].scale(&q(2, 1))
+        } else {
+            // π (2n−1)!!/(2n)!!
+            let mut r = Q::one();
+            for j in 1..=nn as i64 {
+                r *= q(2 * j - 1, 2 * j);
+            }
+            sym("pi").scale(&r)
+        };
+        let coeff_e = Expr::from_parts(
+            Poly::monomial(rest, coeff.clone()),
+            along.denominator().clone(),
+        );
+        total = total.add(&coeff_e.mul(&over_2k));
+    }
+    let inv_rate = ctx.invert(rate).ok_or("the rate is not invertible")?;
+    let j = ctx.reduce(&total.scale(&q(half_periods, 1)).mul(&inv_rate));
+    let e = constant
+        .mul(&Expr::symbol(half_length))
+        .scale(&q(2, 1))
+        .add(&linear.mul(&Expr::symbol(twist_change)))
+        .add(&j);
+    Ok(ctx.reduce(&e))
+}

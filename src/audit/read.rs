@@ -1,0 +1,140 @@
+//! Reading an entry's printed form into a value: equations, a fitted pattern, conditions,
+//! a frame or a closed-form profile, parsed at their ledger line and column.
+
+use super::ledger::Entry;
+use super::value::*;
+use crate::algebra::parser::Pos;
+use crate::algebra::{Context, Expr, Sym};
+use crate::rod::closed_form::ClosedForm;
+use crate::rod::first_principles::{self, Frame, Vec3};
+
+// ---------------------------------------------------------------- reading printed forms
+
+pub(crate) fn first_op(entry: &Entry) -> String {
+    entry
+        .steps
+        .first()
+        .map(|s| strip_on(&s.1).1.trim().to_string())
+        .unwrap_or_default()
+}
+
+pub(crate) fn strip_on(step: &str) -> (Option<String>, &str) {
+    if let Some(rest) = step.strip_prefix("on ")
+        && let Some((name, body)) = rest.split_once(':')
+    {
+        return (Some(name.trim().to_string()), body.trim());
+    }
+    (None, step.trim())
+}
+
+pub(crate) fn parse_eqs(
+    src: &str,
+    line: usize,
+    col0: usize,
+    ctx: &Context,
+) -> Result<Vec<Expr>, String> {
+    let mut out = Vec::new();
+    let mut col = col0;
+    for part in src.split(';') {
+        let (_, eqs) = crate::algebra::parse_equations(part, Pos { line, col }, ctx)
+            .map_err(|e| e.to_string())?;
+        out.extend(eqs);
+        col += part.chars().count() + 1;
+    }
+    Ok(out)
+}
+
+/// Read `;`-separated printed equations (for a correction, checked at load).
+pub fn parse_printed_equations(
+    src: &str,
+    line: usize,
+    col: usize,
+    ctx: &Context,
+) -> Result<Vec<Expr>, String> {
+    parse_eqs(src, line, col, ctx)
+}
+
+/// The printed form of an entry as a value.
+pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, String> {
+    let op = first_op(entry);
+    if let Some(claim) = &entry.claim {
+        return Ok(Value::Claim {
+            truth: true,
+            detail: claim.clone(),
+        });
+    }
+    let (src, line) = entry.printed.clone().ok_or("no printed form")?;
+    if op.starts_with("inequality") {
+        return Ok(Value::Claim {
+            truth: true,
+            detail: src,
+        });
+    }
+    if op.starts_with("solves ") {
+        let (profile, cond) = match src.split_once(';') {
+            Some((p, c)) => (p, Some(c)),
+            None => (src.as_str(), None),
+        };
+        let col = entry.printed_column;
+        let cf =
+            ClosedForm::parse(profile, Pos { line, col }, ctx, angle).map_err(|e| e.to_string())?;
+        let cond = match cond {
+            Some(c) => Some(parse_eqs(c, line, col + profile.chars().count() + 1, ctx)?.remove(0)),
+            None => None,
+        };
+        return Ok(Value::Profile(cf, cond));
+    }
+    let eqs = parse_eqs(&src, line, entry.printed_column, ctx)?;
+    if op == "model frame" {
+        return frame_from_eqs(&eqs, ctx).map(|f| Value::Frame(Box::new(f)));
+    }
+    if let Some(step) = entry.steps.iter().find(|s| s.1.contains(" then fit ")) {
+        let names = step.1.split(" then fit ").nth(1).unwrap_or("");
+        let unknowns: Vec<Sym> = names
+            .split(" then ")
+            .next()
+            .unwrap_or("")
+            .split_whitespace()
+            .map(Sym::new)
+            .collect();
+        if unknowns.is_empty() {
+            return Err("`then fit` names the unknown coefficients, as in `then fit A B C`".into());
+        }
+        return Ok(Value::Pattern(eqs, unknowns));
+    }
+    if op.starts_with("vanish ") || op.starts_with("eliminate ") {
+        let unknowns = op
+            .split(" for ")
+            .nth(1)
+            .unwrap_or("")
+            .split_whitespace()
+            .map(Sym::new)
+            .collect();
+        return Ok(Value::Conditions(eqs, unknowns));
+    }
+    Ok(Value::Eqs(eqs))
+}
+
+pub(crate) fn frame_from_eqs(eqs: &[Expr], ctx: &Context) -> Result<Frame, String> {
+    let mut d: Vec<Vec3> = Vec::new();
+    for (i, e) in eqs.iter().enumerate() {
+        let di = Sym::new(&format!("d{}", i + 1));
+        let c = e.coefficients_in(di);
+        if c.len() != 2 {
+            return Err(format!("equation {} must give d{} linearly", i + 1, i + 1));
+        }
+        let inv = ctx
+            .invert(&c[1])
+            .ok_or("the coefficient of the frame vector must be invertible")?;
+        let value = ctx.reduce(&c[0].mul(&inv).neg());
+        let comps = first_principles::names::FRENET.map(|n| {
+            let cc = value.coefficients_in(Sym::new(n));
+            cc.get(1).cloned().unwrap_or_else(Expr::zero)
+        });
+        d.push(Vec3(comps));
+    }
+    let d: [Vec3; 3] = d
+        .try_into()
+        .map_err(|_| "a frame has three vectors".to_string())?;
+    Ok(Frame { d })
+}
