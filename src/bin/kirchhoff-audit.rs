@@ -81,25 +81,25 @@ enum Profile {
     .multiple(false))]
 struct ResidualsArgs {
     /// Asymmetry a of the cross section (a > 0).
-    #[arg(long = "a", allow_negative_numbers = true)]
+    #[arg(long = "a", allow_hyphen_values = true)]
     a: f64,
     /// Scaled torsional stiffness b (b > 0).
-    #[arg(long = "b", allow_negative_numbers = true)]
+    #[arg(long = "b", allow_hyphen_values = true)]
     b: f64,
     /// Curvature k0 of the centre line (k0 ≥ 0).
-    #[arg(long = "k0", allow_negative_numbers = true)]
+    #[arg(long = "k0", allow_hyphen_values = true)]
     k0: f64,
     /// Torsion tau0 of the centre line.
-    #[arg(long = "tau0", allow_negative_numbers = true)]
+    #[arg(long = "tau0", allow_hyphen_values = true)]
     tau0: f64,
     /// Elliptic modulus (the paper's m), 0 ≤ modulus ≤ 1.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     modulus: Option<f64>,
     /// Elliptic parameter m = modulus², instead of --modulus.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     parameter: Option<f64>,
     /// Complementary parameter 1 − modulus², instead of --modulus (for modulus → 1).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     complementary_parameter: Option<f64>,
     /// Which twist profile.
     #[arg(long, value_enum, default_value = "smooth")]
@@ -298,8 +298,16 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(text) => {
-            println!("{text}");
-            ExitCode::SUCCESS
+            // a closed pipe or a full disk is an error to report, not a panic
+            use std::io::Write;
+            let mut out = std::io::stdout().lock();
+            match writeln!(out, "{text}").and_then(|_| out.flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: cannot write to standard output: {e}");
+                    ExitCode::from(2)
+                }
+            }
         }
         Err(message) => {
             eprintln!("error: {message}");
