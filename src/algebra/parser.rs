@@ -12,7 +12,7 @@ use super::error::AlgebraError;
 use super::expr::Expr;
 use super::poly::Q;
 use super::print;
-use super::symbol::{Sym, latex_name};
+use super::symbol::{Sym, latex_call, latex_name};
 use super::trig;
 use num_bigint::BigInt;
 use num_traits::Zero;
@@ -507,20 +507,7 @@ impl Node {
             Node::Neg(x) => format!("-{}", x.latex()),
             Node::Add(a, b) => format!("{} + {}", a.latex(), b.latex()),
             Node::Sub(a, b) => format!("{} - {}", a.latex(), b.latex()),
-            Node::Mul(a, b) => {
-                let (l, r) = (a.latex(), b.latex());
-                let needs_dot = matches!(**b, Node::Num(..)) || r.starts_with('-');
-                if needs_dot {
-                    format!("{l} \\cdot {r}")
-                } else {
-                    format!("{l}\\, {r}")
-                }
-            }
-            Node::Div(a, b, _) => format!(
-                "\\frac{{{}}}{{{}}}",
-                strip_group(a).latex(),
-                strip_group(b).latex()
-            ),
+            Node::Mul(..) | Node::Div(..) => product_latex(self),
             Node::Pow(b, n, _) => match &**b {
                 Node::Call(f, args, _) if f == "sin" || f == "cos" => {
                     format!("\\{f}^{{{n}}} {}", trig_arg_latex(&args[0]))
@@ -535,21 +522,99 @@ impl Node {
                 }
                 _ => format!("\\left({}\\right)^{{{n}}}", b.latex()),
             },
-            Node::Call(f, args, _) => {
-                let inner: Vec<String> = args.iter().map(|a| a.latex()).collect();
-                match f.as_str() {
-                    "sin" | "cos" => format!("\\{f} {}", trig_arg_latex(&args[0])),
-                    "sqrt" => format!("\\sqrt{{{}}}", strip_group(&args[0]).latex()),
-                    "exp" => format!("e^{{{}}}", inner.join(", ")),
-                    "arccos" | "arctan" => format!("\\{f}\\left[{}\\right]", inner.join(", ")),
-                    "K" | "E" => format!("{f}({})", inner.join(", ")),
-                    _ => format!("\\operatorname{{{f}}}\\left({}\\right)", inner.join(", ")),
+            Node::Call(f, args, _) => match (f.as_str(), args.as_slice()) {
+                ("sin" | "cos", [x]) => format!("\\{f} {}", trig_arg_latex(x)),
+                _ => {
+                    let inner: Vec<String> =
+                        args.iter().map(|a| strip_group(a).latex()).collect();
+                    latex_call(f, &inner)
                 }
-            }
+            },
             Node::Group(x, '[') => format!("\\left[{}\\right]", x.latex()),
             Node::Group(x, _) => format!("\\left({}\\right)", x.latex()),
         }
     }
+}
+
+/// The factors of a product or quotient as written, each with whether it divides:
+/// `1/3*x^2/m*(1 - a)/b` is `1, x^2, (1 - a)` over `3, m, b`.
+fn product_factors<'a>(n: &'a Node, below: bool, out: &mut Vec<(&'a Node, bool)>) {
+    match n {
+        Node::Mul(a, b) => {
+            product_factors(a, below, out);
+            product_factors(b, below, out);
+        }
+        Node::Div(a, b, _) => {
+            product_factors(a, below, out);
+            match &**b {
+                Node::Group(inner, '(') if matches!(**inner, Node::Mul(..) | Node::Div(..)) => {
+                    product_factors(inner, !below, out)
+                }
+                other => product_factors(other, !below, out),
+            }
+        }
+        other => out.push((other, below)),
+    }
+}
+
+/// Factors joined the way the paper writes a product: numbers first, `\cdot` before a
+/// number or a sign, a thin space otherwise; a factor `1` is dropped beside others.
+fn join_factors(factors: &[&Node], alone: bool) -> String {
+    let mut numbers: Vec<&Node> = factors
+        .iter()
+        .copied()
+        .filter(|f| matches!(f, Node::Num(..)))
+        .collect();
+    let rest: Vec<&Node> = factors
+        .iter()
+        .copied()
+        .filter(|f| !matches!(f, Node::Num(..)))
+        .collect();
+    if numbers.len() + rest.len() > 1 {
+        numbers.retain(|f| !matches!(f, Node::Num(_, t) if t == "1"));
+    }
+    let mut out = String::new();
+    let count = numbers.len() + rest.len();
+    for (i, f) in numbers.iter().chain(rest.iter()).enumerate() {
+        let t = match f {
+            // a sum or a sign inside a product needs its parentheses back
+            Node::Add(..) | Node::Sub(..) => format!("\\left({}\\right)", f.latex()),
+            Node::Neg(_) if i > 0 => format!("\\left({}\\right)", f.latex()),
+            // a lone bracketed factor over a fraction bar loses its brackets
+            Node::Group(inner, '(') if alone && count == 1 => inner.latex(),
+            _ => f.latex(),
+        };
+        if i > 0 {
+            let numeric = t.starts_with(|c: char| c.is_ascii_digit() || c == '-');
+            out.push_str(if numeric { " \\cdot " } else { "\\, " });
+        }
+        out.push_str(&t);
+    }
+    if out.is_empty() { "1".into() } else { out }
+}
+
+/// A product or quotient as one fraction: `\frac{numerator factors}{denominator factors}`.
+fn product_latex(n: &Node) -> String {
+    let mut factors = Vec::new();
+    product_factors(n, false, &mut factors);
+    let num: Vec<&Node> = factors.iter().filter(|f| !f.1).map(|f| f.0).collect();
+    let den: Vec<&Node> = factors.iter().filter(|f| f.1).map(|f| f.0).collect();
+    if den.is_empty() {
+        return join_factors(&num, false);
+    }
+    // a leading sign goes in front of the fraction
+    let (sign, num): (&str, Vec<&Node>) = match num.first() {
+        Some(Node::Neg(x)) => (
+            "-",
+            std::iter::once(&**x).chain(num[1..].iter().copied()).collect(),
+        ),
+        _ => ("", num),
+    };
+    format!(
+        "{sign}\\frac{{{}}}{{{}}}",
+        join_factors(&num, true),
+        join_factors(&den, true)
+    )
 }
 
 fn strip_group(n: &Node) -> &Node {

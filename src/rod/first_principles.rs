@@ -30,6 +30,18 @@ pub mod names {
     pub const K: [&str; 3] = ["kappa1", "kappa2", "kappa3"];
     /// The Frenet basis vectors as symbols (for vector equations).
     pub const FRENET: [&str; 3] = ["t", "n", "bv"];
+    /// The model's vectors and how they are typeset: the Frenet basis, the material frame,
+    /// the force and the moment (their components `F1`, `kappa1`, … are scalars).
+    pub const VECTORS: [(&str, &str); 8] = [
+        ("t", "\\mathbf{t}"),
+        ("n", "\\mathbf{n}"),
+        ("bv", "\\mathbf{b}"),
+        ("d1", "\\mathbf{d}_{1}"),
+        ("d2", "\\mathbf{d}_{2}"),
+        ("d3", "\\mathbf{d}_{3}"),
+        ("F", "\\mathbf{F}"),
+        ("M", "\\mathbf{M}"),
+    ];
 }
 
 /// A vector as components on the (right-handed, orthonormal) Frenet basis (t, n, b).
@@ -94,6 +106,9 @@ impl Vec3 {
 /// The model's base declarations (κ, τ as functions of s, φ as the angle, F₁…F₃, a, b, the
 /// Frenet vectors as symbols), to be extended by a ledger.
 pub fn base_context() -> Context {
+    for (name, latex) in names::VECTORS {
+        crate::algebra::symbol::declare_typeset(name, latex);
+    }
     let mut c = Context::new();
     c.function(names::KAPPA, -1);
     c.function(names::TAU, -1);
