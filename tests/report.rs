@@ -7,7 +7,8 @@ use std::process::Command;
 #[test]
 fn checked_in_report_equals_the_generated_one() {
     let audit = audit_seed().expect("seed ledger audits");
-    let generated = report::markdown::render(&audit, &report::numerical_section(true));
+    let ledger = kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER).expect("seed ledger parses");
+    let generated = report::markdown::render(&audit, &ledger, &report::numerical_section(true));
     let on_disk =
         std::fs::read_to_string(report::SEED_REPORT_PATH).expect("REPORT.md is checked in");
     assert!(

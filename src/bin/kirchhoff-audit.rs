@@ -229,7 +229,11 @@ fn report(
     let parsed = kirchhoff_audit::audit::parse_ledger(&text).map_err(|e| e.to_string())?;
     let audit = kirchhoff_audit::audit::run(&parsed).map_err(|e| e.to_string())?;
     let out_path = out.clone().unwrap_or(default_out);
-    let md = report::markdown::render(&audit, &report::numerical_section(ledger.is_none()));
+    let md = report::markdown::render(
+        &audit,
+        &parsed,
+        &report::numerical_section(ledger.is_none()),
+    );
     std::fs::write(&out_path, md).map_err(|e| {
         format!(
             "cannot write {}: {e} (no report written)",

@@ -4,6 +4,7 @@ pub mod json;
 pub mod markdown;
 pub mod numerics;
 pub mod plots;
+pub mod prose;
 
 use crate::audit::{Audit, LedgerError, Verdict, parse_ledger, run};
 

@@ -30,6 +30,28 @@ pub mod names {
     pub const K: [&str; 3] = ["kappa1", "kappa2", "kappa3"];
     /// The Frenet basis vectors as symbols (for vector equations).
     pub const FRENET: [&str; 3] = ["t", "n", "bv"];
+    /// What the model's symbols are, for a report's notation table.
+    pub const MEANINGS: [(&str, &str); 19] = [
+        ("kappa", "curvature of the centre line"),
+        ("tau", "torsion of the centre line"),
+        ("phi", "twist angle of the material frame about the tangent"),
+        ("a", "ratio of the two bending stiffnesses (a = 1: symmetric cross section)"),
+        ("b", "torsional stiffness over the first bending stiffness"),
+        ("F1", "force component along the material vector d1"),
+        ("F2", "force component along d2"),
+        ("F3", "force component along d3, the tangent"),
+        ("kappa1", "component of the twist (Darboux) vector along d1"),
+        ("kappa2", "component of the twist vector along d2"),
+        ("kappa3", "component of the twist vector along d3: the twist"),
+        ("t", "unit tangent of the centre line"),
+        ("n", "principal normal"),
+        ("bv", "binormal"),
+        ("d1", "first material vector"),
+        ("d2", "second material vector"),
+        ("d3", "third material vector, the tangent"),
+        ("F", "internal force"),
+        ("M", "internal moment"),
+    ];
     /// The model's vectors and how they are typeset: the Frenet basis, the material frame,
     /// the force and the moment (their components `F1`, `kappa1`, … are scalars).
     pub const VECTORS: [(&str, &str); 8] = [
