@@ -7,7 +7,8 @@ use std::process::Command;
 #[test]
 fn checked_in_report_equals_the_generated_one() {
     let audit = audit_seed().expect("seed ledger audits");
-    let ledger = kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER).expect("seed ledger parses");
+    let ledger =
+        kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER).expect("seed ledger parses");
     let generated = report::markdown::render(&audit, &ledger, &report::numerical_section(true));
     let on_disk =
         std::fs::read_to_string(report::SEED_REPORT_PATH).expect("REPORT.md is checked in");
@@ -155,4 +156,174 @@ fn report_command_names_a_missing_ledger() {
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("/nonexistent/dir/ledger.txt"), "{err}");
+}
+
+// ------------------------------------------------------------ the Markdown as a reader sees it
+
+use pulldown_cmark::{CodeBlockKind, Event, Options, Parser, Tag, TagEnd};
+
+fn generated_markdown() -> String {
+    let audit = audit_seed().expect("seed ledger audits");
+    let ledger =
+        kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER).expect("seed ledger parses");
+    report::markdown::render(&audit, &ledger, &report::numerical_section(true))
+}
+
+fn gfm() -> Options {
+    Options::ENABLE_TABLES | Options::ENABLE_MATH | Options::ENABLE_STRIKETHROUGH
+}
+
+/// Every math span of the Markdown: `$…$`, `$$…$$` and ```math blocks, with a flag for display.
+fn math_spans(md: &str) -> Vec<(String, bool)> {
+    let mut out = Vec::new();
+    let mut in_math_block: Option<String> = None;
+    for ev in Parser::new_ext(md, gfm()) {
+        match ev {
+            Event::InlineMath(m) => out.push((m.to_string(), false)),
+            Event::DisplayMath(m) => out.push((m.to_string(), true)),
+            Event::Start(Tag::CodeBlock(CodeBlockKind::Fenced(lang))) if &*lang == "math" => {
+                in_math_block = Some(String::new())
+            }
+            Event::Text(t) if in_math_block.is_some() => {
+                if let Some(b) = in_math_block.as_mut() {
+                    b.push_str(&t)
+                }
+            }
+            Event::End(TagEnd::CodeBlock) => {
+                if let Some(b) = in_math_block.take() {
+                    out.push((b, true));
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// What pulldown-latex (a LaTeX-math parser checked against KaTeX) reports wrong with `tex`.
+fn latex_error(tex: &str) -> Option<String> {
+    let storage = pulldown_latex::Storage::new();
+    pulldown_latex::Parser::new(tex, &storage).find_map(|ev| ev.err().map(|e| e.to_string()))
+}
+
+#[test]
+fn the_latex_checker_rejects_what_katex_rejects() {
+    // the properties below are only as good as the checker: it must fail on the old report's faults
+    for bad in [
+        "the quartic has positive solutions for $k_0^2$",
+        "\\frac{1}{",
+        "\\notacommand x",
+    ] {
+        assert!(latex_error(bad).is_some(), "accepted {bad:?}");
+    }
+    assert!(latex_error("\\mathbf{d}_{3} \\times \\mathbf{F} = E_{\\text{twist}}").is_none());
+}
+
+#[test]
+fn every_math_span_parses_as_latex() {
+    let md = generated_markdown();
+    let spans = math_spans(&md);
+    let display = spans.iter().filter(|s| s.1).count();
+    assert!(
+        display > 90 && spans.len() > 300,
+        "too few math spans found ({display} display, {} in all): is the parser reading the math?",
+        spans.len()
+    );
+    let bad: Vec<String> = spans
+        .iter()
+        .filter_map(|(tex, _)| latex_error(tex).map(|e| format!("{tex:?}: {e}")))
+        .collect();
+    assert!(bad.is_empty(), "{} math spans do not parse:\n{}", bad.len(), bad.join("\n"));
+}
+
+#[test]
+fn math_carries_no_ledger_names() {
+    let md = generated_markdown();
+    for (tex, _) in math_spans(&md) {
+        for leak in ["\\mathrm{bv}", "\\operatorname{cross}", "\\mathrm{cross", "E_{twist}", "\\mathrm{dphi}", "\\cdot 1}"] {
+            assert!(!tex.contains(leak), "`{leak}` in {tex:?}");
+        }
+        assert!(!tex.contains("\\frac{\\frac{\\frac"), "triple-nested fraction in {tex:?}");
+    }
+}
+
+/// GitHub's anchor for a heading (github-slugger): lower case; letters, digits, `-` and `_`
+/// kept, spaces to `-`, everything else dropped; a repeated slug gets `-1`, `-2`, ….
+fn github_anchors(md: &str) -> Vec<String> {
+    let mut seen: std::collections::HashMap<String, usize> = Default::default();
+    let mut out = Vec::new();
+    let mut heading: Option<String> = None;
+    for ev in Parser::new_ext(md, gfm()) {
+        match ev {
+            Event::Start(Tag::Heading { .. }) => heading = Some(String::new()),
+            Event::Text(t) | Event::Code(t) | Event::InlineMath(t) => {
+                if let Some(h) = heading.as_mut() {
+                    h.push_str(&t)
+                }
+            }
+            Event::End(TagEnd::Heading(_)) => {
+                let text = heading.take().unwrap_or_default();
+                let mut slug = String::new();
+                for c in text.to_lowercase().chars() {
+                    if c == ' ' {
+                        slug.push('-')
+                    } else if c.is_alphanumeric() || c == '-' || c == '_' {
+                        slug.push(c)
+                    }
+                }
+                let n = seen.entry(slug.clone()).or_insert(0);
+                out.push(if *n == 0 { slug.clone() } else { format!("{slug}-{n}") });
+                *n += 1;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+#[test]
+fn every_internal_link_reaches_a_heading() {
+    let md = generated_markdown();
+    let anchors = github_anchors(&md);
+    assert!(anchors.contains(&"eqphi_s".to_string()), "{anchors:?}");
+    let links: Vec<String> = Parser::new_ext(&md, gfm())
+        .filter_map(|ev| match ev {
+            Event::Start(Tag::Link { dest_url, .. }) if dest_url.starts_with('#') => {
+                Some(dest_url[1..].to_string())
+            }
+            _ => None,
+        })
+        .collect();
+    assert!(links.len() > 46, "only {} internal links", links.len());
+    let dead: Vec<&String> = links.iter().filter(|l| !anchors.contains(l)).collect();
+    assert!(dead.is_empty(), "{} dead links: {dead:?}", dead.len());
+}
+
+#[test]
+fn prose_and_tables_carry_no_ledger_syntax() {
+    let md = generated_markdown();
+    let mut in_code_block = false;
+    let mut in_cell = false;
+    let mut leaks = Vec::new();
+    for ev in Parser::new_ext(&md, gfm()) {
+        match ev {
+            Event::Start(Tag::CodeBlock(_)) => in_code_block = true,
+            Event::End(TagEnd::CodeBlock) => in_code_block = false,
+            Event::Start(Tag::TableCell) => in_cell = true,
+            Event::End(TagEnd::TableCell) => in_cell = false,
+            Event::Start(Tag::Emphasis) => leaks.push("emphasis (a stray `*` or `_`)".to_string()),
+            Event::Text(t) if !in_code_block => {
+                for needle in ["*", "^", "phi_s", "sqrt(", "cross(", "_s"] {
+                    if t.contains(needle) {
+                        leaks.push(format!("`{needle}` in {t:?}"));
+                    }
+                }
+                if in_cell && t.contains('…') {
+                    leaks.push(format!("truncated cell {t:?}"));
+                }
+            }
+            _ => {}
+        }
+    }
+    assert!(leaks.is_empty(), "{} leaks:\n{}", leaks.len(), leaks.join("\n"));
 }

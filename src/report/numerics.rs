@@ -101,6 +101,11 @@ fn witness_table(rows: &[WitnessRow]) -> String {
     out
 }
 
+/// A link to an entry's section, by the anchor GitHub gives its heading.
+fn entry_link(label: &str) -> String {
+    format!("[`{label}`](#{})", super::markdown::github_slug(label))
+}
+
 /// Witness periods shown in the report.
 pub const WITNESS_PERIODS: f64 = 20.0;
 
@@ -116,8 +121,13 @@ pub fn numerical_section(seed: bool) -> String {
         "Each equation is evaluated along the rod for each twist profile, from closed-form derivatives of the Jacobi functions (angle lifted \
          smoothly), and its residual is divided by the sum of the magnitudes of its terms. A form that holds stays at rounding level \
          (≤ {RESIDUAL_ROUNDING_BOUND:.0e}, marked ✓); one that fails shows an O(1) fraction of itself (≥ {RESIDUAL_FAILURE_FLOOR:.0e}, ✗). \
-         F1 and F2 are defined by eq:Krichhoff-helix-f1, -f2, and F3 by cos φ·(f1s) − sin φ·(f2s). Reference point: a = 0.5, b = 1.3, \
-         k0 = 0.8, τ0 = 0.4, modulus 0.6.\n\n"
+         $F_{{1}}$ and $F_{{2}}$ are defined by {f1} and {f2}, and $F_{{3}}$ by $\\cos\\phi \\cdot (\\text{{f1s}}) - \\sin\\phi \\cdot (\\text{{f2s}})$. \
+         Reference point: $a = 0.5$, $b = 1.3$, $k_{{0}} = 0.8$, $\\tau_{{0}} = 0.4$, modulus $0.6$ (parameter $0.36$). Profiles: `printed` is \
+         {periodic} as printed, `smooth` the corrected lattice $\\phi = \\arccos \\operatorname{{sn}}\\left(\\frac{{k_{{0}} w}}{{m}} s, m\\right)$, \
+         `constant` the untwisted helix $\\phi = 0$, `kink-printed` and `kink-corrected` the kink as printed and as it solves the twist equation.\n\n",
+        f1 = entry_link("eq:Krichhoff-helix-f1"),
+        f2 = entry_link("eq:Krichhoff-helix-f2"),
+        periodic = entry_link("eq:periodic"),
     ));
     let profs = profiles(&rows);
     out.push_str(&format!(
@@ -134,10 +144,10 @@ pub fn numerical_section(seed: bool) -> String {
                     .unwrap_or_else(|| "–".into())
             })
             .collect();
-        out.push_str(&format!("| `{label}` | {} |\n", cells.join(" | ")));
+        out.push_str(&format!("| {} | {} |\n", entry_link(label), cells.join(" | ")));
     }
     out.push_str(
-        "\nThe corrected lattice (`smooth`, φ = arccos sn) solves the twist equation and its first integral but not the force balance; \
+        "\nThe corrected lattice (`smooth`, $\\phi = \\arccos \\operatorname{sn}$) solves the twist equation and its first integral but not the force balance; \
          the lattice as printed fails the twist equation itself; the untwisted helix satisfies everything. This is the algebra's verdict, \
          seen in numbers.\n\n### Hard cases (corrected lattice)\n\n| case | sg | f1s | f2s | f3s |\n|---|---|---|---|---|\n",
     );
@@ -236,15 +246,16 @@ fn ledger_table() -> String {
             .collect();
     let mut out = String::from(
         "\n### Other ledger entries along the corrected lattice\n\nEach equation entry of the ledger, printed and as derived from first principles, with its symbols given \
-         their values along the corrected lattice at the reference point (κᵢ and Fᵢ from the constitutive and balance equations, C0 the \
-         lattice's own constant in the meaning of eq:phi_s, 2l = d one period). eq:compat-cond3 and quartic-k0 are conditions on the \
-         parameters, not identities: at the reference point they are simply not met.\n\n| entry | printed | derived |\n|---|---|---|\n",
+         their values along the corrected lattice at the reference point ($\\kappa_{i}$ and $F_{i}$ from the constitutive and balance equations, $C_{0}$ the \
+         lattice's own constant in the meaning of [`eq:phi_s`](#eqphi_s), $2l = d$ one period). [`eq:compat-cond3`](#eqcompat-cond3) and \
+         [`quartic-k0`](#quartic-k0) are conditions on the parameters, not identities: at the reference point they are simply not met.\n\n\
+         | entry | printed | derived |\n|---|---|---|\n",
     );
     let show = |x: Option<f64>| x.map(show_residual).unwrap_or_else(|| "–".into());
     for r in rows {
         out.push_str(&format!(
-            "| `{}` | {} | {} |\n",
-            r.label,
+            "| {} | {} | {} |\n",
+            entry_link(&r.label),
             show(r.printed),
             show(r.derived)
         ));

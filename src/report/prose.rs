@@ -109,7 +109,9 @@ fn is_label_char(c: char) -> bool {
 /// scanned for formulas.
 pub fn inlines(text: &str, vocab: &Vocabulary) -> Vec<Inline> {
     let mut out = Vec::new();
-    let mut rest = text;
+    // a formula the audit cut short (`…dn*…`) ends at its last whole term
+    let text = text.replace("*…", "…").replace("^…", "…");
+    let mut rest = text.as_str();
     while let Some(open) = rest.find('$') {
         let Some(len) = rest[open + 1..].find('$') else {
             break;
