@@ -21,7 +21,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Audit the seed paper (embedded) or another ledger: writes REPORT.md, prints a summary.
+    /// Audit the seed paper (embedded) or another ledger: writes REPORT.md and REPORT.html,
+    /// prints a summary.
     Report {
         /// Print the report as JSON on standard output instead of the summary.
         #[arg(long)]
@@ -30,7 +31,8 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         ledger: Option<std::path::PathBuf>,
         /// Where to write the Markdown report (default: the ledger's directory, or
-        /// derivations/dandoloff-grahovski/ for the embedded seed ledger when it exists).
+        /// derivations/dandoloff-grahovski/ for the embedded seed ledger when it exists);
+        /// the HTML goes beside it with the extension `.html`.
         #[arg(long, value_name = "FILE")]
         out: Option<std::path::PathBuf>,
     },
@@ -229,26 +231,36 @@ fn report(
     let parsed = kirchhoff_audit::audit::parse_ledger(&text).map_err(|e| e.to_string())?;
     let audit = kirchhoff_audit::audit::run(&parsed).map_err(|e| e.to_string())?;
     let out_path = out.clone().unwrap_or(default_out);
+    let figures = if ledger.is_none() {
+        report::plots::numerical_figures().map_err(|e| e.to_string())?
+    } else {
+        Vec::new()
+    };
     let md = report::markdown::render(
         &audit,
         &parsed,
         &report::numerical_section(ledger.is_none()),
     );
+    let html = report::html::render(&md, &audit.title, &figures)
+        .map_err(|e| format!("{e} (no report written)"))?;
+    let html_path = out_path.with_extension("html");
     std::fs::write(&out_path, md).map_err(|e| {
         format!(
             "cannot write {}: {e} (no report written)",
             out_path.display()
         )
     })?;
-    if ledger.is_none() {
+    std::fs::write(&html_path, html)
+        .map_err(|e| format!("cannot write {}: {e}", html_path.display()))?;
+    if !figures.is_empty() {
         let dir = out_path
             .parent()
             .unwrap_or(std::path::Path::new("."))
             .join("figures");
         std::fs::create_dir_all(&dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        for (name, svg) in report::plots::numerical_figures().map_err(|e| e.to_string())? {
-            let path = dir.join(&name);
+        for (name, svg) in &figures {
+            let path = dir.join(name);
             std::fs::write(&path, svg)
                 .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         }
@@ -258,9 +270,10 @@ fn report(
         serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
     } else {
         Ok(format!(
-            "{}Report written to {}",
+            "{}Report written to {} and {}",
             report::summary(&audit),
-            out_path.display()
+            out_path.display(),
+            html_path.display()
         ))
     }
 }

@@ -1,5 +1,6 @@
-//! Markdown, JSON and plots of what the audit produced; nothing here computes a verdict.
+//! Markdown, HTML, JSON and plots of what the audit produced; nothing here computes a verdict.
 
+pub mod html;
 pub mod json;
 pub mod markdown;
 pub mod numerics;
