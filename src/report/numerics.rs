@@ -178,33 +178,17 @@ pub fn numerical_section(seed: bool) -> String {
          full static Kirchhoff system started on the claimed solution leaves the helix (curvature and torsion drift far beyond the error \
          estimate), while the untwisted helix stays a helix.\n\n### Figures\n\n",
     );
-    for (name, caption) in FIGURES {
-        out.push_str(&format!("![{caption}](figures/{name})\n\n"));
+    for (k, f) in super::plots::figure_captions().iter().enumerate() {
+        out.push_str(&format!(
+            "![{}](figures/{})\n\n**Figure {}.** {}\n\n",
+            f.title,
+            f.name,
+            k + 1,
+            f.caption
+        ));
     }
     out
 }
-
-/// The figures written beside the report, with captions.
-pub const FIGURES: [(&str, &str); 6] = [
-    ("c0_sign.svg", "sign of C0 from eq:compat-cond3 over (a, b)"),
-    (
-        "quartic_roots.svg",
-        "number of positive roots k0² of the paper's quartic over (a, b)",
-    ),
-    (
-        "energy_map.svg",
-        "twisted against untwisted energy per period over (a, b)",
-    ),
-    (
-        "energy_modulus.svg",
-        "energy per period against the modulus: quadrature and eq:E-periodic",
-    ),
-    ("witness_drift.svg", "ODE witnesses: drift along the rod"),
-    (
-        "residual_modulus.svg",
-        "force-balance and twist-equation residuals of the lattices against the modulus",
-    ),
-];
 
 /// The same numbers as JSON (None for other ledgers).
 pub fn numerical_json(seed: bool) -> Option<Value> {

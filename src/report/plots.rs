@@ -2,9 +2,9 @@
 //! `<text>` and laid out by the viewer).
 //!
 //! - [`category_map_svg`]: a parameter map (`rod::maps::Map`) drawn cell by cell, one
-//!   colour per category, with a legend.
+//!   colour per category, with a legend below the plot (off the data).
 //! - [`line_plot_svg`]: curves `y(x)`, optionally on a log₁₀ scale in `y` (values ≤ 0
-//!   are dropped there).
+//!   are dropped there), with a legend below the plot.
 //! - [`numerical_figures`]: the figures of the numerical cross-check, by file name.
 
 use crate::rod::maps::{
@@ -66,6 +66,48 @@ fn edges(v: &[f64]) -> Vec<f64> {
     e
 }
 
+/// Height of the plot itself; the legend goes below it, off the data.
+const PLOT_HEIGHT: u32 = 480;
+/// Height of one legend line.
+const LEGEND_LINE: u32 = 20;
+
+/// How a legend entry is drawn: a filled square (map categories) or a line (curves).
+#[derive(Clone, Copy)]
+enum Swatch {
+    Fill(RGBColor),
+    Line(RGBColor),
+}
+
+/// The canvas for a plot with `n` legend lines below it.
+fn canvas_size(n: usize) -> (u32, u32) {
+    (640, PLOT_HEIGHT + 12 + LEGEND_LINE * n as u32)
+}
+
+/// The legend as its own area under the plot, one entry a line, so no entry covers data.
+fn legend_below(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    entries: &[(String, Swatch)],
+) -> Result<(), PlotError> {
+    for (k, (label, swatch)) in entries.iter().enumerate() {
+        let y = 8 + (LEGEND_LINE * k as u32) as i32 + LEGEND_LINE as i32 / 2;
+        match *swatch {
+            Swatch::Fill(c) => area
+                .draw(&Rectangle::new([(60, y - 6), (72, y + 6)], c.filled()))
+                .map_err(backend)?,
+            Swatch::Line(c) => area
+                .draw(&PathElement::new([(56, y), (76, y)], c.stroke_width(2)))
+                .map_err(backend)?,
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (84, y - 7),
+            ("sans-serif", 14).into_font().color(&BLACK),
+        ))
+        .map_err(backend)?;
+    }
+    Ok(())
+}
+
 /// Draws a map with one colour per category (`classify` maps a value to an index into
 /// `categories`) and returns the SVG text.
 pub fn category_map_svg<T>(
@@ -85,9 +127,11 @@ pub fn category_map_svg<T>(
     }
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (640, 480)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, canvas_size(categories.len()))
+            .into_drawing_area();
         root.fill(&WHITE).map_err(backend)?;
-        let mut chart = ChartBuilder::on(&root)
+        let (plot, legend) = root.split_vertically(PLOT_HEIGHT);
+        let mut chart = ChartBuilder::on(&plot)
             .caption(title, ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(40)
@@ -113,20 +157,11 @@ pub fn category_map_svg<T>(
             }
         }
         chart.draw_series(cells).map_err(backend)?;
-        for cat in categories {
-            let c = cat.color;
-            chart
-                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
-                .map_err(backend)?
-                .label(cat.label.clone())
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 10, y + 5)], c.filled()));
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(backend)?;
+        let entries: Vec<(String, Swatch)> = categories
+            .iter()
+            .map(|c| (c.label.clone(), Swatch::Fill(c.color)))
+            .collect();
+        legend_below(&legend, &entries)?;
         root.present().map_err(backend)?;
     }
     Ok(svg)
@@ -193,9 +228,11 @@ pub fn line_plot_svg(
     ];
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (640, 480)).into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut svg, canvas_size(series.len())).into_drawing_area();
         root.fill(&WHITE).map_err(backend)?;
-        let mut chart = ChartBuilder::on(&root)
+        let (plot, legend) = root.split_vertically(PLOT_HEIGHT);
+        let mut chart = ChartBuilder::on(&plot)
             .caption(title, ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(40)
@@ -208,20 +245,15 @@ pub fn line_plot_svg(
             .y_desc(y_desc)
             .draw()
             .map_err(backend)?;
+        let mut entries = Vec::new();
         for (k, (s, p)) in series.iter().zip(&pts).enumerate() {
             let c = palette[k % palette.len()];
             chart
                 .draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))
-                .map_err(backend)?
-                .label(s.label.clone())
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], c.stroke_width(2)));
+                .map_err(backend)?;
+            entries.push((s.label.clone(), Swatch::Line(c)));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(backend)?;
+        legend_below(&legend, &entries)?;
         root.present().map_err(backend)?;
     }
     Ok(svg)
@@ -238,11 +270,11 @@ fn cat(label: &str, color: RGBColor) -> Category {
 pub fn c0_sign_figure(k0: f64, tau0: f64) -> Result<String, PlotError> {
     let m = c0_sign_map(linspace(0.05, 6.0, 120), linspace(0.05, 3.0, 60), k0, tau0);
     let cats = [
-        cat("C0 < 0", RED),
-        cat("C0 = 0", BLACK),
-        cat("C0 > 0", BLUE),
+        cat("C₀ < 0", RED),
+        cat("C₀ = 0", BLACK),
+        cat("C₀ > 0", BLUE),
     ];
-    let title = format!("sign of C0 (eq:compat-cond3), k0 = {k0}, tau0 = {tau0}");
+    let title = format!("sign of C₀ (eq:compat-cond3), k₀ = {k0}, τ₀ = {tau0}");
     category_map_svg(&m, &title, &cats, |&v| (v + 1) as usize)
 }
 
@@ -250,11 +282,11 @@ pub fn c0_sign_figure(k0: f64, tau0: f64) -> Result<String, PlotError> {
 pub fn quartic_roots_figure(tau0: f64) -> Result<String, PlotError> {
     let m = quartic_positive_root_map(linspace(0.05, 6.0, 120), linspace(0.01, 3.0, 60), tau0);
     let cats = [
-        cat("no positive k0²", RED),
+        cat("no positive k₀²", RED),
         cat("one", BLUE),
         cat("two", GREEN),
     ];
-    let title = format!("positive roots k0² of the quartic, tau0 = {tau0}");
+    let title = format!("positive roots k₀² of the quartic, τ₀ = {tau0}");
     category_map_svg(&m, &title, &cats, |&n| n as usize)
 }
 
@@ -279,7 +311,7 @@ pub fn energy_figure(k0: f64, tau0: f64, modulus: f64) -> Result<String, PlotErr
         cat("twist lower, inequality undefined (a > 1)", CYAN),
         cat("twist higher, inequality undefined (a > 1)", MAGENTA),
     ];
-    let title = format!("energy per period, k0 = {k0}, tau0 = {tau0}, modulus = {modulus}");
+    let title = format!("energy per period, k₀ = {k0}, τ₀ = {tau0}, modulus = {modulus}");
     category_map_svg(&m, &title, &cats, |v| match v {
         None => 0,
         Some(p) => match (p.twist_is_lower(), p.paper_inequality_holds()) {
@@ -305,20 +337,20 @@ pub fn energy_modulus_figure(p: &RodParams) -> Result<String, PlotError> {
     };
     let series = [
         Series {
-            label: "E_twist (quadrature)".into(),
+            label: "E_twist, quadrature of helix1".into(),
             points: pick(&|e| Some(e.quadrature)),
         },
         Series {
-            label: "E_twist (paper, eq:E-periodic)".into(),
+            label: "E_twist, the paper's eq:E-periodic (Δφ = −2π)".into(),
             points: pick(&|e| e.paper),
         },
         Series {
-            label: "E_no-twist (helix3)".into(),
+            label: "E_notwist, helix3 over the same length".into(),
             points: pick(&|e| Some(e.no_twist)),
         },
     ];
     let title = format!(
-        "energy per period, a = {}, b = {}, k0 = {}, tau0 = {}",
+        "energy per period, a = {}, b = {}, k₀ = {}, τ₀ = {}",
         p.a(),
         p.b(),
         p.k0(),
@@ -404,7 +436,7 @@ pub fn residual_modulus_figure(p: &RodParams) -> Result<String, PlotError> {
         });
     }
     let title = format!(
-        "largest scaled residual, a = {}, b = {}, k0 = {}, tau0 = {}",
+        "largest scaled residual, a = {}, b = {}, k₀ = {}, τ₀ = {}",
         p.a(),
         p.b(),
         p.k0(),
@@ -413,17 +445,116 @@ pub fn residual_modulus_figure(p: &RodParams) -> Result<String, PlotError> {
     line_plot_svg(&title, "modulus", "scaled residual", &series, true)
 }
 
-/// The figures of the numerical cross-check with their file names, for the report.
+/// The parameter point of the figures drawn at one point: a = 0.5, b = 1.3, k0 = 0.8,
+/// τ0 = 0.4 (the report's reference point).
+const FIGURE_POINT: (f64, f64, f64, f64) = (0.5, 1.3, 0.8, 0.4);
+/// k0 and τ0 of the C0 map and the energy map; τ0 of the quartic map.
+const MAP_K0: f64 = 1.0;
+const MAP_TAU0: f64 = 0.5;
+const QUARTIC_TAU0: f64 = 1.0;
+/// The modulus of the energy map and of the witness figure.
+const ENERGY_MAP_MODULUS: f64 = 0.8;
+const WITNESS_MODULUS: f64 = 0.9;
+const WITNESS_PERIODS: f64 = 100.0;
+
+/// One figure of the report: file name, a short title (the image's alternative text) and a
+/// caption in Markdown with `$…$` math: what is drawn, for which profile and parameters, and
+/// the signs used.
+#[derive(Clone, Debug)]
+pub struct FigureCaption {
+    /// File name under `figures/`.
+    pub name: &'static str,
+    /// Short title.
+    pub title: &'static str,
+    /// Caption.
+    pub caption: String,
+}
+
+/// The captions of [`numerical_figures`], in the same order, built from the same parameters.
+pub fn figure_captions() -> Vec<FigureCaption> {
+    let (a, b, k0, tau0) = FIGURE_POINT;
+    let point = format!("$a = {a}$, $b = {b}$, $k_{{0}} = {k0}$, $\\tau_{{0}} = {tau0}$");
+    let smooth = "the corrected lattice $\\phi = \\arccos \\operatorname{sn}\\left(\\frac{k_{0} w}{m} s, m\\right)$ (profile `smooth`)";
+    vec![
+        FigureCaption {
+            name: "c0_sign.svg",
+            title: "Sign of C0 from eq:compat-cond3 over (a, b)",
+            caption: format!(
+                "Sign of $C_{{0}} = \\frac{{b \\tau_{{0}}^{{2}}}}{{12}} + \\left(\\frac{{1 - a}}{{4}} + \\frac{{b}}{{2}}\\right) k_{{0}}^{{2}}$, the \
+                 right-hand side of [`eq:compat-cond3`](#eqcompat-cond3), over $0.05 \\le a \\le 6$ (across) and $0.05 \\le b \\le 3$ (up) at \
+                 $k_{{0}} = {MAP_K0}$, $\\tau_{{0}} = {MAP_TAU0}$: blue $C_{{0}} > 0$, red $C_{{0}} < 0$, black $C_{{0}} = 0$. A condition on the \
+                 parameters; no twist profile enters."
+            ),
+        },
+        FigureCaption {
+            name: "quartic_roots.svg",
+            title: "Positive roots of the paper's quartic over (a, b)",
+            caption: format!(
+                "Number of positive roots $k_{{0}}^{{2}}$ of the paper's quartic [`quartic-k0`](#quartic-k0) over $0.05 \\le a \\le 6$ (across) \
+                 and $0.01 \\le b \\le 3$ (up) at $\\tau_{{0}} = {QUARTIC_TAU0}$: red none, blue one, green two. The paper claims one for every \
+                 $a < 1$, $b > 0$ ([`quartic-k0-positive`](#quartic-k0-positive))."
+            ),
+        },
+        FigureCaption {
+            name: "energy_map.svg",
+            title: "Twisted against untwisted energy per period over (a, b)",
+            caption: format!(
+                "Energy per period $d = 2l$ of {smooth}, by quadrature of [`helix1`](#helix1), against the untwisted helix over the same \
+                 length ([`helix3`](#helix3)), and whether the paper's [`energy-inequality`](#energy-inequality) holds (left side $\\le$ right \
+                 side $< 0$), over $0.02 \\le a \\le 2$ (across) and $0.05 \\le b \\le 3$ (up) at $k_{{0}} = {MAP_K0}$, $\\tau_{{0}} = {MAP_TAU0}$, \
+                 modulus ${ENERGY_MAP_MODULUS}$. Sign convention: $\\Delta\\phi = \\phi(l) - \\phi(-l) = -2\\pi$ (the lattice's angle falls by one \
+                 turn a period). Black: no finite period; for $a > 1$ the paper's formulas are not real and only the energies are compared."
+            ),
+        },
+        FigureCaption {
+            name: "energy_modulus.svg",
+            title: "Energy per period against the modulus",
+            caption: format!(
+                "Energy per period of {smooth} against the modulus $0.05 \\le m \\le 0.995$ at {point}: by quadrature (red), by the \
+                 paper's [`eq:E-periodic`](#eqe-periodic) with $\\Delta\\phi = -2\\pi$ (blue), and the untwisted helix over the same length \
+                 (green, [`helix3`](#helix3))."
+            ),
+        },
+        FigureCaption {
+            name: "witness_drift.svg",
+            title: "ODE witnesses: drift along the rod",
+            caption: format!(
+                "Drift of the ODE witnesses over {WITNESS_PERIODS} periods ($\\log_{{10}}$ scale), started on {smooth} at {point}, modulus \
+                 ${WITNESS_MODULUS}$: $|\\Delta\\phi|$ of the reduced twist equation, $|\\Delta\\kappa|$ and $|\\Delta\\tau|$ of the full static \
+                 Kirchhoff system, and $|\\Delta\\kappa|$ of the full system started on the untwisted helix $\\phi = 0$. $\\Delta$ is the \
+                 integrated value minus the closed form; its sign is dropped."
+            ),
+        },
+        FigureCaption {
+            name: "residual_modulus.svg",
+            title: "Residuals of the lattices against the modulus",
+            caption: format!(
+                "Largest scaled residual (the residual over the sum of the magnitudes of its terms, $\\log_{{10}}$ scale) against the modulus \
+                 $0.02 \\le m \\le 0.999$ at {point}, along {smooth} and the lattice as printed (profile `printed`): the force balance (the \
+                 largest of [`eq:Krichhoff-helix-f1s`](#eqkrichhoff-helix-f1s), [`eq:Krichhoff-helix-f2s`](#eqkrichhoff-helix-f2s), \
+                 [`eq:Krichhoff-helix-f3s`](#eqkrichhoff-helix-f3s)) and the twist equation [`eq:Krichhoff-helix-f3`](#eqkrichhoff-helix-f3), \
+                 with the rounding bound and the failure floor. A residual of exactly 0 is drawn at $\\varepsilon/4$."
+            ),
+        },
+    ]
+}
+
+/// The figures of the numerical cross-check with their file names, for the report (in the
+/// order of [`figure_captions`]).
 pub fn numerical_figures() -> Result<Vec<(String, String)>, PlotError> {
-    let p = RodParams::new(0.5, 1.3, 0.8, 0.4).map_err(|e| PlotError::Backend(e.to_string()))?;
+    let (a, b, k0, tau0) = FIGURE_POINT;
+    let p = RodParams::new(a, b, k0, tau0).map_err(|e| PlotError::Backend(e.to_string()))?;
     Ok(vec![
-        ("c0_sign.svg".into(), c0_sign_figure(1.0, 0.5)?),
-        ("quartic_roots.svg".into(), quartic_roots_figure(1.0)?),
-        ("energy_map.svg".into(), energy_figure(1.0, 0.5, 0.8)?),
+        ("c0_sign.svg".into(), c0_sign_figure(MAP_K0, MAP_TAU0)?),
+        ("quartic_roots.svg".into(), quartic_roots_figure(QUARTIC_TAU0)?),
+        (
+            "energy_map.svg".into(),
+            energy_figure(MAP_K0, MAP_TAU0, ENERGY_MAP_MODULUS)?,
+        ),
         ("energy_modulus.svg".into(), energy_modulus_figure(&p)?),
         (
             "witness_drift.svg".into(),
-            witness_drift_figure(&p, 0.9, 100.0)?,
+            witness_drift_figure(&p, WITNESS_MODULUS, WITNESS_PERIODS)?,
         ),
         ("residual_modulus.svg".into(), residual_modulus_figure(&p)?),
     ])
@@ -472,9 +603,26 @@ mod tests {
     }
 
     #[test]
+    fn legends_lie_below_the_plot_area() {
+        let s = Series {
+            label: "drift of the witness".into(),
+            points: vec![(0.0, 1.0), (1.0, 2.0)],
+        };
+        let svg = line_plot_svg("t", "x", "y", &[s.clone(), s], false).unwrap();
+        // every text line of the legend starts below the plot's own height
+        let ys: Vec<f64> = svg
+            .split("<text")
+            .filter(|t| t.contains("drift of the witness"))
+            .filter_map(|t| t.split("y=\"").nth(1)?.split('"').next()?.parse().ok())
+            .collect();
+        assert_eq!(ys.len(), 2, "{svg}");
+        assert!(ys.iter().all(|&y| y > PLOT_HEIGHT as f64), "{ys:?}");
+    }
+
+    #[test]
     fn quartic_figure_shows_every_root_count() {
         let svg = quartic_roots_figure(1.0).unwrap();
-        for label in ["no positive k0²", "one", "two"] {
+        for label in ["no positive k₀²", "one", "two"] {
             assert!(svg.contains(label), "{label}");
         }
     }
