@@ -137,6 +137,8 @@ fn report_command_writes_the_report_and_prints_a_summary() {
     assert!(stdout.contains("Central question: No"), "{stdout}");
     let md = std::fs::read_to_string(&out).expect("written");
     assert!(md.starts_with("# Audit:"));
+    let html = std::fs::read_to_string(dir.join("R.html")).expect("HTML written beside it");
+    assert!(html.starts_with("<!DOCTYPE html>") && html.contains("<math"));
     let j = Command::new(env!("CARGO_BIN_EXE_kirchhoff-audit"))
         .args(["report", "--json", "--out"])
         .arg(dir.join("J.md"))
@@ -326,4 +328,47 @@ fn prose_and_tables_carry_no_ledger_syntax() {
         }
     }
     assert!(leaks.is_empty(), "{} leaks:\n{}", leaks.len(), leaks.join("\n"));
+}
+
+// ------------------------------------------------------------ the HTML beside it
+
+fn generated_html() -> String {
+    let audit = audit_seed().expect("seed ledger audits");
+    let figures = report::plots::numerical_figures().expect("figures draw");
+    report::html::render(&generated_markdown(), &audit.title, &figures).expect("HTML renders")
+}
+
+#[test]
+fn checked_in_html_equals_the_generated_one_and_is_self_contained() {
+    let html = generated_html();
+    let path = report::SEED_REPORT_PATH.replace(".md", ".html");
+    let on_disk = std::fs::read_to_string(&path).expect("REPORT.html is checked in");
+    assert!(html == on_disk, "{path} is stale: run `cargo run --release -- report`");
+    // nothing to fetch: no scripts, stylesheets, images or fonts by reference
+    for needle in ["<script", "<link", "<img", "src=\"http", "url(http", "@import"] {
+        assert!(!html.contains(needle), "`{needle}` in REPORT.html");
+    }
+    assert_eq!(html.matches("<svg").count(), 6, "the six figures inline");
+    assert!(!html.contains("<merror"), "a math span failed to render");
+}
+
+#[test]
+fn html_has_one_mathml_element_per_math_span_and_working_anchors() {
+    let html = generated_html();
+    let spans = math_spans(&generated_markdown()).len();
+    assert_eq!(html.matches("<math").count(), spans);
+    assert!(!html.contains("```math") && !html.contains("$\\"), "unrendered math left");
+    let ids: std::collections::HashSet<&str> = html
+        .split(" id=\"")
+        .skip(1)
+        .filter_map(|t| t.split('"').next())
+        .collect();
+    let hrefs: Vec<&str> = html
+        .split("href=\"#")
+        .skip(1)
+        .filter_map(|t| t.split('"').next())
+        .collect();
+    assert!(hrefs.len() > 46);
+    let dead: Vec<&&str> = hrefs.iter().filter(|h| !ids.contains(**h)).collect();
+    assert!(dead.is_empty(), "links without a target: {dead:?}");
 }

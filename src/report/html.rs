@@ -124,8 +124,9 @@ pub fn render(
                         .trim_start()
                         .strip_prefix("<?xml version=\"1.0\" encoding=\"UTF-8\"?>")
                         .unwrap_or(svg);
+                    // the caption is the paragraph after the image; the title labels the figure
                     events.push(Event::InlineHtml(CowStr::from(format!(
-                        "<figure>{svg}<figcaption>{}</figcaption></figure>",
+                        "<figure role=\"img\" aria-label=\"{}\">{svg}</figure>",
                         escape(&alt)
                     ))));
                 }
