@@ -235,17 +235,32 @@ fn every_math_span_parses_as_latex() {
         .iter()
         .filter_map(|(tex, _)| latex_error(tex).map(|e| format!("{tex:?}: {e}")))
         .collect();
-    assert!(bad.is_empty(), "{} math spans do not parse:\n{}", bad.len(), bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "{} math spans do not parse:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
 }
 
 #[test]
 fn math_carries_no_ledger_names() {
     let md = generated_markdown();
     for (tex, _) in math_spans(&md) {
-        for leak in ["\\mathrm{bv}", "\\operatorname{cross}", "\\mathrm{cross", "E_{twist}", "\\mathrm{dphi}", "\\cdot 1}"] {
+        for leak in [
+            "\\mathrm{bv}",
+            "\\operatorname{cross}",
+            "\\mathrm{cross",
+            "E_{twist}",
+            "\\mathrm{dphi}",
+            "\\cdot 1}",
+        ] {
             assert!(!tex.contains(leak), "`{leak}` in {tex:?}");
         }
-        assert!(!tex.contains("\\frac{\\frac{\\frac"), "triple-nested fraction in {tex:?}");
+        assert!(
+            !tex.contains("\\frac{\\frac{\\frac"),
+            "triple-nested fraction in {tex:?}"
+        );
     }
 }
 
@@ -274,7 +289,11 @@ fn github_anchors(md: &str) -> Vec<String> {
                     }
                 }
                 let n = seen.entry(slug.clone()).or_insert(0);
-                out.push(if *n == 0 { slug.clone() } else { format!("{slug}-{n}") });
+                out.push(if *n == 0 {
+                    slug.clone()
+                } else {
+                    format!("{slug}-{n}")
+                });
                 *n += 1;
             }
             _ => {}
@@ -327,7 +346,12 @@ fn prose_and_tables_carry_no_ledger_syntax() {
             _ => {}
         }
     }
-    assert!(leaks.is_empty(), "{} leaks:\n{}", leaks.len(), leaks.join("\n"));
+    assert!(
+        leaks.is_empty(),
+        "{} leaks:\n{}",
+        leaks.len(),
+        leaks.join("\n")
+    );
 }
 
 // ------------------------------------------------------------ the HTML beside it
@@ -343,9 +367,19 @@ fn checked_in_html_equals_the_generated_one_and_is_self_contained() {
     let html = generated_html();
     let path = report::SEED_REPORT_PATH.replace(".md", ".html");
     let on_disk = std::fs::read_to_string(&path).expect("REPORT.html is checked in");
-    assert!(html == on_disk, "{path} is stale: run `cargo run --release -- report`");
+    assert!(
+        html == on_disk,
+        "{path} is stale: run `cargo run --release -- report`"
+    );
     // nothing to fetch: no scripts, stylesheets, images or fonts by reference
-    for needle in ["<script", "<link", "<img", "src=\"http", "url(http", "@import"] {
+    for needle in [
+        "<script",
+        "<link",
+        "<img",
+        "src=\"http",
+        "url(http",
+        "@import",
+    ] {
         assert!(!html.contains(needle), "`{needle}` in REPORT.html");
     }
     assert_eq!(html.matches("<svg").count(), 6, "the six figures inline");
@@ -357,7 +391,10 @@ fn html_has_one_mathml_element_per_math_span_and_working_anchors() {
     let html = generated_html();
     let spans = math_spans(&generated_markdown()).len();
     assert_eq!(html.matches("<math").count(), spans);
-    assert!(!html.contains("```math") && !html.contains("$\\"), "unrendered math left");
+    assert!(
+        !html.contains("```math") && !html.contains("$\\"),
+        "unrendered math left"
+    );
     let ids: std::collections::HashSet<&str> = html
         .split(" id=\"")
         .skip(1)

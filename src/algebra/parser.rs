@@ -525,8 +525,7 @@ impl Node {
             Node::Call(f, args, _) => match (f.as_str(), args.as_slice()) {
                 ("sin" | "cos", [x]) => format!("\\{f} {}", trig_arg_latex(x)),
                 _ => {
-                    let inner: Vec<String> =
-                        args.iter().map(|a| strip_group(a).latex()).collect();
+                    let inner: Vec<String> = args.iter().map(|a| strip_group(a).latex()).collect();
                     latex_call(f, &inner)
                 }
             },
@@ -606,7 +605,9 @@ fn product_latex(n: &Node) -> String {
     let (sign, num): (&str, Vec<&Node>) = match num.first() {
         Some(Node::Neg(x)) => (
             "-",
-            std::iter::once(&**x).chain(num[1..].iter().copied()).collect(),
+            std::iter::once(&**x)
+                .chain(num[1..].iter().copied())
+                .collect(),
         ),
         _ => ("", num),
     };

@@ -70,10 +70,41 @@ impl fmt::Display for Sym {
 
 /// The Greek letters a name may spell out; `phi` is typeset `\phi`, `Delta` `\Delta`.
 const GREEK: [&str; 35] = [
-    "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta",
-    "vartheta", "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau",
-    "upsilon", "phi", "varphi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda",
-    "Xi", "Pi", "Sigma", "Phi", "Omega",
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "epsilon",
+    "varepsilon",
+    "zeta",
+    "eta",
+    "theta",
+    "vartheta",
+    "iota",
+    "kappa",
+    "lambda",
+    "mu",
+    "nu",
+    "xi",
+    "pi",
+    "rho",
+    "sigma",
+    "tau",
+    "upsilon",
+    "phi",
+    "varphi",
+    "chi",
+    "psi",
+    "omega",
+    "Gamma",
+    "Delta",
+    "Theta",
+    "Lambda",
+    "Xi",
+    "Pi",
+    "Sigma",
+    "Phi",
+    "Omega",
 ];
 
 /// Whether `name` spells a Greek letter (`phi`, `tau`, `Delta`).
@@ -285,9 +316,16 @@ mod tests {
         declare_typeset("vq", "\\mathbf{q}");
         assert_eq!(latex_name("vq"), "\\mathbf{q}");
         assert_eq!(latex_name("vq_s"), "\\mathbf{q}_{s}");
-        assert_eq!(latex_name("vq2"), "\\mathrm{vq}_{2}", "a component is not the vector");
+        assert_eq!(
+            latex_name("vq2"),
+            "\\mathrm{vq}_{2}",
+            "a component is not the vector"
+        );
         declare_typeset("ew3", "\\mathbf{e}_{3}");
         assert_eq!(latex_name("ew3_s"), "\\mathbf{e}_{3,s}");
-        assert_eq!(latex_name("cross(vq,ew3)"), "\\mathbf{q} \\times \\mathbf{e}_{3}");
+        assert_eq!(
+            latex_name("cross(vq,ew3)"),
+            "\\mathbf{q} \\times \\mathbf{e}_{3}"
+        );
     }
 }

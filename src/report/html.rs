@@ -29,10 +29,16 @@ impl fmt::Display for HtmlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             HtmlError::Math { latex, message } => {
-                write!(f, "the math `{latex}` cannot be written as MathML: {message}")
+                write!(
+                    f,
+                    "the math `{latex}` cannot be written as MathML: {message}"
+                )
             }
             HtmlError::MissingFigure(name) => {
-                write!(f, "the report shows figure `{name}`, which was not generated")
+                write!(
+                    f,
+                    "the report shows figure `{name}`, which was not generated"
+                )
             }
         }
     }

@@ -42,8 +42,10 @@ fn badge(v: Verdict) -> &'static str {
 fn escape(text: &str, in_table: bool) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
-        if matches!(c, '\\' | '*' | '_' | '`' | '[' | ']' | '<' | '>' | '$' | '#')
-            || (in_table && c == '|')
+        if matches!(
+            c,
+            '\\' | '*' | '_' | '`' | '[' | ']' | '<' | '>' | '$' | '#'
+        ) || (in_table && c == '|')
         {
             out.push('\\');
         }
@@ -112,7 +114,11 @@ pub fn vocabulary(audit: &Audit, ledger: &Ledger) -> Vocabulary {
     let formulas = audit
         .entries
         .iter()
-        .filter(|e| !e.derived_latex.as_deref().is_some_and(|d| d.starts_with("\\text{")))
+        .filter(|e| {
+            !e.derived_latex
+                .as_deref()
+                .is_some_and(|d| d.starts_with("\\text{"))
+        })
         .flat_map(|e| {
             [
                 Some(e.printed_plain.as_str()),
@@ -205,7 +211,12 @@ fn entry_section(e: &AuditedEntry, is_claim: bool, v: &Vocabulary) -> String {
 /// A symbol of the notation table: its typeset form and what it is.
 fn notation(audit: &Audit, ledger: &Ledger, v: &Vocabulary) -> String {
     let mut rows: BTreeMap<String, (String, String)> = BTreeMap::new();
-    fn add(rows: &mut BTreeMap<String, (String, String)>, name: &str, tex: String, meaning: String) {
+    fn add(
+        rows: &mut BTreeMap<String, (String, String)>,
+        name: &str,
+        tex: String,
+        meaning: String,
+    ) {
         rows.entry(name.to_string()).or_insert((tex, meaning));
     }
     for (name, meaning) in names::MEANINGS {
@@ -226,7 +237,12 @@ fn notation(audit: &Audit, ledger: &Ledger, v: &Vocabulary) -> String {
                     "a function of $s$"
                 };
                 for n in names {
-                    add(&mut rows, n, latex_name(n), format!("{kind}, {}", dim(last)));
+                    add(
+                        &mut rows,
+                        n,
+                        latex_name(n),
+                        format!("{kind}, {}", dim(last)),
+                    );
                 }
             }
             ["arclength", n] => add(&mut rows, n, latex_name(n), "the arclength".into()),
@@ -278,7 +294,12 @@ fn notation(audit: &Audit, ledger: &Ledger, v: &Vocabulary) -> String {
         .declarations
         .iter()
         .filter(|d| d.words.first().is_some_and(|w| w == "nonzero"))
-        .map(|d| format!("${}$", inline_math(d.text.trim_start_matches("nonzero").trim(), v)))
+        .map(|d| {
+            format!(
+                "${}$",
+                inline_math(d.text.trim_start_matches("nonzero").trim(), v)
+            )
+        })
         .chain(std::iter::once("$b$".to_string()))
         .collect();
     out.push_str(&nonzero.join(", "));

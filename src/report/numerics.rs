@@ -144,7 +144,11 @@ pub fn numerical_section(seed: bool) -> String {
                     .unwrap_or_else(|| "–".into())
             })
             .collect();
-        out.push_str(&format!("| {} | {} |\n", entry_link(label), cells.join(" | ")));
+        out.push_str(&format!(
+            "| {} | {} |\n",
+            entry_link(label),
+            cells.join(" | ")
+        ));
     }
     out.push_str(
         "\nThe corrected lattice (`smooth`, $\\phi = \\arccos \\operatorname{sn}$) solves the twist equation and its first integral but not the force balance; \

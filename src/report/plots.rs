@@ -127,8 +127,8 @@ pub fn category_map_svg<T>(
     }
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, canvas_size(categories.len()))
-            .into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut svg, canvas_size(categories.len())).into_drawing_area();
         root.fill(&WHITE).map_err(backend)?;
         let (plot, legend) = root.split_vertically(PLOT_HEIGHT);
         let mut chart = ChartBuilder::on(&plot)
@@ -228,8 +228,7 @@ pub fn line_plot_svg(
     ];
     let mut svg = String::new();
     {
-        let root =
-            SVGBackend::with_string(&mut svg, canvas_size(series.len())).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, canvas_size(series.len())).into_drawing_area();
         root.fill(&WHITE).map_err(backend)?;
         let (plot, legend) = root.split_vertically(PLOT_HEIGHT);
         let mut chart = ChartBuilder::on(&plot)
@@ -546,7 +545,10 @@ pub fn numerical_figures() -> Result<Vec<(String, String)>, PlotError> {
     let p = RodParams::new(a, b, k0, tau0).map_err(|e| PlotError::Backend(e.to_string()))?;
     Ok(vec![
         ("c0_sign.svg".into(), c0_sign_figure(MAP_K0, MAP_TAU0)?),
-        ("quartic_roots.svg".into(), quartic_roots_figure(QUARTIC_TAU0)?),
+        (
+            "quartic_roots.svg".into(),
+            quartic_roots_figure(QUARTIC_TAU0)?,
+        ),
         (
             "energy_map.svg".into(),
             energy_figure(MAP_K0, MAP_TAU0, ENERGY_MAP_MODULUS)?,

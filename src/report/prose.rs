@@ -42,8 +42,8 @@ pub struct Vocabulary {
 /// Function names a formula may call (with or without brackets for the one-argument
 /// trigonometric and Jacobi functions: `cos 2φ`, `sn x`).
 const FUNCTIONS: [&str; 16] = [
-    "sin", "cos", "tan", "sqrt", "exp", "arccos", "arcsin", "arctan", "sn", "cn", "dn", "am",
-    "K", "E", "cross", "dot",
+    "sin", "cos", "tan", "sqrt", "exp", "arccos", "arcsin", "arctan", "sn", "cn", "dn", "am", "K",
+    "E", "cross", "dot",
 ];
 const BARE_CALLS: [&str; 7] = ["sin", "cos", "tan", "sn", "cn", "dn", "am"];
 
@@ -117,7 +117,9 @@ pub fn inlines(text: &str, vocab: &Vocabulary) -> Vec<Inline> {
             break;
         };
         words(&rest[..open], vocab, &mut out);
-        out.push(Inline::Math(rest[open + 1..open + 1 + len].trim().to_string()));
+        out.push(Inline::Math(
+            rest[open + 1..open + 1 + len].trim().to_string(),
+        ));
         rest = &rest[open + 2 + len..];
     }
     words(rest, vocab, &mut out);
@@ -274,14 +276,19 @@ fn tokens(text: &str) -> Vec<Tok> {
         let (kind, len) = if c.is_ascii_alphabetic() || greek_of(c).is_some() || c == 'ā' {
             let mut name = match c {
                 'ā' => "abar".to_string(),
-                _ => greek_of(c).map(str::to_string).unwrap_or_else(|| c.to_string()),
+                _ => greek_of(c)
+                    .map(str::to_string)
+                    .unwrap_or_else(|| c.to_string()),
             };
             let mut j = i + 1;
             // after a Greek letter only digits and a `_` suffix continue the name (φ_s, τ0)
             let mut letters = c.is_ascii_alphabetic();
             while let Some(&(_, d)) = chars.get(j) {
                 if d.is_ascii_alphanumeric() && (letters || d.is_ascii_digit())
-                    || d == '_' && chars.get(j + 1).is_some_and(|n| n.1.is_ascii_alphanumeric())
+                    || d == '_'
+                        && chars
+                            .get(j + 1)
+                            .is_some_and(|n| n.1.is_ascii_alphanumeric())
                 {
                     letters |= d == '_';
                     name.push(d);
@@ -338,8 +345,11 @@ fn tokens(text: &str) -> Vec<Tok> {
                 ('>', _) => (Kind::Rel(">"), 1),
                 ('→', _) => (Kind::Rel("\\to"), 1),
                 ('−', _) => (Kind::Op('-'), 1),
-                ('+' | '-' | '*' | '/' | '^' | '×' | '·' | ',' | '(' | ')' | '[' | ']' | '{'
-                | '}', _) => (Kind::Op(c), 1),
+                (
+                    '+' | '-' | '*' | '/' | '^' | '×' | '·' | ',' | '(' | ')' | '[' | ']' | '{'
+                    | '}',
+                    _,
+                ) => (Kind::Op(c), 1),
                 _ => (Kind::Other, 1),
             }
         };
@@ -393,10 +403,7 @@ impl Node {
 /// A lone single letter that is a known symbol reads as the symbol, but multi-letter
 /// words of the vocabulary (`const`) alone read as words.
 fn is_word(n: &str) -> bool {
-    n.len() > 1
-        && n.chars().all(|c| c.is_ascii_lowercase())
-        && !is_greek(n)
-        && !n.ends_with("bar")
+    n.len() > 1 && n.chars().all(|c| c.is_ascii_lowercase()) && !is_greek(n) && !n.ends_with("bar")
 }
 
 struct Parser<'a> {
@@ -604,10 +611,7 @@ impl Parser<'_> {
                     && is_greek(g)
                     && !self.space_at(self.pos)
                 {
-                    return Some(Node::Mul(
-                        Box::new(Node::Letter(n)),
-                        Box::new(self.atom()?),
-                    ));
+                    return Some(Node::Mul(Box::new(Node::Letter(n)), Box::new(self.atom()?)));
                 }
                 Some(Node::Name(n))
             }
@@ -762,16 +766,14 @@ fn product(n: &Node) -> String {
         .copied()
         .filter(|f| !matches!(f, Node::Num(_)))
         .collect();
-    if den.iter().all(|f| matches!(f, Node::Num(_)))
-        && !rest.is_empty()
-        && rest.len() < num.len()
-    {
+    if den.iter().all(|f| matches!(f, Node::Num(_))) && !rest.is_empty() && rest.len() < num.len() {
         let numbers: Vec<&Node> = num
             .iter()
             .copied()
             .filter(|f| matches!(f, Node::Num(_)))
             .collect();
-        return format!("\\frac{{{}}}{{{}}}\\, {}",
+        return format!(
+            "\\frac{{{}}}{{{}}}\\, {}",
             join(&numbers, true),
             join(&den, true),
             join(&rest, false)
@@ -861,7 +863,13 @@ mod tests {
 
     fn vocab() -> Vocabulary {
         Vocabulary::new(
-            ["eq:phi_s", "eq:comb-coeff", "eq:comb-coeff:A", "kink", "quartic-k0"],
+            [
+                "eq:phi_s",
+                "eq:comb-coeff",
+                "eq:comb-coeff:A",
+                "kink",
+                "quartic-k0",
+            ],
             ["u-for-phi"],
             ["b*k0^2 + tau0*phi_s + C0 + A*B*C*m*w*s*dphi*abar"],
         )
@@ -883,23 +891,35 @@ mod tests {
             math("whose leading coefficient 9/16*b^2*k0^8*(1 - a)^4 is a product"),
             ["\\frac{9}{16}\\, b^{2}\\, {k_{0}}^{8}\\, \\left(1 - a\\right)^{4}"]
         );
-        assert_eq!(math("Agrees up to the nonzero factor 2/b."), ["\\frac{2}{b}"]);
+        assert_eq!(
+            math("Agrees up to the nonzero factor 2/b."),
+            ["\\frac{2}{b}"]
+        );
     }
 
     #[test]
     fn unicode_shorthand_becomes_latex() {
         assert_eq!(math("eliminating φ_s leaves"), ["\\phi_{s}"]);
         assert_eq!(math("in cos 2φ whose"), ["\\cos 2\\phi"]);
-        assert_eq!(math("the only profiles are φ = nπ/2, and"), ["\\phi = \\frac{n\\pi}{2}"]);
+        assert_eq!(
+            math("the only profiles are φ = nπ/2, and"),
+            ["\\phi = \\frac{n\\pi}{2}"]
+        );
         assert_eq!(math("with k0 ≠ 0 and a ≠ 1"), ["k_{0} \\ne 0", "a \\ne 1"]);
-        assert_eq!(math("(dphi = −2π)"), ["\\left(\\Delta\\phi = -2 \\pi\\right)"]);
+        assert_eq!(
+            math("(dphi = −2π)"),
+            ["\\left(\\Delta\\phi = -2 \\pi\\right)"]
+        );
     }
 
     #[test]
     fn words_stay_words() {
         assert!(math("a polynomial of degree 2 in the quadratic").is_empty());
         assert!(math("The printed form is not a nonzero multiple of the derived one.").is_empty());
-        assert_eq!(math("the quadratic -243/160·X² + 1 in X"), ["-\\frac{243}{160} \\cdot X^{2} + 1", "X"]);
+        assert_eq!(
+            math("the quadratic -243/160·X² + 1 in X"),
+            ["-\\frac{243}{160} \\cdot X^{2} + 1", "X"]
+        );
     }
 
     #[test]
@@ -911,7 +931,10 @@ mod tests {
         assert!(parts.contains(&Inline::Entry("eq:comb-coeff:A".into())));
         assert!(parts.contains(&Inline::Entry("eq:phi_s".into())));
         assert!(parts.contains(&Inline::Code("u-for-phi".into())));
-        assert!(!parts.contains(&Inline::Entry("kink".into())), "a plain word is not linked");
+        assert!(
+            !parts.contains(&Inline::Entry("kink".into())),
+            "a plain word is not linked"
+        );
     }
 
     #[test]
