@@ -244,6 +244,25 @@ fn every_math_span_parses_as_latex() {
 }
 
 #[test]
+fn inline_math_has_no_backslash_escapes_github_would_eat() {
+    // GitHub applies Markdown's backslash escapes inside `$…$` (`\{` shows as `{`)
+    let md = generated_markdown();
+    for (tex, display) in math_spans(&md) {
+        if display {
+            continue;
+        }
+        let b = tex.as_bytes();
+        for i in 0..b.len().saturating_sub(1) {
+            assert!(
+                !(b[i] == b'\\' && b[i + 1].is_ascii_punctuation()),
+                "`{}` in inline math {tex:?}",
+                &tex[i..i + 2]
+            );
+        }
+    }
+}
+
+#[test]
 fn math_carries_no_ledger_names() {
     let md = generated_markdown();
     for (tex, _) in math_spans(&md) {

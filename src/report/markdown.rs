@@ -61,8 +61,10 @@ pub fn inline_markdown(parts: &[Inline], in_table: bool) -> String {
         match p {
             Inline::Text(t) => out.push_str(&escape(t, in_table)),
             Inline::Math(m) => {
-                // GitHub reads `$…$` as math only without spaces just inside the dollars
-                out.push_str(&format!("${}$", m.trim()));
+                // GitHub reads `$…$` as math only without spaces just inside the dollars, and
+                // applies Markdown's backslash escapes inside it (`\,` would lose its
+                // backslash): thin spaces are spelled out
+                out.push_str(&format!("${}$", m.trim().replace("\\,", "\\thinspace ")));
             }
             Inline::Code(c) => out.push_str(&format!("`{c}`")),
             Inline::Entry(l) => out.push_str(&format!("[`{l}`](#{})", github_slug(l))),
