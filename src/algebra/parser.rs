@@ -601,6 +601,18 @@ fn product_latex(n: &Node) -> String {
     if den.is_empty() {
         return join_factors(&num, false);
     }
+    // a rational coefficient in front, as the paper writes it: \frac{1}{2}\, (…), not \frac{(…)}{2}
+    let is_num = |f: &&Node| matches!(f, Node::Num(..));
+    if den.iter().all(is_num) && num.iter().any(is_num) && !num.iter().all(is_num) {
+        let numbers: Vec<&Node> = num.iter().copied().filter(is_num).collect();
+        let rest: Vec<&Node> = num.iter().copied().filter(|f| !is_num(f)).collect();
+        return format!(
+            "\\frac{{{}}}{{{}}}\\, {}",
+            join_factors(&numbers, true),
+            join_factors(&den, true),
+            join_factors(&rest, false)
+        );
+    }
     // a leading sign goes in front of the fraction
     let (sign, num): (&str, Vec<&Node>) = match num.first() {
         Some(Node::Neg(x)) => (
@@ -778,4 +790,30 @@ pub fn parse_equations(
 /// Parse a lone expression and evaluate it.
 pub fn parse(src: &str, ctx: &Context) -> Result<Expr, AlgebraError> {
     Ok(parse_expr(src, Pos { line: 1, col: 1 })?.eval(ctx)?)
+}
+
+#[cfg(test)]
+mod latex_tests {
+    use super::*;
+
+    fn tex(src: &str) -> String {
+        parse_expr(src, Pos { line: 1, col: 1 })
+            .expect("parses")
+            .latex()
+    }
+
+    #[test]
+    fn a_product_or_quotient_is_one_fraction() {
+        // no nested \frac and no factor 1 (the old report's energy-inequality and period-d)
+        assert_eq!(
+            tex("1/3*kappa0^2/m*(1 - a)/b*d"),
+            "\\frac{{\\kappa_{0}}^{2}\\, \\left(1 - a\\right)\\, d}{3\\, m\\, b}"
+        );
+        assert_eq!(
+            tex("sqrt(b/(1 - a))*1/k0*4*m*K"),
+            "\\frac{4\\, \\sqrt{\\frac{b}{1 - a}}\\, m\\, K(m)}{k_{0}}"
+        );
+        assert_eq!(tex("1/2*(x + y)"), "\\frac{1}{2}\\, \\left(x + y\\right)");
+        assert_eq!(tex("cross(q3, G)"), "q_{3} \\times G");
+    }
 }

@@ -314,6 +314,8 @@ pub fn latex_grouped(e: &Expr, ctx: &Context) -> String {
             (_, false) => out.push_str(&format!("{text}\\, {mono}")),
         }
     }
+    // a lone bracketed coefficient needs no brackets of its own
+    let out = strip_outer_group(&out).unwrap_or(out);
     if e.denominator().is_empty() {
         return out;
     }
@@ -430,6 +432,31 @@ pub fn latex_multiple_angle(e: &Expr, ctx: &Context, angle: super::symbol::Sym) 
     out
 }
 
+/// `x` if `t` is `\left(x\right)` with the two brackets matching each other.
+fn strip_outer_group(t: &str) -> Option<String> {
+    let inner = t.strip_prefix("\\left(")?.strip_suffix("\\right)")?;
+    let mut depth = 0i32;
+    let mut rest = inner;
+    while let Some(i) = rest
+        .find("\\left")
+        .into_iter()
+        .chain(rest.find("\\right"))
+        .min()
+    {
+        if rest[i..].starts_with("\\left") {
+            depth += 1;
+            rest = &rest[i + 5..];
+        } else {
+            depth -= 1;
+            if depth < 0 {
+                return None;
+            }
+            rest = &rest[i + 6..];
+        }
+    }
+    (depth == 0).then(|| inner.to_string())
+}
+
 /// Whether a LaTeX sum has a `+` or `−` outside brackets (after its first character).
 fn has_top_level_sum(t: &str) -> bool {
     let mut depth = 0i32;
@@ -443,4 +470,27 @@ fn has_top_level_sum(t: &str) -> bool {
         }
     }
     false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::strip_outer_group;
+
+    #[test]
+    fn only_one_matching_outer_bracket_pair_is_stripped() {
+        assert_eq!(
+            strip_outer_group("\\left(a + b\\right)").as_deref(),
+            Some("a + b")
+        );
+        assert_eq!(
+            strip_outer_group("\\left(a\\right) + \\left(b\\right)"),
+            None,
+            "two groups, not one"
+        );
+        assert_eq!(
+            strip_outer_group("\\left(\\left(a\\right) b\\right)").as_deref(),
+            Some("\\left(a\\right) b")
+        );
+        assert_eq!(strip_outer_group("-\\left(a\\right)"), None);
+    }
 }
