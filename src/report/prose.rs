@@ -410,7 +410,13 @@ struct Parser<'a> {
     toks: &'a [Tok],
     pos: usize,
     vocab: &'a Vocabulary,
+    /// Open brackets and calls around the current token; past [`MAX_DEPTH`] a run is prose.
+    depth: usize,
 }
+
+/// The deepest nesting a formula in prose may have (so text from a ledger cannot exhaust
+/// the stack).
+const MAX_DEPTH: usize = 32;
 
 impl Parser<'_> {
     fn peek(&self) -> Option<&Kind> {
@@ -562,6 +568,16 @@ impl Parser<'_> {
     }
 
     fn atom(&mut self) -> Option<Node> {
+        if self.depth >= MAX_DEPTH {
+            return None;
+        }
+        self.depth += 1;
+        let node = self.atom_inner();
+        self.depth -= 1;
+        node
+    }
+
+    fn atom_inner(&mut self) -> Option<Node> {
         let kind = self.peek()?.clone();
         match kind {
             Kind::Num(n) => {
@@ -678,6 +694,7 @@ fn formulas(text: &str, vocab: &Vocabulary, out: &mut Vec<Inline>) {
             toks: &toks,
             pos: i,
             vocab,
+            depth: 0,
         };
         match p.relation() {
             Some(node) if p.pos > i && !glued && node.is_formula(vocab) => {
@@ -935,6 +952,26 @@ mod tests {
             !parts.contains(&Inline::Entry("kink".into())),
             "a plain word is not linked"
         );
+    }
+
+    #[test]
+    fn deep_nesting_is_prose_not_a_stack_overflow() {
+        let deep = format!("{}x{}", "(".repeat(100_000), ")".repeat(100_000));
+        let parts = inlines(&deep, &vocab());
+        assert!(!parts.is_empty());
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn any_text_splits_into_pieces_without_panicking(s in "\\PC{0,80}") {
+            let parts = inlines(&s, &vocab());
+            // every piece of words is a substring of the input
+            for p in parts {
+                if let Inline::Text(t) = p {
+                    proptest::prop_assert!(s.replace("*…", "…").replace("^…", "…").contains(t.as_str()));
+                }
+            }
+        }
     }
 
     #[test]
