@@ -1,9 +1,11 @@
-//! Markdown, JSON and plots of what the audit produced; nothing here computes a verdict.
+//! Markdown, HTML, JSON and plots of what the audit produced; nothing here computes a verdict.
 
+pub mod html;
 pub mod json;
 pub mod markdown;
 pub mod numerics;
 pub mod plots;
+pub mod prose;
 
 use crate::audit::{Audit, LedgerError, Verdict, parse_ledger, run};
 
