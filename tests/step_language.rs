@@ -412,3 +412,42 @@ fn a_root_of_a_square_is_accepted_only_for_a_genuine_square_relation() {
         "x = 2y is not a root of x² = y²"
     );
 }
+
+#[test]
+fn the_constant_twists_are_computed_not_listed() {
+    // the control derivation's claim-B: the twist equation at constant φ is a nonzero
+    // multiple of sin φ cos φ, so the constant twists are φ = nπ/2, and each is checked
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
+    ))
+    .expect("the control ledger");
+    let v = verdicts(&text);
+    let e = v.iter().find(|e| e.0 == "claim-B").expect("claim-B");
+    assert_eq!((e.1, e.2), (Verdict::Holds, Verdict::Holds));
+    assert!(
+        e.3.contains("R3 vanishes only where sin φ = 0 or cos φ = 0"),
+        "{}",
+        e.3
+    );
+    for twist in ["phi = 0:", "phi = pi/2:", "phi = pi:", "phi = 3*pi/2:"] {
+        assert!(e.3.contains(twist), "{twist} not checked: {}", e.3);
+    }
+    // for an isotropic rod (a = 1, declared as a value) the twist equation and the force
+    // balance vanish at every constant φ: any constant material angle is an equilibrium
+    let isotropic = text
+        .replace("declare nonzero 1 - a\n", "")
+        .replace("declare sqrt w = (1 - a)/b\n", "declare value a = 1\n");
+    let cut = isotropic
+        .find("entry eq:Krichhoff-helix-sg")
+        .expect("entry");
+    let claim = "entry any-constant\nclaim: every constant twist is an equilibrium\nstep: compatible constant on eq:localbas with kappa = k0, tau = tau0\n";
+    let v = verdicts(&format!("{}{claim}", &isotropic[..cut]));
+    let e = v.iter().find(|e| e.0 == "any-constant").expect("entry");
+    assert_eq!((e.1, e.2), (Verdict::Holds, Verdict::Holds));
+    assert!(
+        e.3.contains("every constant twist is compatible"),
+        "{}",
+        e.3
+    );
+}

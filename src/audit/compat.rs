@@ -6,7 +6,7 @@
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
 use super::value::{Value, Values};
-use crate::algebra::{Context, Expr, Sym, print, q, resultant, trig};
+use crate::algebra::{Context, Expr, Poly, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, names};
 use std::collections::BTreeMap;
@@ -154,26 +154,12 @@ fn vanish_along(
     };
     match family {
         "constant" => {
-            let mut lines = Vec::new();
-            let mut ok = true;
-            for (sv, cv, name) in [(0, 1, "phi = 0"), (1, 0, "phi = pi/2")] {
-                let res = check(all, &|e| {
-                    let mut x = e.clone();
-                    for j in &jets {
-                        x = x
-                            .substitute(*j, &Expr::zero(), &ctx.nonzero)
-                            .map_err(|_| "division".to_string())?;
-                    }
-                    x = x
-                        .substitute(s, &Expr::int(sv), &ctx.nonzero)
-                        .map_err(|_| "division".to_string())?;
-                    x = x
-                        .substitute(c, &Expr::int(cv), &ctx.nonzero)
-                        .map_err(|_| "division".to_string())?;
-                    Ok(ctx.reduce(&x))
-                })?;
+            let twists = constant_twists(all, s, c, &jets, ctx)?;
+            let mut lines = vec![twists.reason];
+            let mut ok = !twists.candidates.is_empty();
+            for (name, res) in &twists.candidates {
                 ok &= res.iter().all(Expr::is_zero);
-                lines.push(format!("{name}: {}", describe(&res)));
+                lines.push(format!("{name}: {}", describe(res)));
             }
             Ok((ok, lines.join("; ")))
         }
@@ -207,6 +193,120 @@ fn vanish_along(
             ))
         }
     }
+}
+
+/// The constant twists the residuals allow, computed: each residual at constant φ is
+/// P(sin φ) + cos φ·Q(sin φ); it vanishes only where P² − (1 − sin²φ)Q² does. The first
+/// residual for which that is not identically zero must be sin^i φ (1 − sin φ)^j (1 + sin φ)^k
+/// times a factor free of φ that is declared nonzero; then sin φ ∈ {0, ±1}, i.e. φ = nπ/2,
+/// and each of the four is checked against all residuals. Anything else is beyond the
+/// engine (an error, not a verdict).
+struct ConstantTwists {
+    /// How the candidates were found.
+    reason: String,
+    /// The candidates with the residuals there.
+    candidates: Vec<(&'static str, Vec<Expr>)>,
+}
+
+fn constant_twists(
+    all: [&Expr; 3],
+    s: Sym,
+    c: Sym,
+    jets: &[Sym],
+    ctx: &Context,
+) -> Result<ConstantTwists, String> {
+    let names = ["R1", "R2", "R3"];
+    let at_constant = |e: &Expr| -> Result<Expr, String> {
+        let mut x = e.clone();
+        for j in jets {
+            x = x
+                .substitute(*j, &Expr::zero(), &ctx.nonzero)
+                .map_err(|_| "division".to_string())?;
+        }
+        Ok(ctx.reduce(&x))
+    };
+    let reduced: Vec<Expr> = all
+        .iter()
+        .map(|e| at_constant(e))
+        .collect::<Result<_, _>>()?;
+    let sp = Poly::symbol(s);
+    let one = Poly::int(1);
+    let mut reason = None;
+    let mut why_not: Vec<String> = Vec::new();
+    let mut all_vanish = true;
+    for (r, name) in reduced.iter().zip(names) {
+        let cs = r.numerator().coefficients_in(c);
+        if cs.len() > 2 {
+            return Err(format!(
+                "{name} at constant φ is not reduced to degree 1 in cos φ"
+            ));
+        }
+        let p = cs.first().cloned().unwrap_or_else(Poly::zero);
+        let qc = cs.get(1).cloned().unwrap_or_else(Poly::zero);
+        let e = p.mul(&p).sub(&one.sub(&sp.mul(&sp)).mul(&qc).mul(&qc));
+        if e.is_zero() {
+            continue;
+        }
+        all_vanish = false;
+        let mut g = e;
+        for f in [sp.clone(), one.sub(&sp), one.add(&sp)] {
+            while let Some(quot) = g.div_exact(&f) {
+                g = quot;
+            }
+        }
+        // this residual decides the candidates only if what is left is free of φ and
+        // nonzero; otherwise another residual may
+        if g.contains(s) {
+            why_not.push(format!(
+                "{name} vanishes where a polynomial of degree {} in sin φ does, beyond sin φ = 0, ±1",
+                g.degree_in(s)
+            ));
+            continue;
+        }
+        if ctx.nonzero.factorize(&g).is_none() {
+            why_not.push(format!(
+                "{name} leaves the factor {} free of φ, which is not declared nonzero",
+                print::poly_plain(&g)
+            ));
+            continue;
+        }
+        reason = Some(format!(
+            "at constant φ, {name} vanishes only where sin φ = 0 or cos φ = 0 (its other factor is nonzero), so the constant twists are φ = nπ/2"
+        ));
+        break;
+    }
+    if reason.is_none() && !all_vanish {
+        return Err(format!(
+            "the constant twists cannot be decided: at constant φ, {}",
+            why_not.join("; ")
+        ));
+    }
+    let Some(reason) = reason else {
+        return Ok(ConstantTwists {
+            reason: "at constant φ every residual vanishes identically: every constant twist is compatible".into(),
+            candidates: vec![("any constant φ", vec![])],
+        });
+    };
+    let mut candidates = Vec::new();
+    for (sv, cv, name) in [
+        (0, 1, "phi = 0"),
+        (1, 0, "phi = pi/2"),
+        (0, -1, "phi = pi"),
+        (-1, 0, "phi = 3*pi/2"),
+    ] {
+        let res = reduced
+            .iter()
+            .map(|x| {
+                let x = x
+                    .substitute(s, &Expr::int(sv), &ctx.nonzero)
+                    .and_then(|x| x.substitute(c, &Expr::int(cv), &ctx.nonzero))
+                    .map_err(|_| "division".to_string())?;
+                Ok(ctx.reduce(&x))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        candidates.push((name, res));
+    }
+    Ok(ConstantTwists { reason, candidates })
 }
 
 fn profile_residual(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Result<Expr, String> {
