@@ -245,6 +245,32 @@ fn run_step(
     Ok(d)
 }
 
+/// `e` with the condition `cond = 0` of a profile used: a constant of the condition that
+/// it gives linearly in its square (or itself), and that `e` contains, is replaced.
+fn with_condition(e: &Expr, cond: Option<&Expr>, ctx: &Context) -> Expr {
+    let Some(cond) = cond else {
+        return e.clone();
+    };
+    let cond = Expr::from_poly(cond.numerator().clone());
+    let mut out = e.clone();
+    for x in cond.symbols() {
+        if !out.contains(x) {
+            continue;
+        }
+        for power in [2, 1] {
+            if let Some(v) = solve_from(std::slice::from_ref(&cond), x, power, ctx) {
+                out = if power == 1 {
+                    out.substitute(x, &v, &ctx.nonzero).unwrap_or(out)
+                } else {
+                    out.substitute_power(x, power, &v)
+                };
+                return ctx.reduce(&out);
+            }
+        }
+    }
+    out
+}
+
 /// The most terms an intermediate result of a step may have.
 pub const MAX_STEP_TERMS: usize = 20_000;
 /// The largest total degree an intermediate result of a step may have.
@@ -595,7 +621,7 @@ fn first(
             plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(name).sub(&d))]))
         }
         ["constant", c, "of", label, "along", profile] => {
-            let Value::Profile(cf, _) = env.value(profile)? else {
+            let Value::Profile(cf, cond) = env.value(profile)? else {
                 return lim(format!("{profile} is not a profile"));
             };
             let eqs = eqs_of(&env.value(label)?)?;
@@ -606,7 +632,9 @@ fn first(
                 .substitute(&value, ctx, env.angle)
                 .map_err(|e| e.to_string())?;
             let pctx = cf.context(ctx);
-            let along = pctx.reduce(&along);
+            // the condition the profile carries on its constants (the kink's s0²) holds
+            // along it too
+            let along = with_condition(&pctx.reduce(&along), cond.as_ref(), &pctx);
             if along
                 .symbols()
                 .iter()
