@@ -451,3 +451,30 @@ fn the_constant_twists_are_computed_not_listed() {
         e.3
     );
 }
+
+#[test]
+fn a_decreasing_profile_has_the_same_period_and_energy() {
+    // the lattice turning the other way (rate −k0 w/m) has period 4K/|r| and the same
+    // energy per period: every entry of the control still holds
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
+    ))
+    .expect("the control ledger");
+    let printed = "printed: phi = arccos(sn(kappa0/m*sqrt((1 - a)/b)*s, m))";
+    assert!(text.contains(printed));
+    let reversed = text.replace(
+        printed,
+        "printed: phi = arccos(sn(-kappa0/m*sqrt((1 - a)/b)*s, m))",
+    );
+    for (label, l, g, note) in verdicts(&reversed) {
+        assert_eq!((l, g), (Verdict::Holds, Verdict::Holds), "{label}: {note}");
+    }
+    // without the signs declared, the period cannot be taken: an error, not a verdict
+    let unsigned = text.replace("declare positive k0 m\n", "");
+    let e = ledger_error(&unsigned);
+    assert!(
+        e.contains("period-d") && e.contains("declare positive"),
+        "{e}"
+    );
+}

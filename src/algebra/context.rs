@@ -6,7 +6,7 @@
 
 use super::error::AlgebraError;
 use super::expr::{Expr, NonZero};
-use super::poly::Poly;
+use super::poly::{Poly, Q};
 use super::print;
 use super::symbol::Sym;
 use std::collections::{BTreeSet, HashMap};
@@ -53,6 +53,8 @@ pub struct Context {
     aliases: HashMap<Sym, Sym>,
     /// Constants given a fixed value (a = 1 for an isotropic rod), substituted by `reduce`.
     values: Vec<(Sym, Expr)>,
+    /// Constants declared positive (the curvature k0, the modulus m).
+    positive: Vec<Sym>,
 }
 
 fn jet_name(base: &str, order: u32) -> String {
@@ -339,6 +341,48 @@ impl Context {
         }
         self.values.push((sym, value));
         Ok(())
+    }
+
+    /// Declare a constant positive (declared roots are positive by definition).
+    pub fn declare_positive(&mut self, sym: Sym) {
+        if !self.positive.contains(&sym) {
+            self.positive.push(sym);
+        }
+        self.declare_nonzero(&Poly::symbol(sym));
+    }
+
+    /// The sign of `e` (+1 or −1) where the declarations decide it: a rational times
+    /// powers of symbols, each of even power or declared positive (or a declared root),
+    /// over such factors; `None` otherwise.
+    pub fn sign_of(&self, e: &Expr) -> Option<i32> {
+        let positive = |s: Sym| self.positive.contains(&s) || self.roots.iter().any(|r| r.sym == s);
+        let monomial_sign = |p: &Poly| -> Option<i32> {
+            if p.len() != 1 {
+                return None;
+            }
+            let (_, c) = p.terms().next()?;
+            let mut sign = if c > &Q::from_integer(0.into()) {
+                1
+            } else {
+                -1
+            };
+            for s in p.symbols() {
+                if p.degree_in(s) % 2 == 1 && !positive(s) {
+                    return None;
+                }
+            }
+            if c == &Q::from_integer(0.into()) {
+                sign = 0;
+            }
+            (sign != 0).then_some(sign)
+        };
+        let mut sign = monomial_sign(e.numerator())?;
+        for (f, k) in e.denominator() {
+            if k % 2 == 1 {
+                sign *= monomial_sign(&f.poly())?;
+            }
+        }
+        Some(sign)
     }
 
     /// The constants given fixed values, with their values.

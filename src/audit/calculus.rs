@@ -265,7 +265,8 @@ pub(crate) fn energy_over_period(
         );
         total = total.add(&coeff_e.mul(&over_2k));
     }
-    let inv_rate = ctx.invert(rate).ok_or("the rate is not invertible")?;
+    // over one period ds = dx/|r|: a decreasing profile has the same energy per period
+    let inv_rate = super::ops::inverse_of_modulus(rate, ctx)?;
     let j = ctx.reduce(&total.scale(&q(half_periods, 1)).mul(&inv_rate));
     let e = constant
         .mul(&Expr::symbol(half_length))

@@ -198,6 +198,17 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
                 }
                 ctx.angle_alias(alias, n, t);
             }
+            ["positive", names @ ..] if !names.is_empty() => {
+                for n in names {
+                    let x = ctx.resolve_alias(Sym::new(n));
+                    if !matches!(ctx.kind(x), Some(Kind::Constant)) {
+                        return Err(e(&format!(
+                            "`{n}` is not a declared constant: only constants can be declared positive"
+                        )));
+                    }
+                    ctx.declare_positive(x);
+                }
+            }
             ["value", name, "=", ..] => {
                 let body = d.text.split_once('=').map(|x| x.1).unwrap_or("").trim();
                 let value = crate::algebra::parse(body, &ctx).map_err(|x| e(&x.to_string()))?;
@@ -261,7 +272,7 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
             }
             _ => {
                 return Err(e(
-                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, nonzero, relation or sqrt",
+                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, positive, nonzero, relation or sqrt",
                 ));
             }
         }

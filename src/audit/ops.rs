@@ -271,6 +271,21 @@ fn with_condition(e: &Expr, cond: Option<&Expr>, ctx: &Context) -> Expr {
     out
 }
 
+/// 1/|r| for a rate whose sign the declarations decide (`declare positive …`).
+pub(crate) fn inverse_of_modulus(rate: &Expr, ctx: &Context) -> Result<Expr, String> {
+    let inv = ctx
+        .invert(rate)
+        .ok_or("the rate of the elliptic argument is not invertible")?;
+    match ctx.sign_of(rate) {
+        Some(1) => Ok(inv),
+        Some(_) => Ok(inv.neg()),
+        None => Err(format!(
+            "the sign of the rate {} is not known, so neither is the length of a period: declare the constants it is made of positive (as `declare positive k0 m`)",
+            print::plain(rate)
+        )),
+    }
+}
+
 /// The most terms an intermediate result of a step may have.
 pub const MAX_STEP_TERMS: usize = 20_000;
 /// The largest total degree an intermediate result of a step may have.
@@ -612,10 +627,9 @@ fn first(
             let Family::ArccosSn { rate, .. } = &cf.family else {
                 return lim("only the elliptic profile is periodic");
             };
-            // φ = N(π/2 − am(r s)) advances by 2π when r s advances by 4K/N
-            let inv_rate = ctx
-                .invert(rate)
-                .ok_or("the rate of the elliptic argument is not invertible")?;
+            // φ = N(π/2 − am(r s)) advances by 2π when r s advances by 4K/N: the period
+            // is 4K/(N |r|), whatever the direction the profile turns
+            let inv_rate = inverse_of_modulus(rate, ctx)?;
             let d = ctx.reduce(&sym("K").scale(&q(4, cf.multiplier.abs())).mul(&inv_rate));
             let name = declared(name, ctx)?;
             plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(name).sub(&d))]))
