@@ -426,7 +426,7 @@ fn the_constant_twists_are_computed_not_listed() {
     let e = v.iter().find(|e| e.0 == "claim-B").expect("claim-B");
     assert_eq!((e.1, e.2), (Verdict::Holds, Verdict::Holds));
     assert!(
-        e.3.contains("R3 vanishes only where sin φ = 0 or cos φ = 0"),
+        e.3.contains("the twist equation vanishes only where sin φ = 0 or cos φ = 0"),
         "{}",
         e.3
     );

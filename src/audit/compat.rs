@@ -195,6 +195,21 @@ fn vanish_along(
     }
 }
 
+/// `x ≠ c` for a factor linear in one symbol, `f ≠ 0` otherwise.
+fn nonzero_condition(f: &Poly) -> String {
+    let syms: Vec<Sym> = f.symbols().into_iter().collect();
+    if let [x] = syms.as_slice()
+        && f.degree_in(*x) == 1
+    {
+        let c = f.coefficients_in(*x);
+        if let (Some(c0), Some(c1)) = (c[0].as_constant(), c[1].as_constant()) {
+            let root = Expr::rational(-c0 / c1);
+            return format!("{} ≠ {}", x.name(), print::plain(&root));
+        }
+    }
+    format!("{} ≠ 0", print::poly_plain(f))
+}
+
 /// The constant twists the residuals allow, computed: each residual at constant φ is
 /// P(sin φ) + cos φ·Q(sin φ); it vanishes only where P² − (1 − sin²φ)Q² does. The first
 /// residual for which that is not identically zero must be sin^i φ (1 − sin φ)^j (1 + sin φ)^k
@@ -215,7 +230,11 @@ fn constant_twists(
     jets: &[Sym],
     ctx: &Context,
 ) -> Result<ConstantTwists, String> {
-    let names = ["R1", "R2", "R3"];
+    let names = [
+        "the force combination free of F3",
+        "the third force equation",
+        "the twist equation",
+    ];
     let at_constant = |e: &Expr| -> Result<Expr, String> {
         let mut x = e.clone();
         for j in jets {
@@ -487,29 +506,33 @@ pub fn inequality_claim(entry: &super::ledger::Entry, ctx: &Context) -> Result<V
 /// φ_s between R₁ (with φ_ss from R₃, divided by sin 2φ) and the first integral of R₃
 /// leaves a polynomial in cos 2φ whose leading coefficient is a product of nonzero
 /// factors — so cos 2φ must be constant.
-pub fn central_answer(ctx: &Context, values: &BTreeMap<String, Value>, angle: Sym) -> String {
-    obstruction(ctx, values, angle)
+pub fn central_answer(
+    ctx: &Context,
+    values: &BTreeMap<String, Value>,
+    angle: Sym,
+    question: Option<&str>,
+) -> String {
+    let Some(spec) = question else {
+        return "The ledger asks no compatibility question (no `compatible … on FRAME with …` step).".into();
+    };
+    obstruction(ctx, values, angle, spec)
         .unwrap_or_else(|e| format!("The obstruction could not be computed: {e}"))
 }
 
+/// The answer to the ledger's compatibility question (`spec` = `FRAME with SUBS`, as in its
+/// `compatible` step), from first principles: the forces and φ_s eliminated, the leading
+/// coefficient of the eliminant in cos 2φ, and the constant twists computed.
 fn obstruction(
     ctx: &Context,
     values: &BTreeMap<String, Value>,
     angle: Sym,
+    spec: &str,
 ) -> Result<String, String> {
-    let frame = values
-        .values()
-        .find_map(|v| match v {
-            Value::Frame(f) if f.facts(ctx).is_ok_and(|x| x.orientation == Expr::int(1)) => {
-                Some(f.clone())
-            }
-            _ => None,
-        })
-        .ok_or("no right-handed frame")?;
-    let subs = vec![
-        (Sym::new(names::KAPPA), sym("k0")),
-        (Sym::new(names::TAU), sym("tau0")),
-    ];
+    let (frame, subs) = frame_and_subs(spec, &Values::of(values), ctx)?;
+    let assumptions: Vec<String> = subs
+        .iter()
+        .map(|(x, v)| format!("{} = {}", x.name(), print::plain(v)))
+        .collect();
     let r = residuals(&frame, &subs, ctx)?;
     let phi_ss = ctx.jet(angle, 2);
     let phi_s = ctx.jet(angle, 1);
@@ -534,17 +557,37 @@ fn obstruction(
     let lead = coeffs.last().cloned().ok_or("empty")?;
     let deg = coeffs.len() - 1;
     let invertible = ctx.nonzero.factorize(lead.numerator()).is_some();
-    let constants_ok = vanish_along(&r, "constant", &Values::of(values), ctx, angle)
-        .map(|x| x.0)
-        .unwrap_or(false);
-    let tail = if constants_ok {
-        "; the constant twists φ = 0 and φ = π/2 satisfy all six equations, so the only compatible profiles are φ = nπ/2, and the soliton lattice is not an equilibrium of the rod."
-    } else {
-        "; no constant twist was found compatible either."
+    let (sin, cos) = ctx.sin_cos(angle).ok_or("no angle")?;
+    let jets: Vec<Sym> = (1..=3).map(|k| ctx.jet(angle, k)).collect();
+    let constants = constant_twists([&r.r1, &r.r2, &r.r3], sin, cos, &jets, ctx);
+    let all_hold = |t: &ConstantTwists| {
+        !t.candidates.is_empty()
+            && t.candidates
+                .iter()
+                .all(|(_, res)| res.iter().all(Expr::is_zero))
     };
+    let tail = match &constants {
+        Ok(t) if all_hold(t) => format!(
+            "; {}, and each satisfies all six equations: these are the only compatible twists, and no twist that varies along the rod is an equilibrium.",
+            t.reason
+        ),
+        Ok(_) => {
+            "; the constant twists were computed, and not all of them satisfy the six equations."
+                .to_string()
+        }
+        Err(e) => format!("; the constant twists could not be decided: {e}."),
+    };
+    // the conditions under which the leading coefficient is nonzero: its declared factors
+    let (_, factors) = ctx.nonzero.strip(lead.numerator());
+    let conditions: Vec<String> = factors
+        .keys()
+        .map(|f| nonzero_condition(&f.poly()))
+        .collect();
     if deg >= 1 && invertible {
         Ok(format!(
-            "No: with constant curvature k0 ≠ 0 and a ≠ 1, eliminating the forces and φ_s leaves a polynomial of degree {deg} in cos 2φ whose leading coefficient {} is a product of nonzero factors, so cos 2φ is constant along any compatible twist{}",
+            "No: with {}, and {} as declared, eliminating the forces and φ_s leaves a polynomial of degree {deg} in cos 2φ whose leading coefficient {} is a product of nonzero factors, so cos 2φ is constant along any compatible twist{}",
+            assumptions.join(", "),
+            conditions.join(", "),
             print::factored_plain(&lead, ctx),
             tail
         ))

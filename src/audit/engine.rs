@@ -507,7 +507,23 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         .iter()
         .map(|e| st.results.remove(&e.label).expect("every entry audited"))
         .collect();
-    let central_answer = ops::central_answer(&st.ctx, &st.global_values, angle);
+    // the central question is the ledger's: the frame and assumptions of its last
+    // `compatible … on FRAME with …` step
+    let question = ledger.entries.iter().rev().find_map(|e| {
+        e.steps.iter().find_map(|(_, step, _)| {
+            let body = step
+                .split_once(':')
+                .filter(|_| step.starts_with("on "))
+                .map_or(step.as_str(), |x| x.1)
+                .trim();
+            let body = body.strip_prefix("not ").unwrap_or(body).trim();
+            body.strip_prefix("compatible ")
+                .and_then(|rest| rest.split_once(" on "))
+                .map(|(_, spec)| spec.to_string())
+        })
+    });
+    let central_answer =
+        ops::central_answer(&st.ctx, &st.global_values, angle, question.as_deref());
     Ok(Audit {
         title: ledger.title.clone(),
         entries,

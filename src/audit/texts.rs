@@ -158,6 +158,11 @@ pub fn dimension_issue(v: &Value, ctx: &Context) -> Option<String> {
 }
 
 /// One sentence answering the central question, from the true values.
-pub fn central_answer(ctx: &Context, values: &BTreeMap<String, Value>, angle: Sym) -> String {
-    super::compat::central_answer(ctx, values, angle)
+pub fn central_answer(
+    ctx: &Context,
+    values: &BTreeMap<String, Value>,
+    angle: Sym,
+    question: Option<&str>,
+) -> String {
+    super::compat::central_answer(ctx, values, angle, question)
 }
