@@ -478,3 +478,33 @@ fn a_decreasing_profile_has_the_same_period_and_energy() {
         "{e}"
     );
 }
+
+#[test]
+fn inequalities_take_every_comparison_and_their_points_from_the_ledger() {
+    let base = "declare constant x 0\ndeclare constant y 0\n";
+    let entry = |printed: &str, points: &str| {
+        format!("{base}entry ineq\nprinted: {printed}\nstep: inequality at {points}\n")
+    };
+    let verdict = |text: String| get(&verdicts(&text), "ineq");
+    assert_eq!(
+        verdict(entry("x^2 + 1 > 0", "x=1; x=-2")),
+        (Verdict::Holds, Verdict::Holds)
+    );
+    assert_eq!(
+        verdict(entry("x >= 2", "x=3; x=1")),
+        (Verdict::Fails, Verdict::Fails)
+    );
+    assert_eq!(
+        verdict(entry("x < y <= 2*y", "x=1 y=2")),
+        (Verdict::Holds, Verdict::Holds)
+    );
+    assert_eq!(
+        verdict(entry("x < y <= 2*y", "x=1 y=-2")),
+        (Verdict::Fails, Verdict::Fails)
+    );
+    // the old form names its replacement; a point naming an undeclared symbol is an error
+    let e = ledger_error(&entry("x > 0", "samples"));
+    assert!(e.contains("write them, as `inequality at a=1/2"), "{e}");
+    let e = ledger_error(&entry("x > 0", "z=1"));
+    assert!(e.contains("`z` is not a declared symbol"), "{e}");
+}

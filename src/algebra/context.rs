@@ -55,6 +55,8 @@ pub struct Context {
     values: Vec<(Sym, Expr)>,
     /// Constants declared positive (the curvature k0, the modulus m).
     positive: Vec<Sym>,
+    /// The elliptic modulus k of the complete integrals written K, E (parameter k²).
+    modulus: Option<Sym>,
 }
 
 fn jet_name(base: &str, order: u32) -> String {
@@ -341,6 +343,17 @@ impl Context {
         }
         self.values.push((sym, value));
         Ok(())
+    }
+
+    /// Declare the elliptic modulus: `K`, `E` are the complete integrals at parameter
+    /// modulus² (the convention of papers that write K(k)).
+    pub fn declare_modulus(&mut self, sym: Sym) {
+        self.modulus = Some(sym);
+    }
+
+    /// The declared elliptic modulus.
+    pub fn modulus(&self) -> Option<Sym> {
+        self.modulus
     }
 
     /// Declare a constant positive (declared roots are positive by definition).

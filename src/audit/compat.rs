@@ -434,72 +434,193 @@ pub fn positive_definite_claim(
 }
 
 /// `inequality …`: evaluated numerically at sample parameters.
-pub fn inequality_claim(entry: &super::ledger::Entry, ctx: &Context) -> Result<Value, String> {
+/// `inequality at POINTS`: the printed chain `x1 OP x2 OP …` (OP one of `<`, `<=`, `>`,
+/// `>=`) checked at the sample points the step gives (`NAME=EXPR …; NAME=EXPR …`). Symbols
+/// a point does not give are taken from the ledger: a declared root from its radicand, a
+/// relation's symbol as its positive root, `K` and `E` at the parameter (modulus)² of the
+/// declared modulus, a constant named `pi` as π, and any other symbol from a true entry
+/// that gives it linearly in known ones (the period d from its entry).
+pub fn inequality_claim(
+    entry: &super::ledger::Entry,
+    points: &str,
+    values: &Values,
+    ctx: &Context,
+) -> Result<Value, String> {
     let (src, line) = entry.printed.clone().ok_or("no printed inequality")?;
-    let (lhs, rhs) = src
-        .split_once("<=")
-        .ok_or("an inequality reads `lhs <= rhs`")?;
     let col = entry.printed_column;
-    let l = crate::algebra::parser::parse_expr(lhs, crate::algebra::Pos { line, col })
-        .map_err(|e| e.to_string())?
-        .eval(ctx)
-        .map_err(|e| e.to_string())?;
-    let r = crate::algebra::parser::parse_expr(
-        rhs.trim_end_matches("< 0").trim_end_matches('<'),
-        crate::algebra::Pos {
-            line,
-            col: col + lhs.chars().count() + 2,
-        },
-    )
-    .map_err(|e| e.to_string())?
-    .eval(ctx)
-    .map_err(|e| e.to_string())?;
-    let diff = ctx.reduce(&l.sub(&r));
-    // sample points: (a, b, k0, tau0, m) with m the modulus; K, E at parameter m².
-    for (a, b, k0, tau0, m) in [
-        (0.5, 1.0, 1.0, 0.1, 0.9),
-        (0.2, 2.0, 0.5, 0.05, 0.5),
-        (0.0, 1.0, 1.0, 0.0, 0.99),
-    ] {
-        let m1 = 1.0 - m * m;
-        let kk = crate::elliptic::complete_k(m * m);
-        let ee = crate::elliptic::complete_e(m * m);
-        let w = ((1.0_f64 - a) / b).sqrt();
-        let d = 4.0 * m * kk / (k0 * w);
-        let mut vals = std::collections::HashMap::new();
-        for (n, v) in [
-            ("a", a),
-            ("b", b),
-            ("k0", k0),
-            ("tau0", tau0),
-            ("m", m),
-            ("mp", m1.sqrt()),
-            ("K", kk),
-            ("E", ee),
-            ("w", w),
-            ("pi", std::f64::consts::PI),
-            ("d", d),
-            ("dphi", -2.0 * std::f64::consts::PI),
-        ] {
-            vals.insert(Sym::new(n), v);
+    // split the chain at its comparison operators
+    let mut sides: Vec<(String, usize)> = Vec::new();
+    let mut ops: Vec<&'static str> = Vec::new();
+    let mut rest = src.as_str();
+    let mut at = col;
+    loop {
+        let found = ["<=", ">=", "<", ">"]
+            .iter()
+            .filter_map(|op| rest.find(op).map(|i| (i, *op)))
+            .min_by_key(|(i, op)| (*i, std::cmp::Reverse(op.len())));
+        match found {
+            Some((i, op)) => {
+                sides.push((rest[..i].to_string(), at));
+                ops.push(op);
+                at += rest[..i + op.len()].chars().count();
+                rest = &rest[i + op.len()..];
+            }
+            None => {
+                sides.push((rest.to_string(), at));
+                break;
+            }
         }
-        let Some(v) = diff.eval_f64(&vals) else {
-            return Err("the inequality has symbols without sample values".into());
-        };
-        let size = l.eval_f64(&vals).unwrap_or(0.0).abs() + r.eval_f64(&vals).unwrap_or(0.0).abs();
-        if v > crate::tolerances::INEQUALITY_REFUTATION_REL * size {
-            return Ok(Value::Claim {
-                truth: false,
-                detail: format!(
-                    "at a = {a}, b = {b}, k0 = {k0}, tau0 = {tau0}, m = {m} (dphi = −2π) the left side exceeds the right by {v:.6}"
-                ),
-            });
+    }
+    if ops.is_empty() {
+        return Err("an inequality reads `lhs <= rhs` (or <, >, >=, chained)".into());
+    }
+    let exprs: Vec<Expr> = sides
+        .iter()
+        .map(|(text, c)| {
+            crate::algebra::parser::parse_expr(text, crate::algebra::Pos { line, col: *c })
+                .map_err(|e| e.to_string())?
+                .eval(ctx)
+                .map_err(|e| e.to_string())
+        })
+        .collect::<Result<_, String>>()?;
+    let groups: Vec<&str> = points
+        .split(';')
+        .map(str::trim)
+        .filter(|g| !g.is_empty())
+        .collect();
+    if groups.is_empty() {
+        return Err("`inequality at` needs sample points: NAME=VALUE … separated by `;`".into());
+    }
+    for group in groups {
+        let mut vals: std::collections::HashMap<Sym, f64> = std::collections::HashMap::new();
+        let pi = Sym::new("pi");
+        if ctx.is_known(pi) {
+            vals.insert(pi, std::f64::consts::PI);
+        }
+        for item in group.split_whitespace() {
+            let (n, v) = item
+                .split_once('=')
+                .ok_or_else(|| format!("`{item}`: a sample value reads NAME=VALUE"))?;
+            let x = ctx.resolve_alias(Sym::new(n));
+            let e = crate::algebra::parse(v, ctx).map_err(|e| e.to_string())?;
+            let v = sample_value(&e, &vals, ctx).ok_or_else(|| {
+                format!("`{item}`: the value must be a number or use earlier values")
+            })?;
+            vals.insert(x, v);
+        }
+        implied_sample_values(&mut vals, values, ctx);
+        let eval = |e: &Expr| sample_value(e, &vals, ctx);
+        for (k, op) in ops.iter().enumerate() {
+            let (l, r) = (&exprs[k], &exprs[k + 1]);
+            let (Some(lv), Some(rv)) = (eval(l), eval(r)) else {
+                let missing: Vec<String> = l
+                    .symbols()
+                    .union(&r.symbols())
+                    .filter(|s| !vals.contains_key(s))
+                    .map(|s| s.name().to_string())
+                    .collect();
+                return Err(format!(
+                    "the inequality has symbols without sample values at `{group}`: {}",
+                    missing.join(", ")
+                ));
+            };
+            let size = lv.abs() + rv.abs();
+            let excess = match *op {
+                "<" | "<=" => lv - rv,
+                _ => rv - lv,
+            };
+            let tol = crate::tolerances::INEQUALITY_REFUTATION_REL * size;
+            let refuted = if op.ends_with('=') {
+                excess > tol
+            } else {
+                excess > -tol
+            };
+            if refuted {
+                return Ok(Value::Claim {
+                    truth: false,
+                    detail: format!(
+                        "at {group}: {} {op} {} fails ({} against {}, by {excess:.6})",
+                        sides[k].0.trim(),
+                        sides[k + 1].0.trim(),
+                        short(lv),
+                        short(rv)
+                    ),
+                });
+            }
         }
     }
     Ok(Value::Claim {
         truth: true,
         detail: "holds at every sample point".into(),
     })
+}
+
+fn short(v: f64) -> String {
+    format!("{v:.6}")
+}
+
+/// The value of an expression at a sample point, where every symbol has one.
+fn sample_value(
+    e: &Expr,
+    vals: &std::collections::HashMap<Sym, f64>,
+    ctx: &Context,
+) -> Option<f64> {
+    let _ = ctx;
+    e.eval_f64(vals)
+}
+
+/// Fill in what a sample point implies: declared roots, relation symbols (positive root),
+/// K and E of the declared modulus, π, and symbols a true entry gives linearly.
+fn implied_sample_values(
+    vals: &mut std::collections::HashMap<Sym, f64>,
+    values: &Values,
+    ctx: &Context,
+) {
+    for _round in 0..4 {
+        for root in ctx.roots() {
+            if !vals.contains_key(&root.sym)
+                && let Some(v) = root.radicand.eval_f64(vals)
+                && v >= 0.0
+            {
+                vals.insert(root.sym, v.sqrt());
+            }
+        }
+        for (x, rhs) in ctx.relations() {
+            if !vals.contains_key(x)
+                && let Some(v) = rhs.eval_f64(vals)
+                && v >= 0.0
+            {
+                vals.insert(*x, v.sqrt());
+            }
+        }
+        if let Some(m) = ctx.modulus()
+            && let Some(&mv) = vals.get(&m)
+        {
+            let p = mv * mv;
+            vals.entry(Sym::new("K"))
+                .or_insert_with(|| crate::elliptic::complete_k(p));
+            vals.entry(Sym::new("E"))
+                .or_insert_with(|| crate::elliptic::complete_e(p));
+        }
+        for v in values.base.values() {
+            let Value::Eqs(eqs) = v else { continue };
+            for e in eqs {
+                for x in e.symbols() {
+                    if vals.contains_key(&x)
+                        || !matches!(ctx.kind(x), Some(crate::algebra::Kind::Constant))
+                    {
+                        continue;
+                    }
+                    if let Some(value) =
+                        super::solve::solve_from(std::slice::from_ref(e), x, 1, ctx)
+                        && let Some(f) = value.eval_f64(vals)
+                    {
+                        vals.insert(x, f);
+                    }
+                }
+            }
+        }
+    }
 }
 
 /// The central answer, from the model: along the corrected lattice R₁ ≠ 0, and eliminating

@@ -198,6 +198,13 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
                 }
                 ctx.angle_alias(alias, n, t);
             }
+            ["modulus", name] => {
+                let x = ctx.resolve_alias(Sym::new(name));
+                if !matches!(ctx.kind(x), Some(Kind::Constant)) {
+                    return Err(e(&format!("`{name}` is not a declared constant")));
+                }
+                ctx.declare_modulus(x);
+            }
             ["positive", names @ ..] if !names.is_empty() => {
                 for n in names {
                     let x = ctx.resolve_alias(Sym::new(n));
@@ -272,7 +279,7 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
             }
             _ => {
                 return Err(e(
-                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, positive, nonzero, relation or sqrt",
+                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, positive, modulus, nonzero, relation or sqrt",
                 ));
             }
         }

@@ -142,8 +142,8 @@ pub const GRAMMAR: &[Form] = &[
         "claim: the profiles satisfy all six balance equations",
     ),
     first(
-        "inequality at samples",
-        "claim: the printed inequality between entries, at sample points",
+        "inequality at POINTS",
+        "claim: the printed inequality (or chain of <, <=, >, >=) at the sample points `NAME=VALUE …; …` (other symbols from the ledger's roots, relations, modulus and true entries)",
     ),
     then(
         "substitute SUBS",
@@ -442,7 +442,7 @@ fn match_form(
     for (k, p) in pat.iter().enumerate() {
         let next_literal = pat[k + 1..].iter().find(|p| literal(p)).copied();
         match *p {
-            "SUBS" | "TERMS" | "EXPR" | "FAMILIES" => {
+            "SUBS" | "TERMS" | "EXPR" | "FAMILIES" | "POINTS" => {
                 // up to the next literal word (` into `, ` on `, ` with `) or the end
                 let end = match next_literal {
                     Some(lit) => op[i..]
@@ -461,6 +461,23 @@ fn match_form(
                 match *p {
                     "SUBS" => scope.subs(slot, c)?,
                     "TERMS" => scope.terms(slot, c)?,
+                    "POINTS" => {
+                        if slot.trim() == "samples" {
+                            return Err((
+                                c,
+                                "`inequality at samples` no longer takes its sample points from the engine: write them, as `inequality at a=1/2 b=1 k0=1 tau0=1/10 m=9/10 dphi=-2*pi; …`".into(),
+                            ));
+                        }
+                        for item in slot.split([';', ' ']).filter(|w| !w.trim().is_empty()) {
+                            let Some((n, _)) = item.split_once('=') else {
+                                return Err((
+                                    c,
+                                    format!("`{item}`: a sample value reads NAME=VALUE"),
+                                ));
+                            };
+                            scope.name(Word { text: n, col: c })?;
+                        }
+                    }
                     "EXPR" => {
                         if slot.trim().is_empty() {
                             return Err((c, format!("an expression is missing: {}", form.pattern)));

@@ -785,7 +785,18 @@ fn first(
             let vars = (declared(x, ctx)?, declared(y, ctx)?);
             plain(super::compat::positive_definite_claim(&value, vars, ctx)?)
         }
-        ["inequality", ..] => plain(super::compat::inequality_claim(entry, ctx)?),
+        ["inequality", "at", "samples"] => lim(
+            "`inequality at samples` no longer takes its sample points from the engine: write them, as `inequality at a=1/2 b=1 k0=1 tau0=1/10 m=9/10 dphi=-2*pi; …`",
+        ),
+        ["inequality", "at", ..] => {
+            let points = op.split_once(" at ").map_or("", |x| x.1);
+            plain(super::compat::inequality_claim(
+                entry,
+                points,
+                &env.values,
+                ctx,
+            )?)
+        }
         _ => lim(format!("unknown operation `{op}`")),
     }
 }
