@@ -219,3 +219,37 @@ fn elliptic_report_json_has_every_routine_with_its_figures() {
         .unwrap();
     assert!(fast["max_ulp"].as_f64().unwrap() <= 2.0);
 }
+
+/// An error message quotes at most a short, escaped excerpt of the offending field: a 1 MB
+/// field is cut, a NUL byte and a byte-order mark are shown as escapes, never raw.
+#[test]
+fn eval_errors_quote_a_short_escaped_excerpt() {
+    use kirchhoff_audit::elliptic::cli::EXCERPT_CHARS;
+    let long = format!("u,m\n{},0.5\n", "7".repeat(1 << 20).replacen('7', "x", 1));
+    let (code, out, err) = run_bytes(&["eval", "jacobi"], long.as_bytes());
+    assert_eq!(code, MALFORMED);
+    assert!(out.is_empty());
+    assert!(err.len() < 10 * EXCERPT_CHARS + 400, "{} bytes", err.len());
+    assert!(err.contains("bytes in all"), "{err}");
+    let (code, _, err) = run_bytes(&["eval", "jacobi"], b"u,m\n1\x002,0.5\n");
+    assert_eq!(code, MALFORMED);
+    assert!(!err.contains('\0') && err.contains("\\u{0}"), "{err:?}");
+    let (code, _, err) = run_bytes(&["eval", "jacobi"], "u,m\n\u{feff}1.5,0.5\n".as_bytes());
+    assert_eq!(code, MALFORMED);
+    assert!(
+        !err.contains('\u{feff}') && err.contains("\\u{feff}"),
+        "{err:?}"
+    );
+    let (code, _, err) = run_bytes(&["eval", "jacobi"], "\u{feff}u,m\n1,0.5\n".as_bytes());
+    assert_eq!(code, MALFORMED);
+    assert!(
+        !err.contains('\u{feff}') && err.contains("\\u{feff}"),
+        "{err:?}"
+    );
+    let mut bad = b"u,m\n1,".to_vec();
+    bad.extend(std::iter::repeat_n(0xffu8, 1 << 16));
+    bad.push(b'\n');
+    let (code, _, err) = run_bytes(&["eval", "jacobi"], &bad);
+    assert_eq!(code, MALFORMED);
+    assert!(err.len() < 10 * EXCERPT_CHARS + 400, "{} bytes", err.len());
+}

@@ -26,11 +26,19 @@
 //!
 //! [`JacobiFixedM::am`]: super::JacobiFixedM::am
 
-use super::complete::complete_k_from_m1;
+use super::complete::{complete_k, complete_k_from_m1};
 use super::dd::DD;
 use super::jacobi::{sn_cn_dn_param, split};
 use super::parameter::Parameter;
 use super::theta::{Core, fast_am};
+
+/// Beyond this |u| at m = 1, gd(u) = π/2 - 2 e^{-|u|} to double-double accuracy
+/// (the next term, 2 e^{-3u}/3, is below 2^-110 of π/2).
+const GD_TAIL: f64 = 40.0;
+
+/// Beyond this |u| (2^990) the double-double steps of the theta path overflow; it is far
+/// beyond 2^52 quarter periods for every 0 < m1 (K < 375), where am = π u/(2K).
+const HUGE_U: f64 = 9.8e297;
 
 /// am for a [`Parameter`]; see [`jacobi_am`].
 pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
@@ -45,6 +53,22 @@ pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
             } else {
                 u
             };
+        }
+        if m1 == 0.0 && u.abs() > GD_TAIL {
+            // gd(u) = π/2 - 2 atan(e^{-u}) = π/2 - 2 e^{-u} (1 + O(e^{-2u})); the theta path
+            // forms sinh u = 1/(2 e^{-u}) in double-double, which overflows from |u| = 691.8
+            let t = DD::FRAC_PI_2.add_f64(-2.0 * (-u.abs()).exp()).to_f64();
+            return t.copysign(u);
+        }
+        if u.abs() > HUGE_U {
+            // beyond 2^52 quarter periods am = π u/(2K) to its rounding (as `Core::am`); formed
+            // in double, as the double-double product u π/(2K) overflows (Dekker's split)
+            let k = if m <= 0.5 {
+                complete_k(m)
+            } else {
+                complete_k_from_m1(m1)
+            };
+            return u * (std::f64::consts::FRAC_PI_2 / k);
         }
         let (kind, x) = split(p);
         let ua = DD::from_f64(u.abs());
@@ -66,7 +90,8 @@ pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
     }
     let (sn, cn, _) = sn_cn_dn_param(u, p);
     let base = sn.atan2(cn);
-    if m > 1.0 {
+    if m >= 0.0 {
+        // m > 1, or m1 in [-1.1e-16, 0) where m = 1 - m1 rounds to 1: periodic and bounded
         return base;
     }
     // m < 0: lift to the linear part π u /(2 K(m)); from 2^52 quarter periods on, where

@@ -47,6 +47,40 @@ pub fn format_value(x: f64) -> String {
     }
 }
 
+/// The longest excerpt of a field an error message quotes, in characters.
+pub const EXCERPT_CHARS: usize = 32;
+
+/// A field as an error message quotes it: at most [`EXCERPT_CHARS`] characters, every
+/// character outside printable ASCII escaped (`\u{0}` for a NUL byte, `\u{feff}` for a byte-order mark),
+/// and, when cut, the total length in bytes after it; a 1 MB field or a NUL byte in the
+/// input never reaches the terminal raw.
+pub fn excerpt(s: &str) -> String {
+    let mut out = String::new();
+    for (n, c) in s.chars().enumerate() {
+        if n == EXCERPT_CHARS {
+            out.push_str(&format!("... ({} bytes in all)", s.len()));
+            break;
+        }
+        if c.is_ascii_graphic() || c == ' ' {
+            out.push(c);
+        } else {
+            out.extend(c.escape_default());
+        }
+    }
+    out
+}
+
+/// As [`excerpt`] for raw bytes (not valid UTF-8): each byte outside printable ASCII as
+/// `\xNN`.
+pub fn excerpt_bytes(b: &[u8]) -> String {
+    let shown = &b[..b.len().min(EXCERPT_CHARS)];
+    let mut out = shown.escape_ascii().to_string();
+    if b.len() > shown.len() {
+        out.push_str(&format!("... ({} bytes in all)", b.len()));
+    }
+    out
+}
+
 /// Parses one field: a decimal number, `inf`, `-inf`, `+inf`, `infinity` or `NaN` (any case,
 /// and a signed NaN, as Rust's `f64` parser reads them).
 ///
@@ -69,7 +103,7 @@ fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> 
         return Err(malformed(if t.is_empty() {
             "empty field".to_string()
         } else {
-            format!("`{t}` is not a number")
+            format!("`{}` is not a number", excerpt(t))
         }));
     };
     // A decimal literal (digits, not one of the spellings of inf or NaN that `parse` also
@@ -78,17 +112,19 @@ fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> 
     if body.starts_with(|c: char| c.is_ascii_digit() || c == '.') {
         if v.is_infinite() {
             return Err(malformed(format!(
-                "`{t}` is out of the double range (|x| above about 1.8e308 rounds to \
+                "`{}` is out of the double range (|x| above about 1.8e308 rounds to \
                  infinity; the largest double is {:e}); write `inf` or `-inf` for an infinity",
+                excerpt(t),
                 f64::MAX
             )));
         }
         let mantissa = body.split(['e', 'E']).next().unwrap_or(body);
         if v == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
             return Err(malformed(format!(
-                "`{t}` is non-zero but below the double range (0 < |x| below about \
+                "`{}` is non-zero but below the double range (0 < |x| below about \
                  2.5e-324 rounds to zero; the smallest non-zero double is {:e}); write `0` \
                  for zero",
+                excerpt(t),
                 f64::from_bits(1)
             )));
         }
@@ -109,7 +145,7 @@ fn decode<'a>(
         column: column.to_string(),
         reason: format!(
             "`{}` is not valid UTF-8 (invalid byte at offset {}); expected {expected}",
-            bytes.escape_ascii(),
+            excerpt_bytes(bytes),
             e.valid_up_to()
         ),
     })
@@ -164,7 +200,7 @@ fn read_table(
             column: "header".to_string(),
             reason: format!(
                 "header `{}` is not one of {}",
-                header.trim(),
+                excerpt(header.trim()),
                 want.join(" or ")
             ),
         });

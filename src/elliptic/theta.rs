@@ -804,6 +804,13 @@ fn imag_sn_cn_dn(h: &ImagSums, g: [DD; 3]) -> (f64, f64, f64) {
     )
 }
 
+/// Below this table variable the nome q = x Q/16 is subnormal or zero (at x <= 4e-323 it
+/// rounds to 0), so the unreduced paths cannot test u <= K/2 by p = q e^{2y} <= q^{1/2}:
+/// they decline and the reducing paths (whose period is formed from x scaled by 2^600) take
+/// the argument. (Before, m1 = 5e-324, u = 400 > K = 373.6 was taken as m = 1: cn = +3.8e-174
+/// where cn < 0.)
+pub(crate) const TINY_X: f64 = 1e-290;
+
 /// (sn, cn, dn)(u) for 0 <= u within the first half quarter-period, from a fresh parameter
 /// (table variable x), with the constants from the coarse table; `None` if u needs
 /// reduction.
@@ -824,6 +831,9 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
             Some(real_sn_cn_dn(&s, [g_sn, g_cn, g_dn]))
         }
         Kind::Imag => {
+            if x < TINY_X {
+                return None; // q underflows: the test below could not see K/2
+            }
             let h = imag_sums(v, l.q);
             let e = h.h.hi * h.h.hi;
             if e * e < l.q.hi {
@@ -855,6 +865,9 @@ pub(crate) fn fast_am(kind: Kind, x: f64, u: f64) -> Option<f64> {
             fin(tan, g, DD::from_f64((s.e1 - s.e2) / (1.0 + s.e2)))
         }
         Kind::Imag => {
+            if x < TINY_X {
+                return None;
+            }
             let h = imag_sums(v, l.q);
             let e = h.h.hi * h.h.hi;
             if e * e < l.q.hi {
