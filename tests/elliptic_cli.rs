@@ -253,3 +253,27 @@ fn eval_errors_quote_a_short_escaped_excerpt() {
     assert_eq!(code, MALFORMED);
     assert!(err.len() < 10 * EXCERPT_CHARS + 400, "{} bytes", err.len());
 }
+
+/// `--tier accurate` gives the accurate tier's values, the default the fast tier's.
+#[test]
+fn eval_jacobi_tiers() {
+    use kirchhoff_audit::elliptic::{jacobi_sn_cn_dn, jacobi_sn_cn_dn_accurate};
+    let parse = |out: &str| -> Vec<f64> {
+        out.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    let (ok, fast, _) = run(&["eval", "jacobi"], "u,m\n7.25,0.8\n");
+    assert!(ok);
+    let (ok, acc, _) = run(&["eval", "jacobi", "--tier", "accurate"], "u,m\n7.25,0.8\n");
+    assert!(ok);
+    let (s, c, d) = jacobi_sn_cn_dn(7.25, 0.8);
+    assert_eq!(parse(&fast)[..3], [s, c, d]);
+    let (s, c, d) = jacobi_sn_cn_dn_accurate(7.25, 0.8);
+    assert_eq!(parse(&acc)[..3], [s, c, d]);
+    let (ok, _, err) = run(&["eval", "jacobi", "--tier", "exact"], "u,m\n1,0.5\n");
+    assert!(!ok && err.contains("exact"), "{err}");
+}

@@ -65,13 +65,14 @@ fn check(name: &str, f: impl Fn(f64, Parameter) -> (f64, f64, f64, f64)) {
     for r in &all {
         let (sn, cn, dn, am) = f(r.u, r.param);
         let got = [sn, cn, dn, am];
-        for k in 0..4 {
-            if let Some(t) = r.truth[k] {
-                let e = ulp_error(got[k], t);
-                if e.is_nan() || e > budgets(r)[k] {
+        for (k, (&v, (truth, budget))) in got.iter().zip(r.truth.iter().zip(budgets(r))).enumerate()
+        {
+            if let Some(t) = *truth {
+                let e = ulp_error(v, t);
+                if e.is_nan() || e > budget {
                     failures.push(format!(
-                        "{name} {} u={:e} {}: output {k} = {:e}, {e} ulp",
-                        r.tag, r.u, r.given, got[k]
+                        "{name} {} u={:e} {}: output {k} = {v:e}, {e} ulp",
+                        r.tag, r.u, r.given
                     ));
                 }
             }
@@ -84,6 +85,14 @@ fn check(name: &str, f: impl Fn(f64, Parameter) -> (f64, f64, f64, f64)) {
 fn edge_rows_within_budget() {
     check("default", |u, p| {
         let (s, c, d) = jacobi_sn_cn_dn_param(u, p);
+        (s, c, d, jacobi_am_param(u, p))
+    });
+}
+
+#[test]
+fn edge_rows_within_budget_in_the_accurate_tier() {
+    check("accurate", |u, p| {
+        let (s, c, d) = jacobi_sn_cn_dn_param_accurate(u, p);
         (s, c, d, jacobi_am_param(u, p))
     });
 }

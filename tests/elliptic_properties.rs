@@ -3,7 +3,10 @@
 //! budgets of `budget.rs`, and the identities of the functions (DLMF 22.6, 22.8, 22.13,
 //! 19.7.1), with the tolerances named in `tolerances.rs`.
 
-use kirchhoff_audit::elliptic::budget::{AM_ULP, CN_ULP, DN_ULP, E_ULP, K_ULP, SN_ULP};
+use kirchhoff_audit::elliptic::budget::{
+    AM_ULP, CN_ACCURATE_ULP, CN_ULP, DN_ACCURATE_ULP, DN_ULP, E_ULP, FAST_HARD_ULP, K_ULP,
+    SN_ACCURATE_ULP, SN_ULP,
+};
 use kirchhoff_audit::elliptic::dd::DD;
 use kirchhoff_audit::elliptic::hp::{complete_e_dd, complete_k_dd, sn_cn_dn_dd};
 use kirchhoff_audit::elliptic::ulp::ulp_error;
@@ -38,6 +41,31 @@ proptest! {
             let m = 1.0 - m1;
             prop_assert_eq!(jacobi_sn_cn_dn(u, m), (sn, cn, dn));
         }
+    }
+
+    #[test]
+    fn accurate_tier_matches_the_double_double_path(u in -200.0f64..200.0, m1 in m1_strategy()) {
+        let (s, c, d) = sn_cn_dn_dd(u, m1);
+        let (sn, cn, dn) = jacobi_sn_cn_dn_m1_accurate(u, m1);
+        prop_assert!(ulp_error(sn, s) <= SN_ACCURATE_ULP, "sn u={u} m1={m1}: {} ulp", ulp_error(sn, s));
+        prop_assert!(ulp_error(cn, c) <= CN_ACCURATE_ULP, "cn u={u} m1={m1}: {} ulp", ulp_error(cn, c));
+        prop_assert!(ulp_error(dn, d) <= DN_ACCURATE_ULP, "dn u={u} m1={m1}: {} ulp", ulp_error(dn, d));
+    }
+
+    /// The fast tier at the arguments it hands on or takes near a zero: u within 1e-9 to
+    /// 1e-3 (relative) of n K, where the reduction check decides between the tiers.
+    #[test]
+    fn fast_tier_near_the_zeros_matches_the_double_double_path(
+        n in 1i32..40, rel in -9.0f64..-3.0, neg in any::<bool>(), m1 in m1_strategy()
+    ) {
+        let k = complete_k_from_m1(m1);
+        let off = 10f64.powf(rel) * if neg { -1.0 } else { 1.0 };
+        let u = n as f64 * k * (1.0 + off);
+        let (s, c, d) = sn_cn_dn_dd(u, m1);
+        let (sn, cn, dn) = jacobi_sn_cn_dn_m1(u, m1);
+        prop_assert!(ulp_error(sn, s) <= FAST_HARD_ULP, "sn u={u} m1={m1}: {} ulp", ulp_error(sn, s));
+        prop_assert!(ulp_error(cn, c) <= FAST_HARD_ULP, "cn u={u} m1={m1}: {} ulp", ulp_error(cn, c));
+        prop_assert!(ulp_error(dn, d) <= FAST_HARD_ULP, "dn u={u} m1={m1}: {} ulp", ulp_error(dn, d));
     }
 
     #[test]

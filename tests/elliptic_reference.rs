@@ -14,7 +14,33 @@ fn reference_files_have_all_their_rows() {
     assert!(jacobi_rows().len() > 1500);
 }
 
-fn check_jacobi(name: &str, f: impl Fn(&reference::JacobiRow) -> (f64, f64, f64, f64)) {
+/// The budgets of a row for sn, cn, dn, am.
+type Budgets = fn(&reference::JacobiRow) -> [f64; 4];
+
+/// One budget for every row (the fixed-parameter form).
+fn every_row(_: &reference::JacobiRow) -> [f64; 4] {
+    [SN_ULP, CN_ULP, DN_ULP, AM_ULP]
+}
+
+/// The fast tier: the bulk budgets on the random rows, `FAST_HARD_ULP` on the hard ones.
+fn fast_tier(r: &reference::JacobiRow) -> [f64; 4] {
+    if r.tag == "bulk" {
+        [SN_ULP, CN_ULP, DN_ULP, AM_ULP]
+    } else {
+        [FAST_HARD_ULP, FAST_HARD_ULP, FAST_HARD_ULP, AM_ULP]
+    }
+}
+
+/// The accurate tier.
+fn accurate_tier(_: &reference::JacobiRow) -> [f64; 4] {
+    [SN_ACCURATE_ULP, CN_ACCURATE_ULP, DN_ACCURATE_ULP, AM_ULP]
+}
+
+fn check_jacobi(
+    name: &str,
+    budgets: Budgets,
+    f: impl Fn(&reference::JacobiRow) -> (f64, f64, f64, f64),
+) {
     let mut worst = [0.0f64; 4];
     let mut failures = Vec::new();
     for r in jacobi_rows() {
@@ -25,7 +51,7 @@ fn check_jacobi(name: &str, f: impl Fn(&reference::JacobiRow) -> (f64, f64, f64,
             ulp_error(dn, r.dn),
             ulp_error(am, r.am),
         ];
-        let budget = [SN_ULP, CN_ULP, DN_ULP, AM_ULP];
+        let budget = budgets(&r);
         for k in 0..4 {
             worst[k] = worst[k].max(e[k]);
             if e[k].is_nan() || e[k] > budget[k] {
@@ -50,7 +76,7 @@ fn check_jacobi(name: &str, f: impl Fn(&reference::JacobiRow) -> (f64, f64, f64,
 
 #[test]
 fn sn_cn_dn_am_within_budget_on_reference_set() {
-    check_jacobi("fresh", |r| {
+    check_jacobi("fast tier", fast_tier, |r| {
         let (sn, cn, dn) = match r.given {
             GivenAs::M => jacobi_sn_cn_dn(r.u, r.value),
             GivenAs::M1 => jacobi_sn_cn_dn_m1(r.u, r.value),
@@ -64,8 +90,19 @@ fn sn_cn_dn_am_within_budget_on_reference_set() {
 }
 
 #[test]
+fn accurate_tier_within_budget_on_reference_set() {
+    check_jacobi("accurate tier", accurate_tier, |r| {
+        let (sn, cn, dn) = match r.given {
+            GivenAs::M => jacobi_sn_cn_dn_accurate(r.u, r.value),
+            GivenAs::M1 => jacobi_sn_cn_dn_m1_accurate(r.u, r.value),
+        };
+        (sn, cn, dn, jacobi_am_param(r.u, r.parameter()))
+    });
+}
+
+#[test]
 fn fixed_m_form_within_budget_on_reference_set() {
-    check_jacobi("fixed-m", |r| {
+    check_jacobi("fixed-m", every_row, |r| {
         let j = match r.given {
             GivenAs::M => JacobiFixedM::new(r.value),
             GivenAs::M1 => JacobiFixedM::from_m1(r.value),

@@ -56,9 +56,21 @@ enum Command {
 #[derive(Subcommand)]
 enum EvalWhat {
     /// Reads `u,m` or `u,m1` rows, writes `sn,cn,dn,am` (17 significant digits).
-    Jacobi,
+    Jacobi {
+        /// fast: within 2 ulp (3 on hard cases); accurate: double-double, within 1 ulp.
+        #[arg(long, value_enum, default_value_t = TierArg::Fast)]
+        tier: TierArg,
+    },
     /// Reads `m` or `m1` rows, writes `K,E` (17 significant digits).
     Complete,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum TierArg {
+    /// The default tier (plain-double theta quotients).
+    Fast,
+    /// Double-double throughout.
+    Accurate,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -194,7 +206,13 @@ fn eval(what: &EvalWhat) -> Result<(), String> {
     let stdin = std::io::stdin().lock();
     let stdout = std::io::stdout().lock();
     match what {
-        EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
+        EvalWhat::Jacobi { tier } => {
+            let tier = match tier {
+                TierArg::Fast => elliptic::cli::Tier::Fast,
+                TierArg::Accurate => elliptic::cli::Tier::Accurate,
+            };
+            elliptic::cli::eval_jacobi_tier(stdin, stdout, tier).map(|_| ())
+        }
         EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
     }
     .map_err(|e| format!("{e} (no output written)"))

@@ -38,15 +38,28 @@ pub struct Budget {
     pub target_ulp: f64,
 }
 
-/// sn(u|m), any of the entry points (`jacobi_sn_cn_dn`, `_m1`, `JacobiFixedM`). Measured 0.56
-/// (fresh parameter; 1.22 with the fixed-parameter tables).
+/// sn(u|m), the default (fast) tier (`jacobi_sn_cn_dn`, `_m1`, `_param`, `jacobi_fast.rs`)
+/// on the random bulk rows, and `JacobiFixedM` on every row. Measured: fast tier 1.59 on
+/// 300 000 random points against `hp.rs` (`examples/fast_sweep.rs`); fixed-parameter
+/// tables 1.22.
 pub const SN_ULP: f64 = 2.0;
-/// cn(u|m). Measured 0.63 (0.79 fixed-parameter).
+/// cn(u|m), as [`SN_ULP`]. Measured: fast 1.16 (random points), fixed-parameter 0.79.
 pub const CN_ULP: f64 = 2.0;
-/// dn(u|m). Measured 0.55 (0.50 fixed-parameter).
+/// dn(u|m), as [`SN_ULP`]. Measured: fast 1.34 (random points), fixed-parameter 0.50.
 pub const DN_ULP: f64 = 2.0;
-/// am(u|m), the smooth lift. Measured 1.06 (0.81 fixed-parameter).
+/// am(u|m), the smooth lift, every tier and row. Measured 1.06 (0.81 fixed-parameter).
 pub const AM_ULP: f64 = 2.0;
+/// sn, cn, dn of the fast tier on the hard rows of the reference set (m1 down to 1e-300, u
+/// up to 1e10, near the zeros of sn and cn, negative u), where it hands most arguments to
+/// the accurate tier.
+pub const FAST_HARD_ULP: f64 = 3.0;
+/// sn(u|m), the accurate tier (`jacobi_sn_cn_dn_accurate`, double-double throughout,
+/// `theta.rs`), every row. Measured 0.56.
+pub const SN_ACCURATE_ULP: f64 = 1.0;
+/// cn(u|m), the accurate tier. Measured 0.63.
+pub const CN_ACCURATE_ULP: f64 = 1.0;
+/// dn(u|m), the accurate tier. Measured 0.55.
+pub const DN_ACCURATE_ULP: f64 = 1.0;
 /// K(m) from m and from m1 (m < 0 rows included). Measured 0.68.
 pub const K_ULP: f64 = 1.0;
 /// E(m) from m and from m1 (m < 0 rows included). Measured 0.74.

@@ -30,7 +30,7 @@ use std::io::{BufRead, Write};
 use super::error::EllipticError;
 use super::parameter::Parameter;
 use super::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
-use super::{jacobi_am_param, jacobi_sn_cn_dn_param};
+use super::{jacobi_am_param, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate};
 
 /// A value with 17 significant digits, `inf`, `-inf` or `NaN`.
 pub fn format_value(x: f64) -> String {
@@ -252,8 +252,30 @@ fn read_table(
     Ok((cols, rows))
 }
 
-/// `eval jacobi`: CSV `u,m` or `u,m1` in, CSV `sn,cn,dn,am` out. Writes nothing on error.
-pub fn eval_jacobi(input: impl BufRead, mut output: impl Write) -> Result<usize, EllipticError> {
+/// Which tier `eval jacobi` evaluates sn, cn, dn with (am has one path, the same in both).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Tier {
+    /// [`jacobi_sn_cn_dn_param`](super::jacobi_sn_cn_dn_param): plain-double theta
+    /// quotients, within 2 ulp (3 on the hard cases).
+    #[default]
+    Fast,
+    /// [`jacobi_sn_cn_dn_param_accurate`](super::jacobi_sn_cn_dn_param_accurate):
+    /// double-double throughout, within 1 ulp.
+    Accurate,
+}
+
+/// `eval jacobi`: CSV `u,m` or `u,m1` in, CSV `sn,cn,dn,am` out (the fast tier). Writes
+/// nothing on error.
+pub fn eval_jacobi(input: impl BufRead, output: impl Write) -> Result<usize, EllipticError> {
+    eval_jacobi_tier(input, output, Tier::Fast)
+}
+
+/// `eval jacobi --tier`: as [`eval_jacobi`] with sn, cn, dn from the given tier.
+pub fn eval_jacobi_tier(
+    input: impl BufRead,
+    mut output: impl Write,
+    tier: Tier,
+) -> Result<usize, EllipticError> {
     let (cols, rows) = read_table(input, &[&["u", "m"], &["u", "m1"]])?;
     let by_m1 = cols[1] == "m1";
     let mut out = String::from("sn,cn,dn,am\n");
@@ -263,7 +285,10 @@ pub fn eval_jacobi(input: impl BufRead, mut output: impl Write) -> Result<usize,
         } else {
             Parameter::from_m_unchecked(r[1])
         };
-        let (sn, cn, dn) = jacobi_sn_cn_dn_param(r[0], p);
+        let (sn, cn, dn) = match tier {
+            Tier::Fast => jacobi_sn_cn_dn_param(r[0], p),
+            Tier::Accurate => jacobi_sn_cn_dn_param_accurate(r[0], p),
+        };
         let am = jacobi_am_param(r[0], p);
         out.push_str(&format!(
             "{},{},{},{}\n",

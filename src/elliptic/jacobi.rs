@@ -65,6 +65,7 @@
 use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::dd::{DD, two_sum};
 use super::error::EllipticError;
+use super::jacobi_fast::sn_cn_dn_fast;
 use super::parameter::Parameter;
 use super::piecewise::Tables;
 use super::theta::{Core, Kind, fast_sn_cn_dn};
@@ -244,7 +245,29 @@ pub(crate) fn sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 ///
 /// References: DLMF §22.2, §22.4, §22.6, §22.17; method in `theta.rs`.
 pub fn jacobi_sn_cn_dn(u: f64, m: f64) -> (f64, f64, f64) {
+    sn_cn_dn_fast(u, Parameter::from_m_unchecked(m))
+}
+
+/// The accurate tier of [`jacobi_sn_cn_dn`]: double-double throughout (`theta.rs`), within
+/// 1 ulp on the reference set (budgets `SN_ULP`, `CN_ULP`, `DN_ULP` in `budget.rs`), slower.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{jacobi_sn_cn_dn, jacobi_sn_cn_dn_accurate};
+/// let (a, b) = (jacobi_sn_cn_dn(7.5, 0.9), jacobi_sn_cn_dn_accurate(7.5, 0.9));
+/// assert!((a.0 - b.0).abs() <= 4e-16 && (a.1 - b.1).abs() <= 4e-16);
+/// ```
+pub fn jacobi_sn_cn_dn_accurate(u: f64, m: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m_unchecked(m))
+}
+
+/// The accurate tier of [`jacobi_sn_cn_dn_m1`].
+pub fn jacobi_sn_cn_dn_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
+}
+
+/// The accurate tier of [`jacobi_sn_cn_dn_param`].
+pub fn jacobi_sn_cn_dn_param_accurate(u: f64, p: Parameter) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, p)
 }
 
 /// (sn, cn, dn)(u | m) with the parameter given as the complementary m1 = 1 - m.
@@ -259,12 +282,12 @@ pub fn jacobi_sn_cn_dn(u: f64, m: f64) -> (f64, f64, f64) {
 /// assert_eq!(cn, dn);
 /// ```
 pub fn jacobi_sn_cn_dn_m1(u: f64, m1: f64) -> (f64, f64, f64) {
-    sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
+    sn_cn_dn_fast(u, Parameter::from_m1_unchecked(m1))
 }
 
-/// (sn, cn, dn) for a [`Parameter`].
+/// (sn, cn, dn) for a [`Parameter`] (the fast tier, as [`jacobi_sn_cn_dn`]).
 pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
-    sn_cn_dn_param(u, p)
+    sn_cn_dn_fast(u, p)
 }
 
 /// Jacobi functions for one parameter 0 <= m <= 1 and many arguments: the quarter period in
@@ -277,7 +300,7 @@ pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 /// let j = JacobiFixedM::new(0.7).unwrap();
 /// let (s, c, d) = j.sn_cn_dn(1.25);
 /// let (s0, c0, d0) = jacobi_sn_cn_dn(1.25, 0.7);
-/// assert!((s - s0).abs() <= 2e-16 && (c - c0).abs() <= 2e-16 && (d - d0).abs() <= 2e-16);
+/// assert!((s - s0).abs() <= 4e-16 && (c - c0).abs() <= 4e-16 && (d - d0).abs() <= 4e-16);
 /// assert!((j.am(2.0 * j.quarter_period()) - std::f64::consts::PI).abs() < 1e-15);
 /// ```
 #[derive(Clone, Debug)]

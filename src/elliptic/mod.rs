@@ -31,6 +31,7 @@ pub mod complex;
 pub mod dd;
 pub mod error;
 pub mod jacobi;
+mod jacobi_fast;
 pub mod kernels;
 pub mod landen;
 pub mod parameter;
@@ -46,7 +47,10 @@ pub use complex::{
     jacobi_sn_cn_dn_complex_param,
 };
 pub use error::EllipticError;
-pub use jacobi::{JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_m1, jacobi_sn_cn_dn_param};
+pub use jacobi::{
+    JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_accurate, jacobi_sn_cn_dn_m1,
+    jacobi_sn_cn_dn_m1_accurate, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate,
+};
 pub use parameter::Parameter;
 pub mod budget;
 pub mod cli;

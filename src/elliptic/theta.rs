@@ -214,7 +214,7 @@ fn imag_period(x: f64, qh: DD) -> DD {
 }
 
 /// As [`imag_period`] to about 2^-76 relative (for [`Core::cheap`]).
-fn imag_period_fine(x: f64, qh: DD) -> DD {
+pub(crate) fn imag_period_fine(x: f64, qh: DD) -> DD {
     if x == 0.0 {
         return DD::from_f64(f64::INFINITY);
     }

@@ -1,0 +1,360 @@
+//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the theta
+//! quotients of `theta.rs` with everything but the argument in plain double.
+//!
+//! # Method
+//!
+//! The same formulas as `theta.rs` (DLMF 22.2.4-6 with the theta series 20.2.1-4 in the
+//! nome q, for m > 1/2 through Jacobi's imaginary transformation DLMF 22.6.12, the quarter
+//! shift DLMF 22.4.3 on the octants next to the zeros; the nome route of T. Fukushima,
+//! Celest. Mech. Dyn. Astron. 105 (2009) 245-260), but only what fixes the argument is kept
+//! in double-double:
+//!
+//! * the working variable v = u π/(2K(x)) = u/θ3(0)² (x = m or m1, x <= 1/2): ω = 1 - ε
+//!   with ε = 1 - θ3^-2 in double-double from the nome table, and v = u - u ε;
+//! * when v is beyond half the quarter period P (P = π/2, or ln(1/q)/2 for m > 1/2), the
+//!   reduction v = M P + d: the nome from the finer table (`QHAT_FINE`, 2^-76), so ω and P
+//!   carry about 2^-72 and d = v - M P is formed in double-double; accepted when
+//!   |d| >= v 2^-14 (relative error of d below 2^-58), otherwise the accurate tier;
+//! * sin, cos of the reduced argument (FDLIBM kernels, leading part and tail) and e^{-y}
+//!   (`dd::exp_neg`) as double-double leads.
+//!
+//! The parameter constants (ratios of θ2(0), θ3(0), θ4(0)) and the series corrections are
+//! in double; each result is lead + (tail + lead η) with η = (1 + γ)(1 + δ) - 1 in double,
+//! one final rounding.
+//!
+//! Domain and special cases: 0 <= m <= 1 given as (m, m1), finite |u| <= `FAST_U_MAX`
+//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2; every other input (m < 0, m > 1, NaN,
+//! infinities, huge u, subnormal m1, a reduced argument within v 2^-14 of a zero) goes to
+//! the accurate tier (`jacobi.rs`, double-double throughout), so the special values and
+//! IEEE behaviour are the accurate tier's.
+//!
+//! Accuracy (measured, `budget.rs`, `ELLIPTIC.md`): see `FAST_SN_ULP` and the others in
+//! `budget.rs`. Cost: `ELLIPTIC.md` (ns per call beside GSL's `gsl_sf_elljac_e` when the
+//! `gsl` feature is on).
+
+use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
+use super::jacobi::{sn_cn_dn_param, split};
+use super::kernels::{cos_dd, sin_dd};
+use super::parameter::Parameter;
+use super::poly;
+use super::tables::{QHAT, QHAT_FINE};
+use super::theta::{Kind, TINY_X, imag_period_fine, nearest_integer};
+
+/// Largest |u| the fast tier takes (beyond it the reduction's 2^-72 would not keep 2^-58
+/// of d near the zeros often enough to pay; the accurate tier takes it).
+pub const FAST_U_MAX: f64 = 1048576.0;
+
+/// A reduced argument closer than v 2^-14 to a zero of sn or cn goes to the accurate tier.
+const SAFE_RATIO: f64 = 1.0 / 16384.0;
+
+/// The nome's powers and the result constants γ = (θ ratio) - 1, in double.
+struct Consts {
+    q: f64,
+    q2: f64,
+    q4: f64,
+    q6: f64,
+    q9: f64,
+    q12: f64,
+    /// γ for sn, cn, dn (direct) and for the shifted k' sd, k' nd (imaginary case; in the
+    /// real case the shifted ones reuse cn, dn and cd reuses sn).
+    g_sn: f64,
+    g_cn: f64,
+    g_dn: f64,
+    g_ksd: f64,
+    g_knd: f64,
+    /// θ3(0) - 1 as a double-double, for ω.
+    tau3: DD,
+}
+
+#[inline(always)]
+fn consts(kind: Kind, q: DD) -> Consts {
+    let qd = q.hi;
+    let q2 = qd * qd;
+    let q4 = q2 * q2;
+    let q6 = q4 * q2;
+    let q9 = q6 * q2 * qd;
+    let q12 = q6 * q6;
+    let q16 = q12 * q4;
+    // θ3 - 1, θ4 - 1, Σ q^{n(n+1)} - 1 (terms beyond q^16 are below 2^-70 of the sums)
+    let tau3 = q.add_f64(q4 + q9 + q16).scale(2.0);
+    let t3 = tau3.hi;
+    let t4 = -2.0 * (qd - q4 + q9 - q16);
+    let sig = q2 + q6 + q12;
+    let (g_sn, g_cn, g_dn, g_ksd, g_knd) = match kind {
+        Kind::Real => {
+            let is = 1.0 / (1.0 + sig);
+            // θ3/S - 1, θ4/S - 1, θ4/θ3 - 1, numerators without cancellation
+            let sn = ((2.0 * qd - q2) + (2.0 * q4 - q6) + (2.0 * q9 - q12)) * is;
+            let cn = -((2.0 * qd + q2) - (2.0 * q4 - q6) + (2.0 * q9 + q12)) * is;
+            let dn = -4.0 * qd * (1.0 + q4 * q4) / (1.0 + t3);
+            (sn, cn, dn, cn, dn)
+        }
+        Kind::Imag => {
+            let i4 = 1.0 / (1.0 + t4);
+            // θ3/θ4 - 1, S/θ4 - 1, S/θ3 - 1, θ3/S - 1
+            let sn = 4.0 * qd * (1.0 + q4 * q4) * i4;
+            let cn = ((2.0 * qd + q2) - (2.0 * q4 - q6) + (2.0 * q9 + q12)) * i4;
+            let dn = -((2.0 * qd - q2) + (2.0 * q4 - q6) + (2.0 * q9 - q12)) / (1.0 + t3);
+            let sc = ((2.0 * qd - q2) + (2.0 * q4 - q6) + (2.0 * q9 - q12)) / (1.0 + sig);
+            (sn, cn, dn, sc + sn + sc * sn, sc)
+        }
+    };
+    Consts {
+        q: qd,
+        q2,
+        q4,
+        q6,
+        q9,
+        q12,
+        g_sn,
+        g_cn,
+        g_dn,
+        g_ksd,
+        g_knd,
+        tau3,
+    }
+}
+
+/// ε = 1 - (1 + τ)^-2 in double-double, with τ² in double: 2^-56 relative to ε, enough
+/// for the unreduced argument (relative error of v about 2^-58).
+#[inline(always)]
+fn one_minus_omega(t: DD) -> DD {
+    let w = t.scale(2.0).add_f64(t.hi * t.hi); // (1 + τ)² - 1
+    let den = w.add_f64(1.0);
+    w.div_lite(den, 1.0 / den.hi)
+}
+
+/// As [`one_minus_omega`] with τ² in double-double: 2^-100 of the input's τ, as the
+/// reduction needs (the error of v there is multiplied by the number of periods).
+#[inline(always)]
+fn one_minus_omega_fine(t: DD) -> DD {
+    let w = t.scale(2.0).add(t.sqr());
+    let den = w.add_f64(1.0);
+    w.div_lite(den, 1.0 / den.hi)
+}
+
+/// v = u (1 - ε) for u >= 0, double-double.
+#[inline(always)]
+fn working_variable(u: f64, eps: DD) -> DD {
+    let (p, pe) = two_prod(u, eps.hi);
+    let (h, l) = fast_two_sum(u, -p);
+    DD::new_fast(h, l - pe - u * eps.lo)
+}
+
+/// lead (hi + lo) times 1 + η, one rounding.
+#[inline(always)]
+fn fin(lead: DD, eta: f64) -> f64 {
+    lead.hi + (lead.lo + lead.hi * eta)
+}
+
+/// (sn, cn, dn) in the real case at r in [0, π/4] (`shifted`: cd, k' sd, k' nd).
+#[inline(always)]
+fn real_at(r: DD, c: &Consts, shifted: bool) -> (f64, f64, f64) {
+    let s = sin_dd(r);
+    let co = cos_dd(r);
+    let sh = s.hi + s.lo;
+    let w = 1.0 - 2.0 * sh * sh; // cos 2r (enters multiplied by q)
+    let (w2, ww) = (2.0 * w, w * w);
+    let (r3, r5, r7) = (
+        w2 + 1.0,
+        4.0 * ww + (w2 - 1.0),
+        (8.0 * ww * w - 1.0) + (4.0 * ww - 2.0 * w2),
+    );
+    let (c3, c5, c7) = (
+        w2 - 1.0,
+        4.0 * ww - (w2 + 1.0),
+        (8.0 * ww * w + 1.0) - (4.0 * ww + 2.0 * w2),
+    );
+    let (t2, t3) = (2.0 * ww - 1.0, (4.0 * ww - 3.0) * w);
+    let e1 = -c.q2 * r3 + (c.q6 * r5 - c.q12 * r7);
+    let e2 = c.q2 * c3 + (c.q6 * c5 + c.q12 * c7);
+    let (lead, a4, a9) = (2.0 * c.q * w, 2.0 * c.q4 * t2, 2.0 * c.q9 * t3);
+    let e3 = lead + (a4 + a9);
+    let e4 = (a4 - a9) - lead;
+    // (1 + γ)(1 + e)/(1 + b) - 1
+    let eta = |g: f64, e: f64, b: f64, inv: f64| ((g + e + g * e) - b) * inv;
+    if shifted {
+        let inv = 1.0 / (1.0 + e3);
+        (
+            fin(co, eta(c.g_sn, e2, e3, inv)),
+            fin(s, eta(c.g_cn, e1, e3, inv)),
+            1.0 + eta(c.g_dn, e4, e3, inv),
+        )
+    } else {
+        let inv = 1.0 / (1.0 + e4);
+        (
+            fin(s, eta(c.g_sn, e1, e4, inv)),
+            fin(co, eta(c.g_cn, e2, e4, inv)),
+            1.0 + eta(c.g_dn, e3, e4, inv),
+        )
+    }
+}
+
+/// The hyperbolic pieces at y >= 0: e^{-y}, 1 - E, 1 + E (E = e^{-2y}) as double-double and
+/// the series corrections n1, d1, e3, e4 in double (`theta.rs`, `imag_sums`).
+struct Hyp {
+    h: DD,
+    ome: DD,
+    ope: DD,
+    n1: f64,
+    d1: f64,
+    e3: f64,
+    e4: f64,
+}
+
+#[inline(always)]
+fn hyp(y: DD, c: &Consts) -> Hyp {
+    let (h, a) = exp_neg(y);
+    let big_e = h.sqr();
+    let ome = if y.hi < 0.5 {
+        a.mul(a.add_f64(2.0)).neg()
+    } else {
+        big_e.neg().add_f64(1.0)
+    };
+    let ope = big_e.add_f64(1.0);
+    let e = big_e.hi;
+    let p = c.q / e;
+    let e2 = e * e;
+    let e3 = e2 * e;
+    let e4 = e2 * e2;
+    let qp = c.q * p;
+    let q4p2 = c.q4 * p * p;
+    let q9p3 = c.q9 * p * p * p;
+    let g3 = 1.0 + e + e2;
+    let g5 = g3 + e3 + e4;
+    let g7 = g5 + e4 * (e + e2);
+    let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
+    let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
+    let a1 = p + c.q * e;
+    let a2 = c.q2 * p * p + c.q4 * e2;
+    let a3 = c.q6 * p * p * p + c.q9 * e3;
+    let a4 = c.q12 * (p * p) * (p * p) + c.q4 * c.q12 * e4;
+    Hyp {
+        h,
+        ome,
+        ope,
+        n1,
+        d1,
+        e3: a1 + (a2 + a3 + a4),
+        e4: (a2 - a3 + a4) - a1,
+    }
+}
+
+/// (sn, cn, dn) in the imaginary case at y in [0, P/2] from its hyperbolic pieces
+/// (`shifted`: cd, k' sd, k' nd).
+#[inline(always)]
+fn imag_at(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
+    let eta = |g: f64, e: f64, b: f64, inv: f64| ((g + e + g * e) - b) * inv;
+    if shifted {
+        let inv = 1.0 / (1.0 + hp.e3);
+        let two_h = hp.h.scale(2.0);
+        let k1 = DD::from_f64(x).sqrt();
+        let i2h = 1.0 / two_h.hi;
+        let ksinh = k1.mul(hp.ome).div_lite(two_h, i2h);
+        let kcosh = k1.mul(hp.ope).div_lite(two_h, i2h);
+        (
+            1.0 + eta(c.g_sn, hp.e4, hp.e3, inv),
+            fin(ksinh, eta(c.g_ksd, hp.n1, hp.e3, inv)),
+            fin(kcosh, eta(c.g_knd, hp.d1, hp.e3, inv)),
+        )
+    } else {
+        let inv = 1.0 / (1.0 + hp.d1);
+        let io = 1.0 / hp.ope.hi;
+        let tanh = hp.ome.div_lite(hp.ope, io);
+        let sech = hp.h.scale(2.0).div_lite(hp.ope, io);
+        (
+            fin(tanh, eta(c.g_sn, hp.n1, hp.d1, inv)),
+            fin(sech, eta(c.g_cn, hp.e4, hp.d1, inv)),
+            fin(sech, eta(c.g_dn, hp.e3, hp.d1, inv)),
+        )
+    }
+}
+
+/// Signs of the octant j (0..8) applied to the direct or shifted triple (`theta.rs`,
+/// `Core::at_octant`).
+#[inline(always)]
+fn octant_signs(j: u32, (a, b, c): (f64, f64, f64)) -> (f64, f64, f64) {
+    match j {
+        0 | 1 => (a, b, c),
+        2 | 3 => (a, -b, c),
+        4 | 5 => (-a, -b, c),
+        _ => (-a, b, c),
+    }
+}
+
+/// The fast kernel for u >= 0 (finite, at most `FAST_U_MAX`), 0 <= m <= 1; `None` where the
+/// accurate tier must take over.
+#[inline(always)]
+fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+    let coarse = poly::eval(&QHAT, x).mul_f64(x * 0.0625);
+    let c = consts(kind, coarse);
+    let v = working_variable(u, one_minus_omega(c.tau3));
+    match kind {
+        Kind::Real => {
+            if v.hi <= std::f64::consts::FRAC_PI_4 {
+                return Some(real_at(v, &c, false));
+            }
+        }
+        Kind::Imag => {
+            // y <= P/2 = ln(1/q)/4 <=> E² = e^{-4y} >= q
+            let hp = hyp(v, &c);
+            let e = hp.h.hi * hp.h.hi;
+            if e * e >= c.q {
+                return Some(imag_at(&hp, &c, x, false));
+            }
+        }
+    }
+    // reduction: ω and P to 2^-72 from the finer table
+    let fine_qh = poly::eval_fine(&QHAT_FINE, x);
+    let fine = fine_qh.mul_f64(x * 0.0625);
+    let q4 = fine.sqr().sqr();
+    let (q4d, qd) = (q4.hi, fine.hi);
+    let tau3 = fine
+        .add_same_sign(q4.add_f64(q4d * q4d * qd + (q4d * q4d) * (q4d * q4d)))
+        .scale(2.0);
+    let v = working_variable(u, one_minus_omega_fine(tau3));
+    let period = match kind {
+        Kind::Real => DD::FRAC_PI_2,
+        Kind::Imag => imag_period_fine(x, fine_qh),
+    };
+    let mut big_m = nearest_integer(v.hi / period.hi);
+    let mut d = v.sub(period.mul_f64(big_m));
+    let corr = nearest_integer(d.hi / period.hi);
+    if corr != 0.0 {
+        big_m += corr;
+        d = d.sub(period.mul_f64(corr));
+    }
+    if d.hi.abs() < v.hi * SAFE_RATIO {
+        return None;
+    }
+    let mm = ((big_m as i64).rem_euclid(4)) as u32;
+    let (j, r) = if d.hi >= 0.0 {
+        ((2 * mm) % 8, d)
+    } else {
+        ((2 * mm + 7) % 8, d.neg())
+    };
+    let shifted = matches!(j, 1 | 2 | 5 | 6);
+    let t = match kind {
+        Kind::Real => real_at(r, &c, shifted),
+        Kind::Imag => imag_at(&hyp(r, &c), &c, x, shifted),
+    };
+    Some(octant_signs(j, t))
+}
+
+/// Fast-tier (sn, cn, dn) for a [`Parameter`]; the accurate tier outside the fast domain.
+#[inline(always)]
+pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
+    let (m, m1) = (p.m(), p.m1());
+    let ua = u.abs();
+    // the negated comparisons are false for NaN: NaN goes to the accurate tier
+    if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) && ua <= FAST_U_MAX {
+        let (kind, x) = split(p);
+        if (kind == Kind::Real || x >= TINY_X)
+            && x > 0.0
+            && let Some((sn, cn, dn)) = kernel(ua, kind, x)
+        {
+            return (if u.is_sign_negative() { -sn } else { sn }, cn, dn);
+        }
+    }
+    sn_cn_dn_param(u, p)
+}
