@@ -11,6 +11,11 @@
 //! on `extended_bench_inputs` (like the extended reference data; the regions of the
 //! extended table of `elliptic-report`).
 //!
+//! The fresh-parameter sn, cn, dn run in both tiers (`jacobi_sn_cn_dn`, the fast default;
+//! `jacobi_sn_cn_dn_accurate`), beside the Landen baseline (`landen_sn_cn_dn`, Bulirsch's
+//! form) and, with `cargo bench --features gsl`, GSL's `gsl_sf_elljac_e` on the same points
+//! (m = 1 - m1 rounded where the point gives m1: GSL takes m only).
+//!
 //! The inputs are made opaque once per iteration (`black_box(&pts)`), not argument by
 //! argument: `black_box` on each argument, a compiler barrier inside every call, added about
 //! 5.5 ns per call to the fixed-m form (21 against 15.5 ns, measured with both loop shapes)
@@ -18,9 +23,14 @@
 //! (opaque index, arguments loaded from memory).
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
+use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn, landen_sn_cn_dn_am};
 use kirchhoff_audit::elliptic::report::{ExtendedRegion, bench_inputs, extended_bench_inputs};
 use kirchhoff_audit::elliptic::*;
+
+/// GSL, the peer (`--features gsl`; the FFI declaration of `benches/peer/gsl.rs`).
+#[cfg(feature = "gsl")]
+#[path = "peer/gsl.rs"]
+mod gsl;
 
 /// One benchmark: the closure on every point of `pts` per iteration, the points made opaque
 /// once per iteration (see the module comment) and the results summed. A macro, so that each
@@ -43,6 +53,27 @@ fn benches(c: &mut Criterion) {
         let (s, c, d) = jacobi_sn_cn_dn_param(p.u, p.param);
         s + c + d
     });
+    per_call!(g, "jacobi_sn_cn_dn_accurate (fresh m)", &pts, |p| {
+        let (s, c, d) = jacobi_sn_cn_dn_param_accurate(p.u, p.param);
+        s + c + d
+    });
+    per_call!(
+        g,
+        "baseline: Landen sn, cn, dn (Bulirsch, as GSL)",
+        &pts,
+        |p| {
+            let (s, c, d) = landen_sn_cn_dn(p.u, p.param);
+            s + c + d
+        }
+    );
+    #[cfg(feature = "gsl")]
+    {
+        gsl::init();
+        per_call!(g, "peer: GSL gsl_sf_elljac_e", &pts, |p| {
+            let (s, c, d) = gsl::elljac(p.u, p.param.m());
+            s + c + d
+        });
+    }
     per_call!(g, "JacobiFixedM::sn_cn_dn (m = 0.7)", &pts, |p| {
         let (s, c, d) = fixed.sn_cn_dn(p.u);
         s + c + d

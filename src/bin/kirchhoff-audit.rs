@@ -202,6 +202,29 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     Ok(out)
 }
 
+/// GSL's `gsl_sf_elljac_e`, the peer of `elliptic-report` (`--features gsl`; the FFI
+/// declaration is `benches/peer/gsl.rs`, shared with the benchmarks).
+#[cfg(feature = "gsl")]
+#[path = "../../benches/peer/gsl.rs"]
+mod gsl;
+
+/// The peer row of `elliptic-report`, with the `gsl` feature.
+#[cfg(feature = "gsl")]
+fn gsl_peer() -> Option<elliptic::report::Peer> {
+    gsl::init();
+    Some(elliptic::report::Peer {
+        routine: "gsl_sf_elljac_e (GSL 2.7, peer)",
+        method: "descending Landen, Bulirsch's form (GSL 2.7, system libgsl); m = 1 - m1 rounded",
+        sn_cn_dn: gsl::elljac,
+    })
+}
+
+/// No peer without the `gsl` feature.
+#[cfg(not(feature = "gsl"))]
+fn gsl_peer() -> Option<elliptic::report::Peer> {
+    None
+}
+
 fn eval(what: &EvalWhat) -> Result<(), String> {
     let stdin = std::io::stdin().lock();
     let stdout = std::io::stdout().lock();
@@ -293,7 +316,12 @@ fn main() -> ExitCode {
             };
         }
         Command::EllipticReport { json, out } => {
-            return match elliptic::report::run(*json, out, std::io::stdout().lock()) {
+            return match elliptic::report::run_with_peer(
+                *json,
+                out,
+                std::io::stdout().lock(),
+                gsl_peer(),
+            ) {
                 Ok(_) => ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("kirchhoff-audit: {e} (no output written)");

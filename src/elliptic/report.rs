@@ -18,11 +18,11 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::budget::{BUDGETS, Budget};
-use super::landen::{agm_complete_k_e, landen_sn_cn_dn_am};
+use super::landen::{agm_complete_k_e, landen_sn_cn_dn};
 use super::parameter::Parameter;
 use super::reference::{GivenAs, complete_rows, jacobi_rows};
 use super::ulp::ulp_error;
-use super::{JacobiFixedM, jacobi_am_param, jacobi_sn_cn_dn_param};
+use super::{JacobiFixedM, jacobi_am_param, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate};
 use super::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 
 /// One timing/benchmark argument.
@@ -189,7 +189,12 @@ pub struct OutputError {
 #[derive(Clone, Debug, Serialize)]
 pub struct RoutineReport {
     pub routine: String,
-    /// `fast` or `baseline`.
+    /// What it computes: `sn_cn_dn`, `am`, `K` or `E`.
+    pub function: String,
+    /// `fast`, `accurate`, `fixed_m`, `baseline` or `peer`.
+    pub tier: String,
+    /// `fast` (this crate's routines, every tier) or `baseline` (`landen.rs` and the peer):
+    /// the colour of the point in the plot.
     pub path: String,
     pub method: String,
     pub ns_per_call: f64,
@@ -206,11 +211,10 @@ pub struct RoutineReport {
     pub target_sin_equivalents: Option<f64>,
 }
 
-/// Speed targets of issue 3, by routine name prefix.
+/// Speed targets of issue 3, by routine name prefix (the fresh-parameter sn, cn, dn has the
+/// target of issue 13 instead, relative to GSL: see `to_markdown`).
 fn speed_target(routine: &str) -> Option<f64> {
-    if routine.starts_with("jacobi_sn_cn_dn") {
-        Some(4.0)
-    } else if routine.starts_with("JacobiFixedM::sn_cn_dn") || routine.starts_with("complete_") {
+    if routine.starts_with("JacobiFixedM::sn_cn_dn") || routine.starts_with("complete_") {
         Some(2.0)
     } else {
         None
@@ -249,23 +253,54 @@ fn summarize(name: &str, errs: &mut [f64]) -> OutputError {
     }
 }
 
-/// Fastest of `rounds` timings of `f` over `n` arguments, in ns per call.
-fn time_ns(n: usize, rounds: usize, mut f: impl FnMut(usize) -> f64) -> f64 {
+/// One routine's timing loop: every call over the timing arguments, the results summed (so
+/// nothing is optimised away). Boxed, so that each loop is compiled as a function of its own
+/// and called through a pointer: the routine is inlined into its loop as into a caller's,
+/// and neither the harness nor the other routines' code shapes it.
+pub type TimingLoop<'a> = Box<dyn Fn() -> f64 + 'a>;
+
+/// A timing loop over `n` arguments from the per-argument closure `f` (the index is made
+/// opaque, the arguments are loaded from memory).
+fn timing_loop<'a>(n: usize, f: impl Fn(usize) -> f64 + 'a) -> TimingLoop<'a> {
+    Box::new(move || (0..n).map(|i| f(black_box(i))).sum())
+}
+
+/// The one timing harness of the report: `rounds` rounds, each running every loop once
+/// (8 repetitions) in turn, so that a change of the machine's speed during the run falls on
+/// all routines alike; per loop the fastest round, in ns per call over `n` calls.
+pub fn time_interleaved(n: usize, rounds: usize, loops: &[TimingLoop]) -> Vec<f64> {
     let reps = 8;
-    let mut best = f64::INFINITY;
+    let mut best = vec![f64::INFINITY; loops.len()];
     for _ in 0..rounds {
-        let t = Instant::now();
-        let mut acc = 0.0;
-        for _ in 0..reps {
-            for i in 0..n {
-                acc += f(black_box(i));
+        for (b, f) in best.iter_mut().zip(loops) {
+            let t = Instant::now();
+            let mut acc = 0.0;
+            for _ in 0..reps {
+                acc += f();
             }
+            black_box(acc);
+            *b = b.min(t.elapsed().as_secs_f64() * 1e9 / (reps * n) as f64);
         }
-        black_box(acc);
-        let ns = t.elapsed().as_secs_f64() * 1e9 / (reps * n) as f64;
-        best = best.min(ns);
     }
     best
+}
+
+/// [`time_interleaved`] for one loop.
+fn time_ns(n: usize, rounds: usize, f: impl Fn(usize) -> f64) -> f64 {
+    time_interleaved(n, rounds, &[timing_loop(n, f)])[0]
+}
+
+/// A peer library's sn, cn, dn of (u, m), supplied by the caller of [`measure_with_peer`]
+/// (the binary built with `--features gsl`): the library itself links no peer. Rows given
+/// as m1 reach the peer as m = 1 - m1 rounded (GSL takes m only).
+#[derive(Clone, Copy)]
+pub struct Peer {
+    /// Name in the report, with the version.
+    pub routine: &'static str,
+    /// Its method, for the table.
+    pub method: &'static str,
+    /// (u, m) -> (sn, cn, dn), NaN where the peer reports an error.
+    pub sn_cn_dn: fn(f64, f64) -> (f64, f64, f64),
 }
 
 fn budget_for(name: &str) -> Option<Budget> {
@@ -274,13 +309,17 @@ fn budget_for(name: &str) -> Option<Budget> {
 
 /// Runs the measurements. `rounds`: timing rounds per routine (15 is a good default).
 pub fn measure(rounds: usize) -> EllipticReport {
+    measure_with_peer(rounds, None)
+}
+
+/// [`measure`] with a peer's row (errors on the reference rows and time on the same
+/// arguments, in the same interleaved rounds as every other routine).
+pub fn measure_with_peer(rounds: usize, peer: Option<Peer>) -> EllipticReport {
     let jac = jacobi_rows();
     let comp = complete_rows();
     let pts = bench_inputs(1024);
     let n = pts.len();
     let fixed = JacobiFixedM::new(0.7).expect("0.7 is in [0, 1]");
-
-    let sin_before = time_ns(n, rounds, |i| pts[i].u.sin());
 
     // errors of the Jacobi routines
     let jacobi_errors = |f: &dyn Fn(f64, Parameter) -> [f64; 4], outputs: &[usize]| {
@@ -296,20 +335,28 @@ pub fn measure(rounds: usize) -> EllipticReport {
     };
     let names = ["sn", "cn", "dn", "am"];
     let mut routines = Vec::new();
+    // the timing loop of each row, timed together at the end
+    let mut loops: Vec<TimingLoop> = Vec::new();
     let mut push = |routine: &str,
-                    path: &str,
+                    (function, tier): (&str, &str),
                     method: &str,
-                    ns: f64,
                     mut errs: Vec<(String, Vec<f64>)>,
                     budget: Option<Budget>| {
         let mut all: Vec<f64> = errs.iter().flat_map(|(_, e)| e.iter().cloned()).collect();
         let outputs: Vec<OutputError> = errs.iter_mut().map(|(n, e)| summarize(n, e)).collect();
         let overall = summarize("all", &mut all);
+        let path = if matches!(tier, "baseline" | "peer") {
+            "baseline"
+        } else {
+            "fast"
+        };
         routines.push(RoutineReport {
             routine: routine.to_string(),
+            function: function.to_string(),
+            tier: tier.to_string(),
             path: path.to_string(),
             method: method.to_string(),
-            ns_per_call: ns,
+            ns_per_call: f64::NAN,
             sin_equivalents: f64::NAN,
             max_ulp: overall.max_ulp,
             median_ulp: overall.median_ulp,
@@ -326,8 +373,16 @@ pub fn measure(rounds: usize) -> EllipticReport {
             .collect()
     };
     let snb = budget_for("sn");
+    let accurate_budget = Some(Budget {
+        routine: "sn",
+        max_ulp: super::budget::SN_ACCURATE_ULP,
+        target_ulp: 1.0,
+    });
 
-    // fast: fresh m
+    // the baseline of every timing: f64::sin on the same arguments (first and last loop)
+    loops.push(timing_loop(n, |i| pts[i].u.sin()));
+
+    // fresh m, both tiers
     let mut e = jacobi_errors(
         &|u, p| {
             let (s, c, d) = jacobi_sn_cn_dn_param(u, p);
@@ -335,20 +390,37 @@ pub fn measure(rounds: usize) -> EllipticReport {
         },
         &[0, 1, 2],
     );
-    let ns = time_ns(n, rounds, |i| {
+    loops.push(timing_loop(n, |i| {
         let (s, c, d) = jacobi_sn_cn_dn_param(pts[i].u, pts[i].param);
         s + c + d
-    });
+    }));
     push(
         "jacobi_sn_cn_dn (fresh m)",
-        "fast",
-        "nome table + theta quotients, dd reduction",
-        ns,
+        ("sn_cn_dn", "fast"),
+        "nome table + theta quotients in double, dd argument (jacobi_fast.rs)",
         take(&mut e, &[0, 1, 2]),
         snb,
     );
+    let mut e = jacobi_errors(
+        &|u, p| {
+            let (s, c, d) = jacobi_sn_cn_dn_param_accurate(u, p);
+            [s, c, d, 0.0]
+        },
+        &[0, 1, 2],
+    );
+    loops.push(timing_loop(n, |i| {
+        let (s, c, d) = jacobi_sn_cn_dn_param_accurate(pts[i].u, pts[i].param);
+        s + c + d
+    }));
+    push(
+        "jacobi_sn_cn_dn_accurate (fresh m)",
+        ("sn_cn_dn", "accurate"),
+        "nome table + theta quotients, double-double throughout (theta.rs)",
+        take(&mut e, &[0, 1, 2]),
+        accurate_budget,
+    );
 
-    // fast: fixed m
+    // fixed m
     let mut e = jacobi_errors(
         &|u, p| {
             let j = JacobiFixedM::from_parameter(p).expect("reference m in [0,1]");
@@ -357,60 +429,80 @@ pub fn measure(rounds: usize) -> EllipticReport {
         },
         &[0, 1, 2, 3],
     );
-    let ns = time_ns(n, rounds, |i| {
+    loops.push(timing_loop(n, |i| {
         let (s, c, d) = fixed.sn_cn_dn(pts[i].u);
         s + c + d
-    });
+    }));
     push(
         "JacobiFixedM::sn_cn_dn (fixed m = 0.7)",
-        "fast",
+        ("sn_cn_dn", "fixed_m"),
         "piecewise Taylor tables (degree 7, width 1/128), dd reduction",
-        ns,
         take(&mut e, &[0, 1, 2]),
         snb,
     );
-    let ns = time_ns(n, rounds, |i| fixed.am(pts[i].u));
+    loops.push(timing_loop(n, |i| fixed.am(pts[i].u)));
     push(
         "JacobiFixedM::am (fixed m = 0.7)",
-        "fast",
+        ("am", "fixed_m"),
         "piecewise Taylor table (degree 7, Horner) + n pi (dd)",
-        ns,
         take(&mut e, &[3]),
         budget_for("am"),
     );
 
-    // fast: am fresh
+    // am fresh (one path for both tiers)
     let mut e = jacobi_errors(&|u, p| [0.0, 0.0, 0.0, jacobi_am_param(u, p)], &[3]);
-    let ns = time_ns(n, rounds, |i| jacobi_am_param(pts[i].u, pts[i].param));
+    loops.push(timing_loop(n, |i| jacobi_am_param(pts[i].u, pts[i].param)));
     push(
         "jacobi_am (fresh m)",
-        "fast",
-        "atan of one theta quotient + M pi/2 (dd)",
-        ns,
+        ("am", "fast"),
+        "atan of one theta quotient + M pi/2 (dd); one path for both tiers",
         take(&mut e, &[3]),
         budget_for("am"),
     );
 
-    // baseline: descending Landen
+    // baseline: descending Landen in Bulirsch's form
     let mut e = jacobi_errors(
         &|u, p| {
-            let (s, c, d, a) = landen_sn_cn_dn_am(u, p);
-            [s, c, d, a]
+            let (s, c, d) = landen_sn_cn_dn(u, p);
+            [s, c, d, 0.0]
         },
-        &[0, 1, 2, 3],
+        &[0, 1, 2],
     );
-    let ns = time_ns(n, rounds, |i| {
-        let (s, c, d, a) = landen_sn_cn_dn_am(pts[i].u, pts[i].param);
-        s + c + d + a
-    });
+    loops.push(timing_loop(n, |i| {
+        let (s, c, d) = landen_sn_cn_dn(pts[i].u, pts[i].param);
+        s + c + d
+    }));
     push(
-        "landen_sn_cn_dn_am",
-        "baseline",
-        "descending Landen / AGM (A&S 16.4.3, as GSL, Cephes)",
-        ns,
-        take(&mut e, &[0, 1, 2, 3]),
+        "landen_sn_cn_dn",
+        ("sn_cn_dn", "baseline"),
+        "descending Landen, Bulirsch's form (Numer. Math. 7 (1965); as GSL), no reduction",
+        take(&mut e, &[0, 1, 2]),
         None,
     );
+
+    // the peer, on the same rows and arguments (m rounded where the row gives m1)
+    if let Some(peer) = peer {
+        let f = peer.sn_cn_dn;
+        let mut e = jacobi_errors(
+            &|u, p| {
+                let (s, c, d) = f(u, p.m());
+                [s, c, d, 0.0]
+            },
+            &[0, 1, 2],
+        );
+        let pts = &pts;
+        loops.push(timing_loop(n, move |i| {
+            let (s, c, d) = f(pts[i].u, pts[i].param.m());
+            s + c + d
+        }));
+        push(
+            peer.routine,
+            ("sn_cn_dn", "peer"),
+            peer.method,
+            take(&mut e, &[0, 1, 2]),
+            None,
+        );
+    }
 
     // complete integrals
     let comp_err = |f: &dyn Fn(GivenAs, f64) -> (f64, f64), unit_range_only: bool| {
@@ -433,21 +525,19 @@ pub fn measure(rounds: usize) -> EllipticReport {
         },
         false,
     );
-    let ns = time_ns(n, rounds, |i| complete_k(pts[i].param.m()));
+    loops.push(timing_loop(n, |i| complete_k(pts[i].param.m())));
     push(
         "complete_k / complete_k_from_m1",
-        "fast",
+        ("K", "fast"),
         "piecewise polynomials; DLMF 19.12.1 split near m = 1",
-        ns,
         vec![("K".to_string(), ek)],
         budget_for("K"),
     );
-    let ns = time_ns(n, rounds, |i| complete_e(pts[i].param.m()));
+    loops.push(timing_loop(n, |i| complete_e(pts[i].param.m())));
     push(
         "complete_e / complete_e_from_m1",
-        "fast",
+        ("E", "fast"),
         "piecewise polynomials; DLMF 19.12.2 split near m = 1",
-        ns,
         vec![("E".to_string(), ee)],
         budget_for("E"),
     );
@@ -461,23 +551,24 @@ pub fn measure(rounds: usize) -> EllipticReport {
         },
         true,
     );
-    let ns = time_ns(n, rounds, |i| {
+    loops.push(timing_loop(n, |i| {
         let (k, e) = agm_complete_k_e(pts[i].param);
         k + e
-    });
+    }));
     push(
         "agm_complete_k_e (K and E together)",
-        "baseline",
-        "arithmetic-geometric mean (DLMF 19.8); rows with 0 <= m <= 1",
-        ns,
+        ("K", "baseline"),
+        "arithmetic-geometric mean (DLMF 19.8); rows with 0 <= m <= 1; time for K and E",
         vec![("K".to_string(), ek), ("E".to_string(), ee)],
         None,
     );
+    loops.push(timing_loop(n, |i| pts[i].u.sin()));
 
-    let sin_after = time_ns(n, rounds, |i| pts[i].u.sin());
-    let sin_ns = sin_before.min(sin_after);
-    for r in &mut routines {
-        r.sin_equivalents = r.ns_per_call / sin_ns;
+    let ns = time_interleaved(n, rounds, &loops);
+    let sin_ns = ns[0].min(ns[ns.len() - 1]);
+    for (r, &t) in routines.iter_mut().zip(&ns[1..]) {
+        r.ns_per_call = t;
+        r.sin_equivalents = t / sin_ns;
     }
     EllipticReport {
         sin_ns_per_call: sin_ns,
@@ -526,9 +617,9 @@ pub fn to_markdown(r: &EllipticReport) -> String {
     );
     let _ = writeln!(
         s,
-        "| routine | path | method | ns/call | sin-equivalents | max ulp | median ulp | budget / target |"
+        "| routine | function | tier | method | ns/call | sin-equivalents | max ulp | median ulp | budget / target |"
     );
-    let _ = writeln!(s, "|---|---|---|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---|---|---:|---:|---:|---:|---:|");
     for x in &r.routines {
         let b = match (x.budget_ulp, x.target_ulp) {
             (Some(b), Some(t)) => format!("{b} / {t}"),
@@ -536,9 +627,10 @@ pub fn to_markdown(r: &EllipticReport) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.1} | {:.2} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {:.1} | {:.2} | {} | {} | {} |",
             x.routine,
-            x.path,
+            x.function,
+            x.tier,
             x.method,
             x.ns_per_call,
             x.sin_equivalents,
@@ -546,6 +638,50 @@ pub fn to_markdown(r: &EllipticReport) -> String {
             fmt_ulp(x.median_ulp),
             b
         );
+    }
+    let _ = writeln!(s, "\n## Against GSL (issue 13)\n");
+    let find = |tier: &str| {
+        r.routines
+            .iter()
+            .find(|x| x.function == "sn_cn_dn" && x.tier == tier)
+    };
+    match find("peer") {
+        Some(peer) => {
+            let _ = writeln!(
+                s,
+                "{} on the same arguments in the same interleaved rounds: {:.1} ns per call. \
+                 Targets: the fast tier at least 1.5 times faster, the accurate tier no \
+                 slower, the Landen baseline within 1.3 times its time.\n",
+                peer.routine, peer.ns_per_call
+            );
+            let _ = writeln!(
+                s,
+                "| routine | ns/call | GSL time / its time | target | met |"
+            );
+            let _ = writeln!(s, "|---|---:|---:|---:|---|");
+            for (tier, target) in [("fast", 1.5), ("accurate", 1.0), ("baseline", 1.0 / 1.3)] {
+                if let Some(x) = find(tier) {
+                    let ratio = peer.ns_per_call / x.ns_per_call;
+                    let met = ratio >= target;
+                    let _ = writeln!(
+                        s,
+                        "| {} | {:.1} | {:.2} | >= {:.2} | {} |",
+                        x.routine,
+                        x.ns_per_call,
+                        ratio,
+                        target,
+                        if met { "yes" } else { "**no**" }
+                    );
+                }
+            }
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "Not measured in this run: build with `--features gsl` (system GSL, Debian \
+                 `libgsl-dev`) for GSL's `gsl_sf_elljac_e` as a peer row.\n"
+            );
+        }
     }
     let _ = writeln!(s, "\n## Against the targets of issue 3\n");
     let _ = writeln!(
@@ -678,7 +814,7 @@ pub fn to_svg(r: &EllipticReport) -> String {
                 "{}. {} ({}): {:.2} sin-equivalents, {} ulp",
                 i + 1,
                 x.routine,
-                x.path,
+                x.tier,
                 x.sin_equivalents,
                 fmt_ulp(x.max_ulp)
             )
@@ -815,10 +951,20 @@ pub fn to_json(r: &EllipticReport) -> String {
 pub fn run(
     json: bool,
     dir: &std::path::Path,
+    out: impl std::io::Write,
+) -> Result<EllipticReport, super::EllipticError> {
+    run_with_peer(json, dir, out, None)
+}
+
+/// [`run`] with a peer's row ([`measure_with_peer`]).
+pub fn run_with_peer(
+    json: bool,
+    dir: &std::path::Path,
     mut out: impl std::io::Write,
+    peer: Option<Peer>,
 ) -> Result<EllipticReport, super::EllipticError> {
     let io = |e: std::io::Error| super::EllipticError::Io(e.to_string());
-    let r = measure(15);
+    let r = measure_with_peer(15, peer);
     let ext = measure_extended();
     if json {
         writeln!(out, "{}", to_json_with_extended(&r, &ext)).map_err(io)?;
@@ -1112,6 +1258,8 @@ mod tests {
     fn line(routine: &str, path: &str, sin_equivalents: f64, max_ulp: f64) -> RoutineReport {
         RoutineReport {
             routine: routine.to_string(),
+            function: "sn_cn_dn".to_string(),
+            tier: path.to_string(),
             path: path.to_string(),
             method: String::new(),
             ns_per_call: sin_equivalents * 8.0,
