@@ -323,6 +323,24 @@ fn report_section_and_json_key() {
     let json = kirchhoff_audit::elliptic::report::to_json_with_extended(&r, &ext);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert!(v["routines"].is_array());
+    // every row names its function and tier; both tiers of sn, cn, dn and the baseline are there
+    let rows = v["routines"].as_array().unwrap();
+    let mut tiers = std::collections::BTreeSet::new();
+    for row in rows {
+        let f = row["function"].as_str().expect("function");
+        let t = row["tier"].as_str().expect("tier");
+        assert!(["sn_cn_dn", "am", "K", "E"].contains(&f), "{f}");
+        assert!(
+            ["fast", "accurate", "fixed_m", "baseline", "peer"].contains(&t),
+            "{t}"
+        );
+        if f == "sn_cn_dn" {
+            tiers.insert(t.to_string());
+        }
+    }
+    for t in ["fast", "accurate", "fixed_m", "baseline"] {
+        assert!(tiers.contains(t), "no sn_cn_dn row of tier {t}");
+    }
     assert_eq!(
         v["extended"]["rows"].as_array().unwrap().len(),
         ext.rows.len()

@@ -28,9 +28,25 @@
 //! the accurate tier (`jacobi.rs`, double-double throughout), so the special values and
 //! IEEE behaviour are the accurate tier's.
 //!
-//! Accuracy (measured, `budget.rs`, `ELLIPTIC.md`): see `FAST_SN_ULP` and the others in
-//! `budget.rs`. Cost: `ELLIPTIC.md` (ns per call beside GSL's `gsl_sf_elljac_e` when the
-//! `gsl` feature is on).
+//! Accuracy (measured; budgets `SN_ULP`, `CN_ULP`, `DN_ULP` = 2 on the random bulk and
+//! `FAST_HARD_ULP` = 3 on the hard rows, `budget.rs`): on the reference set (1918 rows,
+//! hard cases included) sn 0.95, cn 0.70, dn 0.88 ulp at most; on 300 000 random points
+//! (|u| from 1e-3 to 31.6, negative u, m1 uniform, log-uniform to 1e-12 and to 1e-300)
+//! against `hp.rs` (the accurate tier below m1 = 1e-12) sn 1.59, cn 1.16, dn 1.34
+//! (`examples/fast_sweep.rs`); the largest errors are at x near 1/2, where the constants
+//! and corrections in double reach 0.2-0.35 and their roundings add up.
+//!
+//! Cost (`cargo bench --features gsl`, one run on the shared 2-core machine, 512 bulk
+//! points, sin 15.3 ns): 409 ns per call, 26.7 sin-equivalents, against 289 ns for GSL
+//! 2.7's `gsl_sf_elljac_e` and 526 ns for the accurate tier: 1.3 times faster than the
+//! accurate tier and 1.4 times slower than GSL — the target of issue 13 (1.5 times faster
+//! than GSL) is not met. Where the time goes (m = 0.3, |u| < 0.4, no reduction, in one run
+//! with sin at 11.7 ns): the nome table 17 ns, the constants in double 39 ns, the working
+//! variable in double-double 72 ns, the quotients at v 60 ns — the double-double steps form
+//! long chains of dependent operations (Dekker's products without an FMA instruction), and
+//! the constants are recomputed per call. What remains to try: tables of ω and of the γ
+//! (independent polynomial evaluations instead of a chain), and a run-time FMA dispatch of
+//! the whole kernel (the error-free products would be two instructions).
 
 use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
 use super::jacobi::{sn_cn_dn_param, split};
