@@ -54,7 +54,7 @@ use super::kernels::{cos_dd, sin_dd};
 use super::parameter::Parameter;
 use super::poly;
 use super::tables::{QHAT, QHAT_FINE};
-use super::theta::{Kind, TINY_X, imag_period_fine, nearest_integer};
+use super::theta::{Kind, TINY_X, imag_n1_d1, imag_period_fine, nearest_integer};
 
 /// Largest |u| the fast tier takes (beyond it the reduction's 2^-72 would not keep 2^-58
 /// of d near the zeros often enough to pay; the accurate tier takes it).
@@ -233,14 +233,7 @@ fn hyp(y: DD, c: &Consts) -> Hyp {
     let e2 = e * e;
     let e3 = e2 * e;
     let e4 = e2 * e2;
-    let qp = c.q * p;
-    let q4p2 = c.q4 * p * p;
-    let q9p3 = c.q9 * p * p * p;
-    let g3 = 1.0 + e + e2;
-    let g5 = g3 + e3 + e4;
-    let g7 = g5 + e4 * (e + e2);
-    let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
-    let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
+    let (n1, d1) = imag_n1_d1(c.q, c.q4, c.q9, p, e);
     let a1 = p + c.q * e;
     let a2 = c.q2 * p * p + c.q4 * e2;
     let a3 = c.q6 * p * p * p + c.q9 * e3;

@@ -634,14 +634,7 @@ fn imag_sums(y: DD, q: DD) -> ImagSums {
     let e2 = e * e;
     let e3 = e2 * e;
     let e4 = e2 * e2;
-    let qp = qd * p;
-    let q4p2 = q4 * p * p;
-    let q9p3 = q9 * p * p * p;
-    let g3 = 1.0 + e + e2;
-    let g5 = g3 + e3 + e4;
-    let g7 = g5 + e4 * (e + e2);
-    let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
-    let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
+    let (n1, d1) = imag_n1_d1(qd, q4, q9, p, e);
     // p + qE (qE <= q rounded in double: 2^-58)
     let a1 = pd.add_f64(qd * e + (q.lo * e + qd * big_e.lo));
     let a2 = q2 * p * p + q4 * e2;
@@ -656,6 +649,25 @@ fn imag_sums(y: DD, q: DD) -> ImagSums {
         e3: a1.add_f64(a2 + a3 + a4),
         e4: a1.neg().add_f64(a2 - a3 + a4),
     }
+}
+
+/// The corrections n1, d1 of the hyperbolic sums (N = (1 - E)(1 + n1), D = (1 + E)(1 + d1),
+/// see [`ImagSums`]) from q, q^4, q^9, p = q/E and E, in double (below 3 q^{3/2} = 0.027);
+/// shared by the accurate path and the fast tier (`jacobi_fast.rs`).
+#[inline(always)]
+pub(crate) fn imag_n1_d1(qd: f64, q4: f64, q9: f64, p: f64, e: f64) -> (f64, f64) {
+    let e2 = e * e;
+    let e3 = e2 * e;
+    let e4 = e2 * e2;
+    let qp = qd * p;
+    let q4p2 = q4 * p * p;
+    let q9p3 = q9 * p * p * p;
+    let g3 = 1.0 + e + e2;
+    let g5 = g3 + e3 + e4;
+    let g7 = g5 + e4 * (e + e2);
+    let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
+    let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
+    (n1, d1)
 }
 
 /// 1 + b for a correction |b| < 1 (unnormalised double-double: the low part may reach an
