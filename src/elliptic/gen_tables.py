@@ -11,6 +11,9 @@ to about 2^-100), for the tables of complete.rs 2^-58 (below).
 Functions (the parameter x is m for m <= 1/2 and the complementary m1 for m > 1/2):
   QHAT(x) = 16 q(x) / x, with q the nome exp(-pi K(1-x)/K(x))         (DLMF 22.2.1)
   QHAT_FINE(x): the same to 2^-76
+  EPSHAT(x) = (1 - pi/(2K(x)))/x, so that pi/(2K(x)) = 1 - x EPSHAT(x): the factor of the
+      working variable v = u pi/(2K) of the fast tier (jacobi_fast.rs), relative 2^-64
+  EPSHAT_FINE(x): the same to 2^-76, for its argument reduction
 
 and, for complete.rs, with L = ln(1/sqrt x) = ln(1/k'):
   KCOMP(x) = K(x), ECOMP(x) = E(x)                                    (DLMF 19.2.8)
@@ -37,6 +40,10 @@ WIDTH = mpf(1) / 32
 
 def qhat(x):
     return 16 * mpmath.qfrom(m=x) / x
+
+
+def epshat(x):
+    return (1 - mpmath.pi / (2 * mpmath.ellipk(x))) / x
 
 
 def elog_cd(x):
@@ -220,7 +227,22 @@ def main():
     print(table_rows("ELOG_C", elog_c, "C(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2).", True))
     print()
     print(table_rows("ELOG_D", elog_dx, "1 + x D(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2).", True))
+    print_new_tables()
+
+
+def print_new_tables():
+    """The tables of the fast tier (jacobi_fast.rs), printed last."""
+    print()
+    print(table("EPSHAT", epshat, "(1 - pi/(2K(x)))/x: pi/(2K(x)) = 1 - x EPSHAT(x) (DLMF 19.2.8)."))
+    print()
+    print(table("EPSHAT_FINE", epshat, "(1 - pi/(2K(x)))/x to 2^-76, for the argument reduction of the fast tier.", 76))
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+    if sys.argv[1:] == ["--new-only"]:
+        # the tables printed last by main(), to append to a tables.rs made by main() before
+        # they were added (main() prints the same lines)
+        print_new_tables()
+    else:
+        main()

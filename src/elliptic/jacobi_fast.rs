@@ -9,11 +9,13 @@
 //! Celest. Mech. Dyn. Astron. 105 (2009) 245-260), but only what fixes the argument is kept
 //! in double-double:
 //!
-//! * the working variable v = u π/(2K(x)) = u/θ3(0)² (x = m or m1, x <= 1/2): ω = 1 - ε
-//!   with ε = 1 - θ3^-2 in double-double from the nome table, and v = u - u ε;
+//! * the working variable v = u π/(2K(x)) (x = m or m1, x <= 1/2): π/(2K) = 1 - ε with
+//!   ε = x EPSHAT(x) from its own table (`gen_tables.py`, 2^-56 as evaluated), and
+//!   v = u - u ε in double-double;
 //! * when v is beyond half the quarter period P (P = π/2, or ln(1/q)/2 for m > 1/2), the
-//!   reduction v = M P + d: the nome from the finer table (`QHAT_FINE`, 2^-76), so ω and P
-//!   carry about 2^-72 and d = v - M P is formed in double-double; accepted when
+//!   reduction v = M P + d: ε and the nome from the finer tables (`EPSHAT_FINE`,
+//!   `QHAT_FINE`, 2^-76), so ω and P carry about 2^-72 and d = v - M P is formed in
+//!   double-double; accepted when
 //!   |d| >= v 2^-14 (relative error of d below 2^-58), otherwise the accurate tier;
 //! * sin, cos of the reduced argument (FDLIBM kernels, leading part and tail) and e^{-y}
 //!   (`dd::exp_neg`) as double-double leads.
@@ -53,7 +55,7 @@ use super::jacobi::{sn_cn_dn_param, split};
 use super::kernels::{cos_dd, sin_dd};
 use super::parameter::Parameter;
 use super::poly;
-use super::tables::{QHAT, QHAT_FINE};
+use super::tables::{EPSHAT, EPSHAT_FINE, QHAT, QHAT_FINE};
 use super::theta::{Kind, TINY_X, imag_n1_d1, imag_period_fine, nearest_integer};
 
 /// Largest |u| the fast tier takes (beyond it the reduction's 2^-72 would not keep 2^-58
@@ -78,13 +80,10 @@ struct Consts {
     g_dn: f64,
     g_ksd: f64,
     g_knd: f64,
-    /// θ3(0) - 1 as a double-double, for ω.
-    tau3: DD,
 }
 
 #[inline(always)]
-fn consts(kind: Kind, q: DD) -> Consts {
-    let qd = q.hi;
+fn consts(kind: Kind, qd: f64) -> Consts {
     let q2 = qd * qd;
     let q4 = q2 * q2;
     let q6 = q4 * q2;
@@ -92,8 +91,7 @@ fn consts(kind: Kind, q: DD) -> Consts {
     let q12 = q6 * q6;
     let q16 = q12 * q4;
     // θ3 - 1, θ4 - 1, Σ q^{n(n+1)} - 1 (terms beyond q^16 are below 2^-70 of the sums)
-    let tau3 = q.add_f64(q4 + q9 + q16).scale(2.0);
-    let t3 = tau3.hi;
+    let t3 = 2.0 * (qd + q4 + q9 + q16);
     let t4 = -2.0 * (qd - q4 + q9 - q16);
     let sig = q2 + q6 + q12;
     let (g_sn, g_cn, g_dn, g_ksd, g_knd) = match kind {
@@ -127,26 +125,7 @@ fn consts(kind: Kind, q: DD) -> Consts {
         g_dn,
         g_ksd,
         g_knd,
-        tau3,
     }
-}
-
-/// ε = 1 - (1 + τ)^-2 in double-double, with τ² in double: 2^-56 relative to ε, enough
-/// for the unreduced argument (relative error of v about 2^-58).
-#[inline(always)]
-fn one_minus_omega(t: DD) -> DD {
-    let w = t.scale(2.0).add_f64(t.hi * t.hi); // (1 + τ)² - 1
-    let den = w.add_f64(1.0);
-    w.div_lite(den, 1.0 / den.hi)
-}
-
-/// As [`one_minus_omega`] with τ² in double-double: 2^-100 of the input's τ, as the
-/// reduction needs (the error of v there is multiplied by the number of periods).
-#[inline(always)]
-fn one_minus_omega_fine(t: DD) -> DD {
-    let w = t.scale(2.0).add(t.sqr());
-    let den = w.add_f64(1.0);
-    w.div_lite(den, 1.0 / den.hi)
 }
 
 /// v = u (1 - ε) for u >= 0, double-double.
@@ -295,9 +274,10 @@ fn octant_signs(j: u32, (a, b, c): (f64, f64, f64)) -> (f64, f64, f64) {
 /// accurate tier must take over.
 #[inline(always)]
 fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
-    let coarse = poly::eval(&QHAT, x).mul_f64(x * 0.0625);
-    let c = consts(kind, coarse);
-    let v = working_variable(u, one_minus_omega(c.tau3));
+    // q rounded once from the table's double-double (γ_dn = -4q/(1 + τ3) inherits its error)
+    let c = consts(kind, poly::eval(&QHAT, x).mul_f64(x * 0.0625).hi);
+    // ε = 1 - π/(2K) from its own table, independent of the nome's chain
+    let v = working_variable(u, poly::eval(&EPSHAT, x).mul_f64(x));
     match kind {
         Kind::Real => {
             if v.hi <= std::f64::consts::FRAC_PI_4 {
@@ -313,18 +293,11 @@ fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
             }
         }
     }
-    // reduction: ω and P to 2^-72 from the finer table
-    let fine_qh = poly::eval_fine(&QHAT_FINE, x);
-    let fine = fine_qh.mul_f64(x * 0.0625);
-    let q4 = fine.sqr().sqr();
-    let (q4d, qd) = (q4.hi, fine.hi);
-    let tau3 = fine
-        .add_same_sign(q4.add_f64(q4d * q4d * qd + (q4d * q4d) * (q4d * q4d)))
-        .scale(2.0);
-    let v = working_variable(u, one_minus_omega_fine(tau3));
+    // reduction: ω and P to 2^-72 from the finer tables
+    let v = working_variable(u, poly::eval_fine(&EPSHAT_FINE, x).mul_f64(x));
     let period = match kind {
         Kind::Real => DD::FRAC_PI_2,
-        Kind::Imag => imag_period_fine(x, fine_qh),
+        Kind::Imag => imag_period_fine(x, poly::eval_fine(&QHAT_FINE, x)),
     };
     let mut big_m = nearest_integer(v.hi / period.hi);
     let mut d = v.sub(period.mul_f64(big_m));
@@ -366,4 +339,34 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
         }
     }
     sn_cn_dn_param(u, p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::elliptic::theta::Core;
+
+    /// ε = 1 - π/(2K) from the tables against the Newton-refined nome of the accurate tier
+    /// (π/(2K) = 1/θ3(0)² to about 2^-103, so 1 - π/(2K) is checked from x = 1e-4 on, where
+    /// that is 2^-86 of ε): 2^-56 of ε from `EPSHAT`, 2^-72 from `EPSHAT_FINE` (what the
+    /// unreduced and the reduced argument need); below, the limit ε/x = 1/4 + 5x/64 + O(x²).
+    #[test]
+    fn epsilon_tables_match_the_refined_nome() {
+        let (mut worst, mut worst_fine) = (0.0f64, 0.0f64);
+        for i in 0..=4000 {
+            let x = 1e-4 + (0.5 - 1e-4) * i as f64 / 4000.0;
+            let truth = DD::ONE.sub(Core::new(Kind::Real, x).omega);
+            let rel = |e: DD| e.sub(truth).to_f64().abs() / truth.hi;
+            worst = worst.max(rel(poly::eval(&EPSHAT, x).mul_f64(x)));
+            worst_fine = worst_fine.max(rel(poly::eval_fine(&EPSHAT_FINE, x).mul_f64(x)));
+        }
+        assert!(worst < 2f64.powi(-56), "coarse 2^{}", worst.log2());
+        assert!(worst_fine < 2f64.powi(-72), "fine 2^{}", worst_fine.log2());
+        for x in [1e-300, 1e-100, 1e-20, 1e-12] {
+            let limit = 0.25 + 5.0 / 64.0 * x;
+            for e in [poly::eval(&EPSHAT, x), poly::eval_fine(&EPSHAT_FINE, x)] {
+                assert!((e.to_f64() / limit - 1.0).abs() < 2f64.powi(-56), "x={x:e}");
+            }
+        }
+    }
 }
