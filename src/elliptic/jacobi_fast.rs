@@ -285,11 +285,16 @@ fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
             }
         }
         Kind::Imag => {
-            // y <= P/2 = ln(1/q)/4 <=> E² = e^{-4y} >= q
-            let hp = hyp(v, &c);
-            let e = hp.h.hi * hp.h.hi;
-            if e * e >= c.q {
-                return Some(imag_at(&hp, &c, x, false));
+            // y <= P/2 = ln(1/q)/4 <=> E² = e^{-4y} >= q; with q = f 2^k, f in [1/2, 1),
+            // ln(1/q) <= (1 - k) ln 2, so beyond that bound the reduction is certain and the
+            // exponential of v is not formed in vain
+            let k = ((c.q.to_bits() >> 52) & 0x7ff) as f64 - 1022.0;
+            if 4.0 * v.hi <= (1.0 - k) * std::f64::consts::LN_2 {
+                let hp = hyp(v, &c);
+                let e = hp.h.hi * hp.h.hi;
+                if e * e >= c.q {
+                    return Some(imag_at(&hp, &c, x, false));
+                }
             }
         }
     }
