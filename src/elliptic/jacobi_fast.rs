@@ -235,11 +235,11 @@ fn imag_at(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
     let eta = |g: f64, e: f64, b: f64, inv: f64| ((g + e + g * e) - b) * inv;
     if shifted {
         let inv = 1.0 / (1.0 + hp.e3);
+        // k' sinh y, k' cosh y = (1 ∓ E) k'/(2h): the quotient k'/(2h) once
         let two_h = hp.h.scale(2.0);
-        let k1 = DD::from_f64(x).sqrt();
-        let i2h = 1.0 / two_h.hi;
-        let ksinh = k1.mul(hp.ome).div_lite(two_h, i2h);
-        let kcosh = k1.mul(hp.ope).div_lite(two_h, i2h);
+        let k1 = DD::from_f64(x).sqrt().div_lite(two_h, 1.0 / two_h.hi);
+        let ksinh = k1.mul(hp.ome);
+        let kcosh = k1.mul(hp.ope);
         (
             1.0 + eta(c.g_sn, hp.e4, hp.e3, inv),
             fin(ksinh, eta(c.g_ksd, hp.n1, hp.e3, inv)),
