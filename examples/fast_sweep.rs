@@ -1,5 +1,9 @@
-//! The fast tier against the accurate one (`hp.rs` double-double path as truth) on random
-//! points like the reference bulk, and the time per call of both next to `f64::sin`.
+//! The fast tier's largest errors against the double-double path of `hp.rs` (the accurate
+//! tier below m1 = 1e-12, where `hp.rs` is not valid) on random points: |u| log-uniform in
+//! [1e-3, 31.6], a fifth negative, m1 uniform in (0, 1), log-uniform down to 1e-12 and down
+//! to 1e-300; then the time per call of both tiers next to `f64::sin` on the bulk timing
+//! points (`bench_inputs`), all of them and split at u = 0.5 (mostly unreduced below,
+//! mostly reduced above).
 //!
 //! `cargo run --release --example fast_sweep -- 200000`
 
@@ -42,13 +46,7 @@ fn main() {
     for (name, w) in ["sn", "cn", "dn"].iter().zip(worst) {
         println!("{name}: {:.3} ulp at u = {:e}, m1 = {:e}", w.0, w.1, w.2);
     }
-    let mut all = bench_inputs(512);
-    if std::env::var("FIXED").is_ok() {
-        for p in &mut all {
-            p.param = Parameter::from_m_unchecked(0.3);
-            p.u = p.u.min(0.4);
-        }
-    }
+    let all = bench_inputs(512);
     let small: Vec<_> = all.iter().filter(|p| p.u < 0.5).cloned().collect();
     let large: Vec<_> = all.iter().filter(|p| p.u >= 0.5).cloned().collect();
     for (name, pts) in [("all", &all), ("u < 0.5", &small), ("u >= 0.5", &large)] {

@@ -10,9 +10,9 @@
 //! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_m1_accurate`, `_param_accurate`,
 //!   `eval jacobi --tier accurate`): the double-double path below, within 1 ulp.
 //! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. It pays off from about
-//!   800 calls at one moderate m (construction about 0.3 ms against 0.37 us saved per call
+//!   900 calls at one moderate m (construction about 0.3 ms against 0.34 us saved per call
 //!   over the fast tier, `cargo bench` on the shared machine: 298 us to build at m = 0.7,
-//!   44 ns per call against 409 ns) and from about 6700 near m = 1 (2.45 ms to build at
+//!   30 ns per call against 370 ns) and from about 7000 near m = 1 (2.45 ms to build at
 //!   m1 = 1e-12, more pieces over the longer quarter period).
 //!
 //! # Method (accurate tier)
@@ -57,10 +57,10 @@
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
-//! tier's in `jacobi_fast.rs`): about 34 sin-equivalents, 526 ns against 289 ns for GSL's
-//! `gsl_sf_elljac_e` in one `cargo bench --features gsl` run, so 1.8 times GSL's time (the
-//! goal of issue 13, no slower than GSL, is not met; the time is in the double-double
-//! steps, see below). Before the tiers: about 31 sin-equivalents from a
+//! tier's in `jacobi_fast.rs`): about 23 sin-equivalents, 461 ns against 177 ns for GSL's
+//! `gsl_sf_elljac_e` in the interleaved rounds of `elliptic-report --features gsl`, so 2.6
+//! times GSL's time (the goal of issue 13, no slower than GSL, is not met; the time is in
+//! the double-double steps, see below). Before the tiers: about 31 sin-equivalents from a
 //! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
 //! double-double, which removed errors up to 2.08 ulp); about 1.7 with [`JacobiFixedM`] in
 //! `elliptic-report`, 1.8 under criterion (15.5 with the theta path it used before the
@@ -313,10 +313,10 @@ pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 /// built once (`piecewise.rs`; about 90 KB for moderate m), so that each call is a
 /// reduction, a table look-up and a degree-7 polynomial.
 ///
-/// When it pays off: the construction costs about 800 fast-tier calls at a moderate m
-/// (0.3 ms to build, 44 ns per call against 409 ns, in one `cargo bench` run on a loaded
-/// machine) and about 6700 near m = 1 (2.45 ms at m1 = 1e-12); below that, call
-/// [`jacobi_sn_cn_dn`] with the fresh parameter.
+/// When it pays off: the construction costs about 900 fast-tier calls at a moderate m
+/// (0.3 ms to build, 30 ns per call against 370 ns, `cargo bench` on a loaded machine) and
+/// about 7000 near m = 1 (2.45 ms at m1 = 1e-12); below that, call [`jacobi_sn_cn_dn`]
+/// with the fresh parameter.
 ///
 /// ```
 /// use kirchhoff_audit::elliptic::{JacobiFixedM, jacobi_sn_cn_dn};

@@ -38,17 +38,22 @@
 //! (`examples/fast_sweep.rs`); the largest errors are at x near 1/2, where the constants
 //! and corrections in double reach 0.2-0.35 and their roundings add up.
 //!
-//! Cost (`cargo bench --features gsl`, one run on the shared 2-core machine, 512 bulk
-//! points, sin 15.3 ns): 409 ns per call, 26.7 sin-equivalents, against 289 ns for GSL
-//! 2.7's `gsl_sf_elljac_e` and 526 ns for the accurate tier: 1.3 times faster than the
-//! accurate tier and 1.4 times slower than GSL — the target of issue 13 (1.5 times faster
-//! than GSL) is not met. Where the time goes (m = 0.3, |u| < 0.4, no reduction, in one run
-//! with sin at 11.7 ns): the nome table 17 ns, the constants in double 39 ns, the working
-//! variable in double-double 72 ns, the quotients at v 60 ns — the double-double steps form
-//! long chains of dependent operations (Dekker's products without an FMA instruction), and
-//! the constants are recomputed per call. What remains to try: tables of ω and of the γ
-//! (independent polynomial evaluations instead of a chain), and a run-time FMA dispatch of
-//! the whole kernel (the error-free products would be two instructions).
+//! Cost (`ELLIPTIC.md`: `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
+//! every routine in the same interleaved rounds, shared 2-core machine, sin 20 ns): 309 ns
+//! per call against 177 ns for GSL 2.7's `gsl_sf_elljac_e` and 461 ns for the accurate tier,
+//! so 1.5 times faster than the accurate tier and 1.75 times slower than GSL — the target
+//! of issue 13 (1.5 times faster than GSL) is not met. (`cargo bench --features gsl`, another
+//! run: 370 ns, GSL 177, accurate 571.) Where the time goes (first version, m = 0.3,
+//! |u| < 0.4, no reduction, sin at 11.7 ns): the nome table 17 ns, the constants in double
+//! 39 ns, the working variable in double-double 72 ns (now from the `EPSHAT` table, off the
+//! nome's chain: the whole tier gained about a fifth), the quotients at v 60 ns; arguments
+//! that need the reduction cost about twice the unreduced ones (the finer tables, the
+//! double-double logarithm of the period for m > 1/2, a second exponential). The
+//! double-double steps form long chains of dependent operations (Dekker's products without
+//! an FMA instruction; a build with `+fma` gained about a fifth more), and the constants are
+//! recomputed per call. What remains to try: tables for the γ (independent polynomials
+//! instead of four divisions), the period of m > 1/2 from a table and ln m1 in double, and a
+//! run-time FMA dispatch of the whole kernel.
 
 use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
 use super::jacobi::{sn_cn_dn_param, split};
