@@ -25,10 +25,12 @@
 //! one final rounding.
 //!
 //! Domain and special cases: 0 <= m <= 1 given as (m, m1), finite |u| <= `FAST_U_MAX`
-//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2; every other input (m < 0, m > 1, NaN,
-//! infinities, huge u, subnormal m1, a reduced argument within v 2^-14 of a zero) goes to
-//! the accurate tier (`jacobi.rs`, double-double throughout), so the special values and
-//! IEEE behaviour are the accurate tier's.
+//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2; every other input (m = 0 and m = 1, m < 0,
+//! m > 1, NaN, infinities, huge u, subnormal m1, a reduced argument within v 2^-14 of a
+//! zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
+//! values (sin, cos, 1 at m = 0; tanh, sech, sech at m = 1) and the IEEE behaviour are the
+//! accurate tier's. The tables of ω (`EPSHAT`, `EPSHAT_FINE`) are generated with the nome's
+//! by `gen_tables.py`.
 //!
 //! Accuracy (measured; budgets `SN_ULP`, `CN_ULP`, `DN_ULP` = 2 on the random bulk and
 //! `FAST_HARD_ULP` = 3 on the hard rows, `budget.rs`): on the reference set (1918 rows,
