@@ -58,9 +58,21 @@ enum Command {
 #[derive(Subcommand)]
 enum EvalWhat {
     /// Reads `u,m` or `u,m1` rows, writes `sn,cn,dn,am` (17 significant digits).
-    Jacobi,
+    Jacobi {
+        /// fast: within 2 ulp (3 on hard cases); accurate: double-double, within 1 ulp.
+        #[arg(long, value_enum, default_value_t = TierArg::Fast)]
+        tier: TierArg,
+    },
     /// Reads `m` or `m1` rows, writes `K,E` (17 significant digits).
     Complete,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum TierArg {
+    /// The default tier (plain-double theta quotients).
+    Fast,
+    /// Double-double throughout.
+    Accurate,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -192,11 +204,40 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     Ok(out)
 }
 
+/// GSL's `gsl_sf_elljac_e`, the peer of `elliptic-report` (`--features gsl`; the FFI
+/// declaration is `benches/peer/gsl.rs`, shared with the benchmarks).
+#[cfg(feature = "gsl")]
+#[path = "../../benches/peer/gsl.rs"]
+mod gsl;
+
+/// The peer row of `elliptic-report`, with the `gsl` feature.
+#[cfg(feature = "gsl")]
+fn gsl_peer() -> Option<elliptic::report::Peer> {
+    gsl::init();
+    Some(elliptic::report::Peer {
+        routine: "gsl_sf_elljac_e (GSL 2.7, peer)",
+        method: "descending Landen, Bulirsch's form (GSL 2.7, system libgsl); m = 1 - m1 rounded",
+        sn_cn_dn: gsl::elljac,
+    })
+}
+
+/// No peer without the `gsl` feature.
+#[cfg(not(feature = "gsl"))]
+fn gsl_peer() -> Option<elliptic::report::Peer> {
+    None
+}
+
 fn eval(what: &EvalWhat) -> Result<(), String> {
     let stdin = std::io::stdin().lock();
     let stdout = std::io::stdout().lock();
     match what {
-        EvalWhat::Jacobi => elliptic::cli::eval_jacobi(stdin, stdout).map(|_| ()),
+        EvalWhat::Jacobi { tier } => {
+            let tier = match tier {
+                TierArg::Fast => elliptic::cli::Tier::Fast,
+                TierArg::Accurate => elliptic::cli::Tier::Accurate,
+            };
+            elliptic::cli::eval_jacobi_tier(stdin, stdout, tier).map(|_| ())
+        }
         EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
     }
     .map_err(|e| format!("{e} (no output written)"))
@@ -303,7 +344,12 @@ fn main() -> ExitCode {
             };
         }
         Command::EllipticReport { json, out } => {
-            return match elliptic::report::run(*json, out, std::io::stdout().lock()) {
+            return match elliptic::report::run_with_peer(
+                *json,
+                out,
+                std::io::stdout().lock(),
+                gsl_peer(),
+            ) {
                 Ok(_) => ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("kirchhoff-audit: {e} (no output written)");

@@ -30,7 +30,7 @@ use std::io::{BufRead, Write};
 use super::error::EllipticError;
 use super::parameter::Parameter;
 use super::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
-use super::{jacobi_am_param, jacobi_sn_cn_dn_param};
+use super::{jacobi_am_param, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate};
 
 /// A value with 17 significant digits, `inf`, `-inf` or `NaN`.
 pub fn format_value(x: f64) -> String {
@@ -45,6 +45,40 @@ pub fn format_value(x: f64) -> String {
     } else {
         format!("{x:.16e}")
     }
+}
+
+/// The longest excerpt of a field an error message quotes, in characters.
+pub const EXCERPT_CHARS: usize = 32;
+
+/// A field as an error message quotes it: at most [`EXCERPT_CHARS`] characters, every
+/// character outside printable ASCII escaped (`\u{0}` for a NUL byte, `\u{feff}` for a byte-order mark),
+/// and, when cut, the total length in bytes after it; a 1 MB field or a NUL byte in the
+/// input never reaches the terminal raw.
+pub fn excerpt(s: &str) -> String {
+    let mut out = String::new();
+    for (n, c) in s.chars().enumerate() {
+        if n == EXCERPT_CHARS {
+            out.push_str(&format!("... ({} bytes in all)", s.len()));
+            break;
+        }
+        if c.is_ascii_graphic() || c == ' ' {
+            out.push(c);
+        } else {
+            out.extend(c.escape_default());
+        }
+    }
+    out
+}
+
+/// As [`excerpt`] for raw bytes (not valid UTF-8): each byte outside printable ASCII as
+/// `\xNN`.
+pub fn excerpt_bytes(b: &[u8]) -> String {
+    let shown = &b[..b.len().min(EXCERPT_CHARS)];
+    let mut out = shown.escape_ascii().to_string();
+    if b.len() > shown.len() {
+        out.push_str(&format!("... ({} bytes in all)", b.len()));
+    }
+    out
 }
 
 /// Parses one field: a decimal number, `inf`, `-inf`, `+inf`, `infinity` or `NaN` (any case,
@@ -69,7 +103,7 @@ fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> 
         return Err(malformed(if t.is_empty() {
             "empty field".to_string()
         } else {
-            format!("`{t}` is not a number")
+            format!("`{}` is not a number", excerpt(t))
         }));
     };
     // A decimal literal (digits, not one of the spellings of inf or NaN that `parse` also
@@ -78,17 +112,19 @@ fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> 
     if body.starts_with(|c: char| c.is_ascii_digit() || c == '.') {
         if v.is_infinite() {
             return Err(malformed(format!(
-                "`{t}` is out of the double range (|x| above about 1.8e308 rounds to \
+                "`{}` is out of the double range (|x| above about 1.8e308 rounds to \
                  infinity; the largest double is {:e}); write `inf` or `-inf` for an infinity",
+                excerpt(t),
                 f64::MAX
             )));
         }
         let mantissa = body.split(['e', 'E']).next().unwrap_or(body);
         if v == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
             return Err(malformed(format!(
-                "`{t}` is non-zero but below the double range (0 < |x| below about \
+                "`{}` is non-zero but below the double range (0 < |x| below about \
                  2.5e-324 rounds to zero; the smallest non-zero double is {:e}); write `0` \
                  for zero",
+                excerpt(t),
                 f64::from_bits(1)
             )));
         }
@@ -109,7 +145,7 @@ fn decode<'a>(
         column: column.to_string(),
         reason: format!(
             "`{}` is not valid UTF-8 (invalid byte at offset {}); expected {expected}",
-            bytes.escape_ascii(),
+            excerpt_bytes(bytes),
             e.valid_up_to()
         ),
     })
@@ -164,7 +200,7 @@ fn read_table(
             column: "header".to_string(),
             reason: format!(
                 "header `{}` is not one of {}",
-                header.trim(),
+                excerpt(header.trim()),
                 want.join(" or ")
             ),
         });
@@ -216,8 +252,30 @@ fn read_table(
     Ok((cols, rows))
 }
 
-/// `eval jacobi`: CSV `u,m` or `u,m1` in, CSV `sn,cn,dn,am` out. Writes nothing on error.
-pub fn eval_jacobi(input: impl BufRead, mut output: impl Write) -> Result<usize, EllipticError> {
+/// Which tier `eval jacobi` evaluates sn, cn, dn with (am has one path, the same in both).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Tier {
+    /// [`jacobi_sn_cn_dn_param`](super::jacobi_sn_cn_dn_param): plain-double theta
+    /// quotients, within 2 ulp (3 on the hard cases).
+    #[default]
+    Fast,
+    /// [`jacobi_sn_cn_dn_param_accurate`](super::jacobi_sn_cn_dn_param_accurate):
+    /// double-double throughout, within 1 ulp.
+    Accurate,
+}
+
+/// `eval jacobi`: CSV `u,m` or `u,m1` in, CSV `sn,cn,dn,am` out (the fast tier). Writes
+/// nothing on error.
+pub fn eval_jacobi(input: impl BufRead, output: impl Write) -> Result<usize, EllipticError> {
+    eval_jacobi_tier(input, output, Tier::Fast)
+}
+
+/// `eval jacobi --tier`: as [`eval_jacobi`] with sn, cn, dn from the given tier.
+pub fn eval_jacobi_tier(
+    input: impl BufRead,
+    mut output: impl Write,
+    tier: Tier,
+) -> Result<usize, EllipticError> {
     let (cols, rows) = read_table(input, &[&["u", "m"], &["u", "m1"]])?;
     let by_m1 = cols[1] == "m1";
     let mut out = String::from("sn,cn,dn,am\n");
@@ -227,7 +285,10 @@ pub fn eval_jacobi(input: impl BufRead, mut output: impl Write) -> Result<usize,
         } else {
             Parameter::from_m_unchecked(r[1])
         };
-        let (sn, cn, dn) = jacobi_sn_cn_dn_param(r[0], p);
+        let (sn, cn, dn) = match tier {
+            Tier::Fast => jacobi_sn_cn_dn_param(r[0], p),
+            Tier::Accurate => jacobi_sn_cn_dn_param_accurate(r[0], p),
+        };
         let am = jacobi_am_param(r[0], p);
         out.push_str(&format!(
             "{},{},{},{}\n",

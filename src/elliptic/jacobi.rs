@@ -1,7 +1,21 @@
 //! Jacobi elliptic functions sn, cn, dn (computed together) for real argument u and every
 //! real parameter m = k², and the precomputed form [`JacobiFixedM`] for one m and many u.
 //!
-//! # Method
+//! # Tiers
+//!
+//! * Fast (the default: [`jacobi_sn_cn_dn`], `_m1`, `_param`, `eval jacobi`):
+//!   `jacobi_fast.rs`, the same theta quotients with only the argument in double-double,
+//!   within 2 ulp on the bulk and 3 on the hard cases; it hands m outside [0, 1], huge u,
+//!   subnormal m1 and arguments next to a zero to the accurate tier.
+//! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_m1_accurate`, `_param_accurate`,
+//!   `eval jacobi --tier accurate`): the double-double path below, within 1 ulp.
+//! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. It pays off from about
+//!   900 calls at one moderate m (construction about 0.3 ms against 0.34 us saved per call
+//!   over the fast tier, `cargo bench` on the shared machine: 298 us to build at m = 0.7,
+//!   30 ns per call against 370 ns) and from about 7000 near m = 1 (2.45 ms to build at
+//!   m1 = 1e-12, more pieces over the longer quarter period).
+//!
+//! # Method (accurate tier)
 //!
 //! * 0 <= m <= 1: the theta-quotient engine of `theta.rs` (nome from a generated table,
 //!   argument reduced by the quarter period in double-double, quarter-shift formulas
@@ -42,7 +56,11 @@
 //! fixed-parameter tables have the same limit, `piecewise.rs`). m < 0 and m > 1: see the
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
-//! Cost (`ELLIPTIC.md`, no FMA in the default x86-64 target): about 31 sin-equivalents from a
+//! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
+//! tier's in `jacobi_fast.rs`): about 23 sin-equivalents, 461 ns against 177 ns for GSL's
+//! `gsl_sf_elljac_e` in the interleaved rounds of `elliptic-report --features gsl`, so 2.6
+//! times GSL's time (the goal of issue 13, no slower than GSL, is not met; the time is in
+//! the double-double steps, see below). Before the tiers: about 31 sin-equivalents from a
 //! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
 //! double-double, which removed errors up to 2.08 ulp); about 1.7 with [`JacobiFixedM`] in
 //! `elliptic-report`, 1.8 under criterion (15.5 with the theta path it used before the
@@ -65,6 +83,7 @@
 use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::dd::{DD, two_sum};
 use super::error::EllipticError;
+use super::jacobi_fast::sn_cn_dn_fast;
 use super::parameter::Parameter;
 use super::piecewise::Tables;
 use super::theta::{Core, Kind, fast_sn_cn_dn};
@@ -244,7 +263,29 @@ pub(crate) fn sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 ///
 /// References: DLMF §22.2, §22.4, §22.6, §22.17; method in `theta.rs`.
 pub fn jacobi_sn_cn_dn(u: f64, m: f64) -> (f64, f64, f64) {
+    sn_cn_dn_fast(u, Parameter::from_m_unchecked(m))
+}
+
+/// The accurate tier of [`jacobi_sn_cn_dn`]: double-double throughout (`theta.rs`), within
+/// 1 ulp on the reference set (budgets `SN_ULP`, `CN_ULP`, `DN_ULP` in `budget.rs`), slower.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{jacobi_sn_cn_dn, jacobi_sn_cn_dn_accurate};
+/// let (a, b) = (jacobi_sn_cn_dn(7.5, 0.9), jacobi_sn_cn_dn_accurate(7.5, 0.9));
+/// assert!((a.0 - b.0).abs() <= 4e-16 && (a.1 - b.1).abs() <= 4e-16);
+/// ```
+pub fn jacobi_sn_cn_dn_accurate(u: f64, m: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m_unchecked(m))
+}
+
+/// The accurate tier of [`jacobi_sn_cn_dn_m1`].
+pub fn jacobi_sn_cn_dn_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
+}
+
+/// The accurate tier of [`jacobi_sn_cn_dn_param`].
+pub fn jacobi_sn_cn_dn_param_accurate(u: f64, p: Parameter) -> (f64, f64, f64) {
+    sn_cn_dn_param(u, p)
 }
 
 /// (sn, cn, dn)(u | m) with the parameter given as the complementary m1 = 1 - m.
@@ -259,12 +300,12 @@ pub fn jacobi_sn_cn_dn(u: f64, m: f64) -> (f64, f64, f64) {
 /// assert_eq!(cn, dn);
 /// ```
 pub fn jacobi_sn_cn_dn_m1(u: f64, m1: f64) -> (f64, f64, f64) {
-    sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
+    sn_cn_dn_fast(u, Parameter::from_m1_unchecked(m1))
 }
 
-/// (sn, cn, dn) for a [`Parameter`].
+/// (sn, cn, dn) for a [`Parameter`] (the fast tier, as [`jacobi_sn_cn_dn`]).
 pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
-    sn_cn_dn_param(u, p)
+    sn_cn_dn_fast(u, p)
 }
 
 /// Jacobi functions for one parameter 0 <= m <= 1 and many arguments: the quarter period in
@@ -272,12 +313,17 @@ pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 /// built once (`piecewise.rs`; about 90 KB for moderate m), so that each call is a
 /// reduction, a table look-up and a degree-7 polynomial.
 ///
+/// When it pays off: the construction costs about 900 fast-tier calls at a moderate m
+/// (0.3 ms to build, 30 ns per call against 370 ns, `cargo bench` on a loaded machine) and
+/// about 7000 near m = 1 (2.45 ms at m1 = 1e-12); below that, call [`jacobi_sn_cn_dn`]
+/// with the fresh parameter.
+///
 /// ```
 /// use kirchhoff_audit::elliptic::{JacobiFixedM, jacobi_sn_cn_dn};
 /// let j = JacobiFixedM::new(0.7).unwrap();
 /// let (s, c, d) = j.sn_cn_dn(1.25);
 /// let (s0, c0, d0) = jacobi_sn_cn_dn(1.25, 0.7);
-/// assert!((s - s0).abs() <= 2e-16 && (c - c0).abs() <= 2e-16 && (d - d0).abs() <= 2e-16);
+/// assert!((s - s0).abs() <= 4e-16 && (c - c0).abs() <= 4e-16 && (d - d0).abs() <= 4e-16);
 /// assert!((j.am(2.0 * j.quarter_period()) - std::f64::consts::PI).abs() < 1e-15);
 /// ```
 #[derive(Clone, Debug)]

@@ -214,7 +214,7 @@ fn imag_period(x: f64, qh: DD) -> DD {
 }
 
 /// As [`imag_period`] to about 2^-76 relative (for [`Core::cheap`]).
-fn imag_period_fine(x: f64, qh: DD) -> DD {
+pub(crate) fn imag_period_fine(x: f64, qh: DD) -> DD {
     if x == 0.0 {
         return DD::from_f64(f64::INFINITY);
     }
@@ -634,14 +634,7 @@ fn imag_sums(y: DD, q: DD) -> ImagSums {
     let e2 = e * e;
     let e3 = e2 * e;
     let e4 = e2 * e2;
-    let qp = qd * p;
-    let q4p2 = q4 * p * p;
-    let q9p3 = q9 * p * p * p;
-    let g3 = 1.0 + e + e2;
-    let g5 = g3 + e3 + e4;
-    let g7 = g5 + e4 * (e + e2);
-    let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
-    let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
+    let (n1, d1) = imag_n1_d1(qd, q4, q9, p, e);
     // p + qE (qE <= q rounded in double: 2^-58)
     let a1 = pd.add_f64(qd * e + (q.lo * e + qd * big_e.lo));
     let a2 = q2 * p * p + q4 * e2;
@@ -656,6 +649,25 @@ fn imag_sums(y: DD, q: DD) -> ImagSums {
         e3: a1.add_f64(a2 + a3 + a4),
         e4: a1.neg().add_f64(a2 - a3 + a4),
     }
+}
+
+/// The corrections n1, d1 of the hyperbolic sums (N = (1 - E)(1 + n1), D = (1 + E)(1 + d1),
+/// see [`ImagSums`]) from q, q^4, q^9, p = q/E and E, in double (below 3 q^{3/2} = 0.027);
+/// shared by the accurate path and the fast tier (`jacobi_fast.rs`).
+#[inline(always)]
+pub(crate) fn imag_n1_d1(qd: f64, q4: f64, q9: f64, p: f64, e: f64) -> (f64, f64) {
+    let e2 = e * e;
+    let e3 = e2 * e;
+    let e4 = e2 * e2;
+    let qp = qd * p;
+    let q4p2 = q4 * p * p;
+    let q9p3 = q9 * p * p * p;
+    let g3 = 1.0 + e + e2;
+    let g5 = g3 + e3 + e4;
+    let g7 = g5 + e4 * (e + e2);
+    let n1 = -qp * g3 + q4p2 * g5 - q9p3 * g7;
+    let d1 = (qp * (1.0 + e3) + q4p2 * (1.0 + e4 * e) + q9p3 * (1.0 + e4 * e3)) / (1.0 + e);
+    (n1, d1)
 }
 
 /// 1 + b for a correction |b| < 1 (unnormalised double-double: the low part may reach an
@@ -804,6 +816,13 @@ fn imag_sn_cn_dn(h: &ImagSums, g: [DD; 3]) -> (f64, f64, f64) {
     )
 }
 
+/// Below this table variable the nome q = x Q/16 is subnormal or zero (at x <= 4e-323 it
+/// rounds to 0), so the unreduced paths cannot test u <= K/2 by p = q e^{2y} <= q^{1/2}:
+/// they decline and the reducing paths (whose period is formed from x scaled by 2^600) take
+/// the argument. (Before, m1 = 5e-324, u = 400 > K = 373.6 was taken as m = 1: cn = +3.8e-174
+/// where cn < 0.)
+pub(crate) const TINY_X: f64 = 1e-290;
+
 /// (sn, cn, dn)(u) for 0 <= u within the first half quarter-period, from a fresh parameter
 /// (table variable x), with the constants from the coarse table; `None` if u needs
 /// reduction.
@@ -824,6 +843,9 @@ pub(crate) fn fast_sn_cn_dn(kind: Kind, x: f64, u: f64) -> Option<(f64, f64, f64
             Some(real_sn_cn_dn(&s, [g_sn, g_cn, g_dn]))
         }
         Kind::Imag => {
+            if x < TINY_X {
+                return None; // q underflows: the test below could not see K/2
+            }
             let h = imag_sums(v, l.q);
             let e = h.h.hi * h.h.hi;
             if e * e < l.q.hi {
@@ -855,6 +877,9 @@ pub(crate) fn fast_am(kind: Kind, x: f64, u: f64) -> Option<f64> {
             fin(tan, g, DD::from_f64((s.e1 - s.e2) / (1.0 + s.e2)))
         }
         Kind::Imag => {
+            if x < TINY_X {
+                return None;
+            }
             let h = imag_sums(v, l.q);
             let e = h.h.hi * h.h.hi;
             if e * e < l.q.hi {
