@@ -383,7 +383,7 @@ impl Scope<'_> {
 }
 
 /// Split at `sep` outside brackets, keeping the pieces' positions (by length).
-fn split_top_level(s: &str, sep: char) -> Vec<&str> {
+pub(crate) fn split_top_level(s: &str, sep: char) -> Vec<&str> {
     let mut out = Vec::new();
     let mut depth = 0i32;
     let mut start = 0;

@@ -11,11 +11,12 @@
 use super::calculus::*;
 use super::claims::*;
 pub use super::compare::{apply_conventions, compare, compare_derived, normalise_to, per_equation};
+pub use super::compat::central_answer;
 use super::ledger::Entry;
 use super::read::*;
 pub use super::read::{parse_printed_equations, read_printed};
 use super::solve::*;
-pub use super::texts::{central_answer, dimension_issue, printed_texts, value_texts};
+pub use super::texts::{dimension_issue, printed_texts, value_texts};
 pub use super::value::*;
 use crate::algebra::{Context, Expr, Kind, Sym, print, q, trig};
 use crate::rod::closed_form::Family;

@@ -5,23 +5,12 @@ use super::value::Value;
 use crate::algebra::{Context, Expr, Kind, Sym, print};
 use std::collections::BTreeMap;
 
+/// The pieces of `s` between `sep` outside brackets, blank pieces dropped.
 pub(crate) fn split_top(s: &str, sep: char) -> Vec<&str> {
-    let mut out = Vec::new();
-    let mut depth = 0i32;
-    let mut start = 0;
-    for (i, c) in s.char_indices() {
-        match c {
-            '(' | '[' => depth += 1,
-            ')' | ']' => depth -= 1,
-            c if c == sep && depth == 0 => {
-                out.push(&s[start..i]);
-                start = i + c.len_utf8();
-            }
-            _ => {}
-        }
-    }
-    out.push(&s[start..]);
-    out.into_iter().filter(|p| !p.trim().is_empty()).collect()
+    super::grammar::split_top_level(s, sep)
+        .into_iter()
+        .filter(|p| !p.trim().is_empty())
+        .collect()
 }
 
 pub(crate) fn eqs_of(v: &Value) -> Result<Vec<Expr>, String> {

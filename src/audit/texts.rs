@@ -5,7 +5,6 @@ use super::ledger::Entry;
 use super::value::*;
 use crate::algebra::parser::{Pos, parse_equation};
 use crate::algebra::{Context, Expr, Sym, print};
-use std::collections::BTreeMap;
 
 // ---------------------------------------------------------------- texts
 
@@ -155,14 +154,4 @@ pub fn dimension_issue(v: &Value, ctx: &Context) -> Option<String> {
         }
     }
     None
-}
-
-/// One sentence answering the central question, from the true values.
-pub fn central_answer(
-    ctx: &Context,
-    values: &BTreeMap<String, Value>,
-    angle: Sym,
-    question: Option<&str>,
-) -> String {
-    super::compat::central_answer(ctx, values, angle, question)
 }
