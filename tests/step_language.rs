@@ -508,3 +508,30 @@ fn inequalities_take_every_comparison_and_their_points_from_the_ledger() {
     let e = ledger_error(&entry("x > 0", "z=1"));
     assert!(e.contains("`z` is not a declared symbol"), "{e}");
 }
+
+#[test]
+fn a_negative_multiplier_is_read_and_judged() {
+    // the control's kink with a minus sign, written -2*… or (-2)*…: a negative multiplier
+    // is a closed form like any other (the twist equation is odd in φ, so −φ solves it too)
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
+    ))
+    .expect("the control ledger");
+    let kink = "printed: phi = 2*arctan(exp(s/s0)); s0^2 = b/((1 - a)*k0^2)";
+    assert!(text.contains(kink));
+    let negated = text.replace(
+        kink,
+        "printed: phi = -2*arctan(exp(s/s0)); s0^2 = b/((1 - a)*k0^2)",
+    );
+    let v = verdicts(&negated);
+    assert_eq!(get(&v, "kink"), (Verdict::Holds, Verdict::Holds));
+    let written = text.replace(
+        kink,
+        "printed: phi = (-2)*arctan(exp(s/s0)); s0^2 = b/((1 - a)*k0^2)",
+    );
+    assert_eq!(
+        get(&verdicts(&written), "kink"),
+        (Verdict::Holds, Verdict::Holds)
+    );
+}

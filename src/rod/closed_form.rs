@@ -64,6 +64,15 @@ fn strip(n: &Node) -> &Node {
     }
 }
 
+/// An integer literal, or a negated one, that fits an i64.
+fn small_integer(n: &Node) -> Option<i64> {
+    match n {
+        Node::Num(q, _) if q.is_integer() => i64::try_from(q.to_integer()).ok(),
+        Node::Neg(x) => small_integer(strip(x)).and_then(i64::checked_neg),
+        _ => None,
+    }
+}
+
 impl ClosedForm {
     /// Read `phi = N*arccos(sn(r*s, m))` or `phi = N*arctan(exp(r*s))`.
     pub fn parse(
@@ -85,21 +94,21 @@ impl ClosedForm {
                 )));
             }
         }
-        let (multiplier, body): (i64, &Node) = match strip(rhs) {
-            Node::Mul(c, body) => match strip(c) {
-                Node::Num(q, _) if q.is_integer() => (
-                    q.to_integer()
-                        .try_into()
-                        .map_err(|_| shape_error("a small integer multiplier"))?,
-                    strip(body),
-                ),
-                _ => {
+        // a leading minus sign, on the multiplier or on the whole right side
+        let (sign, rhs) = match strip(rhs) {
+            Node::Neg(x) => (-1i64, strip(x)),
+            other => (1i64, other),
+        };
+        let (multiplier, body): (i64, &Node) = match rhs {
+            Node::Mul(c, body) => match small_integer(strip(c)).and_then(|n| n.checked_mul(sign)) {
+                Some(n) => (n, strip(body)),
+                None => {
                     return Err(shape_error(
                         "an integer multiplier N in N*arccos(…) or N*arctan(…)",
                     ));
                 }
             },
-            other => (1, other),
+            other => (sign, other),
         };
         if multiplier == 0 || multiplier.unsigned_abs() > crate::algebra::parser::MAX_EXPONENT {
             return Err(shape_error("a multiplier N with 1 ≤ |N| ≤ 64"));
