@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Write numbering.tsv: the paper's own equation number (or place) for every ledger entry.
+
+Reads the seed paper's LaTeX (argument 1, default ../../../shared/seed/000_f2d0ca436bdb563b.txt)
+and counts its numbered equations the way LaTeX does: every row of an `eqnarray` is numbered
+unless it carries `\\nonumber`, every `equation` environment is numbered, `\\[ … \\]` and
+starred environments are not. A `\\label` names the row it stands in.
+
+Ledger entries that are not `\\label`s (unnumbered displays, formulas in the text, claims, rows
+of a labelled eqnarray) are located by a LaTeX snippet (LOCATORS below, the one table typed
+here): the place is the numbered row containing it, or "unnumbered display after (N)", or
+"text after (N)". Each snippet must occur exactly once. Run:
+
+    python3 number_equations.py SEED.tex > numbering.tsv
+"""
+import hashlib
+import re
+import sys
+
+# ledger name -> a snippet of the paper's LaTeX that occurs once, inside the entry's formula
+# or sentence. Labels the LaTeX defines itself are found without a snippet.
+LOCATORS = {
+    "period-d": r"d=\sqrt{{b\over 1-a}}{1\over k_0}4mK(m)",
+    "eq:comb-coeff:A": r"A&=&-9(1-a)^2k_0^4",
+    "eq:comb-coeff:B": r"B&=&-8b\tau_0^2",
+    "eq:comb-coeff:C": r"C&=& 8b\tau_0^2",
+    "eq:dens:C0": r"where $C_0={1-a\over b}k_0^2",
+    "quartic-k0": r"{27\over 4}(b-a)(2b-a+1)k_0^4",
+    "quartic-k0-positive": r"This equation has always positive solutions",
+    "kink": r"kink solution $\phi (s)=\arctan {\rm e}^{s/s_0}$",
+    "kink-s0-first": r"with $s_0={b\over",
+    "kink-s0-energy": r"$s_0=\frac{1}{k_0}\sqrt{\frac{b}{1-a}}$",
+    "kink-incompatible": r"must be zero. This is only",
+    "helix1:euler-lagrange": r"The Euler-Lagrange equation for the energy",
+    "energy-inequality": r"\leq 4\pi\tau_0",
+    "claim-A": r"(A) The twist for all symmetric",
+    "claim-B": r"(B) The twist for all asymmetric",
+    "central-claim": r"is compatible with the full set of static Kirchhoff equations.",
+}
+
+ENV = re.compile(r"\\begin\{(eqnarray\*?|equation\*?)\}(.*?)\\end\{\1\}|\\\[(.*?)\\\]", re.S)
+
+
+def places(tex):
+    """(start, end, place, label) for every display row and every text stretch, in order."""
+    out = []
+    number = 0
+    pos = 0
+    for m in ENV.finditer(tex):
+        out.append((pos, m.start(), "text", None))
+        env, body = m.group(1), m.group(2)
+        if env is None or env.endswith("*"):
+            out.append((m.start(), m.end(), "display", None))
+        else:
+            rows = re.split(r"\\\\", body) if env == "eqnarray" else [body]
+            start = m.start(2)
+            open_label = None  # a label covers the unlabelled numbered rows after it
+            for row in rows:
+                end = start + len(row)
+                label = re.search(r"\\label\{([^}]*)\}", row)
+                numbered = "\\nonumber" not in row
+                if numbered:
+                    number += 1
+                label = label and label.group(1)
+                if label:
+                    open_label = label
+                elif numbered and open_label:
+                    out.append((start, end, number, open_label + "+"))
+                    start = end + 2
+                    continue
+                out.append((start, end, number if numbered else "display", label))
+                start = end + 2
+        pos = m.end()
+    out.append((pos, len(tex), "text", None))
+    return out
+
+
+def describe(place, last):
+    if isinstance(place, int):
+        return f"({place})"
+    return f"{'unnumbered display' if place == 'display' else 'text'} after ({last})"
+
+
+def main():
+    path = sys.argv[1] if len(sys.argv) > 1 else "../../../shared/seed/000_f2d0ca436bdb563b.txt"
+    tex = open(path, encoding="utf-8").read()
+    ps = places(tex)
+    rows = {}
+    last = 0
+    for start, end, place, label in ps:
+        if label and label.endswith("+"):
+            first = re.match(r"\((\d+)\)", rows[label[:-1]]).group(1)
+            rows[label[:-1]] = f"({first})–({place})"
+        elif label:
+            rows[label] = describe(place, last)
+        for name, snippet in LOCATORS.items():
+            at = tex.find(snippet)
+            if at < 0 or tex.find(snippet, at + 1) >= 0:
+                sys.exit(f"locator for {name} does not occur exactly once")
+            if start <= at < end:
+                rows[name] = describe(place, last)
+        if isinstance(place, int):
+            last = place
+    # the paper's own literal references check the count: "eqn.(13) ... eqn.(14)" name the
+    # sine-Gordon equation and the lattice (the text after helix1)
+    if rows.get("eq:Krichhoff-helix-sg") != "(13)" or rows.get("eq:periodic") != "(14)":
+        sys.exit("the count disagrees with the paper's own references to (13) and (14)")
+    if "eqn.(13)" not in tex or "eqn.(14)" not in tex:
+        sys.exit("the paper's literal references to (13) and (14) are gone")
+    digest = hashlib.sha256(tex.encode("utf-8")).hexdigest()
+    print(f"# Generated by number_equations.py (Python {sys.version.split()[0]}) from the seed LaTeX,")
+    print(f"# sha256 {digest}. Do not edit: rerun the script.")
+    print("# ledger name<TAB>place in the paper: (N) a numbered equation, or the unnumbered place after (N)")
+    for name, place in rows.items():
+        print(f"{name}\t{place}")
+
+
+main()
