@@ -9,7 +9,12 @@ fn checked_in_report_equals_the_generated_one() {
     let audit = audit_seed().expect("seed ledger audits");
     let ledger =
         kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER).expect("seed ledger parses");
-    let generated = report::markdown::render(&audit, &ledger, &report::numerical_section(true));
+    let generated = report::markdown::render(
+        &audit,
+        &ledger,
+        &report::numbering::Numbering::seed(),
+        &report::numerical_section(true),
+    );
     let on_disk =
         std::fs::read_to_string(report::SEED_REPORT_PATH).expect("REPORT.md is checked in");
     assert!(
@@ -168,7 +173,12 @@ fn generated_markdown() -> String {
     let audit = audit_seed().expect("seed ledger audits");
     let ledger =
         kirchhoff_audit::audit::parse_ledger(report::SEED_LEDGER).expect("seed ledger parses");
-    report::markdown::render(&audit, &ledger, &report::numerical_section(true))
+    report::markdown::render(
+        &audit,
+        &ledger,
+        &report::numbering::Numbering::seed(),
+        &report::numerical_section(true),
+    )
 }
 
 fn gfm() -> Options {

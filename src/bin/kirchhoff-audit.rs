@@ -247,9 +247,17 @@ fn report(
     } else {
         Vec::new()
     };
+    // the paper's own numbering: embedded for the seed, else numbering.tsv beside the ledger
+    let numbering = match ledger {
+        None => report::numbering::Numbering::seed(),
+        Some(dir) => std::fs::read_to_string(dir.join("numbering.tsv"))
+            .map(|t| report::numbering::Numbering::parse(&t))
+            .unwrap_or_default(),
+    };
     let md = report::markdown::render(
         &audit,
         &parsed,
+        &numbering,
         &report::numerical_section(ledger.is_none()),
     );
     let html = report::html::render(&md, &audit.title, &figures)

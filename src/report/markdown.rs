@@ -4,6 +4,8 @@
 //! pieces are typeset by [`super::prose`].
 
 use super::counts;
+use super::findings;
+use super::numbering::Numbering;
 use super::prose::{Inline, Vocabulary, inlines};
 use crate::algebra::symbol::latex_name;
 use crate::audit::{Audit, AuditedEntry, Ledger, Verdict};
@@ -29,7 +31,7 @@ fn math_block(tex: &str) -> String {
     format!("```math\n{tex}\n```\n")
 }
 
-fn badge(v: Verdict) -> &'static str {
+pub(crate) fn badge(v: Verdict) -> &'static str {
     match v {
         Verdict::Holds => "holds",
         Verdict::Convention => "**convention**",
@@ -331,8 +333,13 @@ fn inline_math(src: &str, v: &Vocabulary) -> String {
         .join(" ")
 }
 
-/// The whole report.
-pub fn render(audit: &Audit, ledger: &Ledger, extra_sections: &str) -> String {
+/// The whole report; `numbering` gives the paper's own equation numbers (empty: labels only).
+pub fn render(
+    audit: &Audit,
+    ledger: &Ledger,
+    numbering: &Numbering,
+    extra_sections: &str,
+) -> String {
     let v = vocabulary(audit, ledger);
     let claims: Vec<&str> = ledger
         .entries
@@ -360,6 +367,10 @@ pub fn render(audit: &Audit, ledger: &Ledger, extra_sections: &str) -> String {
         "\n**The central question** — is the soliton lattice compatible with all six scalar balance equations? {}\n\n",
         prose(&audit.central_answer, &v)
     ));
+    out.push_str(&findings::errata_section(audit, ledger, numbering, &v));
+    out.push_str(&findings::survival_section(audit, ledger, numbering));
+    out.push_str(&findings::verdict_rules_section(audit, numbering));
+    out.push_str(&findings::smooth_lift_section(audit, numbering));
     out.push_str("## Conventions the paper changes silently\n\n");
     for (n, m) in &audit.conventions {
         out.push_str(&format!("- `{n}`: {}.\n", prose(m, &v)));

@@ -1,8 +1,10 @@
 //! Markdown, HTML, JSON and plots of what the audit produced; nothing here computes a verdict.
 
+pub mod findings;
 pub mod html;
 pub mod json;
 pub mod markdown;
+pub mod numbering;
 pub mod numerics;
 pub mod plots;
 pub mod prose;
