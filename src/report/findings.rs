@@ -49,6 +49,10 @@ fn reference_map<'a>(audit: &'a Audit, ledger: &Ledger) -> BTreeMap<&'a str, Vec
 /// it holds as a form, but passes its predecessors' errors on to its successors.
 fn passes_errors_on(e: &AuditedEntry) -> bool {
     e.global == Verdict::Holds
+        && !e
+            .derived_latex
+            .as_deref()
+            .is_some_and(|d| d.starts_with("\\text{"))
         && e.derived_local_plain.is_some()
         && e.derived_plain.is_some()
         && e.derived_local_plain != e.derived_plain
@@ -219,10 +223,23 @@ pub fn errata_section(
         "## Errata\n\nThe {} entries whose global verdict is not holds, in the paper's order and numbering (unnumbered formulas and \
          claims by their place in the text). Correct form: what the step gives on the true predecessors. Consequences of a failure: \
          the later entries that fail and use it, directly or through entries that fail or that hold as a form whose content comes \
-         from their predecessors (a fitted pattern such as $A \\cos^{{2}} 2\\phi + B \\cos 2\\phi + C = 0$). Of a convention: the later \
+         from their predecessors (here: {}). Of a convention: the later \
          entries read under the same convention. A typo has none: the paper's next step uses the right form.\n\n\
          | equation | printed | correct form | verdict | consequences |\n|---|---|---|---|---|\n",
-        rows.len()
+        rows.len(),
+        {
+            let p: Vec<String> = audit
+                .entries
+                .iter()
+                .filter(|e| passes_errors_on(e))
+                .map(|e| cited(&e.label, numbering))
+                .collect();
+            if p.is_empty() {
+                "none".to_string()
+            } else {
+                p.join(", ")
+            }
+        }
     );
     for r in &rows {
         let e = r.entry;
@@ -359,6 +376,8 @@ pub fn verdict_rules_section(audit: &Audit, numbering: &Numbering) -> String {
 pub struct LiftNumbers {
     /// The quarter period K (in x).
     pub quarter_period: f64,
+    /// How many points of each range are compared.
+    pub points: usize,
     /// Largest |φ − arccos sn x| over |x| < K.
     pub inside: f64,
     /// Largest |φ + arccos sn x| over K < x < 3K.
@@ -414,6 +433,7 @@ pub fn lift_numbers() -> Option<LiftNumbers> {
         (2.0 * f(s_k + h) - 2.0 * f(s_k)) / h - (2.0 * f(s_k) - 2.0 * f(s_k - h)) / h;
     Some(LiftNumbers {
         quarter_period: k,
+        points: n - 1,
         inside,
         beyond,
         bound,
@@ -471,7 +491,7 @@ pub fn smooth_lift_section(audit: &Audit, numbering: &Numbering) -> String {
     ));
     out.push_str(&format!(
         "- For $\\lvert x\\rvert < K$, $\\arccos \\operatorname{{sn}} x = \\frac{{\\pi}}{{2}} - \\operatorname{{am}}(x)$: the largest difference at {} points is {} {:.0e} ({} ulps of $1 + \\lvert\\phi\\rvert$).\n",
-        1999, ok(n.inside), n.bound, LATTICE_PHASE_ULPS
+        n.points, ok(n.inside), n.bound, LATTICE_PHASE_ULPS
     ));
     out.push_str(&format!(
         "- For $K < x < 3K$, $\\arccos \\operatorname{{sn}} x = \\operatorname{{am}}(x) - \\frac{{\\pi}}{{2}}$, the negative of the lifted angle (difference {} {:.0e}): the arccos form folds back at $x = K$ where the lift goes on.\n",
