@@ -417,11 +417,7 @@ fn a_root_of_a_square_is_accepted_only_for_a_genuine_square_relation() {
 fn the_constant_twists_are_computed_not_listed() {
     // the control derivation's claim-B: the twist equation at constant φ is a nonzero
     // multiple of sin φ cos φ, so the constant twists are φ = nπ/2, and each is checked
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
-    ))
-    .expect("the control ledger");
+    let text = control_ledger();
     let v = verdicts(&text);
     let e = v.iter().find(|e| e.0 == "claim-B").expect("claim-B");
     assert_eq!((e.1, e.2), (Verdict::Holds, Verdict::Holds));
@@ -456,11 +452,7 @@ fn the_constant_twists_are_computed_not_listed() {
 fn a_decreasing_profile_has_the_same_period_and_energy() {
     // the lattice turning the other way (rate −k0 w/m) has period 4K/|r| and the same
     // energy per period: every entry of the control still holds
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
-    ))
-    .expect("the control ledger");
+    let text = control_ledger();
     let printed = "printed: phi = arccos(sn(kappa0/m*sqrt((1 - a)/b)*s, m))";
     assert!(text.contains(printed));
     let reversed = text.replace(
@@ -513,11 +505,7 @@ fn inequalities_take_every_comparison_and_their_points_from_the_ledger() {
 fn a_negative_multiplier_is_read_and_judged() {
     // the control's kink with a minus sign, written -2*… or (-2)*…: a negative multiplier
     // is a closed form like any other (the twist equation is odd in φ, so −φ solves it too)
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
-    ))
-    .expect("the control ledger");
+    let text = control_ledger();
     let kink = "printed: phi = 2*arctan(exp(s/s0)); s0^2 = b/((1 - a)*k0^2)";
     assert!(text.contains(kink));
     let negated = text.replace(
@@ -534,4 +522,13 @@ fn a_negative_multiplier_is_read_and_judged() {
         get(&verdicts(&written), "kink"),
         (Verdict::Holds, Verdict::Holds)
     );
+}
+
+/// The control derivation's ledger (the corrected seed paper).
+fn control_ledger() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
+    ))
+    .expect("the control ledger")
 }

@@ -507,23 +507,16 @@ pub fn parse_equation(src: &str, start: Pos) -> Result<Vec<Node>, ParseError> {
     }
     for side in &sides {
         let (degree, terms) = side.expansion_bound();
-        if degree > MAX_DEGREE {
-            return Err(ParseError {
-                pos: start,
-                kind: ParseErrorKind::TooLarge {
-                    what: "in total degree when expanded",
-                    limit: MAX_DEGREE,
-                },
-            });
-        }
-        if terms > MAX_TERMS {
-            return Err(ParseError {
-                pos: start,
-                kind: ParseErrorKind::TooLarge {
-                    what: "terms when expanded",
-                    limit: MAX_TERMS,
-                },
-            });
+        for (value, limit, what) in [
+            (degree, MAX_DEGREE, "in total degree when expanded"),
+            (terms, MAX_TERMS, "terms when expanded"),
+        ] {
+            if value > limit {
+                return Err(ParseError {
+                    pos: start,
+                    kind: ParseErrorKind::TooLarge { what, limit },
+                });
+            }
         }
     }
     if p.at < p.toks.len() {
