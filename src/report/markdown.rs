@@ -364,7 +364,7 @@ pub fn render(
         out.push_str(&format!("| {} | {} | {} |\n", verdict.as_str(), l[i], g[i]));
     }
     out.push_str(&format!(
-        "\n**The central question** — is the soliton lattice compatible with all six scalar balance equations? {}\n\n",
+        "\n**The central question** — which twists are compatible with all six scalar balance equations? {}\n\n",
         prose(&audit.central_answer, &v)
     ));
     out.push_str(&findings::errata_section(audit, ledger, numbering, &v));
