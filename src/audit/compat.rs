@@ -503,13 +503,13 @@ pub fn inequality_claim(
                 .ok_or_else(|| format!("`{item}`: a sample value reads NAME=VALUE"))?;
             let x = ctx.resolve_alias(Sym::new(n));
             let e = crate::algebra::parse(v, ctx).map_err(|e| e.to_string())?;
-            let v = sample_value(&e, &vals, ctx).ok_or_else(|| {
+            let v = e.eval_f64(&vals).ok_or_else(|| {
                 format!("`{item}`: the value must be a number or use earlier values")
             })?;
             vals.insert(x, v);
         }
         implied_sample_values(&mut vals, values, ctx);
-        let eval = |e: &Expr| sample_value(e, &vals, ctx);
+        let eval = |e: &Expr| e.eval_f64(&vals);
         for (k, op) in ops.iter().enumerate() {
             let (l, r) = (&exprs[k], &exprs[k + 1]);
             let (Some(lv), Some(rv)) = (eval(l), eval(r)) else {
@@ -542,8 +542,8 @@ pub fn inequality_claim(
                         "at {group}: {} {op} {} fails ({} against {}, by {excess:.6})",
                         sides[k].0.trim(),
                         sides[k + 1].0.trim(),
-                        short(lv),
-                        short(rv)
+                        format!("{lv:.6}"),
+                        format!("{rv:.6}")
                     ),
                 });
             }
@@ -553,20 +553,6 @@ pub fn inequality_claim(
         truth: true,
         detail: "holds at every sample point".into(),
     })
-}
-
-fn short(v: f64) -> String {
-    format!("{v:.6}")
-}
-
-/// The value of an expression at a sample point, where every symbol has one.
-fn sample_value(
-    e: &Expr,
-    vals: &std::collections::HashMap<Sym, f64>,
-    ctx: &Context,
-) -> Option<f64> {
-    let _ = ctx;
-    e.eval_f64(vals)
 }
 
 /// Fill in what a sample point implies: declared roots, relation symbols (positive root),
