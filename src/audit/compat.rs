@@ -539,11 +539,9 @@ pub fn inequality_claim(
                 return Ok(Value::Claim {
                     truth: false,
                     detail: format!(
-                        "at {group}: {} {op} {} fails ({} against {}, by {excess:.6})",
+                        "at {group}: {} {op} {} fails ({lv:.6} against {rv:.6}, by {excess:.6})",
                         sides[k].0.trim(),
                         sides[k + 1].0.trim(),
-                        format!("{lv:.6}"),
-                        format!("{rv:.6}")
                     ),
                 });
             }
