@@ -532,3 +532,75 @@ fn control_ledger() -> String {
     ))
     .expect("the control ledger")
 }
+
+fn helical_ledger() -> String {
+    std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("derivations/helical-equilibria/ledger.txt"),
+    )
+    .expect("the helical-equilibria ledger")
+}
+
+#[test]
+fn labels_are_known_by_their_place_in_the_grammar_not_their_spelling() {
+    // entries named like words of the language (`frame`, `energy`, `balance`) are
+    // referred to only where a label slot stands: `model frame` is the model's law, not a
+    // reference from the entry `frame` to itself
+    let text = helical_ledger();
+    let ledger = parse_ledger(&text).unwrap_or_else(|e| panic!("{e}"));
+    let audit = run(&ledger).unwrap_or_else(|e| panic!("{e}"));
+    let refs = |label: &str| {
+        audit
+            .entries
+            .iter()
+            .find(|e| e.label == label)
+            .unwrap_or_else(|| panic!("no {label}"))
+            .references
+            .clone()
+    };
+    assert!(refs("frame").is_empty(), "{:?}", refs("frame"));
+    assert_eq!(refs("frame-twist"), ["frame"]);
+    assert_eq!(refs("force-1"), ["frame", "frame-twist"]);
+    // a definition applied with `on NAME:` brings its labels with it
+    assert_eq!(refs("twist-equation"), ["frame-twist", "moment-3"]);
+    // a word that is a label inside an expression is not a reference
+    let tricky = "title: t\ndeclare constant c 0\nentry c2\nprinted: phi_ss = c\nstep: given\nentry e\nprinted: phi_ss = c\nstep: same as c2\n";
+    let audit = run(&parse_ledger(tricky).expect("reads")).expect("audits");
+    assert_eq!(audit.entries[1].references, ["c2"]);
+}
+
+#[test]
+fn the_angle_set_to_a_quarter_turn_is_exact_and_other_values_are_refused() {
+    // the helical-equilibria ledger's forces at phi = 0 and phi = pi/2 hold; a wrong
+    // printed force there fails; pi/4 (sine and cosine irrational) is an error, not a verdict
+    let text = helical_ledger();
+    let v = verdicts(&text);
+    for label in ["aligned-F2", "aligned-F3", "across-F1", "across-F3"] {
+        assert_eq!(get(&v, label), (Verdict::Holds, Verdict::Holds), "{label}");
+    }
+    let wrong = text.replace(
+        "printed: F1 = (b - 1)*k0*tau0",
+        "printed: F1 = (b - a)*k0*tau0",
+    );
+    // across-F3, the next step, still gives the true F3: the wrong F1 is a typo there
+    assert_eq!(
+        get(&verdicts(&wrong), "across-F1"),
+        (Verdict::Typo, Verdict::Typo)
+    );
+    // ... and where nothing uses it, a plain failure
+    let cut = wrong.find("entry across-F3").expect("entry");
+    assert_eq!(get(&verdicts(&wrong[..cut]), "across-F1").1, Verdict::Fails);
+    let quarter = text.replace("phi = pi/2\n", "phi = pi/4\n");
+    let e = ledger_error(&quarter);
+    assert!(e.contains("a constant angle is a multiple of pi/2"), "{e}");
+}
+
+#[test]
+fn a_definition_that_cannot_be_read_is_an_error_at_its_line() {
+    let text = "title: t\ndeclare constant c 0\ndefine bad = c from nowhere\nentry e\nprinted: phi_ss = c\nstep: given\n";
+    let e = ledger_error(text);
+    assert!(
+        e.contains("line 3") && e.contains("definition `bad`"),
+        "{e}"
+    );
+}

@@ -58,6 +58,9 @@ pub struct AuditedEntry {
     pub local_note: String,
     /// The form derived on the printed predecessors, plain syntax.
     pub derived_local_plain: Option<String>,
+    /// The entries this one's steps refer to (the dependency graph), in order of first
+    /// mention, read off the grammar's label slots.
+    pub references: Vec<String>,
 }
 
 /// A finished audit.
@@ -323,7 +326,7 @@ fn check_steps(
     ctx: &Context,
     angle: Sym,
     labels: &BTreeSet<String>,
-) -> Result<(), LedgerError> {
+) -> Result<BTreeMap<String, Vec<String>>, LedgerError> {
     for c in &ledger.conventions {
         ops::check_convention_action(&c.action, ctx).map_err(|m| LedgerError {
             line: c.line,
@@ -337,10 +340,22 @@ fn check_steps(
         ctx,
         definitions: &ledger.definitions,
         angle,
+        found: Default::default(),
     };
+    // a definition is checked where it is written (a substitution list, its labels known)
+    for (name, body, line) in &ledger.definitions {
+        scope.subs(body, 1).map_err(|(_, message)| LedgerError {
+            line: *line,
+            column: 0,
+            entry: None,
+            message: format!("definition `{name}`: {message}"),
+        })?;
+    }
+    let mut refs: BTreeMap<String, Vec<String>> = BTreeMap::new();
     for e in &ledger.entries {
+        let mut mine: Vec<String> = Vec::new();
         for (i, (_, step, line)) in e.steps.iter().enumerate() {
-            grammar::check_step(step, grammar::step_column(e, i), &scope).map_err(
+            let found = grammar::check_step(step, grammar::step_column(e, i), &scope).map_err(
                 |(column, message)| LedgerError {
                     line: *line,
                     column,
@@ -348,7 +363,13 @@ fn check_steps(
                     message,
                 },
             )?;
+            for l in found {
+                if !mine.contains(&l) {
+                    mine.push(l);
+                }
+            }
         }
+        refs.insert(e.label.clone(), mine);
         if let Some((src, line)) = &e.correction {
             ops::parse_printed_equations(src, *line, e.correction_column, ctx)
                 .map_err(|m| lerr(e, *line, format!("the correction cannot be read: {m}")))?;
@@ -361,10 +382,12 @@ fn check_steps(
             ));
         }
     }
-    Ok(())
+    Ok(refs)
 }
 
-/// Labels an entry's steps refer to.
+/// Labels an entry's steps refer to, guessed from its words (any word that is a label).
+/// The audit's own dependency graph is [`AuditedEntry::references`], read off the grammar's
+/// label slots; this guess remains for callers that hold a ledger but no audit.
 pub fn references(
     entry: &Entry,
     labels: &BTreeSet<String>,
@@ -397,38 +420,30 @@ fn label_tokens(step: &str) -> impl Iterator<Item = &str> {
         .map(|tok| tok.split('#').next().unwrap_or(""))
 }
 
-fn order(ledger: &Ledger) -> Result<Vec<usize>, LedgerError> {
-    let labels: BTreeSet<String> = ledger.entries.iter().map(|e| e.label.clone()).collect();
+fn order(
+    ledger: &Ledger,
+    references: &BTreeMap<String, Vec<String>>,
+) -> Result<Vec<usize>, LedgerError> {
     let index: BTreeMap<&str, usize> = ledger
         .entries
         .iter()
         .enumerate()
         .map(|(i, e)| (e.label.as_str(), i))
         .collect();
-    // every token that looks like a label must exist
-    for e in &ledger.entries {
-        for (_, step, line) in &e.steps {
-            for t in label_tokens(step) {
-                if t.starts_with("eq:") && !labels.contains(t) {
-                    return Err(lerr(
-                        e,
-                        *line,
-                        format!("refers to `{t}`, which no entry has"),
-                    ));
-                }
-            }
-        }
-    }
     // depth-first, with an explicit stack: a long chain of entries must not overflow
     // the call stack (the ledger's length is the user's)
     let refs: Vec<Vec<usize>> = ledger
         .entries
         .iter()
         .map(|e| {
-            references(e, &labels, &ledger.definitions)
-                .iter()
-                .map(|r| index[r.as_str()])
-                .collect()
+            references
+                .get(&e.label)
+                .map(|r| {
+                    r.iter()
+                        .filter_map(|r| index.get(r.as_str()).copied())
+                        .collect()
+                })
+                .unwrap_or_default()
         })
         .collect();
     let mut state = vec![0u8; ledger.entries.len()];
@@ -505,9 +520,13 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
                 .map(|v| (e.label.clone(), v))
         })
         .collect();
-    check_steps(ledger, &st.ctx, angle, &st.labels)?;
-    for i in order(ledger)? {
-        audit_entry(&mut st, &ledger.entries[i])?;
+    let references = check_steps(ledger, &st.ctx, angle, &st.labels)?;
+    for i in order(ledger, &references)? {
+        let refs = references
+            .get(&ledger.entries[i].label)
+            .cloned()
+            .unwrap_or_default();
+        audit_entry(&mut st, &ledger.entries[i], refs)?;
     }
     let entries: Vec<AuditedEntry> = ledger
         .entries
@@ -543,8 +562,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
     })
 }
 
-fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
-    let refs = references(entry, &st.labels, &st.ledger.definitions);
+fn audit_entry(st: &mut State, entry: &Entry, refs: Vec<String>) -> Result<(), LedgerError> {
     let printed = match st.printed_values.get(&entry.label) {
         Some(v) => v.clone(),
         None => ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
@@ -694,6 +712,7 @@ fn audit_entry(st: &mut State, entry: &Entry) -> Result<(), LedgerError> {
             derived_local_plain: derived_local
                 .as_ref()
                 .map(|v| ops::value_texts(v, &st.ctx, st.angle).1),
+            references: refs,
         },
     );
     Ok(())

@@ -208,6 +208,9 @@ pub struct Scope<'a> {
     pub definitions: &'a [(String, String, usize)],
     /// The twist angle.
     pub angle: Sym,
+    /// The labels the operation being matched refers to (its `LABEL` slots, the labels of
+    /// its substitutions, terms and families), gathered while it is checked.
+    pub found: std::cell::RefCell<Vec<String>>,
 }
 
 /// A word of a step with its column in the ledger line (from 1).
@@ -258,6 +261,10 @@ impl Scope<'_> {
                 w.col,
                 format!("`{t}`: equations of an entry are numbered from 1, as {l}#2"),
             ));
+        }
+        let mut found = self.found.borrow_mut();
+        if !found.iter().any(|f| f == l) {
+            found.push(l.to_string());
         }
         Ok(())
     }
@@ -317,7 +324,7 @@ impl Scope<'_> {
     }
 
     /// `X from LABEL, X^2 from LABEL, X = EXPR` (the text from column `col`).
-    fn subs(&self, text: &str, col: usize) -> Result<(), StepSyntaxError> {
+    pub(crate) fn subs(&self, text: &str, col: usize) -> Result<(), StepSyntaxError> {
         if text.trim().is_empty() {
             return Err((
                 col,
@@ -617,8 +624,19 @@ fn match_form(
 
 /// Check a whole step (`on NAME: op then op …`) against the grammar. `col` is the column of
 /// the step's first character in its ledger line; errors carry the column of the word
-/// that is wrong.
-pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<(), StepSyntaxError> {
+/// that is wrong. Gives the labels the step refers to, in order of first mention: those
+/// its operations' label slots name and those of the definition it is applied `on` (a
+/// label is known by its place in the grammar, never by its spelling, so an entry may be
+/// called `frame` or `energy`).
+pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, StepSyntaxError> {
+    let mut refs: Vec<String> = Vec::new();
+    let mut add = |labels: Vec<String>| {
+        for l in labels {
+            if !refs.contains(&l) {
+                refs.push(l);
+            }
+        }
+    };
     let mut body = step;
     let mut body_col = col;
     if let Some(rest) = step.strip_prefix("on ") {
@@ -626,13 +644,18 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<(), StepSynta
             return Err((col, "`on NAME:` needs its colon".into()));
         };
         let name = name.trim();
-        if !scope.definitions.iter().any(|d| d.0 == name) {
+        let Some(def) = scope.definitions.iter().find(|d| d.0 == name) else {
             return Err((
                 col + 3,
                 format!(
                     "`on {name}:` names no definition (write `define {name} = …` above the entries)"
                 ),
             ));
+        };
+        scope.found.borrow_mut().clear();
+        // the definition itself is checked where it is declared; here only its labels
+        if scope.subs(&def.1, 1).is_ok() {
+            add(scope.found.take());
         }
         let skip = step.len() - after.len();
         body_col = col + step[..skip].chars().count();
@@ -670,9 +693,11 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<(), StepSynta
         // of the forms whose leading words fit, the error of the one read furthest
         let mut best: Option<StepSyntaxError> = None;
         for form in GRAMMAR.iter().filter(|f| f.place == place) {
+            scope.found.borrow_mut().clear();
             match match_form(form, &ws, op, op_col, scope) {
                 Ok(true) => {
                     matched = true;
+                    add(scope.found.take());
                     break;
                 }
                 Ok(false) => {}
@@ -706,7 +731,7 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<(), StepSynta
             ));
         }
     }
-    Ok(())
+    Ok(refs)
 }
 
 /// The column of an entry's step value in its line (after `step:` or `step N:`).

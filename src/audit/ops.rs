@@ -161,7 +161,10 @@ impl Env<'_> {
                 Ok(self.ctx.reduce(&e.substitute_power(x, power, &value)))
             }
         } else if let Some((lhs, rhs)) = item.split_once('=') {
-            let x = Sym::new(lhs.trim());
+            let x = self.ctx.resolve_alias(Sym::new(lhs.trim()));
+            if x == self.angle {
+                return substitute_constant_angle(e, x, rhs, self.ctx);
+            }
             let value = crate::algebra::parse(rhs.trim(), self.ctx).map_err(|e| e.to_string())?;
             substitute_with_jets(e, x, &value, self.ctx)
         } else {

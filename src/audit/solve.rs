@@ -113,3 +113,103 @@ pub fn solve_linear(
     rest.retain(|r| !r.is_zero());
     Ok((solved.into_iter().collect(), rest))
 }
+
+/// Set the twist angle to a constant: `value` (the right side of `ANGLE = value`, in the
+/// ledger's syntax) must be a multiple of π/2 written `0`, `pi/2`, `-pi`, `3*pi/2`, …, so
+/// that its sine and cosine are exact (0 or ±1); the angle's jets become 0 (a constant
+/// profile) and a bare occurrence of the angle the value itself, which needs a declared
+/// `pi` unless the value is 0.
+pub(crate) fn substitute_constant_angle(
+    e: &Expr,
+    angle: Sym,
+    value: &str,
+    ctx: &Context,
+) -> Result<Expr, String> {
+    let v = value.trim();
+    let quarter = quarter_turns(v).ok_or_else(|| {
+        format!(
+            "`{} = {v}`: a constant angle is a multiple of pi/2 (0, pi/2, pi, -pi/2, 3*pi/2, …), whose sine and cosine are exact",
+            angle.name()
+        )
+    })?;
+    let (sin, cos) = match quarter.rem_euclid(4) {
+        0 => (0, 1),
+        1 => (1, 0),
+        2 => (0, -1),
+        _ => (-1, 0),
+    };
+    let (s, c) = ctx
+        .sin_cos(angle)
+        .ok_or_else(|| format!("`{}` is not the twist angle", angle.name()))?;
+    let mut out = e.clone();
+    let mut targets: Vec<(Sym, Expr)> = vec![(s, Expr::int(sin)), (c, Expr::int(cos))];
+    for sym in e.symbols() {
+        if let Some(Kind::Jet { base, .. }) = ctx.kind(sym)
+            && base == angle
+        {
+            targets.push((sym, Expr::zero()));
+        }
+    }
+    if e.contains(angle) {
+        let bare = if quarter == 0 {
+            Expr::zero()
+        } else {
+            crate::algebra::parse(v, ctx).map_err(|err| {
+                format!(
+                    "`{} = {v}`: the angle occurs bare and its value cannot be read: {err}",
+                    angle.name()
+                )
+            })?
+        };
+        targets.push((angle, bare));
+    }
+    for (t, val) in targets {
+        out = out
+            .substitute(t, &val, &ctx.nonzero)
+            .map_err(|e| format!("division by {}", print::poly_plain(&e.0)))?;
+    }
+    Ok(ctx.reduce(&out))
+}
+
+/// The number of quarter turns in `0`, `pi`, `-pi`, `pi/2`, `3*pi/2`, `-3*pi/2`, `2*pi`, …
+/// (None for anything else).
+fn quarter_turns(v: &str) -> Option<i64> {
+    let v: String = v.chars().filter(|c| !c.is_whitespace()).collect();
+    if v == "0" {
+        return Some(0);
+    }
+    let (sign, body) = match v.strip_prefix('-') {
+        Some(b) => (-1, b),
+        None => (1, v.as_str()),
+    };
+    let (num, den) = match body.split_once('/') {
+        Some((n, d)) => (n, d.parse::<i64>().ok()?),
+        None => (body, 1),
+    };
+    let k: i64 = match num {
+        "pi" => 1,
+        n => n.strip_suffix("*pi")?.parse().ok()?,
+    };
+    match den {
+        1 => Some(sign * 2 * k),
+        2 => Some(sign * k),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quarter_turns;
+
+    #[test]
+    fn multiples_of_a_quarter_turn_are_read_and_others_refused() {
+        assert_eq!(quarter_turns("0"), Some(0));
+        assert_eq!(quarter_turns("pi/2"), Some(1));
+        assert_eq!(quarter_turns("- pi"), Some(-2));
+        assert_eq!(quarter_turns("3*pi/2"), Some(3));
+        assert_eq!(quarter_turns("2*pi"), Some(4));
+        assert_eq!(quarter_turns("pi/4"), None);
+        assert_eq!(quarter_turns("1"), None);
+        assert_eq!(quarter_turns("x*pi"), None);
+    }
+}
