@@ -604,3 +604,45 @@ fn a_definition_that_cannot_be_read_is_an_error_at_its_line() {
         "{e}"
     );
 }
+
+#[test]
+fn the_multiplier_of_a_closed_form_is_determined_by_the_harmonics() {
+    // φ_ss = g sin φ (harmonic degree 1) and θ = arctan e^{s/w} (its derivatives of degree
+    // 4 in θ): the multiplier is 4 — the sine-Gordon kink 4 arctan e^{s/w} and its mirror
+    // image −4 arctan e^{s/w} solve it with w² = 1/g; 3 arctan e^{s/w} does not
+    let text = "\
+title: sine-Gordon kinks
+declare constant g -2
+declare constant w 1
+declare arclength s
+declare nonzero g
+declare nonzero w
+entry ode
+printed: phi_ss = g*sin(phi)
+step: given
+entry kink
+printed: phi = 4*arctan(exp(s/w)); w^2 = 1/g
+step: solves ode
+entry antikink
+printed: phi = -4*arctan(exp(s/w)); w^2 = 1/g
+step: solves ode
+entry three
+printed: phi = 3*arctan(exp(s/w)); w^2 = 1/g
+step: solves ode
+entry two
+printed: phi = 2*arctan(exp(s/w)); w^2 = 1/g
+step: solves ode
+";
+    let v = verdicts(text);
+    assert_eq!(get(&v, "kink"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "antikink"), (Verdict::Holds, Verdict::Holds));
+    // the printed multiplier is wrong: the derived profile is the one with N = 4
+    assert_eq!(get(&v, "three").1, Verdict::Fails);
+    assert_eq!(get(&v, "two").1, Verdict::Fails);
+    // an equation whose forcing has no angle dependence has no multiplier: a finding
+    let flat = "title: t\ndeclare constant g -2\ndeclare constant w 1\ndeclare arclength s\ndeclare nonzero w\nentry ode\nprinted: phi_ss = g\nstep: given\nentry kink\nprinted: phi = 2*arctan(exp(s/w))\nstep: solves ode\n";
+    let v = verdicts(flat);
+    let e = v.iter().find(|e| e.0 == "kink").expect("kink");
+    assert_eq!(e.2, Verdict::Fails);
+    assert!(e.3.contains("does not depend on the angle"), "{}", e.3);
+}

@@ -275,3 +275,48 @@ pub(crate) fn energy_over_period(
         .add(&j);
     Ok(ctx.reduce(&e))
 }
+
+/// The multiplier |N| for which φ = N θ can solve `e`, read off the harmonics: the part of
+/// `e` free of φ's derivatives is of harmonic degree k in φ; θ's own derivatives (θ_ss,
+/// θ_s²) are of degree j in θ (2 for arccos sn, whose θ_ss = r² m² sin θ cos θ; 4 for
+/// arctan exp, whose θ_s = r sin θ cos θ), so N θ-terms of degree j must match f(Nθ) of
+/// degree N k: N = j/k. An error says why there is none.
+pub(crate) fn determined_multiplier(
+    cf: &ClosedForm,
+    e: &Expr,
+    ctx: &Context,
+    angle: Sym,
+) -> Result<i64, String> {
+    let mut free = e.clone();
+    for x in e.symbols() {
+        if let Some(Kind::Jet { base, .. }) = ctx.kind(x)
+            && base == angle
+        {
+            free = free
+                .substitute(x, &Expr::zero(), &ctx.nonzero)
+                .map_err(|_| "division by zero".to_string())?;
+        }
+    }
+    let k = trig::to_fourier(&free, angle, ctx)
+        .iter()
+        .filter(|(_, c)| !c.is_zero())
+        .map(|(&(n, _), _)| n)
+        .max()
+        .unwrap_or(0);
+    if k == 0 {
+        return Err(format!(
+            "its part free of the derivatives of {} does not depend on the angle",
+            angle.name()
+        ));
+    }
+    let j = match cf.family {
+        Family::ArccosSn { .. } => 2,
+        Family::ArctanExp { .. } => 4,
+    };
+    if j % k != 0 {
+        return Err(format!(
+            "its harmonics are of degree {k} in the angle and the profile's of degree {j}, which {k} does not divide"
+        ));
+    }
+    Ok(i64::from(j / k))
+}

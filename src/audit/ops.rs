@@ -605,15 +605,20 @@ fn first(
             };
             let e = &env.one_equation(label)?;
             let source = cf.clone();
-            // the multiplier for which the closed form solves the equation (the printed
-            // one first), and the condition it puts on free constants (s0)
-            let mut tried = vec![source.multiplier];
-            tried.extend(
-                [1, 2, 4, -1, -2]
-                    .iter()
-                    .filter(|n| **n != source.multiplier),
-            );
-            for n in tried {
+            // the multiplier is determined by the harmonics: if φ = Nθ solves
+            // φ_ss = f(φ) (or φ_s² = f(φ)), where θ_ss and θ_s² are of harmonic degree j in θ,
+            // then f(Nθ) is of degree N·k in θ for f of degree k in φ, so N = j/k; its sign
+            // is the printed one or the other
+            let n = match determined_multiplier(&source, e, ctx, env.angle) {
+                Ok(n) => n,
+                Err(why) => {
+                    return finding(format!(
+                        "no multiple of this closed form solves {label}: {why}"
+                    ));
+                }
+            };
+            let sign = source.multiplier.signum();
+            for n in [sign * n, -sign * n] {
                 let candidate = source.with_multiplier(n);
                 let scale = free_scale(&candidate, e, ctx);
                 if let Ok(cond) = solves(&candidate, e, scale, ctx, env.angle) {
@@ -621,7 +626,8 @@ fn first(
                 }
             }
             finding(format!(
-                "no integer multiple of this closed form solves {label}"
+                "neither {n} nor {} times this closed form solves {label} (the multiplier the harmonics determine)",
+                -n
             ))
         }
         ["period", "of", label, "as", name] => {
