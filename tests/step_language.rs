@@ -646,3 +646,33 @@ step: solves ode
     assert_eq!(e.2, Verdict::Fails);
     assert!(e.3.contains("does not depend on the angle"), "{}", e.3);
 }
+
+#[test]
+fn the_central_question_is_the_entry_the_ledger_names() {
+    let text = helical_ledger();
+    let run_text = |t: &str| run(&parse_ledger(t).unwrap_or_else(|e| panic!("{e}")));
+    let audit = run_text(&text).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(audit.question.as_deref(), Some("claim-aligned"));
+    // asking the isotropic claim instead changes the question and its answer
+    let iso = text.replace("question: claim-aligned", "question: claim-isotropic");
+    let audit_iso = run_text(&iso).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(audit_iso.question.as_deref(), Some("claim-isotropic"));
+    // without the line, the last compatibility claim is asked
+    let none = text.replace("question: claim-aligned\n", "");
+    assert_eq!(
+        run_text(&none).expect("audits").question.as_deref(),
+        Some("claim-aligned")
+    );
+    for (bad, why) in [
+        ("question: nosuch", "names no entry"),
+        ("question: force-1", "is a compatibility claim"),
+    ] {
+        let e = ledger_error(&text.replace("question: claim-aligned", bad));
+        assert!(e.contains(why), "{bad}: {e}");
+    }
+    let e = ledger_error(&text.replace(
+        "question: claim-aligned",
+        "question: claim-aligned\nquestion: claim-isotropic",
+    ));
+    assert!(e.contains("one central question"), "{e}");
+}

@@ -74,6 +74,9 @@ pub struct Audit {
     pub conventions: Vec<(String, String)>,
     /// The answer to the central question, computed.
     pub central_answer: String,
+    /// The entry that asks the central question (`question:` in the ledger, else its last
+    /// compatibility claim), if any.
+    pub question: Option<String>,
 }
 
 struct State<'a> {
@@ -533,9 +536,9 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         .iter()
         .map(|e| st.results.remove(&e.label).expect("every entry audited"))
         .collect();
-    // the central question is the ledger's: the frame and assumptions of its last
-    // `compatible … on FRAME with …` step
-    let question = ledger.entries.iter().rev().find_map(|e| {
+    // the central question is the ledger's: the entry `question:` names, else its last
+    // `compatible … on FRAME with …` claim; its frame and assumptions are that step's
+    let compatible_spec = |e: &Entry| {
         e.steps.iter().find_map(|(_, step, _)| {
             let body = step
                 .split_once(':')
@@ -547,7 +550,35 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
                 .and_then(|rest| rest.split_once(" on "))
                 .map(|(_, spec)| spec.to_string())
         })
-    });
+    };
+    let (question_label, question) = match &ledger.question {
+        Some((label, line)) => {
+            let e = ledger
+                .entries
+                .iter()
+                .find(|e| &e.label == label)
+                .ok_or_else(|| LedgerError {
+                    line: *line,
+                    column: 0,
+                    entry: None,
+                    message: format!("`question: {label}` names no entry"),
+                })?;
+            let spec = compatible_spec(e).ok_or_else(|| {
+                lerr(
+                    e,
+                    *line,
+                    "the central question is a compatibility claim: its step is `compatible FAMILIES on FRAME with SUBS` (or `not compatible …`)",
+                )
+            })?;
+            (Some(label.clone()), Some(spec))
+        }
+        None => ledger
+            .entries
+            .iter()
+            .rev()
+            .find_map(|e| compatible_spec(e).map(|s| (Some(e.label.clone()), Some(s))))
+            .unwrap_or((None, None)),
+    };
     let central_answer =
         ops::central_answer(&st.ctx, &st.global_values, angle, question.as_deref());
     Ok(Audit {
@@ -559,6 +590,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
             .map(|c| (c.name.clone(), c.meaning.clone()))
             .collect(),
         central_answer,
+        question: question_label,
     })
 }
 

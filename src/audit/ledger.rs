@@ -73,6 +73,10 @@ pub struct Ledger {
     pub conventions: Vec<Convention>,
     /// Entries in order.
     pub entries: Vec<Entry>,
+    /// The entry that asks the derivation's central question (`question: LABEL`, a
+    /// `compatible … on FRAME with SUBS` claim), with its line; without it the question is
+    /// the last such claim of the ledger.
+    pub question: Option<(String, usize)>,
 }
 
 /// A ledger that cannot be read or audited: which entry, which line, what is wrong.
@@ -226,6 +230,19 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
         if current.is_none() {
             if let Some(rest) = trimmed.strip_prefix("title:") {
                 ledger.title = rest.trim().to_string();
+            } else if let Some(rest) = trimmed.strip_prefix("question:") {
+                let label = rest.trim();
+                if label.is_empty() || label.contains(char::is_whitespace) {
+                    return Err(err(
+                        line,
+                        None,
+                        "`question:` names the one entry that asks the central question, as `question: central-claim`",
+                    ));
+                }
+                if ledger.question.is_some() {
+                    return Err(err(line, None, "a ledger asks one central question"));
+                }
+                ledger.question = Some((label.to_string(), line));
             } else if let Some(rest) = trimmed.strip_prefix("declare ") {
                 ledger.declarations.push(Declaration {
                     line,
