@@ -355,3 +355,56 @@ fn generated_mutations_of_a_ledger_never_panic_or_hang() {
         }
     }
 }
+
+#[test]
+fn every_error_says_its_kind() {
+    use kirchhoff_audit::audit::ErrorKind;
+    let kind = |bytes: &[u8]| -> ErrorKind {
+        match parse_ledger_bytes(bytes).and_then(|l| run(&l)) {
+            Ok(_) => panic!("accepted: {:.200}", String::from_utf8_lossy(bytes)),
+            Err(e) => e.kind,
+        }
+    };
+    let deep = format!(
+        "printed: X = {}k0{}\nstep: given",
+        "(".repeat(100),
+        ")".repeat(100)
+    );
+    let cases: Vec<(Vec<u8>, ErrorKind)> = vec![
+        (b"title: t\n\xff\n".to_vec(), ErrorKind::Encoding),
+        (with_entry("printd: X = 1\nstep: given").into_bytes(), ErrorKind::Syntax),
+        (with_entry("printed: X = (k0\nstep: given").into_bytes(), ErrorKind::Syntax),
+        (with_entry(&deep).into_bytes(), ErrorKind::Limit),
+        (
+            HEADER
+                .replace("entry base", "declare sqrt w = -1\nentry base")
+                .into_bytes(),
+            ErrorKind::Declaration,
+        ),
+        (
+            with_entry("printed: X = k0\nstep: from nosuch").into_bytes(),
+            ErrorKind::Step,
+        ),
+        (
+            with_entry("printed: X = k0\nstep: frobnicate base").into_bytes(),
+            ErrorKind::Step,
+        ),
+        (
+            format!("{HEADER}entry p\nprinted: X = k0\nstep: from q\nentry q\nprinted: X = k0\nstep: from p\n")
+                .into_bytes(),
+            ErrorKind::Cycle,
+        ),
+        (
+            with_entry("printed: X = k0\nstep: period of base as X").into_bytes(),
+            ErrorKind::CannotRun,
+        ),
+    ];
+    for (bytes, want) in cases {
+        assert_eq!(
+            kind(&bytes),
+            want,
+            "{:.300}",
+            String::from_utf8_lossy(&bytes)
+        );
+    }
+}

@@ -5,7 +5,7 @@
 //! printed form, trying the entry's declared conventions where the plain reading fails.
 
 use super::grammar;
-use super::ledger::{Entry, Ledger, LedgerError};
+use super::ledger::{Entry, ErrorKind, Ledger, LedgerError};
 use super::ops::{self, Mode, StepError, Value, Values};
 pub use super::value::Comparison;
 use super::verdict::Verdict;
@@ -100,8 +100,9 @@ struct State<'a> {
     labels: BTreeSet<String>,
 }
 
-fn lerr(entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
+fn lerr(kind: ErrorKind, entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
     LedgerError {
+        kind,
         line,
         column: 0,
         entry: Some(entry.label.clone()),
@@ -122,6 +123,7 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
     let mut angle: Option<(String, usize)> = None;
     for d in &ledger.declarations {
         let e = |m: &str| LedgerError {
+            kind: ErrorKind::Declaration,
             line: d.line,
             column: 0,
             entry: None,
@@ -332,6 +334,7 @@ fn check_steps(
 ) -> Result<BTreeMap<String, Vec<String>>, LedgerError> {
     for c in &ledger.conventions {
         ops::check_convention_action(&c.action, ctx).map_err(|m| LedgerError {
+            kind: ErrorKind::Declaration,
             line: c.line,
             column: 0,
             entry: None,
@@ -348,6 +351,7 @@ fn check_steps(
     // a definition is checked where it is written (a substitution list, its labels known)
     for (name, body, line) in &ledger.definitions {
         scope.subs(body, 1).map_err(|(_, message)| LedgerError {
+            kind: ErrorKind::Declaration,
             line: *line,
             column: 0,
             entry: None,
@@ -360,6 +364,7 @@ fn check_steps(
         for (i, (_, step, line)) in e.steps.iter().enumerate() {
             let found = grammar::check_step(step, grammar::step_column(e, i), &scope).map_err(
                 |(column, message)| LedgerError {
+                    kind: ErrorKind::Step,
                     line: *line,
                     column,
                     entry: Some(e.label.clone()),
@@ -374,11 +379,18 @@ fn check_steps(
         }
         refs.insert(e.label.clone(), mine);
         if let Some((src, line)) = &e.correction {
-            ops::parse_printed_equations(src, *line, e.correction_column, ctx)
-                .map_err(|m| lerr(e, *line, format!("the correction cannot be read: {m}")))?;
+            ops::parse_printed_equations(src, *line, e.correction_column, ctx).map_err(|m| {
+                lerr(
+                    m.kind(),
+                    e,
+                    *line,
+                    format!("the correction cannot be read: {m}"),
+                )
+            })?;
         }
         if e.claim.is_some() && e.steps.iter().any(|s| s.1.trim() == "given") {
             return Err(lerr(
+                ErrorKind::Step,
                 e,
                 e.steps[0].2,
                 "a claim cannot be `given`: an axiom of the ledger is a printed equation; give a claim a step that checks it",
@@ -468,7 +480,12 @@ fn order(
             *next += 1;
             let e = &ledger.entries[i];
             if r == i {
-                return Err(lerr(e, e.line, "a step refers to its own entry"));
+                return Err(lerr(
+                    ErrorKind::Cycle,
+                    e,
+                    e.line,
+                    "a step refers to its own entry",
+                ));
             }
             match state[r] {
                 2 => {}
@@ -481,6 +498,7 @@ fn order(
                     path.push(ledger.entries[r].label.as_str());
                     let first = &ledger.entries[r];
                     return Err(lerr(
+                        ErrorKind::Cycle,
                         first,
                         first.line,
                         format!("its steps form a cycle: {}", path.join(" → ")),
@@ -558,6 +576,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
                 .iter()
                 .find(|e| &e.label == label)
                 .ok_or_else(|| LedgerError {
+                    kind: ErrorKind::Declaration,
                     line: *line,
                     column: 0,
                     entry: None,
@@ -565,6 +584,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
                 })?;
             let spec = compatible_spec(e).ok_or_else(|| {
                 lerr(
+                    ErrorKind::Declaration,
                     e,
                     *line,
                     "the central question is a compatibility claim: its step is `compatible FAMILIES on FRAME with SUBS` (or `not compatible …`)",
@@ -599,6 +619,7 @@ fn audit_entry(st: &mut State, entry: &Entry, refs: Vec<String>) -> Result<(), L
         Some(v) => v.clone(),
         None => ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
             lerr(
+                m.kind(),
                 entry,
                 entry.printed.as_ref().map(|p| p.1).unwrap_or(entry.line),
                 m,
@@ -893,6 +914,7 @@ fn judge(
         (Err(StepError::Limitation(m)), _) => {
             let line = entry.steps.first().map_or(entry.line, |s| s.2);
             return Err(lerr(
+                ErrorKind::CannotRun,
                 entry,
                 line,
                 format!(

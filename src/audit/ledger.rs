@@ -79,9 +79,32 @@ pub struct Ledger {
     pub question: Option<(String, usize)>,
 }
 
+/// What kind of fault a [`LedgerError`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// The file is not UTF-8.
+    Encoding,
+    /// A line or a printed form is not ledger syntax.
+    Syntax,
+    /// A size limit of the language (tokens, nesting, digits, degree, terms) was hit.
+    Limit,
+    /// A declaration, definition, convention or `question:` that cannot be accepted.
+    Declaration,
+    /// A step that is not an operation of the grammar, or whose label, symbol or slot is
+    /// wrong.
+    Step,
+    /// Entries that refer to themselves or to each other in a circle.
+    Cycle,
+    /// A step the engine cannot carry out (an error, never a verdict).
+    CannotRun,
+}
+
 /// A ledger that cannot be read or audited: which entry, which line, what is wrong.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LedgerError {
+    /// What kind of fault.
+    pub kind: ErrorKind,
     /// The line (1-based; 0 when not tied to a line).
     pub line: usize,
     /// The column in that line (1-based; 0 when not known).
@@ -111,6 +134,7 @@ impl std::error::Error for LedgerError {}
 
 fn err(line: usize, entry: Option<&str>, message: impl Into<String>) -> LedgerError {
     LedgerError {
+        kind: ErrorKind::Syntax,
         line,
         column: 0,
         entry: entry.map(str::to_string),
@@ -157,6 +181,7 @@ pub fn parse_ledger_bytes(bytes: &[u8]) -> Result<Ledger, LedgerError> {
                 .rposition(|b| *b == b'\n' || *b == b'\r')
                 .map_or(0, |p| p + 1);
             Err(LedgerError {
+                kind: ErrorKind::Encoding,
                 line,
                 column: 0,
                 entry: None,
@@ -240,7 +265,10 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
                     ));
                 }
                 if ledger.question.is_some() {
-                    return Err(err(line, None, "a ledger asks one central question"));
+                    return Err(LedgerError {
+                        kind: ErrorKind::Declaration,
+                        ..err(line, None, "a ledger asks one central question")
+                    });
                 }
                 ledger.question = Some((label.to_string(), line));
             } else if let Some(rest) = trimmed.strip_prefix("declare ") {

@@ -16,5 +16,5 @@ pub mod value;
 pub mod verdict;
 
 pub use engine::{Audit, AuditedEntry, run};
-pub use ledger::{Ledger, LedgerError, parse_ledger, parse_ledger_bytes};
+pub use ledger::{ErrorKind, Ledger, LedgerError, parse_ledger, parse_ledger_bytes};
 pub use verdict::Verdict;

@@ -417,7 +417,10 @@ fn first(
                     print::plain(&facts.orientation)
                 ));
             };
-            let fixed = frame_from_eqs(&parse_eqs(src, *line, entry.correction_column, ctx)?, ctx)?;
+            let fixed = frame_from_eqs(
+                &parse_eqs(src, *line, entry.correction_column, ctx).map_err(String::from)?,
+                ctx,
+            )?;
             let ff = fixed.facts(ctx).map_err(|e| e.to_string())?;
             if !good(&ff) {
                 return lim(

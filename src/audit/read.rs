@@ -1,12 +1,15 @@
 //! Reading an entry's printed form into a value: equations, a fitted pattern, conditions,
 //! a frame or a closed-form profile, parsed at their ledger line and column.
 
-use super::ledger::Entry;
+use super::ledger::{Entry, ErrorKind};
 use super::value::*;
+use crate::algebra::AlgebraError;
 use crate::algebra::parser::Pos;
+use crate::algebra::parser::{ParseError, ParseErrorKind};
 use crate::algebra::{Context, Expr, Sym};
 use crate::rod::closed_form::ClosedForm;
 use crate::rod::first_principles::{self, Frame, Vec3};
+use std::fmt;
 
 // ---------------------------------------------------------------- reading printed forms
 
@@ -27,17 +30,79 @@ pub(crate) fn strip_on(step: &str) -> (Option<String>, &str) {
     (None, step.trim())
 }
 
+/// Why a printed form cannot be read: a size limit of the language, or its syntax.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReadError {
+    /// A size limit (tokens, nesting, digits, degree, terms) was hit.
+    pub limit: bool,
+    /// What is wrong, with the line and column.
+    pub message: String,
+}
+
+impl ReadError {
+    /// The ledger error kind it becomes.
+    pub fn kind(&self) -> ErrorKind {
+        if self.limit {
+            ErrorKind::Limit
+        } else {
+            ErrorKind::Syntax
+        }
+    }
+}
+
+impl fmt::Display for ReadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl From<String> for ReadError {
+    fn from(message: String) -> Self {
+        ReadError {
+            limit: false,
+            message,
+        }
+    }
+}
+
+impl From<&str> for ReadError {
+    fn from(message: &str) -> Self {
+        message.to_string().into()
+    }
+}
+
+impl From<AlgebraError> for ReadError {
+    fn from(e: AlgebraError) -> Self {
+        let limit = matches!(
+            e,
+            AlgebraError::Parse(ParseError {
+                kind: ParseErrorKind::TooLarge { .. },
+                ..
+            })
+        );
+        ReadError {
+            limit,
+            message: e.to_string(),
+        }
+    }
+}
+
+impl From<ReadError> for String {
+    fn from(e: ReadError) -> Self {
+        e.message
+    }
+}
+
 pub(crate) fn parse_eqs(
     src: &str,
     line: usize,
     col0: usize,
     ctx: &Context,
-) -> Result<Vec<Expr>, String> {
+) -> Result<Vec<Expr>, ReadError> {
     let mut out = Vec::new();
     let mut col = col0;
     for part in src.split(';') {
-        let (_, eqs) = crate::algebra::parse_equations(part, Pos { line, col }, ctx)
-            .map_err(|e| e.to_string())?;
+        let (_, eqs) = crate::algebra::parse_equations(part, Pos { line, col }, ctx)?;
         out.extend(eqs);
         col += part.chars().count() + 1;
     }
@@ -50,12 +115,12 @@ pub fn parse_printed_equations(
     line: usize,
     col: usize,
     ctx: &Context,
-) -> Result<Vec<Expr>, String> {
+) -> Result<Vec<Expr>, ReadError> {
     parse_eqs(src, line, col, ctx)
 }
 
 /// The printed form of an entry as a value.
-pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, String> {
+pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, ReadError> {
     let op = first_op(entry);
     if let Some(claim) = &entry.claim {
         return Ok(Value::Claim {
@@ -76,8 +141,7 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, S
             None => (src.as_str(), None),
         };
         let col = entry.printed_column;
-        let cf =
-            ClosedForm::parse(profile, Pos { line, col }, ctx, angle).map_err(|e| e.to_string())?;
+        let cf = ClosedForm::parse(profile, Pos { line, col }, ctx, angle)?;
         let cond = match cond {
             Some(c) => Some(parse_eqs(c, line, col + profile.chars().count() + 1, ctx)?.remove(0)),
             None => None,
@@ -86,7 +150,7 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, S
     }
     let eqs = parse_eqs(&src, line, entry.printed_column, ctx)?;
     if op == "model frame" {
-        return frame_from_eqs(&eqs, ctx).map(|f| Value::Frame(Box::new(f)));
+        return Ok(frame_from_eqs(&eqs, ctx).map(|f| Value::Frame(Box::new(f)))?);
     }
     if let Some(step) = entry.steps.iter().find(|s| s.1.contains(" then fit ")) {
         let names = step.1.split(" then fit ").nth(1).unwrap_or("");
@@ -98,7 +162,9 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, S
             .map(Sym::new)
             .collect();
         if unknowns.is_empty() {
-            return Err("`then fit` names the unknown coefficients, as in `then fit A B C`".into());
+            return Err(ReadError::from(
+                "`then fit` names the unknown coefficients, as in `then fit A B C`",
+            ));
         }
         return Ok(Value::Pattern(eqs, unknowns));
     }
