@@ -432,6 +432,7 @@ fn the_constant_twists_are_computed_not_listed() {
     // for an isotropic rod (a = 1, declared as a value) the twist equation and the force
     // balance vanish at every constant φ: any constant material angle is an equilibrium
     let isotropic = text
+        .replace("question: central-claim\n", "")
         .replace("declare nonzero 1 - a\n", "")
         .replace("declare sqrt w = (1 - a)/b\n", "declare value a = 1\n");
     let cut = isotropic
@@ -588,6 +589,7 @@ fn the_angle_set_to_a_quarter_turn_is_exact_and_other_values_are_refused() {
         (Verdict::Typo, Verdict::Typo)
     );
     // ... and where nothing uses it, a plain failure
+    let wrong = wrong.replace("question: claim-aligned\n", "");
     let cut = wrong.find("entry across-F3").expect("entry");
     assert_eq!(get(&verdicts(&wrong[..cut]), "across-F1").1, Verdict::Fails);
     let quarter = text.replace("phi = pi/2\n", "phi = pi/4\n");
