@@ -678,3 +678,54 @@ fn the_central_question_is_the_entry_the_ledger_names() {
     ));
     assert!(e.contains("one central question"), "{e}");
 }
+
+#[test]
+fn square_roots_are_related_under_declared_signs() {
+    // √(b(1 − a)) = b·√((1 − a)/b) for b > 0, whether declared as a root or written sqrt(…)
+    let base = "\
+title: roots
+declare constant X 0
+declare nonzero b
+declare nonzero 1 - a
+declare sqrt w = (1 - a)/b
+declare sqrt v = b*(1 - a)
+entry e1
+printed: X = v
+step: given
+entry e2
+printed: X = b*w
+step: from e1
+entry e3
+printed: X = sqrt(b*(1 - a))
+step: from e1
+";
+    let positive = base.replace("declare nonzero b\n", "declare positive b\n");
+    let v = verdicts(&positive);
+    assert_eq!(get(&v, "e2"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "e3"), (Verdict::Holds, Verdict::Holds));
+    // without the sign of b, √(b²) is |b|: v and b·w are not known to agree
+    let unsigned = base.replace(
+        "entry e3\nprinted: X = sqrt(b*(1 - a))\nstep: from e1\n",
+        "",
+    );
+    assert_eq!(get(&verdicts(&unsigned), "e2").1, Verdict::Fails);
+    // a product of two declared roots: √(b (1 − a)) = √b √(1 − a)
+    let product = "\
+title: product
+declare constant X 0
+declare nonzero b
+declare nonzero 1 - a
+declare sqrt p = b
+declare sqrt q = 1 - a
+entry e1
+printed: X = sqrt(b*(1 - a))
+step: given
+entry e2
+printed: X = p*q
+step: from e1
+";
+    assert_eq!(
+        get(&verdicts(product), "e2"),
+        (Verdict::Holds, Verdict::Holds)
+    );
+}

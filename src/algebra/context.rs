@@ -198,6 +198,69 @@ impl Context {
         &self.roots
     }
 
+    /// The square root of `e` in the declared roots, exactly: |S|·w (or |S|·w₁·w₂) where
+    /// e = S²·r (or S²·r₁·r₂) with r, r₁, r₂ the radicands of declared roots w, w₁, w₂, or
+    /// |S| where e = S²; S is a rational function of declared-nonzero factors whose sign
+    /// the declarations decide (√(x y) = √x √y needs the signs: √(b²) = b only for b > 0).
+    /// `None` where no such form exists.
+    pub fn sqrt_of(&self, e: &Expr) -> Option<Expr> {
+        let e = self.reduce(e);
+        let mut candidates: Vec<(Expr, Expr)> = vec![(Expr::int(1), Expr::int(1))];
+        for r in &self.roots {
+            candidates.push((r.radicand.clone(), Expr::symbol(r.sym)));
+        }
+        for (i, r1) in self.roots.iter().enumerate() {
+            for r2 in &self.roots[i + 1..] {
+                candidates.push((
+                    r1.radicand.mul(&r2.radicand),
+                    Expr::symbol(r1.sym).mul(&Expr::symbol(r2.sym)),
+                ));
+            }
+        }
+        for (radicand, root) in candidates {
+            let Ok(ratio) = e.div(&radicand, &self.nonzero) else {
+                continue;
+            };
+            let Some(factor) = self.exact_square_root(&self.reduce(&ratio)) else {
+                continue;
+            };
+            let Some(sign) = self.sign_of(&factor) else {
+                continue;
+            };
+            return Some(self.reduce(&factor.scale(&Q::from_integer(sign.into())).mul(&root)));
+        }
+        None
+    }
+
+    /// S with S² = e, for e a rational square times squares of declared-nonzero factors.
+    fn exact_square_root(&self, e: &Expr) -> Option<Expr> {
+        let (c, factors) = self.nonzero.factorize(e.numerator())?;
+        if c < Q::from_integer(0.into()) {
+            return None;
+        }
+        let (n, d) = (c.numer().sqrt(), c.denom().sqrt());
+        let rc = Q::new(n, d);
+        if &rc * &rc != c {
+            return None;
+        }
+        let mut out = Expr::rational(rc);
+        for (f, k) in factors {
+            if k % 2 != 0 {
+                return None;
+            }
+            out = out.mul(&Expr::from_poly(f.poly()).pow(k / 2));
+        }
+        for (f, k) in e.denominator() {
+            if k % 2 != 0 {
+                return None;
+            }
+            out = out
+                .div(&Expr::from_poly(f.poly()).pow(k / 2), &self.nonzero)
+                .ok()?;
+        }
+        Some(out)
+    }
+
     /// The side relations x² = r, as (x, r).
     pub fn relations(&self) -> &[(Sym, Expr)] {
         &self.relations

@@ -877,8 +877,13 @@ fn eval_call(f: &str, args: &[Node], p: Pos, ctx: &Context) -> Result<Expr, Pars
             {
                 return Ok(Expr::rational(r));
             }
+            // a square times a declared radicand (or a product of two), with the square's
+            // sign decided by the declarations: sqrt(b*(1 - a)) = b*w for b > 0
+            if let Some(v) = ctx.sqrt_of(&arg) {
+                return Ok(v);
+            }
             Err(bad(
-                "a declared radicand (or its reciprocal), or a perfect rational square",
+                "a declared radicand (or its reciprocal, or a square of declared-positive quantities times one or two of them), or a perfect rational square",
             ))
         }
         "K" | "E" => {

@@ -273,10 +273,18 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
                         ));
                     }
                     fresh(&ctx, name, None).map_err(|m| e(&m))?;
+                    // a root of a square times earlier radicands is that multiple of their
+                    // roots (√(b(1 − a)) = b·√((1 − a)/b) for b > 0): fixed as its value
+                    let related = ctx
+                        .sqrt_of(&value)
+                        .filter(|v| ctx.roots().iter().any(|r| v.contains(r.sym)));
                     let s = ctx.constant(name, dd);
                     ctx.try_relation(s, value.clone())
                         .map_err(|x| e(&x.to_string()))?;
                     ctx.sqrt(name, value, dd);
+                    if let Some(v) = related {
+                        ctx.fix_value(s, v).map_err(|x| e(&x.to_string()))?;
+                    }
                 } else {
                     if !ctx.is_known(Sym::new(name)) {
                         return Err(e("declare the symbol before its relation"));
