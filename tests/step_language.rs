@@ -729,3 +729,43 @@ step: from e1
         (Verdict::Holds, Verdict::Holds)
     );
 }
+
+#[test]
+fn a_profile_in_am_solves_the_twist_equation_of_the_other_sign() {
+    // φ = am(r s, m): θ_ss = −r² m² sn cn, so b φ_ss + (a − 1) k0² sin φ cos φ = 0 needs
+    // r² m² = (a − 1) k0²/b: a lattice of a rod with a > 1 (v² = (a − 1)/b); for a < 1
+    // (w² = (1 − a)/b) it is the arccos-sn form that solves it, and the am form does not
+    let text = "\
+title: am lattices
+declare constant k0 -1
+declare constant m K d 0
+declare arclength s
+declare nonzero k0
+declare nonzero m
+declare positive k0 m
+declare modulus m
+declare nonzero a - 1
+declare sqrt v = (a - 1)/b
+declare sqrt w = (1 - a)/b
+entry twist
+printed: b*phi_ss + (a - 1)*k0^2*sin(phi)*cos(phi) = 0
+step: given
+entry am-lattice
+printed: phi = am(k0/m*v*s, m)
+step: solves twist
+entry am-wrong-rate
+printed: phi = am(k0/m*w*s, m)
+step: solves twist
+entry arccos-lattice
+printed: phi = arccos(sn(k0/m*w*s, m))
+step: solves twist
+entry am-period
+printed: d = 4*m*K/(k0*v)
+step: period of am-lattice as d
+";
+    let v = verdicts(text);
+    assert_eq!(get(&v, "am-lattice"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "am-wrong-rate").1, Verdict::Fails);
+    assert_eq!(get(&v, "arccos-lattice"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "am-period"), (Verdict::Holds, Verdict::Holds));
+}

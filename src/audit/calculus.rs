@@ -61,7 +61,7 @@ pub(crate) fn first_integral(
 /// φ = arctan exp(s/s0)); `None` if there is none or more than one.
 pub(crate) fn free_scale(cf: &ClosedForm, e: &Expr, ctx: &Context) -> Option<Sym> {
     let (rate, modulus) = match &cf.family {
-        Family::ArccosSn { rate, modulus } => (rate, Some(*modulus)),
+        Family::ArccosSn { rate, modulus } | Family::Am { rate, modulus } => (rate, Some(*modulus)),
         Family::ArctanExp { rate } => (rate, None),
     };
     let free: Vec<Sym> = rate
@@ -278,7 +278,7 @@ pub(crate) fn energy_over_period(
 
 /// The multiplier |N| for which φ = N θ can solve `e`, read off the harmonics: the part of
 /// `e` free of φ's derivatives is of harmonic degree k in φ; θ's own derivatives (θ_ss,
-/// θ_s²) are of degree j in θ (2 for arccos sn, whose θ_ss = r² m² sin θ cos θ; 4 for
+/// θ_s²) are of degree j in θ (2 for arccos sn and am, whose θ_ss = ±r² m² sin θ cos θ; 4 for
 /// arctan exp, whose θ_s = r sin θ cos θ), so N θ-terms of degree j must match f(Nθ) of
 /// degree N k: N = j/k. An error says why there is none.
 pub(crate) fn determined_multiplier(
@@ -310,7 +310,7 @@ pub(crate) fn determined_multiplier(
         ));
     }
     let j = match cf.family {
-        Family::ArccosSn { .. } => 2,
+        Family::ArccosSn { .. } | Family::Am { .. } => 2,
         Family::ArctanExp { .. } => 4,
     };
     if j % k != 0 {

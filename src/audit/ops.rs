@@ -637,11 +637,11 @@ fn first(
             let Value::Profile(cf, _) = env.value(label)? else {
                 return lim(format!("{label} is not a profile"));
             };
-            let Family::ArccosSn { rate, .. } = &cf.family else {
-                return lim("only the elliptic profile is periodic");
+            let (Family::ArccosSn { rate, .. } | Family::Am { rate, .. }) = &cf.family else {
+                return lim("only the elliptic profiles (arccos sn, am) are periodic");
             };
-            // φ = N(π/2 − am(r s)) advances by 2π when r s advances by 4K/N: the period
-            // is 4K/(N |r|), whatever the direction the profile turns
+            // φ = N(π/2 − am(r s)) or N am(r s) advances by 2π when r s advances by 4K/N:
+            // the period is 4K/(N |r|), whatever the direction the profile turns
             let inv_rate = inverse_of_modulus(rate, ctx)?;
             let d = ctx.reduce(&sym("K").scale(&q(4, cf.multiplier.abs())).mul(&inv_rate));
             let name = declared(name, ctx)?;

@@ -1,6 +1,7 @@
 //! Closed-form twist profiles as exact substitutions: φ = N·θ with θ given by
 //! `arccos(sn(r·s, m))` (lifted smoothly, θ = π/2 − am(r s): sin θ = cn, cos θ = sn,
-//! θ' = −r dn) or by `arctan(exp(r·s))` (sin θ, cos θ with θ' = r sin θ cos θ).
+//! θ' = −r dn), by `am(r·s, m)` (sin θ = sn, cos θ = cn, θ' = r dn) or by
+//! `arctan(exp(r·s))` (sin θ, cos θ with θ' = r sin θ cos θ).
 //!
 //! Substituting a profile into an expression in sin φ, cos φ and the jets φ_s, φ_ss, φ_sss
 //! gives an expression in the Jacobi symbols sn, cn, dn (relations cn² = 1 − sn²,
@@ -15,6 +16,13 @@ use crate::algebra::{AlgebraError, Context, Expr, Pos, Sym, trig};
 pub enum Family {
     /// θ = arccos sn(rate·s, m), m the modulus.
     ArccosSn {
+        /// dx/ds of the elliptic argument.
+        rate: Expr,
+        /// The modulus symbol.
+        modulus: Sym,
+    },
+    /// θ = am(rate·s, m), m the modulus.
+    Am {
         /// dx/ds of the elliptic argument.
         rate: Expr,
         /// The modulus symbol.
@@ -104,7 +112,7 @@ impl ClosedForm {
                 Some(n) => (n, strip(body)),
                 None => {
                     return Err(shape_error(
-                        "an integer multiplier N in N*arccos(…) or N*arctan(…)",
+                        "an integer multiplier N in N*arccos(…), N*am(…) or N*arctan(…)",
                     ));
                 }
             },
@@ -135,13 +143,24 @@ impl ClosedForm {
                 }
                 _ => return Err(shape_error("arccos(sn(x, m))")),
             },
+            Node::Call(f, args, _) if f == "am" && args.len() == 2 => match strip(&args[1]) {
+                Node::Name(m, _) => Family::Am {
+                    rate: rate_of(&args[0])?,
+                    modulus: Sym::new(m),
+                },
+                _ => return Err(shape_error("am(x, m) with m the name of the modulus")),
+            },
             Node::Call(f, args, _) if f == "arctan" && args.len() == 1 => match strip(&args[0]) {
                 Node::Call(g, inner, _) if g == "exp" && inner.len() == 1 => Family::ArctanExp {
                     rate: rate_of(&inner[0])?,
                 },
                 _ => return Err(shape_error("arctan(exp(x))")),
             },
-            _ => return Err(shape_error("N*arccos(sn(r*s, m)) or N*arctan(exp(r*s))")),
+            _ => {
+                return Err(shape_error(
+                    "N*arccos(sn(r*s, m)), N*am(r*s, m) or N*arctan(exp(r*s))",
+                ));
+            }
         };
         Ok(ClosedForm { multiplier, family })
     }
@@ -159,7 +178,7 @@ impl ClosedForm {
         let mut c = base.clone();
         let e = |n: &str| Expr::symbol(Sym::new(n));
         match &self.family {
-            Family::ArccosSn { rate, modulus } => {
+            Family::ArccosSn { rate, modulus } | Family::Am { rate, modulus } => {
                 let m2 = Expr::symbol(*modulus).pow(2);
                 c.ruled(aux::SN, 0, e(aux::CN).mul(&e(aux::DN)).mul(rate));
                 c.ruled(aux::CN, 0, e(aux::SN).mul(&e(aux::DN)).mul(rate).neg());
@@ -193,6 +212,7 @@ impl ClosedForm {
                 Sym::new(aux::SN),
                 e(aux::DN).mul(rate).neg(),
             ),
+            Family::Am { rate, .. } => (Sym::new(aux::SN), Sym::new(aux::CN), e(aux::DN).mul(rate)),
             Family::ArctanExp { rate } => (
                 Sym::new(aux::ST),
                 Sym::new(aux::CT),
@@ -272,6 +292,12 @@ impl ClosedForm {
                 crate::algebra::print::plain(rate),
                 modulus.name()
             ),
+            Family::Am { rate, modulus } => format!(
+                "{} = {n}am(({})*s, {})",
+                angle.name(),
+                crate::algebra::print::plain(rate),
+                modulus.name()
+            ),
             Family::ArctanExp { rate } => format!(
                 "{} = {n}arctan(exp(({})*s))",
                 angle.name(),
@@ -291,6 +317,11 @@ impl ClosedForm {
         match &self.family {
             Family::ArccosSn { rate, modulus } => format!(
                 "{phi} = {n}\\arccos\\left[\\operatorname{{sn}}\\left({} \\, s, {}\\right)\\right]",
+                crate::algebra::print::latex(rate),
+                modulus.name()
+            ),
+            Family::Am { rate, modulus } => format!(
+                "{phi} = {n}\\operatorname{{am}}\\left({} \\, s, {}\\right)",
                 crate::algebra::print::latex(rate),
                 modulus.name()
             ),
