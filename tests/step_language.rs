@@ -769,3 +769,55 @@ step: period of am-lattice as d
     assert_eq!(get(&v, "arccos-lattice"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "am-period"), (Verdict::Holds, Verdict::Holds));
 }
+
+#[test]
+fn conventions_are_general_rewrite_actions() {
+    let text = "\
+title: conventions
+declare constant g e -2
+declare constant w 1
+declare arclength s
+declare nonzero g
+declare nonzero w
+convention swapped swap g e | the paper writes g for e and e for g
+convention tripled scale-profile 1/3 | the printed closed form is three times the angle
+convention both substitute g = g/2, e = e/2 | both constants are written doubled
+entry ode
+printed: phi_ss = g*sin(phi)*cos(phi) + e
+step: given
+entry ode-swapped
+printed: phi_ss = e*sin(phi)*cos(phi) + g
+step: same as ode
+conventions: swapped
+entry ode-doubled
+printed: phi_ss = 2*g*sin(phi)*cos(phi) + 2*e
+step: same as ode
+conventions: both
+entry sg
+printed: phi_ss = g*sin(phi)*cos(phi)
+step: given
+entry kink
+printed: phi = 6*arctan(exp(s/w)); w^2 = 1/g
+step: solves sg
+conventions: tripled
+";
+    let v = verdicts(text);
+    for label in ["ode-swapped", "ode-doubled", "kink"] {
+        assert_eq!(
+            get(&v, label),
+            (Verdict::Convention, Verdict::Convention),
+            "{label}"
+        );
+    }
+    // without the convention the same forms fail
+    let bare = text.replace("conventions: swapped\n", "");
+    assert_eq!(get(&verdicts(&bare), "ode-swapped").1, Verdict::Fails);
+    for (bad, why) in [
+        ("scale-profile 0", "nonzero fraction"),
+        ("swap g zz", "`zz` is not a declared symbol"),
+        ("frobnicate", "unknown action"),
+    ] {
+        let e = ledger_error(&text.replace("scale-profile 1/3", bad));
+        assert!(e.contains(why), "{bad}: {e}");
+    }
+}

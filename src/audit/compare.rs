@@ -22,28 +22,84 @@ pub fn apply_conventions(
         let w = words(&c.action);
         v = match (w.as_slice(), v) {
             (["halve-profile"], Value::Profile(cf, cond)) => {
-                if cf.multiplier % 2 != 0 {
-                    return Err("an odd multiplier cannot be halved".into());
-                }
-                Value::Profile(cf.with_multiplier(cf.multiplier / 2), cond)
+                Value::Profile(scaled_profile(&cf, 1, 2)?, cond)
+            }
+            (["scale-profile", factor], Value::Profile(cf, cond)) => {
+                let (p, q) = profile_factor(factor)?;
+                Value::Profile(scaled_profile(&cf, p, q)?, cond)
             }
             (["substitute", ..], Value::Eqs(eqs)) => {
                 let spec = c.action.trim_start_matches("substitute").trim();
-                let (lhs, rhs) = spec
-                    .split_once('=')
-                    .ok_or("a substitution convention reads `substitute X = value`")?;
-                let x = Sym::new(lhs.trim());
-                let value = crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+                let mut eqs = eqs;
+                for item in split_top(spec, ',') {
+                    let (lhs, rhs) = item
+                        .split_once('=')
+                        .ok_or("a substitution convention reads `substitute X = value, …`")?;
+                    let x = Sym::new(lhs.trim());
+                    let value =
+                        crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+                    eqs = eqs
+                        .iter()
+                        .map(|e| substitute_with_jets(e, x, &value, ctx))
+                        .collect::<Result<_, _>>()?;
+                }
+                Value::Eqs(eqs)
+            }
+            (["swap", x, y], Value::Eqs(eqs)) => {
+                // exchange two symbols at once (through a fresh name)
+                let (x, y) = (Sym::new(x), Sym::new(y));
+                let tmp = Sym::new("swap·tmp");
                 Value::Eqs(
                     eqs.iter()
-                        .map(|e| substitute_with_jets(e, x, &value, ctx))
-                        .collect::<Result<_, _>>()?,
+                        .map(|e| {
+                            let r = |e: Expr, a: Sym, b: Sym| {
+                                e.substitute(a, &Expr::symbol(b), &ctx.nonzero)
+                                    .map_err(|_| "division".to_string())
+                            };
+                            let e = r(e.clone(), x, tmp)?;
+                            let e = r(e, y, x)?;
+                            Ok(ctx.reduce(&r(e, tmp, y)?))
+                        })
+                        .collect::<Result<_, String>>()?,
                 )
             }
             (_, other) => other,
         };
     }
     Ok(v)
+}
+
+/// `P/Q` (or `P`) of `scale-profile`: nonzero integers.
+pub(crate) fn profile_factor(f: &str) -> Result<(i64, i64), String> {
+    let bad =
+        || format!("`scale-profile {f}`: the factor is a nonzero fraction P/Q of integers, as 1/2");
+    let (p, q) = match f.split_once('/') {
+        Some((p, q)) => (p.trim().parse::<i64>(), q.trim().parse::<i64>()),
+        None => (f.trim().parse::<i64>(), Ok(1)),
+    };
+    match (p, q) {
+        (Ok(p), Ok(q)) if p != 0 && q != 0 => Ok((p, q)),
+        _ => Err(bad()),
+    }
+}
+
+/// The profile with its multiplier scaled by p/q (which must give an integer).
+fn scaled_profile(
+    cf: &crate::rod::closed_form::ClosedForm,
+    p: i64,
+    q: i64,
+) -> Result<crate::rod::closed_form::ClosedForm, String> {
+    let n = cf
+        .multiplier
+        .checked_mul(p)
+        .ok_or("the multiplier overflows")?;
+    if n % q != 0 {
+        return Err(format!(
+            "the multiplier {} times {p}/{q} is not a whole number",
+            cf.multiplier
+        ));
+    }
+    Ok(cf.with_multiplier(n / q))
 }
 
 pub(crate) fn normalised_difference(p: &Expr, d: &Expr, ctx: &Context) -> Expr {

@@ -314,24 +314,39 @@ fn check_size(v: &Value, op: &str) -> Result<(), StepError> {
     Ok(())
 }
 
-/// Check a convention's action: `halve-profile` or `substitute X = EXPR`.
+/// Check a convention's action: `halve-profile`, `scale-profile P/Q`,
+/// `substitute X = EXPR, …` or `swap X Y`. An action applies to the values of its kind (a
+/// profile, equations) and leaves others as they are.
 pub fn check_convention_action(action: &str, ctx: &Context) -> Result<(), String> {
     let w = words(action);
+    let known = |x: &str| {
+        if ctx.is_known(Sym::new(x)) {
+            Ok(())
+        } else {
+            Err(format!("`{x}` is not a declared symbol"))
+        }
+    };
     match w.as_slice() {
         ["halve-profile"] => Ok(()),
+        ["scale-profile", f] => super::compare::profile_factor(f).map(|_| ()),
+        ["swap", x, y] if x != y => known(x).and(known(y)),
         ["substitute", ..] => {
             let spec = action.trim_start_matches("substitute").trim();
-            let (lhs, rhs) = spec
-                .split_once('=')
-                .ok_or("a substitution convention reads `substitute X = value`")?;
-            if !ctx.is_known(Sym::new(lhs.trim())) {
-                return Err(format!("`{}` is not a declared symbol", lhs.trim()));
+            let items = split_top(spec, ',');
+            if items.is_empty() {
+                return Err("a substitution convention reads `substitute X = value, …`".into());
             }
-            crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+            for item in items {
+                let (lhs, rhs) = item
+                    .split_once('=')
+                    .ok_or("a substitution convention reads `substitute X = value, …`")?;
+                known(lhs.trim())?;
+                crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+            }
             Ok(())
         }
         _ => Err(format!(
-            "unknown action `{action}`: a convention's action is `halve-profile` (the printed profile is twice the angle) or `substitute X = value`"
+            "unknown action `{action}`: a convention's action is `halve-profile` (the printed profile is twice the angle), `scale-profile P/Q` (its multiplier is Q/P times the true one), `substitute X = value, …` (a symbol written for a value) or `swap X Y` (two symbols exchanged)"
         )),
     }
 }
