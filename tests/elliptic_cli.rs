@@ -18,12 +18,12 @@ fn run_bytes(args: &[&str], stdin: &[u8]) -> (Option<i32>, String, String) {
         .stderr(Stdio::piped())
         .spawn()
         .expect("the binary runs");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(stdin)
-        .expect("write stdin");
+    // a command that refuses its input may exit before reading all of it: a broken pipe
+    // here is that, and its exit status and messages are what the tests check
+    match child.stdin.take().expect("stdin").write_all(stdin) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => panic!("write stdin: {e}"),
+        _ => {}
+    }
     let out = child.wait_with_output().expect("the binary finishes");
     (
         out.status.code(),

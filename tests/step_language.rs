@@ -821,3 +821,52 @@ conventions: tripled
         assert!(e.contains(why), "{bad}: {e}");
     }
 }
+
+#[test]
+fn leading_asymptotics_in_the_modulus_and_in_a_constant() {
+    // the control ledger: d = 4 m K/(k0 w) ~ (4/(k0 w)) ln(4/m') as m -> 1 and
+    // ~ 2 pi m/(k0 w) as m -> 0; E_twist tends to the kink's 4 b k0 w plus the helix
+    let text = control_ledger();
+    let v = verdicts(&text);
+    for label in [
+        "period-d-kink-limit",
+        "period-d-small-m",
+        "eq:E-periodic-kink-limit",
+    ] {
+        assert_eq!(get(&v, label), (Verdict::Holds, Verdict::Holds), "{label}");
+    }
+    // a wrong coefficient fails
+    let wrong = text.replace(
+        "printed: d = 4/k0*sqrt(b/(1 - a))*L",
+        "printed: d = 2/k0*sqrt(b/(1 - a))*L",
+    );
+    assert_eq!(
+        get(&verdicts(&wrong), "period-d-kink-limit").1,
+        Verdict::Fails
+    );
+    // K's logarithm must be declared to be written
+    let no_log = text.replace("declare log L = 4/mp\n", "").replace(
+        "printed: d = 4/k0*sqrt(b/(1 - a))*L",
+        "printed: d = 4/k0*sqrt(b/(1 - a))",
+    );
+    let e = ledger_error(&no_log);
+    assert!(e.contains("declare log L = 4/mp"), "{e}");
+    // a limit whose leading terms cancel is an error, not a verdict: E - 1 as m -> 1
+    let cancel = format!(
+        "{text}\nentry cancel\nprinted: X = 0\nstep: leading X of cancel-src as m -> 1\nentry cancel-src\nprinted: X = E - 1\nstep: given\n"
+    )
+    .replace("declare constant A B C -4\n", "declare constant A B C -4\ndeclare constant X 0\n");
+    let e = ledger_error(&cancel);
+    assert!(e.contains("cancel"), "{e}");
+    // a limit in a constant that a declared root hides is refused: w depends on b
+    let hidden =
+        format!("{text}\nentry hidden\nprinted: d = 0\nstep: leading d of period-d as b -> 0\n");
+    let e = ledger_error(&hidden);
+    assert!(e.contains("depends on b through its declaration"), "{e}");
+    // a plain constant: the lowest power
+    let plain = "title: t\ndeclare constant x y 0\ndeclare nonzero x\ndeclare nonzero x + 5\nentry e\nprinted: y = (3*x^2 + 2*x)/(x + 5)\nstep: given\nentry lead\nprinted: y = 2/5*x\nstep: leading y of e as x -> 0\n";
+    assert_eq!(
+        get(&verdicts(plain), "lead"),
+        (Verdict::Holds, Verdict::Holds)
+    );
+}

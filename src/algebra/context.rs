@@ -57,6 +57,8 @@ pub struct Context {
     positive: Vec<Sym>,
     /// The elliptic modulus k of the complete integrals written K, E (parameter k²).
     modulus: Option<Sym>,
+    /// Constants standing for logarithms: (L, x) with L = ln x.
+    logs: Vec<(Sym, Expr)>,
 }
 
 fn jet_name(base: &str, order: u32) -> String {
@@ -417,6 +419,16 @@ impl Context {
     /// The declared elliptic modulus.
     pub fn modulus(&self) -> Option<Sym> {
         self.modulus
+    }
+
+    /// Declare the dimensionless constant `sym` to stand for ln(`arg`).
+    pub fn declare_log(&mut self, sym: Sym, arg: Expr) {
+        self.logs.push((sym, arg));
+    }
+
+    /// The declared logarithms (L, x) with L = ln x.
+    pub fn logs(&self) -> &[(Sym, Expr)] {
+        &self.logs
     }
 
     /// Declare a constant positive (declared roots are positive by definition).

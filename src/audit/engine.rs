@@ -206,6 +206,22 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
                 }
                 ctx.angle_alias(alias, n, t);
             }
+            ["log", name, "=", ..] => {
+                // `declare log L = x`: the constant L stands for ln x
+                let arg_text = d.text.split_once('=').map_or("", |x| x.1).trim();
+                if !is_identifier(name) {
+                    return Err(e("the name must be an identifier such as L"));
+                }
+                fresh(&ctx, name, None).map_err(|m| e(&m))?;
+                let arg = crate::algebra::parse(arg_text, &ctx).map_err(|x| e(&x.to_string()))?;
+                if arg.as_constant().is_some_and(|c| c <= Q::zero()) {
+                    return Err(e(
+                        "the logarithm's argument is a number that is not positive",
+                    ));
+                }
+                let s = ctx.constant(name, 0);
+                ctx.declare_log(s, arg);
+            }
             ["modulus", name] => {
                 let x = ctx.resolve_alias(Sym::new(name));
                 if !matches!(ctx.kind(x), Some(Kind::Constant)) {
@@ -295,7 +311,7 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
             }
             _ => {
                 return Err(e(
-                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, positive, modulus, nonzero, relation or sqrt",
+                    "unknown declaration: use constant, function, arclength, angle, alias, angle-alias, value, positive, modulus, nonzero, relation, sqrt or log",
                 ));
             }
         }

@@ -126,6 +126,10 @@ pub const GRAMMAR: &[Form] = &[
         "the energy of the untwisted rod of that length",
     ),
     first(
+        "leading NAME of LABEL as NAME -> INT",
+        "the leading asymptotics of the quantity the entry gives, as a constant → 0 or the modulus → 0 or 1 (K ~ ln(4/m′) with a declared `log`)",
+    ),
+    first(
         "euler-lagrange of LABEL",
         "the Euler–Lagrange equation of a density",
     ),

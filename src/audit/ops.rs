@@ -648,6 +648,18 @@ fn first(
                 -n
             ))
         }
+        ["leading", y, "of", label, "as", x, "->", to] => {
+            let target = match *to {
+                "0" => super::limits::Target::Zero,
+                "1" => super::limits::Target::One,
+                _ => return lim(format!("`-> {to}`: a limit is taken to 0 or to 1")),
+            };
+            let eqs = eqs_of(&env.value(label)?)?;
+            let y = ctx.resolve_alias(Sym::new(y));
+            let x = ctx.resolve_alias(Sym::new(x));
+            let e = super::limits::leading(&eqs, y, x, target, ctx)?;
+            plain(Value::Eqs(vec![e]))
+        }
         ["period", "of", label, "as", name] => {
             let Value::Profile(cf, _) = env.value(label)? else {
                 return lim(format!("{label} is not a profile"));
