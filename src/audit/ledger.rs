@@ -73,6 +73,8 @@ pub struct Ledger {
     pub conventions: Vec<Convention>,
     /// Entries in order.
     pub entries: Vec<Entry>,
+    /// The `numerics` block: what the numerical cross-check evaluates (`super::numerics`).
+    pub numerics: Option<super::numerics::Numerics>,
 }
 
 /// A ledger that cannot be read or audited: which entry, which line, what is wrong.
@@ -169,9 +171,13 @@ pub fn parse_ledger_bytes(bytes: &[u8]) -> Result<Ledger, LedgerError> {
 /// Read a ledger.
 pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut ledger = Ledger::default();
+    let (text, numerics) = super::numerics::take_block(text)?;
+    let mut ledger = Ledger {
+        numerics,
+        ..Ledger::default()
+    };
     let mut current: Option<Entry> = None;
-    for (i, raw) in lines_any_ending(text).enumerate() {
+    for (i, raw) in lines_any_ending(&text).enumerate() {
         let line = i + 1;
         let trimmed = raw.trim();
         if trimmed.is_empty() || trimmed.starts_with('#') {
@@ -384,5 +390,6 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
             }
         }
     }
+    super::numerics::check_labels(&ledger)?;
     Ok(ledger)
 }

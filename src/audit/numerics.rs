@@ -1,0 +1,733 @@
+//! The ledger's `numerics` block: what the numerical cross-check evaluates for this
+//! derivation — the reference point, the hard cases, the twist profiles, the rows of the
+//! tables, the ODE witnesses and the paper's own numerical recipe. Rust knows how to
+//! evaluate; the ledger says where.
+//!
+//! The block is read before the rest of the ledger (its lines are blanked, so every other
+//! line keeps its number) and checked against the entries afterwards. Syntax (documented in
+//! docs/STEP_LANGUAGE.md, section "The numerics block"):
+//!
+//! ```text
+//! numerics
+//! point: a = 0.5, b = 1.3, k0 = 0.8, tau0 = 0.4, modulus = 0.6
+//! case: complementary-parameter = 1e-10 | near the kink: 1 − m² = 1e-10
+//! profiles: printed, smooth, constant
+//! table: eq:Krichhoff-helix-f1s, eq:phi_s
+//! case-table: sg = eq:Krichhoff-helix-sg, f1s = eq:Krichhoff-helix-f1s
+//! witnesses: 20 periods
+//! recipe: a = 1/2, b = 1, tau0 = 1; k0 from quartic-k0; modulus from eq:compat-cond3 | the paper's example
+//! end numerics
+//! ```
+//!
+//! Every value is validated when it is read (finite, in the range the rod model allows);
+//! an error names the line, the column and what is allowed.
+
+use super::ledger::{Ledger, LedgerError};
+use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::profiles::ProfileKind;
+use std::borrow::Cow;
+
+/// At most this many hard cases (each is a full evaluation of the ledger).
+pub const MAX_CASES: usize = 64;
+/// At most this many labels in `table:` and `case-table:` together.
+pub const MAX_TABLE_ROWS: usize = 128;
+/// The witnesses run at most this many periods (and at least one).
+pub const MAX_WITNESS_PERIODS: f64 = 1000.0;
+
+/// How the elliptic parameter of a point was given, with the value as written.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ModulusGiven {
+    /// `modulus = μ` (the paper's m).
+    Modulus(f64),
+    /// `parameter = μ²`.
+    Parameter(f64),
+    /// `complementary-parameter = 1 − μ²`.
+    ComplementaryParameter(f64),
+}
+
+/// A point of the parameter space: the rod and the elliptic modulus.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumericPoint {
+    /// a, b, k0, tau0.
+    pub params: RodParams,
+    /// The elliptic modulus.
+    pub modulus: EllipticModulus,
+    /// How the modulus was written.
+    pub given: ModulusGiven,
+}
+
+/// A hard case: the reference point with some values changed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HardCase {
+    /// Its name in the report (the text after `|`).
+    pub name: String,
+    /// The point.
+    pub point: NumericPoint,
+    /// Its line.
+    pub line: usize,
+}
+
+/// The paper's own numerical recipe: some parameters chosen, k0 from a condition on the
+/// parameters (an entry whose printed form is a polynomial in k0 once they are given),
+/// then the modulus from another (a polynomial in the modulus once k0 is known too).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Recipe {
+    /// The chosen values of a, b, tau0.
+    pub a: f64,
+    pub b: f64,
+    pub tau0: f64,
+    /// The entry whose printed form gives k0.
+    pub k0_from: String,
+    /// The entry whose printed form gives the modulus.
+    pub modulus_from: String,
+    /// Its name in the report.
+    pub name: String,
+    /// Its line.
+    pub line: usize,
+}
+
+/// The parsed block.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Numerics {
+    /// The line of `numerics`.
+    pub line: usize,
+    /// The reference point.
+    pub point: NumericPoint,
+    /// The hard cases, in ledger order.
+    pub cases: Vec<HardCase>,
+    /// The profiles the tables show, in ledger order (default: all five).
+    pub profiles: Vec<ProfileKind>,
+    /// The rows of the main residual table (entry labels).
+    pub table: Vec<String>,
+    /// The columns of the hard-case table: (heading, entry label).
+    pub case_table: Vec<(String, String)>,
+    /// Periods of the ODE witnesses (None: no witnesses).
+    pub witness_periods: Option<f64>,
+    /// The paper's own recipe.
+    pub recipe: Option<Recipe>,
+    /// Lines of every label reference, for the check against the entries.
+    label_refs: Vec<(String, usize, usize)>,
+}
+
+const ALL_PROFILES: [ProfileKind; 5] = [
+    ProfileKind::Printed,
+    ProfileKind::Smooth,
+    ProfileKind::Constant,
+    ProfileKind::KinkPrinted,
+    ProfileKind::KinkCorrected,
+];
+
+const KEYS: &str = "point, case, profiles, table, case-table, witnesses, recipe";
+const NAMES: &str = "a, b, k0, tau0 and one of modulus, parameter, complementary-parameter";
+
+fn at(line: usize, column: usize, message: impl Into<String>) -> LedgerError {
+    LedgerError {
+        line,
+        column,
+        entry: None,
+        message: format!("numerics block: {}", message.into()),
+    }
+}
+
+/// A number as written in a ledger: a decimal (`0.5`, `1e-10`, `-3`) or a quotient of two
+/// (`1/2`), finite.
+fn number(text: &str, line: usize, column: usize) -> Result<f64, LedgerError> {
+    let t = text.trim();
+    let plain = |s: &str| -> Option<f64> {
+        let s = s.trim();
+        // only what a person writes as a number: no `inf`, `nan` or hex
+        if s.is_empty()
+            || !s
+                .chars()
+                .all(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '+' | '-'))
+        {
+            return None;
+        }
+        s.parse::<f64>().ok()
+    };
+    let value = match t.split_once('/') {
+        Some((p, q)) => match (plain(p), plain(q)) {
+            (Some(p), Some(q)) if q != 0.0 => Some(p / q),
+            _ => None,
+        },
+        None => plain(t),
+    };
+    match value {
+        Some(v) if v.is_finite() => Ok(v),
+        Some(_) => Err(at(
+            line,
+            column,
+            format!("`{t}` is not a finite double-precision number (|x| < 1.8e308)"),
+        )),
+        None => Err(at(
+            line,
+            column,
+            format!(
+                "`{t}` is not a number: write a decimal such as 0.5 or 1e-10, or a quotient such as 1/2"
+            ),
+        )),
+    }
+}
+
+/// Splits `text` (starting at column `col0` of its line) at `sep`, giving each trimmed piece
+/// with its column.
+fn pieces(text: &str, col0: usize, sep: char) -> Vec<(&str, usize)> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for (i, c) in text
+        .char_indices()
+        .chain(std::iter::once((text.len(), sep)))
+    {
+        if c == sep {
+            let raw = &text[start..i];
+            let lead = raw.len() - raw.trim_start().len();
+            let col = col0 + text[..start + lead].chars().count();
+            out.push((raw.trim(), col));
+            start = i + c.len_utf8();
+        }
+    }
+    out
+}
+
+/// One `name = value`: the name, the value and the value's column.
+type Assignment = (String, f64, usize);
+
+/// Assignments `name = value, …`, each name at most once, names from `allowed`.
+fn assignments(
+    text: &str,
+    col0: usize,
+    line: usize,
+    allowed: &[&str],
+) -> Result<Vec<Assignment>, LedgerError> {
+    let mut out: Vec<Assignment> = Vec::new();
+    for (piece, col) in pieces(text, col0, ',') {
+        let Some((name, value)) = piece.split_once('=') else {
+            return Err(at(
+                line,
+                col,
+                format!("expected `name = value`, found `{piece}`"),
+            ));
+        };
+        let name = name.trim();
+        if !allowed.contains(&name) {
+            return Err(at(
+                line,
+                col,
+                format!("unknown name `{name}`: allowed are {}", allowed.join(", ")),
+            ));
+        }
+        if out.iter().any(|(n, _, _)| n == name) {
+            return Err(at(line, col, format!("`{name}` is given twice")));
+        }
+        let lead = value.len() - value.trim_start().len();
+        let vcol = col + piece.find('=').map_or(0, |i| piece[..=i].chars().count()) + lead;
+        let v = number(value, line, vcol)?;
+        out.push((name.to_string(), v, vcol));
+    }
+    Ok(out)
+}
+
+const POINT_NAMES: [&str; 7] = [
+    "a",
+    "b",
+    "k0",
+    "tau0",
+    "modulus",
+    "parameter",
+    "complementary-parameter",
+];
+
+/// A point from assignments over `base` (None: every value must be given).
+fn point(
+    given: &[Assignment],
+    base: Option<&NumericPoint>,
+    line: usize,
+    col: usize,
+) -> Result<NumericPoint, LedgerError> {
+    let get = |n: &str| given.iter().find(|(k, _, _)| k == n);
+    let mut rod = [0.0; 4];
+    for (i, n) in ["a", "b", "k0", "tau0"].iter().enumerate() {
+        rod[i] = match (get(n), base) {
+            (Some((_, v, _)), _) => *v,
+            (None, Some(b)) => [b.params.a(), b.params.b(), b.params.k0(), b.params.tau0()][i],
+            (None, None) => {
+                return Err(at(
+                    line,
+                    col,
+                    format!("the point needs a value for `{n}`; give {NAMES}"),
+                ));
+            }
+        };
+    }
+    let column_of = |n: &str| get(n).map_or(col, |(_, _, c)| *c);
+    let params = RodParams::new(rod[0], rod[1], rod[2], rod[3]).map_err(|e| {
+        let name = match &e {
+            crate::rod::params::ParamError::NotFinite { name, .. }
+            | crate::rod::params::ParamError::OutOfRange { name, .. } => *name,
+        };
+        at(line, column_of(name), e.to_string())
+    })?;
+    let ways: Vec<&Assignment> = ["modulus", "parameter", "complementary-parameter"]
+        .iter()
+        .filter_map(|n| get(n))
+        .collect();
+    let (given, c) = match (ways.as_slice(), base) {
+        ([], Some(b)) => (b.given, col),
+        ([], None) => {
+            return Err(at(
+                line,
+                col,
+                "the point needs the elliptic modulus: one of modulus, parameter, complementary-parameter",
+            ));
+        }
+        ([(n, v, c)], _) => (
+            match n.as_str() {
+                "modulus" => ModulusGiven::Modulus(*v),
+                "parameter" => ModulusGiven::Parameter(*v),
+                _ => ModulusGiven::ComplementaryParameter(*v),
+            },
+            *c,
+        ),
+        ([_, (_, _, c), ..], _) => {
+            return Err(at(
+                line,
+                *c,
+                "give the elliptic modulus once: one of modulus, parameter, complementary-parameter",
+            ));
+        }
+    };
+    let modulus = match given {
+        ModulusGiven::Modulus(x) => EllipticModulus::from_modulus(x),
+        ModulusGiven::Parameter(x) => EllipticModulus::from_parameter(x),
+        ModulusGiven::ComplementaryParameter(x) => EllipticModulus::from_complementary_parameter(x),
+    }
+    .map_err(|e| at(line, c, e.to_string()))?;
+    Ok(NumericPoint {
+        params,
+        modulus,
+        given,
+    })
+}
+
+fn label_list(
+    text: &str,
+    col0: usize,
+    line: usize,
+    refs: &mut Vec<(String, usize, usize)>,
+) -> Result<Vec<String>, LedgerError> {
+    let mut out = Vec::new();
+    for (l, c) in pieces(text, col0, ',') {
+        if l.is_empty() || l.contains(char::is_whitespace) {
+            return Err(at(
+                line,
+                c,
+                format!("expected entry labels separated by commas, found `{l}`"),
+            ));
+        }
+        if out.iter().any(|x: &String| x == l) {
+            return Err(at(line, c, format!("`{l}` is listed twice")));
+        }
+        refs.push((l.to_string(), line, c));
+        out.push(l.to_string());
+    }
+    Ok(out)
+}
+
+fn line_break(text: &str) -> impl Iterator<Item = (&str, &str)> {
+    let mut rest = text;
+    std::iter::from_fn(move || {
+        if rest.is_empty() {
+            return None;
+        }
+        let (body, ending, next) = match rest.find(['\n', '\r']) {
+            Some(i) => {
+                let n = if rest[i..].starts_with("\r\n") { 2 } else { 1 };
+                (&rest[..i], &rest[i..i + n], &rest[i + n..])
+            }
+            None => (rest, "", ""),
+        };
+        rest = next;
+        Some((body, ending))
+    })
+}
+
+/// Takes the `numerics … end numerics` block out of a ledger's text: returns the text with
+/// the block's lines emptied (line endings kept, so every other line keeps its number) and
+/// the parsed block. A ledger without a block is returned unchanged.
+pub fn take_block(text: &str) -> Result<(Cow<'_, str>, Option<Numerics>), LedgerError> {
+    let mut start = None;
+    let mut end = None;
+    for (i, (body, _)) in line_break(text).enumerate() {
+        let t = body.trim();
+        if t == "numerics" {
+            if let Some(s) = start {
+                return Err(at(
+                    i + 1,
+                    1,
+                    format!("a ledger has one numerics block; the first starts on line {s}"),
+                ));
+            }
+            start = Some(i + 1);
+        } else if t == "end numerics" {
+            if start.is_none() || end.is_some() {
+                return Err(at(i + 1, 1, "`end numerics` without `numerics` before it"));
+            }
+            end = Some(i + 1);
+        }
+    }
+    let Some(first) = start else {
+        return Ok((Cow::Borrowed(text), None));
+    };
+    let Some(last) = end else {
+        return Err(at(
+            first,
+            1,
+            "the block is not closed: end it with a line `end numerics`",
+        ));
+    };
+    let mut rest = String::with_capacity(text.len());
+    let mut lines = Vec::new();
+    for (i, (body, ending)) in line_break(text).enumerate() {
+        let n = i + 1;
+        if (first..=last).contains(&n) {
+            if n != first && n != last {
+                lines.push((n, body));
+            }
+        } else {
+            rest.push_str(body);
+        }
+        rest.push_str(ending);
+    }
+    let block = parse_block(first, &lines)?;
+    Ok((Cow::Owned(rest), Some(block)))
+}
+
+fn parse_block(first: usize, lines: &[(usize, &str)]) -> Result<Numerics, LedgerError> {
+    let mut point_at: Option<(NumericPoint, usize)> = None;
+    // (assignments, name, line, column), resolved against the point once it is read
+    let mut raw_cases: Vec<(Vec<Assignment>, String, usize, usize)> = Vec::new();
+    let mut profiles: Option<Vec<ProfileKind>> = None;
+    let mut table = Vec::new();
+    let mut case_table = Vec::new();
+    let mut witness_periods = None;
+    let mut recipe = None;
+    let mut refs = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
+    for &(line, raw) in lines {
+        let t = raw.trim();
+        if t.is_empty() || t.starts_with('#') {
+            continue;
+        }
+        let lead = raw.len() - raw.trim_start().len();
+        let Some((key, value)) = t.split_once(':') else {
+            return Err(at(
+                line,
+                lead + 1,
+                format!("expected `key: value` with a key from {KEYS}, found `{t}`"),
+            ));
+        };
+        let key = key.trim();
+        let vcol = lead + 1 + t[..=t.find(':').unwrap_or(0)].chars().count();
+        if key != "case" {
+            if seen.iter().any(|k| k == key) {
+                return Err(at(line, lead + 1, format!("`{key}:` is given twice")));
+            }
+            seen.push(key.to_string());
+        }
+        match key {
+            "point" => {
+                let given = assignments(value, vcol, line, &POINT_NAMES)?;
+                point_at = Some((point(&given, None, line, vcol)?, line));
+            }
+            "case" => {
+                let Some((changes, name)) = value.split_once('|') else {
+                    return Err(at(
+                        line,
+                        vcol,
+                        "a hard case reads `case: name = value, … | its name in the report`",
+                    ));
+                };
+                let name = name.trim();
+                if name.is_empty() {
+                    return Err(at(line, vcol, "a hard case needs a name after `|`"));
+                }
+                if raw_cases.len() == MAX_CASES {
+                    return Err(at(
+                        line,
+                        lead + 1,
+                        format!("at most {MAX_CASES} hard cases"),
+                    ));
+                }
+                let given = assignments(changes, vcol, line, &POINT_NAMES)?;
+                if given.is_empty() {
+                    return Err(at(line, vcol, "a hard case changes at least one value"));
+                }
+                raw_cases.push((given, name.to_string(), line, vcol));
+            }
+            "profiles" => {
+                let mut out = Vec::new();
+                for (w, c) in pieces(value, vcol, ',') {
+                    let Some(k) = ALL_PROFILES.iter().find(|k| k.name() == w) else {
+                        return Err(at(
+                            line,
+                            c,
+                            format!(
+                                "unknown profile `{w}`: allowed are {}",
+                                ALL_PROFILES.map(|k| k.name()).join(", ")
+                            ),
+                        ));
+                    };
+                    if out.contains(k) {
+                        return Err(at(line, c, format!("profile `{w}` is listed twice")));
+                    }
+                    out.push(*k);
+                }
+                profiles = Some(out);
+            }
+            "table" => table = label_list(value, vcol, line, &mut refs)?,
+            "case-table" => {
+                for (piece, c) in pieces(value, vcol, ',') {
+                    let Some((head, label)) = piece.split_once('=') else {
+                        return Err(at(
+                            line,
+                            c,
+                            format!("expected `heading = label`, found `{piece}`"),
+                        ));
+                    };
+                    let (head, label) = (head.trim(), label.trim());
+                    if head.is_empty() || label.is_empty() || label.contains(char::is_whitespace) {
+                        return Err(at(
+                            line,
+                            c,
+                            format!("expected `heading = label`, found `{piece}`"),
+                        ));
+                    }
+                    refs.push((label.to_string(), line, c));
+                    case_table.push((head.to_string(), label.to_string()));
+                }
+            }
+            "witnesses" => {
+                let v = value.trim();
+                let n = v.strip_suffix("periods").unwrap_or(v);
+                let p = number(n, line, vcol)?;
+                if !(1.0..=MAX_WITNESS_PERIODS).contains(&p) {
+                    return Err(at(
+                        line,
+                        vcol,
+                        format!(
+                            "the witnesses run between 1 and {MAX_WITNESS_PERIODS} periods, not {p:e}"
+                        ),
+                    ));
+                }
+                witness_periods = Some(p);
+            }
+            "recipe" => recipe = Some(parse_recipe(value, vcol, line, &mut refs)?),
+            other => {
+                return Err(at(
+                    line,
+                    lead + 1,
+                    format!("unknown key `{other}`: allowed are {KEYS}"),
+                ));
+            }
+        }
+    }
+    if table.len() + case_table.len() > MAX_TABLE_ROWS {
+        return Err(at(
+            first,
+            1,
+            format!("at most {MAX_TABLE_ROWS} labels in table and case-table together"),
+        ));
+    }
+    let Some((point_value, _)) = point_at else {
+        return Err(at(
+            first,
+            1,
+            format!("the block needs a reference point: `point: {NAMES}`"),
+        ));
+    };
+    let cases = raw_cases
+        .into_iter()
+        .map(|(given, name, line, col)| {
+            Ok(HardCase {
+                name,
+                point: point(&given, Some(&point_value), line, col)?,
+                line,
+            })
+        })
+        .collect::<Result<Vec<_>, LedgerError>>()?;
+    Ok(Numerics {
+        line: first,
+        point: point_value,
+        cases,
+        profiles: profiles.unwrap_or_else(|| ALL_PROFILES.to_vec()),
+        table,
+        case_table,
+        witness_periods,
+        recipe,
+        label_refs: refs,
+    })
+}
+
+fn parse_recipe(
+    value: &str,
+    vcol: usize,
+    line: usize,
+    refs: &mut Vec<(String, usize, usize)>,
+) -> Result<Recipe, LedgerError> {
+    const FORM: &str = "a recipe reads `recipe: a = …, b = …, tau0 = …; k0 from LABEL; modulus from LABEL | its name`";
+    let (body, name) = value.split_once('|').ok_or_else(|| at(line, vcol, FORM))?;
+    let name = name.trim();
+    let parts = pieces(body, vcol, ';');
+    let [(values, vc), (k0, kc), (modulus, mc)] = parts.as_slice() else {
+        return Err(at(line, vcol, FORM));
+    };
+    let given = assignments(values, *vc, line, &["a", "b", "tau0"])?;
+    let get = |n: &str| {
+        given
+            .iter()
+            .find(|(k, _, _)| k == n)
+            .map(|(_, v, _)| *v)
+            .ok_or_else(|| at(line, *vc, format!("the recipe needs a value for `{n}`")))
+    };
+    let (a, b, tau0) = (get("a")?, get("b")?, get("tau0")?);
+    // the recipe's k0 and modulus come later; validate what is given now (k0 = 0 is allowed)
+    RodParams::new(a, b, 0.0, tau0).map_err(|e| at(line, *vc, e.to_string()))?;
+    let mut from = |text: &str, what: &str, c: usize| -> Result<String, LedgerError> {
+        let words: Vec<&str> = text.split_whitespace().collect();
+        match words.as_slice() {
+            [w, "from", label] if *w == what => {
+                let col = c + text.rfind(label).map_or(0, |i| text[..i].chars().count());
+                refs.push((label.to_string(), line, col));
+                Ok(label.to_string())
+            }
+            _ => Err(at(
+                line,
+                c,
+                format!("expected `{what} from LABEL`, found `{text}`"),
+            )),
+        }
+    };
+    let k0_from = from(k0, "k0", *kc)?;
+    let modulus_from = from(modulus, "modulus", *mc)?;
+    Ok(Recipe {
+        a,
+        b,
+        tau0,
+        k0_from,
+        modulus_from,
+        name: if name.is_empty() {
+            "the paper's own numbers".to_string()
+        } else {
+            name.to_string()
+        },
+        line,
+    })
+}
+
+/// Every label the block refers to is an entry of the ledger.
+pub fn check_labels(ledger: &Ledger) -> Result<(), LedgerError> {
+    let Some(n) = &ledger.numerics else {
+        return Ok(());
+    };
+    for (label, line, col) in &n.label_refs {
+        if !ledger.entries.iter().any(|e| &e.label == label) {
+            return Err(at(
+                *line,
+                *col,
+                format!("`{label}` is not the label of an entry of this ledger"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn block(body: &str) -> Result<Numerics, LedgerError> {
+        let text = format!("title: t\nnumerics\n{body}\nend numerics\n");
+        take_block(&text).map(|(_, n)| n.expect("a block"))
+    }
+
+    const POINT: &str = "point: a = 0.5, b = 1.3, k0 = 0.8, tau0 = 0.4, modulus = 0.6";
+
+    #[test]
+    fn a_point_and_its_cases_are_read_with_the_reference_values_kept() {
+        let n = block(&format!(
+            "{POINT}\ncase: complementary-parameter = 1e-10 | near the kink\ncase: a = 1/2 | half"
+        ))
+        .unwrap();
+        assert_eq!(n.point.params, RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap());
+        assert_eq!(n.cases.len(), 2);
+        assert_eq!(n.cases[0].point.modulus.complementary_parameter(), 1e-10);
+        assert_eq!(n.cases[0].point.params, n.point.params);
+        assert_eq!(n.cases[1].point.params.a(), 0.5);
+        assert_eq!(n.cases[1].point.given, ModulusGiven::Modulus(0.6));
+        assert_eq!(n.profiles.len(), 5);
+    }
+
+    #[test]
+    fn the_block_leaves_every_other_line_at_its_number() {
+        let text = "a\r\nnumerics\r\npoint: a = 1, b = 1, k0 = 0, tau0 = 0, modulus = 0\r\nend numerics\rb\n";
+        let (rest, n) = take_block(text).unwrap();
+        assert!(n.is_some());
+        assert_eq!(rest, "a\r\n\r\n\r\n\rb\n");
+    }
+
+    #[test]
+    fn errors_name_line_column_and_what_is_allowed() {
+        let e = block("point: a = 0.5, b = -1, k0 = 0.8, tau0 = 0.4, modulus = 0.6").unwrap_err();
+        assert_eq!((e.line, e.column), (3, 21), "{e}");
+        assert!(e.message.contains("b > 0"), "{e}");
+        let e = block("point: a = 0.5, b = 1, k0 = 0.8, tau0 = 0.4, modulus = 1.5").unwrap_err();
+        assert!(e.message.contains("0 ≤ modulus ≤ 1"), "{e}");
+        let e = block("point: a = 0.5, c = 1").unwrap_err();
+        assert_eq!(e.column, 17, "{e}");
+        assert!(e.message.contains("allowed are a, b"), "{e}");
+        let e = block(&format!("{POINT}\ncase: k0 = inf | x")).unwrap_err();
+        assert!(e.message.contains("not a number"), "{e}");
+        let e = block(&format!("{POINT}\ncase: k0 = 1e999 | x")).unwrap_err();
+        assert!(e.message.contains("not a finite"), "{e}");
+        let e = block(&format!("{POINT}\nprofiles: smooth, wavy")).unwrap_err();
+        assert!(e.message.contains("allowed are printed, smooth"), "{e}");
+        let e = block(&format!("{POINT}\nwitnesses: 1e6 periods")).unwrap_err();
+        assert!(e.message.contains("between 1 and 1000"), "{e}");
+        let e = block("case: a = 1 | x").unwrap_err();
+        assert!(e.message.contains("reference point"), "{e}");
+        let e = block(&format!("{POINT}\npoint: a = 1")).unwrap_err();
+        assert!(e.message.contains("twice"), "{e}");
+        let e = take_block("numerics\npoint: a = 1\n").unwrap_err();
+        assert!(e.message.contains("end numerics"), "{e}");
+        let e = block(&format!(
+            "{POINT}\nrecipe: a = 1/2, b = 1, tau0 = 1; k0 from q | x"
+        ))
+        .unwrap_err();
+        assert!(e.message.contains("recipe reads"), "{e}");
+    }
+
+    #[test]
+    fn the_number_of_cases_is_limited() {
+        let mut body = POINT.to_string();
+        for i in 0..=MAX_CASES {
+            body.push_str(&format!("\ncase: k0 = {} | c{i}", i + 1));
+        }
+        let e = block(&body).unwrap_err();
+        assert!(e.message.contains("at most 64"), "{e}");
+    }
+
+    #[test]
+    fn a_recipe_names_its_two_entries() {
+        let n = block(&format!(
+            "{POINT}\nrecipe: a = 1/2, b = 1, tau0 = 1; k0 from quartic-k0; modulus from eq:c3 | the example"
+        ))
+        .unwrap();
+        let r = n.recipe.unwrap();
+        assert_eq!((r.a, r.b, r.tau0), (0.5, 1.0, 1.0));
+        assert_eq!(
+            (r.k0_from.as_str(), r.modulus_from.as_str()),
+            ("quartic-k0", "eq:c3")
+        );
+        assert_eq!(r.name, "the example");
+    }
+}
