@@ -8,6 +8,7 @@ pub mod compat;
 pub mod engine;
 pub mod grammar;
 pub mod ledger;
+pub mod numbers;
 pub mod numerics;
 pub mod ops;
 pub mod read;

@@ -121,6 +121,10 @@ struct ResidualsArgs {
     /// Write a JSON object keyed by the paper's labels instead of a table.
     #[arg(long)]
     json: bool,
+    /// Evaluate the entries of the ledger in this directory (its `ledger.txt`), printed and
+    /// derived forms, instead of the seed paper's.
+    #[arg(long, value_name = "DIR")]
+    ledger: Option<std::path::PathBuf>,
 }
 
 fn residuals(args: &ResidualsArgs) -> Result<String, String> {
@@ -141,6 +145,9 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         Profile::KinkCorrected => ProfileKind::KinkCorrected,
     };
     let profile = TwistProfile::new(kind, params, modulus).map_err(|e| e.to_string())?;
+    if let Some(dir) = &args.ledger {
+        return ledger_residuals(dir, &profile, args.json);
+    }
     let rows = standard_residuals(&profile);
     // every other ledger entry, printed form (and the derived one as LABEL[derived])
     let ledger = kirchhoff_audit::audit::parse_ledger(kirchhoff_audit::report::SEED_LEDGER)
@@ -199,6 +206,66 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
             e.label,
             show(e.printed),
             show(e.derived)
+        );
+    }
+    Ok(out)
+}
+
+/// `residuals --ledger DIR`: every equation entry of that ledger along the profile, printed
+/// and derived form, by the ledger evaluator (no code specific to any ledger).
+fn ledger_residuals(
+    dir: &std::path::Path,
+    profile: &TwistProfile,
+    json: bool,
+) -> Result<String, String> {
+    use kirchhoff_audit::audit::numbers::NumberClass;
+    let path = dir.join("ledger.txt");
+    let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let ledger = kirchhoff_audit::audit::parse_ledger_bytes(&bytes)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let audit =
+        kirchhoff_audit::audit::run(&ledger).map_err(|e| format!("{}: {e}", path.display()))?;
+    let entries = kirchhoff_audit::audit::along::entry_residuals(&ledger, &audit, profile);
+    let word = |x: Option<f64>| match x.map(NumberClass::of) {
+        None => "n/a",
+        Some(NumberClass::Rounding) => "holds",
+        Some(NumberClass::Failure) => "FAILS",
+        Some(NumberClass::Undecided(_)) => "undecided",
+    };
+    if json {
+        let obj: serde_json::Map<String, serde_json::Value> = entries
+            .iter()
+            .map(|e| {
+                (
+                    e.label.clone(),
+                    serde_json::json!({"printed": e.printed, "derived": e.derived}),
+                )
+            })
+            .collect();
+        return serde_json::to_string_pretty(&obj).map_err(|e| e.to_string());
+    }
+    let mut out = format!(
+        "ledger: {}\nprofile: {}\n{:<36} {:>12} {:>10}  {:>12} {:>10}\n",
+        path.display(),
+        profile.kind().name(),
+        "entry",
+        "printed",
+        "verdict",
+        "derived",
+        "verdict"
+    );
+    let show = |x: Option<f64>| {
+        x.map(|v| format!("{v:.3e}"))
+            .unwrap_or_else(|| "n/a".into())
+    };
+    for e in &entries {
+        out += &format!(
+            "{:<36} {:>12} {:>10}  {:>12} {:>10}\n",
+            e.label,
+            show(e.printed),
+            word(e.printed),
+            show(e.derived),
+            word(e.derived)
         );
     }
     Ok(out)
@@ -299,7 +366,7 @@ fn report(
         &audit,
         &parsed,
         &numbering,
-        &report::numerical_section(ledger.is_none()),
+        &report::numerics::numerical_section_for(&parsed, &audit, ledger.is_none()),
     );
     let html = report::html::render(&md, &audit.title, &figures)
         .map_err(|e| format!("{e} (no report written)"))?;

@@ -1,39 +1,39 @@
-//! The numerical cross-check section of the seed report: residual tables along the rod
-//! (from `rod::crosscheck`), hard cases, the two ODE witnesses, and the figures. Only
-//! formatting happens here; every number comes from the numerical layer.
+//! The numerical cross-check section: residual tables along the rod, hard cases, the other
+//! ledger entries, the paper's own recipe, the ODE witnesses and the figures. Only
+//! formatting happens here; every number comes from `audit::numbers`, computed from the
+//! ledger's `numerics` block (points, cases, profiles, rows) and its audit.
 
-use crate::rod::crosscheck::{ResidualRow, WitnessRow, residual_rows, witness_rows};
+use crate::audit::numbers::{Cell, Numbers, PointValues, Row, compute};
+use crate::audit::{Audit, Ledger};
+use crate::rod::crosscheck::WitnessRow;
 use crate::rod::params::{EllipticModulus, RodParams};
 use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 use serde_json::{Value, json};
 
-/// The reference point of the tables: a = 0.5, b = 1.3, k0 = 0.8, τ0 = 0.4, modulus 0.6.
-pub fn reference_point() -> (RodParams, EllipticModulus) {
-    (
-        RodParams::new(0.5, 1.3, 0.8, 0.4).expect("valid reference parameters"),
-        EllipticModulus::from_modulus(0.6).expect("valid modulus"),
-    )
+/// The seed ledger's numerics block (the embedded seed ledger always has one: a test reads it).
+fn seed_numerics() -> crate::audit::numerics::Numerics {
+    crate::audit::parse_ledger(super::SEED_LEDGER)
+        .ok()
+        .and_then(|l| l.numerics)
+        .expect("the embedded seed ledger parses and has a numerics block")
 }
 
-/// Hard cases: (name, parameters, modulus).
-pub fn hard_cases() -> Vec<(&'static str, RodParams, EllipticModulus)> {
-    let p = |a, b, k0, tau0| RodParams::new(a, b, k0, tau0).expect("valid hard-case parameters");
-    let mu = |x| EllipticModulus::from_modulus(x).expect("valid modulus");
-    vec![
-        ("reference", p(0.5, 1.3, 0.8, 0.4), mu(0.6)),
-        (
-            "near the kink: 1 − m² = 1e-10",
-            p(0.5, 1.3, 0.8, 0.4),
-            EllipticModulus::from_complementary_parameter(1e-10).expect("valid"),
-        ),
-        ("m → 0: m = 1e-4", p(0.5, 1.3, 0.8, 0.4), mu(1e-4)),
-        ("a → 1: a = 0.999", p(0.999, 1.3, 0.8, 0.4), mu(0.6)),
-        ("a > 1: a = 1.7", p(1.7, 1.3, 0.8, 0.4), mu(0.6)),
-        ("τ0 → 0: τ0 = 1e-8", p(0.5, 1.3, 0.8, 1e-8), mu(0.6)),
-        ("k0 → 0: k0 = 1e-6", p(0.5, 1.3, 1e-6, 0.4), mu(0.6)),
-        ("b small: b = 0.05", p(0.5, 0.05, 0.8, 0.4), mu(0.6)),
-        ("b large: b = 50", p(0.5, 50.0, 0.8, 0.4), mu(0.6)),
-    ]
+/// The reference point of the seed ledger's numerics block.
+pub fn reference_point() -> (RodParams, EllipticModulus) {
+    let n = seed_numerics();
+    (n.point.params, n.point.modulus)
+}
+
+/// The seed ledger's hard cases: (name, parameters, modulus), the reference point first.
+pub fn hard_cases() -> Vec<(String, RodParams, EllipticModulus)> {
+    let n = seed_numerics();
+    std::iter::once(("reference".to_string(), n.point.params, n.point.modulus))
+        .chain(
+            n.cases
+                .into_iter()
+                .map(|c| (c.name, c.point.params, c.point.modulus)),
+        )
+        .collect()
 }
 
 /// A residual as the report shows it: at rounding level it is written as the bound, so the
@@ -48,35 +48,10 @@ pub fn show_residual(x: f64) -> String {
     }
 }
 
-fn residual(rows: &[ResidualRow], profile: &str, label: &str) -> Option<f64> {
-    rows.iter()
-        .find(|r| r.profile == profile && r.label == label)
-        .map(|r| r.max_scaled)
-}
-
-const TABLE_LABELS: [&str; 12] = [
-    "eq:Krichhoff-helix-f1s",
-    "eq:Krichhoff-helix-f2s",
-    "eq:Krichhoff-helix-f3s",
-    "eq:Krichhoff-helix-f3",
-    "eq:Krichhoff-helix-sg",
-    "eq:phi_s",
-    "eq:dens",
-    "eq:comb-1",
-    "eq:comb-2",
-    "eq:comb-3",
-    "eq:comb-4",
-    "eq:comb-5",
-];
-
-fn profiles(rows: &[ResidualRow]) -> Vec<&'static str> {
-    let mut out: Vec<&'static str> = Vec::new();
-    for r in rows {
-        if !out.contains(&r.profile) {
-            out.push(r.profile);
-        }
-    }
-    out
+fn show_cell(c: &Option<Cell>) -> String {
+    c.as_ref()
+        .map(|c| show_residual(c.residual))
+        .unwrap_or_else(|| "–".into())
 }
 
 fn witness_table(rows: &[WitnessRow]) -> String {
@@ -106,90 +81,138 @@ fn entry_link(label: &str) -> String {
     format!("[`{label}`](#{})", super::markdown::github_slug(label))
 }
 
-/// Witness periods shown in the report.
-pub const WITNESS_PERIODS: f64 = 20.0;
+/// The seed's witness periods (from its numerics block).
+pub fn witness_periods() -> f64 {
+    seed_numerics().witness_periods.unwrap_or(0.0)
+}
 
-/// The Markdown section (empty for ledgers other than the seed paper's).
+fn rows_table(first: &str, heads: &[&str], rows: &[Row]) -> String {
+    let mut out = format!(
+        "| {first} | {} |\n|---|{}\n",
+        heads.join(" | "),
+        "---|".repeat(heads.len())
+    );
+    for r in rows {
+        let cells: Vec<String> = r.cells.iter().map(show_cell).collect();
+        out.push_str(&format!(
+            "| {} | {} |\n",
+            entry_link(&r.label),
+            cells.join(" | ")
+        ));
+    }
+    out
+}
+
+fn point_text(p: &PointValues) -> String {
+    format!(
+        "$a = {}$, $b = {}$, $k_{{0}} = {}$, $\\tau_{{0}} = {}$, modulus ${}$ (parameter ${}$)",
+        p.a, p.b, p.k0, p.tau0, p.modulus, p.parameter
+    )
+}
+
+/// The seed ledger, audited, with its numbers (None if any of it fails, which a test excludes).
+fn seed_numbers() -> Option<(Ledger, Audit, Numbers)> {
+    let ledger = crate::audit::parse_ledger(super::SEED_LEDGER).ok()?;
+    let audit = crate::audit::run(&ledger).ok()?;
+    let numbers = compute(&ledger, &audit, true)?;
+    Some((ledger, audit, numbers))
+}
+
+/// The Markdown section for the seed paper (empty for `seed = false`).
 pub fn numerical_section(seed: bool) -> String {
     if !seed {
         return String::new();
     }
-    let (p, mu) = reference_point();
-    let rows = residual_rows(&p, &mu);
+    match seed_numbers() {
+        Some((_, _, n)) => render(&n, true),
+        None => String::new(),
+    }
+}
+
+/// The Markdown section of any ledger with a numerics block (empty without one).
+/// `seed`: the ledger is the seed paper's (its transcription, maps and figures are shown).
+pub fn numerical_section_for(ledger: &Ledger, audit: &Audit, seed: bool) -> String {
+    match compute(ledger, audit, seed) {
+        Some(n) => render(&n, seed),
+        None => String::new(),
+    }
+}
+
+/// Formats the numbers.
+pub fn render(n: &Numbers, seed: bool) -> String {
     let mut out = String::from("## Numerical cross-check\n\n");
-    out.push_str(&format!(
-        "Each equation is evaluated along the rod for each twist profile, from closed-form derivatives of the Jacobi functions (angle lifted \
-         smoothly), and its residual is divided by the sum of the magnitudes of its terms. A form that holds stays at rounding level \
-         (≤ {RESIDUAL_ROUNDING_BOUND:.0e}, marked ✓); one that fails shows an O(1) fraction of itself (≥ {RESIDUAL_FAILURE_FLOOR:.0e}, ✗). \
-         $F_{{1}}$ and $F_{{2}}$ are defined by {f1} and {f2}, and $F_{{3}}$ by $\\cos\\phi \\cdot (\\text{{f1s}}) - \\sin\\phi \\cdot (\\text{{f2s}})$. \
-         Reference point: $a = 0.5$, $b = 1.3$, $k_{{0}} = 0.8$, $\\tau_{{0}} = 0.4$, modulus $0.6$ (parameter $0.36$). Profiles: `printed` is \
-         {periodic} as printed, `smooth` the corrected lattice $\\phi = \\arccos \\operatorname{{sn}}\\left(\\frac{{k_{{0}} w}}{{m}} s, m\\right)$, \
-         `constant` the untwisted helix $\\phi = 0$, `kink-printed` and `kink-corrected` the kink as printed and as it solves the twist equation.\n\n",
-        f1 = entry_link("eq:Krichhoff-helix-f1"),
-        f2 = entry_link("eq:Krichhoff-helix-f2"),
-        periodic = entry_link("eq:periodic"),
-    ));
-    let profs = profiles(&rows);
-    out.push_str(&format!(
-        "| equation | {} |\n|---|{}\n",
-        profs.join(" | "),
-        "---|".repeat(profs.len())
-    ));
-    for label in TABLE_LABELS {
-        let cells: Vec<String> = profs
-            .iter()
-            .map(|pr| {
-                residual(&rows, pr, label)
-                    .map(show_residual)
-                    .unwrap_or_else(|| "–".into())
-            })
-            .collect();
+    if seed {
         out.push_str(&format!(
-            "| {} | {} |\n",
-            entry_link(label),
-            cells.join(" | ")
+            "Each equation is evaluated along the rod for each twist profile, from closed-form derivatives of the Jacobi functions (angle lifted \
+             smoothly), and its residual is divided by the sum of the magnitudes of its terms. A form that holds stays at rounding level \
+             (≤ {RESIDUAL_ROUNDING_BOUND:.0e}, marked ✓); one that fails shows an O(1) fraction of itself (≥ {RESIDUAL_FAILURE_FLOOR:.0e}, ✗). \
+             $F_{{1}}$ and $F_{{2}}$ are defined by {f1} and {f2}, and $F_{{3}}$ by $\\cos\\phi \\cdot (\\text{{f1s}}) - \\sin\\phi \\cdot (\\text{{f2s}})$. \
+             Reference point: {point}. Profiles: `printed` is \
+             {periodic} as printed, `smooth` the corrected lattice $\\phi = \\arccos \\operatorname{{sn}}\\left(\\frac{{k_{{0}} w}}{{m}} s, m\\right)$, \
+             `constant` the untwisted helix $\\phi = 0$, `kink-printed` and `kink-corrected` the kink as printed and as it solves the twist equation.\n\n",
+            f1 = entry_link("eq:Krichhoff-helix-f1"),
+            f2 = entry_link("eq:Krichhoff-helix-f2"),
+            periodic = entry_link("eq:periodic"),
+            point = point_text(&n.point),
+        ));
+    } else {
+        out.push_str(&format!(
+            "Each equation entry is evaluated along the rod for each twist profile (its printed form, with the symbols given their values \
+             along the profile), and its residual is divided by the sum of the magnitudes of its terms: rounding level ≤ {RESIDUAL_ROUNDING_BOUND:.0e} ✓, \
+             failure ≥ {RESIDUAL_FAILURE_FLOOR:.0e} ✗. Reference point: {}.\n\n",
+            point_text(&n.point)
         ));
     }
-    out.push_str(
-        "\nThe corrected lattice (`smooth`, $\\phi = \\arccos \\operatorname{sn}$) solves the twist equation and its first integral but not the force balance; \
-         the lattice as printed fails the twist equation itself; the untwisted helix satisfies everything. This is the algebra's verdict, \
-         seen in numbers.\n\n### Hard cases (corrected lattice)\n\n| case | sg | f1s | f2s | f3s |\n|---|---|---|---|---|\n",
-    );
-    for (name, p, mu) in hard_cases() {
-        let r = residual_rows(&p, &mu);
-        let cell = |l: &str| {
-            residual(&r, "smooth", l)
-                .map(show_residual)
-                .unwrap_or_else(|| "–".into())
-        };
-        out.push_str(&format!(
-            "| {name} | {} | {} | {} | {} |\n",
-            cell("eq:Krichhoff-helix-sg"),
-            cell("eq:Krichhoff-helix-f1s"),
-            cell("eq:Krichhoff-helix-f2s"),
-            cell("eq:Krichhoff-helix-f3s")
-        ));
+    out.push_str(&rows_table("equation", &n.profiles, &n.table));
+    if seed {
+        out.push_str(
+            "\nThe corrected lattice (`smooth`, $\\phi = \\arccos \\operatorname{sn}$) solves the twist equation and its first integral but not the force balance; \
+             the lattice as printed fails the twist equation itself; the untwisted helix satisfies everything. This is the algebra's verdict, \
+             seen in numbers.\n\n",
+        );
+    } else {
+        out.push('\n');
     }
-    out.push_str(&ledger_table());
-    out.push_str(&map_tables());
-    out.push_str(&format!("\n### ODE witnesses ({WITNESS_PERIODS} periods, Dormand–Prince 5(4), error estimated by a second run at a hundredth of the tolerance)\n\n"));
-    match witness_rows(&p, &mu, WITNESS_PERIODS) {
-        Ok(w) => out.push_str(&witness_table(&w)),
-        Err(e) => out.push_str(&format!("The witnesses could not be run: {e}.\n")),
-    }
-    out.push_str(
-        "\nThe twist equation integrated from the corrected lattice's initial data reproduces it within the integrator's own error; the \
-         full static Kirchhoff system started on the claimed solution leaves the helix (curvature and torsion drift far beyond the error \
-         estimate), while the untwisted helix stays a helix.\n\n### Figures\n\n",
-    );
-    for (k, f) in super::plots::figure_captions().iter().enumerate() {
+    if !n.case_columns.is_empty() {
+        let heads: Vec<&str> = n.case_columns.iter().map(|(h, _)| h.as_str()).collect();
         out.push_str(&format!(
-            "![{}](figures/{})\n\n**Figure {}.** {}\n\n",
-            f.title,
-            f.name,
-            k + 1,
-            f.caption
+            "### Hard cases (corrected lattice)\n\n| case | {} |\n|---|{}\n",
+            heads.join(" | "),
+            "---|".repeat(heads.len())
         ));
+        for c in &n.cases {
+            let cells: Vec<String> = c.cells.iter().map(show_cell).collect();
+            out.push_str(&format!("| {} | {} |\n", c.name, cells.join(" | ")));
+        }
+    }
+    out.push_str(&others_table(n, seed));
+    out.push_str(&recipe_section(n));
+    if seed {
+        out.push_str(&map_tables());
+    }
+    if let (Some(periods), Some(w)) = (n.witness_periods, &n.witnesses) {
+        out.push_str(&format!("\n### ODE witnesses ({periods} periods, Dormand–Prince 5(4), error estimated by a second run at a hundredth of the tolerance)\n\n"));
+        match w {
+            Ok(w) => out.push_str(&witness_table(w)),
+            Err(e) => out.push_str(&format!("The witnesses could not be run: {e}.\n")),
+        }
+        out.push_str(
+            "\nThe twist equation integrated from the corrected lattice's initial data reproduces it within the integrator's own error; the \
+             full static Kirchhoff system started on the claimed solution leaves the helix (curvature and torsion drift far beyond the error \
+             estimate), while the untwisted helix stays a helix.\n",
+        );
+    }
+    if seed {
+        out.push_str("\n### Figures\n\n");
+        for (k, f) in super::plots::figure_captions().iter().enumerate() {
+            out.push_str(&format!(
+                "![{}](figures/{})\n\n**Figure {}.** {}\n\n",
+                f.title,
+                f.name,
+                k + 1,
+                f.caption
+            ));
+        }
     }
     out
 }
@@ -199,48 +222,40 @@ pub fn numerical_json(seed: bool) -> Option<Value> {
     if !seed {
         return None;
     }
-    let (p, mu) = reference_point();
-    let rows = residual_rows(&p, &mu);
-    let witnesses = witness_rows(&p, &mu, WITNESS_PERIODS).ok();
-    Some(json!({
-        "reference_point": {"a": 0.5, "b": 1.3, "k0": 0.8, "tau0": 0.4, "modulus": 0.6},
-        "rounding_bound": RESIDUAL_ROUNDING_BOUND,
-        "failure_floor": RESIDUAL_FAILURE_FLOOR,
-        "residuals": rows,
-        "witnesses": witnesses,
-    }))
+    let (_, _, n) = seed_numbers()?;
+    Some(numbers_json(&n))
 }
 
-/// Every other equation entry of the seed ledger along the corrected lattice at the
-/// reference point: printed and derived forms.
-fn ledger_table() -> String {
-    let Ok(ledger) = crate::audit::parse_ledger(super::SEED_LEDGER) else {
+/// Numbers as JSON.
+pub fn numbers_json(n: &Numbers) -> Value {
+    json!({
+        "reference_point": n.point,
+        "rounding_bound": RESIDUAL_ROUNDING_BOUND,
+        "failure_floor": RESIDUAL_FAILURE_FLOOR,
+        "numbers": n,
+    })
+}
+
+/// Every other equation entry of the ledger along the corrected lattice at the reference
+/// point: printed and derived forms.
+fn others_table(n: &Numbers, seed: bool) -> String {
+    if n.others.is_empty() {
         return String::new();
-    };
-    let Ok(audit) = crate::audit::run(&ledger) else {
-        return String::new();
-    };
-    let (p, mu) = reference_point();
-    let Ok(profile) = crate::rod::profiles::TwistProfile::smooth_lattice(p, mu) else {
-        return String::new();
-    };
-    let shown: Vec<&str> = TABLE_LABELS.to_vec();
-    let rows: Vec<crate::audit::along::EntryResidual> =
-        crate::audit::along::entry_residuals(&ledger, &audit, &profile)
-            .into_iter()
-            .filter(|e| {
-                !shown.contains(&e.label.as_str()) && (e.printed.is_some() || e.derived.is_some())
-            })
-            .collect();
+    }
     let mut out = String::from(
         "\n### Other ledger entries along the corrected lattice\n\nEach equation entry of the ledger, printed and as derived from first principles, with its symbols given \
          their values along the corrected lattice at the reference point ($\\kappa_{i}$ and $F_{i}$ from the constitutive and balance equations, $C_{0}$ the \
-         lattice's own constant in the meaning of [`eq:phi_s`](#eqphi_s), $2l = d$ one period). [`eq:compat-cond3`](#eqcompat-cond3) and \
-         [`quartic-k0`](#quartic-k0) are conditions on the parameters, not identities: at the reference point they are simply not met.\n\n\
-         | entry | printed | derived |\n|---|---|---|\n",
+         lattice's own constant in the meaning of [`eq:phi_s`](#eqphi_s), $2l = d$ one period).",
     );
+    if seed {
+        out.push_str(
+            " [`eq:compat-cond3`](#eqcompat-cond3) and \
+         [`quartic-k0`](#quartic-k0) are conditions on the parameters, not identities: at the reference point they are simply not met.",
+        );
+    }
+    out.push_str("\n\n| entry | printed | derived |\n|---|---|---|\n");
     let show = |x: Option<f64>| x.map(show_residual).unwrap_or_else(|| "–".into());
-    for r in rows {
+    for r in &n.others {
         out.push_str(&format!(
             "| {} | {} | {} |\n",
             entry_link(&r.label),
@@ -249,6 +264,85 @@ fn ledger_table() -> String {
         ));
     }
     out
+}
+
+/// The paper's own numerical example: the parameters it solves for and the residuals there.
+fn recipe_section(n: &Numbers) -> String {
+    let Some(r) = &n.recipe else {
+        return String::new();
+    };
+    let mut out = format!(
+        "\n### The paper's own numbers\n\n{}. With $a = {}$, $b = {}$, $\\tau_{{0}} = {}$, {} has the positive roots $k_{{0}} = {}$; ",
+        capitalised(&r.name),
+        r.a,
+        r.b,
+        r.tau0,
+        entry_link(&r.k0_from),
+        if r.k0_roots.is_empty() {
+            "none".to_string()
+        } else {
+            r.k0_roots
+                .iter()
+                .map(|k| format!("{k:.6}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        },
+    );
+    if r.solutions.is_empty() {
+        out.push_str(&format!(
+            "the recipe stops there: {}.\n",
+            r.error.as_deref().unwrap_or("no modulus")
+        ));
+        return out;
+    }
+    out.push_str(&format!(
+        "{} then gives the modulus {}. The residuals at these numbers, along the lattice as printed and as corrected:\n",
+        entry_link(&r.modulus_from),
+        r.solutions
+            .iter()
+            .map(|s| format!("$m = {:.6}$ (for $k_{{0}} = {:.6}$)", s.point.modulus, s.point.k0))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    for s in &r.solutions {
+        out.push_str(&format!(
+            "\n$k_{{0}} = {:.6}$, $m = {:.6}$:\n\n",
+            s.point.k0, s.point.modulus
+        ));
+        out.push_str(&rows_table("equation", &n.recipe_profiles, &s.rows));
+    }
+    for (i, name) in n.recipe_profiles.iter().enumerate() {
+        let (fail, total) = r
+            .solutions
+            .iter()
+            .flat_map(|s| &s.rows)
+            .fold((0, 0), |(f, t), row| {
+                match row.cells.get(i).and_then(|c| c.as_ref()) {
+                    Some(c) => (
+                        f + usize::from(matches!(
+                            c.class,
+                            crate::audit::numbers::NumberClass::Failure
+                        )),
+                        t + 1,
+                    ),
+                    None => (f, t),
+                }
+            });
+        out.push_str(&format!(
+            "{} `{name}`: {fail} of the {total} forms fail at the paper's own numbers.",
+            if i == 0 { "\nAlong" } else { " Along" }
+        ));
+    }
+    out.push('\n');
+    out
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().chain(c).collect(),
+        None => String::new(),
+    }
 }
 
 /// Small tables beside the figures: the energy per period against the modulus (quadrature,
@@ -281,7 +375,7 @@ fn map_tables() -> String {
             None => out.push_str(&format!("| {mu} | – | – | – | – | – | – |\n")),
         }
     }
-    out.push_str("\n### Positive roots k0 of the paper's quartic (τ0 = 1)\n\n| a \\ b | 0.05 | 0.5 | 1 | 2 |\n|---|---|---|---|---|\n");
+    out.push_str("\n### Positive roots k0² of the paper's quartic (τ0 = 1)\n\n| a \\ b | 0.05 | 0.5 | 1 | 2 |\n|---|---|---|---|---|\n");
     for a in [0.2, 0.5, 0.8, 0.95] {
         let cells: Vec<String> = [0.05, 0.5, 1.0, 2.0]
             .iter()

@@ -37,13 +37,24 @@ pub enum ParamError {
     },
 }
 
+/// A number for a message: plain where that is short (`0.6`, `-3`), else in exponent form
+/// (`1e-300`, `1.5e160`), never hundreds of digits.
+pub fn short(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ParamError::NotFinite { name, value } => {
                 write!(
                     f,
-                    "{name} = {value} is not a finite number; {name} must be finite"
+                    "{name} = {} is not a finite number; {name} must be finite",
+                    short(*value)
                 )
             }
             ParamError::OutOfRange {
@@ -54,7 +65,8 @@ impl fmt::Display for ParamError {
             } => {
                 write!(
                     f,
-                    "{name} = {value} is out of range: allowed is {allowed} ({why})"
+                    "{name} = {} is out of range: allowed is {allowed} ({why})",
+                    short(*value)
                 )
             }
         }
@@ -241,6 +253,17 @@ mod tests {
             assert_eq!(got, name, "{err}");
             assert!(err.to_string().starts_with(name), "{err}");
         }
+    }
+
+    #[test]
+    fn messages_print_numbers_in_short_form() {
+        let err = RodParams::new(0.5, -1e-300, 1.0, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("b = -1e-300"), "{err}");
+        assert!(err.len() < 200, "{err}");
+        assert_eq!(short(0.6), "0.6");
+        assert_eq!(short(1.5e160), "1.5e160");
     }
 
     #[test]

@@ -1,0 +1,469 @@
+//! The numbers of a derivation, computed once from its ledger, its `numerics` block and its
+//! audit: residual tables along the rod at the reference point and at the hard cases, every
+//! other equation entry along the corrected lattice, the paper's own recipe (its parameters
+//! solved from the ledger's own conditions, then the residuals there) and the ODE witnesses.
+//! The report only formats a [`Numbers`].
+//!
+//! Sources of a residual: the ledger evaluator ([`super::along`], the printed form of the
+//! entry with the symbols given their values along the profile) for every ledger; for the
+//! seed ledger, whose printed forms `rod::residuals` transcribes, the tables of the reference
+//! point and the hard cases still read that transcription (its scaling by the running
+//! magnitude of every product, and its C0 per form) so that the seed report keeps its
+//! content.
+
+use super::along::{EntryResidual, entry_residuals};
+use super::engine::{Audit, build_context};
+use super::ledger::Ledger;
+use super::numerics::{NumericPoint, Numerics, Recipe};
+use crate::algebra::{Context, Expr, Pos, Sym, parse_equations, poly::q_to_f64};
+use crate::rod::crosscheck::{WitnessRow, witness_rows};
+use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::profiles::{ProfileKind, TwistProfile};
+use crate::rod::residuals::standard_residuals;
+use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
+use serde::Serialize;
+use std::collections::HashMap;
+
+/// What a largest scaled residual says.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "class", content = "reason", rename_all = "lowercase")]
+pub enum NumberClass {
+    /// At rounding level (≤ [`RESIDUAL_ROUNDING_BOUND`]): the form holds along the profile.
+    Rounding,
+    /// An O(1) fraction of itself (≥ [`RESIDUAL_FAILURE_FLOOR`]): the form fails.
+    Failure,
+    /// Neither, with the reason.
+    Undecided(String),
+}
+
+impl NumberClass {
+    /// The class of a largest scaled residual.
+    pub fn of(x: f64) -> NumberClass {
+        if x.is_nan() {
+            NumberClass::Undecided("the residual is not a number".into())
+        } else if x <= RESIDUAL_ROUNDING_BOUND {
+            NumberClass::Rounding
+        } else if x >= RESIDUAL_FAILURE_FLOOR {
+            NumberClass::Failure
+        } else {
+            NumberClass::Undecided(format!(
+                "between rounding level ({RESIDUAL_ROUNDING_BOUND:e}) and the failure floor ({RESIDUAL_FAILURE_FLOOR:e})"
+            ))
+        }
+    }
+}
+
+/// One entry's largest scaled residual along one profile.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Cell {
+    /// The largest scaled residual.
+    pub residual: f64,
+    /// Where along the rod (None where the source does not say).
+    pub at_s: Option<f64>,
+    /// What it says.
+    pub class: NumberClass,
+}
+
+/// One row of a table: an entry, one cell per column (None: not evaluable there).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    /// The entry's label.
+    pub label: String,
+    /// The cells.
+    pub cells: Vec<Option<Cell>>,
+}
+
+/// A point as numbers (for the report and JSON).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PointValues {
+    pub a: f64,
+    pub b: f64,
+    pub k0: f64,
+    pub tau0: f64,
+    /// The elliptic modulus (the paper's m).
+    pub modulus: f64,
+    /// The parameter m².
+    pub parameter: f64,
+    /// 1 − m².
+    pub complementary_parameter: f64,
+}
+
+impl PointValues {
+    fn of(p: &RodParams, mu: &EllipticModulus) -> PointValues {
+        PointValues {
+            a: p.a(),
+            b: p.b(),
+            k0: p.k0(),
+            tau0: p.tau0(),
+            modulus: mu.modulus(),
+            parameter: mu.parameter(),
+            complementary_parameter: mu.complementary_parameter(),
+        }
+    }
+}
+
+/// One hard case.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CaseRow {
+    /// Its name.
+    pub name: String,
+    /// Its point.
+    pub point: PointValues,
+    /// One cell per column of the case table.
+    pub cells: Vec<Option<Cell>>,
+}
+
+/// One solution of the paper's recipe: the numbers it leads to and the residuals there.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RecipeSolution {
+    /// The point (a, b, tau0 chosen; k0 and the modulus solved).
+    pub point: PointValues,
+    /// The table's rows at this point, one cell per profile of [`Numbers::recipe_profiles`].
+    pub rows: Vec<Row>,
+}
+
+/// The paper's recipe carried out.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RecipeNumbers {
+    /// Its name.
+    pub name: String,
+    /// The chosen values.
+    pub a: f64,
+    pub b: f64,
+    pub tau0: f64,
+    /// The entries it solves.
+    pub k0_from: String,
+    pub modulus_from: String,
+    /// The positive roots k0 of the first entry.
+    pub k0_roots: Vec<f64>,
+    /// Each (k0, modulus) with the modulus in (0, 1) and the residuals there.
+    pub solutions: Vec<RecipeSolution>,
+    /// Why it could not be carried out, if it could not.
+    pub error: Option<String>,
+}
+
+/// Everything the numerical section shows.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Numbers {
+    /// The reference point.
+    pub point: PointValues,
+    /// The profiles of the main table, by name.
+    pub profiles: Vec<&'static str>,
+    /// The main table (rows from the block's `table:`).
+    pub table: Vec<Row>,
+    /// The hard-case table's headings and labels.
+    pub case_columns: Vec<(String, String)>,
+    /// The hard cases, the reference point first (corrected lattice).
+    pub cases: Vec<CaseRow>,
+    /// Every other equation entry along the corrected lattice at the reference point.
+    pub others: Vec<EntryResidual>,
+    /// The profiles of the recipe's tables.
+    pub recipe_profiles: Vec<&'static str>,
+    /// The paper's own recipe.
+    pub recipe: Option<RecipeNumbers>,
+    /// Witness periods and rows (Err: why they could not be run).
+    pub witness_periods: Option<f64>,
+    pub witnesses: Option<Result<Vec<WitnessRow>, String>>,
+}
+
+fn cell(x: Option<f64>, at_s: Option<f64>) -> Option<Cell> {
+    x.map(|residual| Cell {
+        residual,
+        at_s,
+        class: NumberClass::of(residual),
+    })
+}
+
+/// The cells of `labels` along one profile: from the seed transcription when `transcribed`
+/// and it has the label, else from the ledger evaluator (printed form).
+fn cells(
+    labels: &[&str],
+    profile: &TwistProfile,
+    ledger: &Ledger,
+    audit: &Audit,
+    transcribed: bool,
+) -> Vec<Option<Cell>> {
+    let rod = if transcribed {
+        standard_residuals(profile)
+    } else {
+        Vec::new()
+    };
+    let mut along: Option<Vec<EntryResidual>> = None;
+    labels
+        .iter()
+        .map(|l| {
+            if let Some(r) = rod.iter().find(|r| r.equation.label() == *l) {
+                return cell(Some(r.max_scaled), Some(r.at_s));
+            }
+            let a = along.get_or_insert_with(|| entry_residuals(ledger, audit, profile));
+            cell(
+                a.iter().find(|e| e.label == *l).and_then(|e| e.printed),
+                None,
+            )
+        })
+        .collect()
+}
+
+fn point_profile(kind: ProfileKind, p: &NumericPoint) -> Option<TwistProfile> {
+    TwistProfile::new(kind, p.params, Some(p.modulus)).ok()
+}
+
+/// Computes the numbers of a ledger with a `numerics` block (None without one).
+/// `transcribed`: the ledger is the seed ledger that `rod::residuals` transcribes.
+pub fn compute(ledger: &Ledger, audit: &Audit, transcribed: bool) -> Option<Numbers> {
+    let n: &Numerics = ledger.numerics.as_ref()?;
+    let labels: Vec<&str> = n.table.iter().map(String::as_str).collect();
+    let profiles: Vec<TwistProfile> = n
+        .profiles
+        .iter()
+        .filter_map(|&k| point_profile(k, &n.point))
+        .collect();
+    let columns: Vec<Vec<Option<Cell>>> = profiles
+        .iter()
+        .map(|p| cells(&labels, p, ledger, audit, transcribed))
+        .collect();
+    let table = labels
+        .iter()
+        .enumerate()
+        .map(|(i, l)| Row {
+            label: l.to_string(),
+            cells: columns.iter().map(|c| c[i].clone()).collect(),
+        })
+        .collect();
+    let case_labels: Vec<&str> = n.case_table.iter().map(|(_, l)| l.as_str()).collect();
+    let mut cases = Vec::new();
+    for (name, point) in std::iter::once(("reference", &n.point))
+        .chain(n.cases.iter().map(|c| (c.name.as_str(), &c.point)))
+    {
+        let cells = match point_profile(ProfileKind::Smooth, point) {
+            Some(p) => cells(&case_labels, &p, ledger, audit, transcribed),
+            None => vec![None; case_labels.len()],
+        };
+        cases.push(CaseRow {
+            name: name.to_string(),
+            point: PointValues::of(&point.params, &point.modulus),
+            cells,
+        });
+    }
+    let others = match point_profile(ProfileKind::Smooth, &n.point) {
+        Some(p) => entry_residuals(ledger, audit, &p)
+            .into_iter()
+            .filter(|e| {
+                !labels.contains(&e.label.as_str()) && (e.printed.is_some() || e.derived.is_some())
+            })
+            .collect(),
+        None => Vec::new(),
+    };
+    let recipe_kinds = [ProfileKind::Printed, ProfileKind::Smooth];
+    let recipe = n
+        .recipe
+        .as_ref()
+        .map(|r| carry_out(r, ledger, audit, &labels, &recipe_kinds, transcribed));
+    let witnesses = n.witness_periods.map(|periods| {
+        witness_rows(&n.point.params, &n.point.modulus, periods).map_err(|e| e.to_string())
+    });
+    Some(Numbers {
+        point: PointValues::of(&n.point.params, &n.point.modulus),
+        profiles: profiles.iter().map(|p| p.kind().name()).collect(),
+        table,
+        case_columns: n.case_table.clone(),
+        cases,
+        others,
+        recipe_profiles: recipe_kinds.iter().map(|k| k.name()).collect(),
+        recipe,
+        witness_periods: n.witness_periods,
+        witnesses,
+    })
+}
+
+/// The equations of an entry's printed form, and the equalities between the sides of a
+/// chain `x = y = z` (the difference of two of its equations).
+fn printed_equations(ledger: &Ledger, label: &str, ctx: &Context) -> Result<Vec<Expr>, String> {
+    let e = ledger
+        .entries
+        .iter()
+        .find(|e| e.label == label)
+        .ok_or_else(|| format!("no entry {label}"))?;
+    let (text, _) = e
+        .printed
+        .as_ref()
+        .ok_or_else(|| format!("{label} has no printed form"))?;
+    let mut eqs = Vec::new();
+    for part in text.split(';') {
+        let (_, mut more) = parse_equations(part.trim(), Pos { line: 1, col: 1 }, ctx)
+            .map_err(|e| format!("the printed form of {label} does not parse: {e}"))?;
+        let chain: Vec<Expr> = more
+            .iter()
+            .enumerate()
+            .flat_map(|(i, x)| more[i + 1..].iter().map(move |y| ctx.reduce(&x.sub(y))))
+            .collect();
+        eqs.append(&mut more);
+        eqs.extend(chain);
+    }
+    Ok(eqs)
+}
+
+/// The coefficients (ascending powers) of the numerator of `e` as a polynomial in `x`, every
+/// other symbol given its value; None when some other symbol has none.
+fn univariate(e: &Expr, x: Sym, values: &HashMap<Sym, f64>) -> Option<Vec<f64>> {
+    let mut c: Vec<f64> = Vec::new();
+    for (m, q) in e.numerator().terms() {
+        let mut t = q_to_f64(q);
+        let mut k = 0usize;
+        for &(s, p) in m {
+            if s == x {
+                k = p as usize;
+            } else {
+                t *= values.get(&s)?.powi(p as i32);
+            }
+        }
+        if c.len() <= k {
+            c.resize(k + 1, 0.0);
+        }
+        c[k] += t;
+    }
+    while c.last() == Some(&0.0) {
+        c.pop();
+    }
+    Some(c)
+}
+
+/// Real roots of a polynomial of degree 1 to 4 (ascending coefficients).
+fn real_roots(c: &[f64]) -> Result<Vec<f64>, String> {
+    let r: Vec<f64> = match c {
+        [a0, a1] => roots::find_roots_linear(*a1, *a0).as_ref().to_vec(),
+        [a0, a1, a2] => roots::find_roots_quadratic(*a2, *a1, *a0).as_ref().to_vec(),
+        [a0, a1, a2, a3] => roots::find_roots_cubic(*a3, *a2, *a1, *a0)
+            .as_ref()
+            .to_vec(),
+        [a0, a1, a2, a3, a4] => roots::find_roots_quartic(*a4, *a3, *a2, *a1, *a0)
+            .as_ref()
+            .to_vec(),
+        _ => {
+            return Err(format!(
+                "a polynomial of degree {} (the recipe solves degrees 1 to 4)",
+                c.len().saturating_sub(1)
+            ));
+        }
+    };
+    Ok(r.into_iter().filter(|x| x.is_finite()).collect())
+}
+
+/// The roots in `x` of the first equation of `label` that has no other unknown.
+fn solve_entry(
+    ledger: &Ledger,
+    label: &str,
+    ctx: &Context,
+    x: Sym,
+    values: &HashMap<Sym, f64>,
+) -> Result<Vec<f64>, String> {
+    for e in printed_equations(ledger, label, ctx)? {
+        if let Some(c) = univariate(&e, x, values)
+            && c.len() >= 2
+        {
+            return real_roots(&c);
+        }
+    }
+    Err(format!(
+        "no equation of {label} is a polynomial in {} alone once the other values are given",
+        x.name()
+    ))
+}
+
+fn carry_out(
+    r: &Recipe,
+    ledger: &Ledger,
+    audit: &Audit,
+    labels: &[&str],
+    kinds: &[ProfileKind],
+    transcribed: bool,
+) -> RecipeNumbers {
+    let mut out = RecipeNumbers {
+        name: r.name.clone(),
+        a: r.a,
+        b: r.b,
+        tau0: r.tau0,
+        k0_from: r.k0_from.clone(),
+        modulus_from: r.modulus_from.clone(),
+        k0_roots: Vec::new(),
+        solutions: Vec::new(),
+        error: None,
+    };
+    let ctx = match build_context(ledger) {
+        Ok((ctx, _)) => ctx,
+        Err(e) => {
+            out.error = Some(e.to_string());
+            return out;
+        }
+    };
+    let Some(m) = ctx.modulus() else {
+        out.error = Some("the ledger declares no modulus (`declare modulus NAME`)".into());
+        return out;
+    };
+    let k0 = ctx.resolve_alias(Sym::new("k0"));
+    let mut values: HashMap<Sym, f64> = [
+        ("a", r.a),
+        ("b", r.b),
+        ("tau0", r.tau0),
+        ("pi", std::f64::consts::PI),
+    ]
+    .into_iter()
+    .map(|(n, v)| (Sym::new(n), v))
+    .collect();
+    let mut k0s = match solve_entry(ledger, &r.k0_from, &ctx, k0, &values) {
+        Ok(v) => v.into_iter().filter(|&x| x > 0.0).collect::<Vec<f64>>(),
+        Err(e) => {
+            out.error = Some(e);
+            return out;
+        }
+    };
+    k0s.sort_by(f64::total_cmp);
+    k0s.dedup();
+    out.k0_roots = k0s.clone();
+    for k in k0s {
+        values.insert(k0, k);
+        let moduli = match solve_entry(ledger, &r.modulus_from, &ctx, m, &values) {
+            Ok(v) => v,
+            Err(e) => {
+                out.error = Some(e);
+                continue;
+            }
+        };
+        for mu in moduli.into_iter().filter(|&x| x > 0.0 && x < 1.0) {
+            let (Ok(params), Ok(modulus)) = (
+                RodParams::new(r.a, r.b, k, r.tau0),
+                EllipticModulus::from_modulus(mu),
+            ) else {
+                continue;
+            };
+            let cols: Vec<Vec<Option<Cell>>> = kinds
+                .iter()
+                .map(
+                    |&kind| match TwistProfile::new(kind, params, Some(modulus)) {
+                        Ok(p) => cells(labels, &p, ledger, audit, transcribed),
+                        Err(_) => vec![None; labels.len()],
+                    },
+                )
+                .collect();
+            let rows = labels
+                .iter()
+                .enumerate()
+                .map(|(i, l)| Row {
+                    label: l.to_string(),
+                    cells: cols.iter().map(|c| c[i].clone()).collect(),
+                })
+                .collect();
+            out.solutions.push(RecipeSolution {
+                point: PointValues::of(&params, &modulus),
+                rows,
+            });
+        }
+    }
+    if out.solutions.is_empty() && out.error.is_none() {
+        out.error = Some(format!(
+            "{} has no positive root k0 for which {} gives a modulus in (0, 1)",
+            r.k0_from, r.modulus_from
+        ));
+    }
+    out
+}
