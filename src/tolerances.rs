@@ -12,6 +12,12 @@ pub const EXACT_VS_F64_REL: f64 = 1e-9;
 /// equation that holds), so this leaves more than two orders of margin.
 pub const RESIDUAL_ROUNDING_BOUND: f64 = 1e-13;
 
+/// Magnitude (sum of |terms|) below which a residual's terms have left the normal range of
+/// double precision: their rounding is then absolute, not relative, and the scaled residual
+/// means nothing. 2^-1022/2^-52 = 2^-970 ≈ 1.0e-292: above it, one ulp of the sum is at most
+/// ε of it.
+pub const RESIDUAL_MAGNITUDE_FLOOR: f64 = f64::MIN_POSITIVE / f64::EPSILON;
+
 /// Scaled residual above which an equation counts as failing: a failing form shows an O(1)
 /// fraction of its own size somewhere along the sampled rod.
 pub const RESIDUAL_FAILURE_FLOOR: f64 = 1e-3;

@@ -165,7 +165,10 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
             .map(|r| {
                 (
                     r.equation.label().to_owned(),
-                    serde_json::json!(r.max_scaled),
+                    // null where the residual cannot be evaluated (never NaN)
+                    serde_json::json!(
+                        (r.max_scaled.is_finite() && r.well_scaled).then_some(r.max_scaled)
+                    ),
                 )
             })
             .collect();
@@ -185,10 +188,17 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         "max scaled"
     );
     for r in &rows {
+        // a residual that cannot be evaluated in double precision here is undecided, and
+        // shown as such, never as NaN
+        let value = if r.max_scaled.is_finite() && r.well_scaled {
+            format!("{:.3e}", r.max_scaled)
+        } else {
+            "n/a".to_string()
+        };
         out += &format!(
-            "{:<36} {:>12.3e}  {}\n",
+            "{:<36} {:>12}  {}\n",
             r.equation.label(),
-            r.max_scaled,
+            value,
             r.verdict().word()
         );
     }

@@ -294,6 +294,23 @@ impl TwistProfile {
         }
     }
 
+    /// The same profile for the rod with every inverse length (k0, tau0, the twist rate)
+    /// multiplied by 2^e, every length divided by it: exact in binary floating point while
+    /// the values stay in the normal range. A constant angle keeps its angle.
+    pub fn rescaled(&self, e: i32) -> Result<TwistProfile, ProfileError> {
+        let p = &self.params;
+        let scale = |x: f64| super::residuals::scale_by_power_of_two(x, e);
+        let params = RodParams::new(p.a(), p.b(), scale(p.k0()), scale(p.tau0()))
+            .map_err(|e| ProfileError::Elliptic(e.to_string()))?;
+        match &self.shape {
+            Shape::Constant { .. } => Ok(TwistProfile {
+                params,
+                ..self.clone()
+            }),
+            _ => TwistProfile::new(self.kind, params, self.modulus),
+        }
+    }
+
     /// Which profile this is.
     pub fn kind(&self) -> ProfileKind {
         self.kind

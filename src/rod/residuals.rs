@@ -174,11 +174,13 @@ impl IntegrationConstants {
     pub fn new(p: &RodParams, m: f64, m1: f64) -> IntegrationConstants {
         let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
         let k0sq = k0 * k0;
-        let paper = (1.0 - a) / b * k0sq * (m1 / m);
+        // a zero coefficient (a = 1 or k0 = 0) gives C0 = 0 whatever m is, also m = 0
+        let times = |c: f64, r: f64| if c == 0.0 { 0.0 } else { c * r };
+        let paper = times((1.0 - a) / b * k0sq, m1 / m);
         let corrected = if a <= 1.0 {
-            (1.0 - a) * k0sq * (m1 / m)
+            times((1.0 - a) * k0sq, m1 / m)
         } else {
-            (a - 1.0) * k0sq / m
+            times((a - 1.0) * k0sq, 1.0 / m)
         };
         let compat = b * tau0 * tau0 / 12.0 + ((1.0 - a) / 4.0 + b / 2.0) * k0sq;
         IntegrationConstants {
@@ -343,6 +345,13 @@ pub struct EquationResidual {
     pub equation: Equation,
     pub max_scaled: f64,
     pub at_s: f64,
+    /// Every sample point had finite terms whose magnitude stayed above
+    /// [`crate::tolerances::RESIDUAL_MAGNITUDE_FLOOR`] (or was exactly zero): the scaled
+    /// residual means what it says. False where terms overflowed or sank into the subnormal
+    /// range, so that their rounding is no longer relative.
+    pub well_scaled: bool,
+    /// The largest magnitude (sum of |terms|) along the sampled rod.
+    pub magnitude: f64,
 }
 
 /// The largest scaled residual of each equation over the given arc lengths.
@@ -354,16 +363,42 @@ pub fn max_residuals(profile: &TwistProfile, points: &[f64]) -> Vec<EquationResi
             equation,
             max_scaled: 0.0,
             at_s: f64::NAN,
+            well_scaled: true,
+            magnitude: 0.0,
         })
         .collect();
+    // the largest magnitude of each equation's terms along the rod (it may vanish at single
+    // points, where the terms vanish; not everywhere unless the terms underflowed)
+    let mut largest = vec![0.0_f64; out.len()];
+    let floor = crate::tolerances::RESIDUAL_MAGNITUDE_FLOOR;
+    let sunk = |x: f64| x != 0.0 && x.abs() < floor;
     for &s in points {
-        let r = point_residuals(profile.params(), &c0, &profile.state(s));
-        for (slot, value) in out.iter_mut().zip(r) {
+        let st = profile.state(s);
+        // a derivative of φ in the subnormal range has lost its digits before any product
+        let state_sunk = sunk(st.phi_s) || sunk(st.phi_ss) || sunk(st.phi_sss);
+        let r = point_values(profile.params(), &c0, &st);
+        for ((slot, (v, w)), big) in out.iter_mut().zip(r).zip(largest.iter_mut()) {
+            let value = if w == 0.0 { 0.0 } else { v.abs() / w };
+            // terms in the subnormal range round absolutely: a residual above rounding level
+            // there says nothing (a lattice's tails near m = 1 are exponentially small)
+            let tiny = state_sunk || sunk(w);
+            if !(v.is_finite() && w.is_finite())
+                || (tiny && value > crate::tolerances::RESIDUAL_ROUNDING_BOUND)
+            {
+                slot.well_scaled = false;
+            }
+            *big = big.max(w);
             // A NaN is recorded too, so that it cannot hide.
             if value.is_nan() || value > slot.max_scaled || slot.at_s.is_nan() {
                 slot.max_scaled = value;
                 slot.at_s = s;
             }
+        }
+    }
+    for (slot, big) in out.iter_mut().zip(largest) {
+        slot.magnitude = big;
+        if big > 0.0 && big < crate::tolerances::RESIDUAL_MAGNITUDE_FLOOR {
+            slot.well_scaled = false;
         }
     }
     out
@@ -399,11 +434,89 @@ pub const STANDARD_POINTS_PER_LENGTH: usize = 256;
 /// The largest scaled residuals over [`STANDARD_LENGTHS`] of the profile's length scale
 /// (four periods of a lattice; four kink widths), [`STANDARD_POINTS_PER_LENGTH`] points
 /// each: what the command line and the report show.
+///
+/// Scaled evaluation: every equation is homogeneous in length (k0, tau0, φ_s are inverse
+/// lengths), so its scaled residual is the same for the rod whose lengths are all divided by
+/// a power of two, 2^e, and that division is exact in binary floating point. The profile is
+/// evaluated at the exponent that brings the largest inverse length — k0, |tau0| or the
+/// twist rate k0·sqrt(|1−a|/b)/μ — to order one (nothing overflows), and where an
+/// equation's terms still leave the normal range there (k0 ≪ |tau0|: the twist equation's
+/// terms are all O(k0²)), at the exponent that brings the twist's own scale, k0 or the
+/// rate, to order one (see [`scale_exponents`]); of the evaluations whose terms stay in
+/// range, each equation keeps its smallest residual (lost digits only ever enlarge one). Arc lengths are reported in the rod's own units.
 pub fn standard_residuals(profile: &TwistProfile) -> Vec<EquationResidual> {
-    max_residuals(
-        profile,
-        &sample_points(profile, STANDARD_LENGTHS, STANDARD_POINTS_PER_LENGTH),
-    )
+    let mut best: Option<Vec<EquationResidual>> = None;
+    for e in scale_exponents(profile) {
+        let Ok(p) = profile.rescaled(e) else {
+            continue;
+        };
+        let mut r = max_residuals(
+            &p,
+            &sample_points(&p, STANDARD_LENGTHS, STANDARD_POINTS_PER_LENGTH),
+        );
+        for x in &mut r {
+            x.at_s = scale_by_power_of_two(x.at_s, e);
+        }
+        match &mut best {
+            None => best = Some(r),
+            Some(b) => {
+                for (slot, new) in b.iter_mut().zip(r) {
+                    // an intermediate that sank into the subnormal range can only make a
+                    // residual larger (lost digits), never smaller: of the evaluations with
+                    // terms in range, the smallest residual is the one without such loss
+                    let usable = |x: &EquationResidual| x.well_scaled && x.magnitude > 0.0;
+                    if (usable(&new) && (!usable(slot) || new.max_scaled < slot.max_scaled))
+                        || (!slot.well_scaled && new.well_scaled)
+                    {
+                        *slot = new;
+                    }
+                }
+            }
+        }
+    }
+    best.unwrap_or_else(|| {
+        max_residuals(
+            profile,
+            &sample_points(profile, STANDARD_LENGTHS, STANDARD_POINTS_PER_LENGTH),
+        )
+    })
+}
+
+/// x·2^e without intermediate overflow or underflow for |e| up to 2100.
+pub fn scale_by_power_of_two(x: f64, e: i32) -> f64 {
+    let half = e / 2;
+    x * 2f64.powi(half) * 2f64.powi(e - half)
+}
+
+/// The exponents e (inverse lengths multiplied by 2^e) at which [`standard_residuals`]
+/// evaluates a profile: the one that brings max(k0, |tau0|, rate) to order one, then those
+/// for max(k0, rate) and for the rate alone (b ≫ 1: the twist is slow), then 0 (the rod as
+/// given).
+pub fn scale_exponents(profile: &TwistProfile) -> Vec<i32> {
+    let p = profile.params();
+    let log2 = |x: f64| if x > 0.0 { x.log2() } else { f64::NEG_INFINITY };
+    let lk = log2(p.k0());
+    let lt = log2(p.tau0().abs());
+    // the twist rate k0·sqrt(|1 − a|/b)/μ, in logarithms so that it cannot overflow
+    let mu = match profile.kind() {
+        super::profiles::ProfileKind::Constant => f64::NAN,
+        _ => profile.modulus().map_or(1.0, |m| m.modulus()),
+    };
+    let lr = if mu.is_nan() || p.k0() == 0.0 || p.a() == 1.0 {
+        f64::NEG_INFINITY
+    } else {
+        lk + 0.5 * (log2((1.0 - p.a()).abs()) - log2(p.b())) - log2(mu)
+    };
+    let mut out = Vec::new();
+    for l in [lk.max(lt).max(lr), lk.max(lr), lr, 0.0] {
+        if l.is_finite() {
+            let e = (-l.round()).clamp(-2100.0, 2100.0) as i32;
+            if !out.contains(&e) {
+                out.push(e);
+            }
+        }
+    }
+    out
 }
 
 /// Verdict on one residual against the named bounds.
@@ -423,7 +536,9 @@ impl EquationResidual {
     /// The verdict on this residual.
     pub fn verdict(&self) -> Verdict {
         use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
-        if self.equation.holds_by_construction() {
+        if !self.well_scaled || self.max_scaled.is_nan() {
+            Verdict::Undecided
+        } else if self.equation.holds_by_construction() {
             Verdict::ByConstruction
         } else if self.max_scaled <= RESIDUAL_ROUNDING_BOUND {
             Verdict::Holds

@@ -1,0 +1,133 @@
+//! Scaled evaluation: the residuals along the rod mean what they say across the documented
+//! parameter ranges — k0 from 1e-160 to 1e160, tau0 of either sign over the same range,
+//! b from 1e-300 to 1e300, the complementary parameter down to the smallest subnormal —
+//! because every equation is homogeneous in length and is evaluated where its terms are of
+//! order one. Parameters are drawn log-uniformly, extremes included.
+
+use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
+use kirchhoff_audit::rod::residuals::{Equation, Verdict, standard_residuals};
+use kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND;
+use proptest::prelude::*;
+
+/// 10^x for x drawn uniformly in [lo, hi], the end points included often.
+fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    prop_oneof![
+        1 => Just(10f64.powf(lo)),
+        1 => Just(10f64.powf(hi)),
+        6 => (lo..=hi).prop_map(|x| 10f64.powf(x)),
+    ]
+}
+
+fn twist_forms(p: RodParams, e: EllipticModulus) -> Vec<(Equation, f64, Verdict)> {
+    let prof = TwistProfile::new(ProfileKind::Smooth, p, Some(e)).unwrap();
+    standard_residuals(&prof)
+        .into_iter()
+        .filter(|r| matches!(r.equation, Equation::F3 | Equation::SineGordon))
+        .map(|r| (r.equation, r.max_scaled, r.verdict()))
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// The corrected lattice solves the twist equation: at rounding level for every k0 and
+    /// tau0 of the documented range, b from 1e-100 to 1e100 and modulus up to 1 − 5e-324.
+    #[test]
+    fn corrected_lattice_twist_equation_stays_at_rounding_level(
+        a in prop_oneof![0.01..0.99, 1.01..100.0],
+        b in log_uniform(-100.0, 100.0),
+        k0 in log_uniform(-160.0, 160.0),
+        tau0 in log_uniform(-160.0, 160.0),
+        negative in any::<bool>(),
+        // m1 = 1 is modulus 0, where the lattice's rate is unbounded (an error, not a case)
+        m1 in prop_oneof![Just(5e-324), log_uniform(-300.0, -0.01)],
+    ) {
+        let tau0 = if negative { -tau0 } else { tau0 };
+        let p = RodParams::new(a, b, k0, tau0).unwrap();
+        let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+        for (eq, r, v) in twist_forms(p, e) {
+            prop_assert!(
+                r <= RESIDUAL_ROUNDING_BOUND && v == Verdict::Holds,
+                "{}: {r:e} ({v:?}) at a={a} b={b:e} k0={k0:e} tau0={tau0:e} m1={m1:e}",
+                eq.label()
+            );
+        }
+    }
+
+    /// Over the whole documented range (b from 1e-300 to 1e300 too) the twist equation is
+    /// never reported failing along the lattice that solves it: where digits are lost for
+    /// every scaling (b ≈ 1e-272 with m1 subnormal), it is undecided, not wrong.
+    #[test]
+    fn corrected_lattice_twist_equation_is_never_reported_failing(
+        a in prop_oneof![0.01..0.99, 1.01..100.0],
+        b in log_uniform(-300.0, 300.0),
+        k0 in log_uniform(-160.0, 160.0),
+        tau0 in log_uniform(-160.0, 160.0),
+        m1 in prop_oneof![Just(5e-324), log_uniform(-300.0, -0.01)],
+    ) {
+        let p = RodParams::new(a, b, k0, tau0).unwrap();
+        let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+        for (eq, r, v) in twist_forms(p, e) {
+            prop_assert!(
+                v != Verdict::Fails,
+                "{}: {r:e} reported failing at a={a} b={b:e} k0={k0:e} tau0={tau0:e} m1={m1:e}",
+                eq.label()
+            );
+        }
+    }
+
+    /// No valid input gives NaN as a residual of the six balance equations: a value that
+    /// cannot be evaluated is undecided, never a NaN presented as a number.
+    #[test]
+    fn no_valid_input_gives_a_nan_residual(
+        a in prop_oneof![log_uniform(-300.0, 300.0), Just(1.0)],
+        b in log_uniform(-300.0, 300.0),
+        k0 in prop_oneof![Just(0.0), log_uniform(-160.0, 160.0)],
+        tau0 in prop_oneof![Just(0.0), log_uniform(-160.0, 160.0)],
+        m1 in prop_oneof![Just(5e-324), log_uniform(-300.0, 0.0)],
+    ) {
+        let p = RodParams::new(a, b, k0, tau0).unwrap();
+        let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+        let Ok(prof) = TwistProfile::new(ProfileKind::Smooth, p, Some(e)) else {
+            return Ok(());
+        };
+        for r in standard_residuals(&prof) {
+            prop_assert!(
+                !r.max_scaled.is_nan() || r.verdict() == Verdict::Undecided,
+                "{}: NaN taken for a verdict at a={a:e} b={b:e} k0={k0:e} tau0={tau0:e} m1={m1:e}",
+                r.equation.label()
+            );
+        }
+    }
+}
+
+#[test]
+fn the_single_extremes_of_the_issue_are_decided_correctly() {
+    // each of these once gave a wrong or NaN result for the twist equation
+    let m1 = |x| EllipticModulus::from_complementary_parameter(x).unwrap();
+    for (a, b, k0, tau0, e) in [
+        (0.5, 1.3, 1e-160, 0.4, m1(0.64)),
+        (0.5, 1.3, 1e160, 0.4, m1(0.64)),
+        (1e160, 1.3, 0.8, 0.4, m1(0.64)),
+        (0.5, 1e-300, 0.8, 0.4, m1(0.64)),
+        (
+            0.5,
+            1.3,
+            0.8,
+            0.4,
+            EllipticModulus::from_parameter(1e-300).unwrap(),
+        ),
+        (0.5, 1.3, 0.8, 0.4, m1(5e-324)),
+    ] {
+        let p = RodParams::new(a, b, k0, tau0).unwrap();
+        for (eq, r, v) in twist_forms(p, e) {
+            assert_eq!(
+                v,
+                Verdict::Holds,
+                "{}: {r:e} at a={a:e} b={b:e} k0={k0:e} {e:?}",
+                eq.label()
+            );
+        }
+    }
+}
