@@ -129,6 +129,7 @@ struct ResidualsArgs {
 
 fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     let params = RodParams::new(args.a, args.b, args.k0, args.tau0).map_err(|e| e.to_string())?;
+    kirchhoff_audit::rod::params::check_evaluation_range(&params).map_err(|e| e.to_string())?;
     let modulus = match (args.modulus, args.parameter, args.complementary_parameter) {
         (Some(mu), _, _) => Some(EllipticModulus::from_modulus(mu)),
         (None, Some(m), _) => Some(EllipticModulus::from_parameter(m)),

@@ -150,6 +150,43 @@ impl RodParams {
     }
 }
 
+/// The documented range of the numerical cross-check (`rod::residuals::standard_residuals`,
+/// the `residuals` command): k0 and |tau0| zero or in [1e-160, 1e160], a and b in
+/// [1e-300, 1e300]. Inside it the scaled evaluation keeps every residual meaningful or says
+/// it is undecided; outside it a value carries too few bits (a subnormal k0) or the powers
+/// the equations take of it leave double precision whatever the scaling.
+pub fn check_evaluation_range(p: &RodParams) -> Result<(), ParamError> {
+    const WHY: &str = "the documented range of the numerical cross-check, where the scaled residuals keep their meaning";
+    let inverse_length = |name: &'static str, x: f64| {
+        if x == 0.0 || (1e-160..=1e160).contains(&x.abs()) {
+            Ok(())
+        } else {
+            Err(ParamError::OutOfRange {
+                name,
+                value: x,
+                allowed: "0 or 1e-160 ≤ |value| ≤ 1e160",
+                why: WHY,
+            })
+        }
+    };
+    let ratio = |name: &'static str, x: f64| {
+        if (1e-300..=1e300).contains(&x) {
+            Ok(())
+        } else {
+            Err(ParamError::OutOfRange {
+                name,
+                value: x,
+                allowed: "1e-300 ≤ value ≤ 1e300",
+                why: WHY,
+            })
+        }
+    };
+    ratio("a", p.a())?;
+    ratio("b", p.b())?;
+    inverse_length("k0", p.k0())?;
+    inverse_length("tau0", p.tau0())
+}
+
 /// An elliptic modulus `μ ∈ [0, 1]`, stored as the parameter `m = μ²` and the
 /// complementary parameter `m1 = 1 − μ²`, each accurate to rounding.
 #[derive(Debug, Clone, Copy, PartialEq)]

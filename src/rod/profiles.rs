@@ -99,14 +99,18 @@ impl fmt::Display for ProfileError {
             ProfileError::Elliptic(m) => write!(f, "elliptic functions: {m}"),
             ProfileError::NoKink { a, k0 } => write!(
                 f,
-                "no kink for a = {a}, k0 = {k0}: a kink needs a ≠ 1 and k0 > 0 \
-                 (otherwise the twist equation is linear, φ_ss = 0)"
+                "no kink for a = {}, k0 = {}: a kink needs a ≠ 1 and k0 > 0 \
+                 (otherwise the twist equation is linear, φ_ss = 0)",
+                super::params::short(*a),
+                super::params::short(*k0)
             ),
             ProfileError::UnboundedTwistRate { a, k0 } => write!(
                 f,
-                "modulus 0 with a = {a}, k0 = {k0}: the lattice's twist rate \
+                "modulus 0 with a = {}, k0 = {}: the lattice's twist rate \
                  k0·sqrt(|1−a|/b)/modulus is unbounded; allowed is 0 < modulus ≤ 1 \
-                 (or a = 1, or k0 = 0)"
+                 (or a = 1, or k0 = 0)",
+                super::params::short(*a),
+                super::params::short(*k0)
             ),
         }
     }

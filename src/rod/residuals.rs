@@ -474,12 +474,25 @@ pub fn standard_residuals(profile: &TwistProfile) -> Vec<EquationResidual> {
             }
         }
     }
-    best.unwrap_or_else(|| {
+    let mut out = best.unwrap_or_else(|| {
         max_residuals(
             profile,
             &sample_points(profile, STANDARD_LENGTHS, STANDARD_POINTS_PER_LENGTH),
         )
-    })
+    });
+    // a subnormal parameter m carries fewer than 53 bits, and every derivative of a lattice
+    // beyond the first is proportional to it: nothing about the twist is decided there
+    if let Some(mu) = profile.modulus()
+        && mu.parameter() > 0.0
+        && mu.parameter() < f64::MIN_POSITIVE
+    {
+        for r in &mut out {
+            if r.max_scaled != 0.0 {
+                r.well_scaled = false;
+            }
+        }
+    }
+    out
 }
 
 /// x·2^e without intermediate overflow or underflow for |e| up to 2100.
