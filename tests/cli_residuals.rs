@@ -152,3 +152,32 @@ fn lattice_without_modulus_is_a_clear_error() {
     let out = residuals(&[("--b", "1")], &["--profile", "printed"]);
     assert_fails(&out, Some(2), &["needs an elliptic modulus"]);
 }
+
+#[test]
+fn any_ledger_is_evaluated_with_its_own_entries() {
+    // the corrected (control) ledger: its printed forms along the corrected lattice, by the
+    // ledger evaluator; the twist equation holds, the force balance does not
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/dandoloff-grahovski-corrected"
+    );
+    let v = json_of(&residuals(
+        &[],
+        &["--modulus", "0.6", "--ledger", dir, "--json"],
+    ));
+    let printed = |label: &str| {
+        v[label]["printed"]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{label} missing in {v}"))
+    };
+    assert!(
+        printed("eq:Krichhoff-helix-f3") <= kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND
+    );
+    assert!(
+        printed("eq:Krichhoff-helix-f1s") >= kirchhoff_audit::tolerances::RESIDUAL_FAILURE_FLOOR
+    );
+    // the corrected ledger's kink entries exist only there
+    assert!(v.get("kink-C0").is_some(), "{v}");
+    let out = residuals(&[], &["--modulus", "0.6", "--ledger", "/nonexistent"]);
+    assert_fails(&out, Some(2), &["cannot read", "ledger.txt"]);
+}
