@@ -26,6 +26,10 @@ pub struct EntryResidual {
     pub printed: Option<f64>,
     /// Of the derived (true) form.
     pub derived: Option<f64>,
+    /// Where along the rod (arc length) the printed form's residual is largest.
+    pub printed_at: Option<f64>,
+    /// Where the derived form's residual is largest.
+    pub derived_at: Option<f64>,
 }
 
 fn equations(text: &str, ctx: &Context) -> Option<Vec<Expr>> {
@@ -362,7 +366,8 @@ pub fn entry_residuals(
     let integrals: Vec<&Vec<Expr>> = integrals.iter().collect();
     let constants = defined_values(&mut origin, &integrals, &ctx, Kind::Constant);
     let all: Vec<&Vec<Expr>> = derived.iter().flatten().collect();
-    let points: Vec<HashMap<Sym, f64>> = sample_points(profile, 3.0, 24)
+    let arcs = sample_points(profile, 3.0, 24);
+    let points: Vec<HashMap<Sym, f64>> = arcs
         .iter()
         .map(|&s| {
             let mut v = at(s);
@@ -371,12 +376,16 @@ pub fn entry_residuals(
             v
         })
         .collect();
-    let worst = |eqs: &Option<Vec<Expr>>| -> Option<f64> {
+    // the largest residual and its arc length (a NaN is kept, so that it cannot hide)
+    let worst = |eqs: &Option<Vec<Expr>>| -> Option<(f64, f64)> {
         let eqs = eqs.as_ref()?;
-        let mut w: f64 = 0.0;
+        let mut w: (f64, f64) = (0.0, arcs.first().copied().unwrap_or(0.0));
         for e in eqs {
-            for p in &points {
-                w = w.max(scaled(e, p)?);
+            for (p, &s) in points.iter().zip(&arcs) {
+                let r = scaled(e, p)?;
+                if r > w.0 || r.is_nan() {
+                    w = (r, s);
+                }
             }
         }
         Some(w)
@@ -391,10 +400,13 @@ pub fn entry_residuals(
             } else {
                 equations(&e.printed_plain, &ctx)
             };
+            let (p, d) = (worst(&printed), worst(derived));
             EntryResidual {
                 label: e.label.clone(),
-                printed: worst(&printed),
-                derived: worst(derived),
+                printed: p.map(|x| x.0),
+                derived: d.map(|x| x.0),
+                printed_at: p.map(|x| x.1),
+                derived_at: d.map(|x| x.1),
             }
         })
         .collect()

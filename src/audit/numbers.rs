@@ -196,10 +196,8 @@ fn cells(
                 return cell(Some(r.max_scaled), Some(r.at_s));
             }
             let a = along.get_or_insert_with(|| entry_residuals(ledger, audit, profile));
-            cell(
-                a.iter().find(|e| e.label == *l).and_then(|e| e.printed),
-                None,
-            )
+            let e = a.iter().find(|e| e.label == *l);
+            cell(e.and_then(|e| e.printed), e.and_then(|e| e.printed_at))
         })
         .collect()
 }

@@ -404,7 +404,10 @@ fn report(
         }
     }
     if json {
-        let v = report::json::to_json(&audit, report::numerical_json(ledger.is_none()));
+        let v = report::json::to_json(
+            &audit,
+            report::numerics::numerical_json_for(&parsed, &audit, ledger.is_none()),
+        );
         serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
     } else {
         Ok(format!(

@@ -226,6 +226,11 @@ pub fn numerical_json(seed: bool) -> Option<Value> {
     Some(numbers_json(&n))
 }
 
+/// The numbers of any ledger with a numerics block as JSON (None without one).
+pub fn numerical_json_for(ledger: &Ledger, audit: &Audit, seed: bool) -> Option<Value> {
+    compute(ledger, audit, seed).map(|n| numbers_json(&n))
+}
+
 /// Numbers as JSON.
 pub fn numbers_json(n: &Numbers) -> Value {
     json!({
