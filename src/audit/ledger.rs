@@ -77,6 +77,8 @@ pub struct Ledger {
     /// `compatible … on FRAME with SUBS` claim), with its line; without it the question is
     /// the last such claim of the ledger.
     pub question: Option<(String, usize)>,
+    /// The `numerics` block: what the numerical cross-check evaluates (`super::numerics`).
+    pub numerics: Option<super::numerics::Numerics>,
 }
 
 /// What kind of fault a [`LedgerError`] is.
@@ -198,9 +200,13 @@ pub fn parse_ledger_bytes(bytes: &[u8]) -> Result<Ledger, LedgerError> {
 /// Read a ledger.
 pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut ledger = Ledger::default();
+    let (text, numerics) = super::numerics::take_block(text)?;
+    let mut ledger = Ledger {
+        numerics,
+        ..Ledger::default()
+    };
     let mut current: Option<Entry> = None;
-    for (i, raw) in lines_any_ending(text).enumerate() {
+    for (i, raw) in lines_any_ending(&text).enumerate() {
         let line = i + 1;
         let trimmed = raw.trim();
         if trimmed.is_empty() || trimmed.starts_with('#') {
@@ -429,5 +435,6 @@ pub fn parse_ledger(text: &str) -> Result<Ledger, LedgerError> {
             }
         }
     }
+    super::numerics::check_labels(&ledger)?;
     Ok(ledger)
 }

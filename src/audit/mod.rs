@@ -9,6 +9,8 @@ pub mod engine;
 pub mod grammar;
 pub mod ledger;
 pub mod limits;
+pub mod numbers;
+pub mod numerics;
 pub mod ops;
 pub mod read;
 pub mod solve;

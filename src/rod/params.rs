@@ -37,13 +37,24 @@ pub enum ParamError {
     },
 }
 
+/// A number for a message: plain where that is short (`0.6`, `-3`), else in exponent form
+/// (`1e-300`, `1.5e160`), never hundreds of digits.
+pub fn short(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ParamError::NotFinite { name, value } => {
                 write!(
                     f,
-                    "{name} = {value} is not a finite number; {name} must be finite"
+                    "{name} = {} is not a finite number; {name} must be finite",
+                    short(*value)
                 )
             }
             ParamError::OutOfRange {
@@ -54,7 +65,8 @@ impl fmt::Display for ParamError {
             } => {
                 write!(
                     f,
-                    "{name} = {value} is out of range: allowed is {allowed} ({why})"
+                    "{name} = {} is out of range: allowed is {allowed} ({why})",
+                    short(*value)
                 )
             }
         }
@@ -136,6 +148,43 @@ impl RodParams {
     pub fn twist_coefficient(&self) -> f64 {
         (1.0 - self.a) * self.k0 * self.k0 / self.b
     }
+}
+
+/// The documented range of the numerical cross-check (`rod::residuals::standard_residuals`,
+/// the `residuals` command): k0 and |tau0| zero or in [1e-160, 1e160], a and b in
+/// [1e-300, 1e300]. Inside it the scaled evaluation keeps every residual meaningful or says
+/// it is undecided; outside it a value carries too few bits (a subnormal k0) or the powers
+/// the equations take of it leave double precision whatever the scaling.
+pub fn check_evaluation_range(p: &RodParams) -> Result<(), ParamError> {
+    const WHY: &str = "the documented range of the numerical cross-check, where the scaled residuals keep their meaning";
+    let inverse_length = |name: &'static str, x: f64| {
+        if x == 0.0 || (1e-160..=1e160).contains(&x.abs()) {
+            Ok(())
+        } else {
+            Err(ParamError::OutOfRange {
+                name,
+                value: x,
+                allowed: "0 or 1e-160 ≤ |value| ≤ 1e160",
+                why: WHY,
+            })
+        }
+    };
+    let ratio = |name: &'static str, x: f64| {
+        if (1e-300..=1e300).contains(&x) {
+            Ok(())
+        } else {
+            Err(ParamError::OutOfRange {
+                name,
+                value: x,
+                allowed: "1e-300 ≤ value ≤ 1e300",
+                why: WHY,
+            })
+        }
+    };
+    ratio("a", p.a())?;
+    ratio("b", p.b())?;
+    inverse_length("k0", p.k0())?;
+    inverse_length("tau0", p.tau0())
 }
 
 /// An elliptic modulus `μ ∈ [0, 1]`, stored as the parameter `m = μ²` and the
@@ -241,6 +290,17 @@ mod tests {
             assert_eq!(got, name, "{err}");
             assert!(err.to_string().starts_with(name), "{err}");
         }
+    }
+
+    #[test]
+    fn messages_print_numbers_in_short_form() {
+        let err = RodParams::new(0.5, -1e-300, 1.0, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("b = -1e-300"), "{err}");
+        assert!(err.len() < 200, "{err}");
+        assert_eq!(short(0.6), "0.6");
+        assert_eq!(short(1.5e160), "1.5e160");
     }
 
     #[test]

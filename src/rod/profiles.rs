@@ -99,14 +99,18 @@ impl fmt::Display for ProfileError {
             ProfileError::Elliptic(m) => write!(f, "elliptic functions: {m}"),
             ProfileError::NoKink { a, k0 } => write!(
                 f,
-                "no kink for a = {a}, k0 = {k0}: a kink needs a ≠ 1 and k0 > 0 \
-                 (otherwise the twist equation is linear, φ_ss = 0)"
+                "no kink for a = {}, k0 = {}: a kink needs a ≠ 1 and k0 > 0 \
+                 (otherwise the twist equation is linear, φ_ss = 0)",
+                super::params::short(*a),
+                super::params::short(*k0)
             ),
             ProfileError::UnboundedTwistRate { a, k0 } => write!(
                 f,
-                "modulus 0 with a = {a}, k0 = {k0}: the lattice's twist rate \
+                "modulus 0 with a = {}, k0 = {}: the lattice's twist rate \
                  k0·sqrt(|1−a|/b)/modulus is unbounded; allowed is 0 < modulus ≤ 1 \
-                 (or a = 1, or k0 = 0)"
+                 (or a = 1, or k0 = 0)",
+                super::params::short(*a),
+                super::params::short(*k0)
             ),
         }
     }
@@ -291,6 +295,23 @@ impl TwistProfile {
                     TwistProfile::smooth_lattice(params, modulus)
                 }
             }
+        }
+    }
+
+    /// The same profile for the rod with every inverse length (k0, tau0, the twist rate)
+    /// multiplied by 2^e, every length divided by it: exact in binary floating point while
+    /// the values stay in the normal range. A constant angle keeps its angle.
+    pub fn rescaled(&self, e: i32) -> Result<TwistProfile, ProfileError> {
+        let p = &self.params;
+        let scale = |x: f64| super::residuals::scale_by_power_of_two(x, e);
+        let params = RodParams::new(p.a(), p.b(), scale(p.k0()), scale(p.tau0()))
+            .map_err(|e| ProfileError::Elliptic(e.to_string()))?;
+        match &self.shape {
+            Shape::Constant { .. } => Ok(TwistProfile {
+                params,
+                ..self.clone()
+            }),
+            _ => TwistProfile::new(self.kind, params, self.modulus),
         }
     }
 
