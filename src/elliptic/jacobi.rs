@@ -4,16 +4,19 @@
 //! # Tiers
 //!
 //! * Fast (the default: [`jacobi_sn_cn_dn`], `_m1`, `_param`, `eval jacobi`):
-//!   `jacobi_fast.rs`, the same theta quotients with only the argument in double-double,
-//!   within 2 ulp on the bulk and 3 on the hard cases; it hands m outside [0, 1], huge u,
-//!   subnormal m1 and arguments next to a zero to the accurate tier.
+//!   `jacobi_fast.rs`, the Maclaurin series for |u| <= 1/16 and otherwise the same theta
+//!   quotients with only the argument in double-double, within 2 ulp on the bulk and 3 on
+//!   the hard cases; it hands m outside [0, 1], huge u, subnormal m1 and arguments next to
+//!   a zero to the accurate tier. GSL's `gsl_sf_elljac_e` takes 0.77-0.78 of its time on
+//!   the bulk arguments of `elliptic-report` (same runs; the target of 1.5 is not met, see
+//!   `jacobi_fast.rs`).
 //! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_m1_accurate`, `_param_accurate`,
 //!   `eval jacobi --tier accurate`): the double-double path below, within 1 ulp.
 //! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. It pays off from about
-//!   900 calls at one moderate m (construction about 0.3 ms against 0.34 us saved per call
-//!   over the fast tier, `cargo bench` on the shared machine: 298 us to build at m = 0.7,
-//!   30 ns per call against 370 ns) and from about 7000 near m = 1 (2.45 ms to build at
-//!   m1 = 1e-12, more pieces over the longer quarter period).
+//!   1000 calls at one moderate m (construction about 0.28 ms against 0.28 us saved per call
+//!   over the fast tier, `cargo bench --features gsl` on the shared machine, 2026-12-18:
+//!   280 us to build at m = 0.7, 34 ns per call against 317 ns) and from about 6400 near
+//!   m = 1 (1.80 ms to build at m1 = 1e-12, more pieces over the longer quarter period).
 //!
 //! # Method (accurate tier)
 //!
@@ -57,10 +60,11 @@
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
-//! tier's in `jacobi_fast.rs`): about 23 sin-equivalents, 461 ns against 177 ns for GSL's
-//! `gsl_sf_elljac_e` in the interleaved rounds of `elliptic-report --features gsl`, so 2.6
-//! times GSL's time (the goal of issue 13, no slower than GSL, is not met; the time is in
-//! the double-double steps, see below). Before the tiers: about 31 sin-equivalents from a
+//! tier's in `jacobi_fast.rs`): 315.6-316.0 ns against 119.4-119.8 ns for GSL's
+//! `gsl_sf_elljac_e` in the interleaved rounds of three runs of `elliptic-report --features
+//! gsl` (2026-12-18; 461 against 177 ns in an earlier run), so GSL's time is 0.38 of ours,
+//! 2.6 times GSL's time (the goal of issue 13, no slower than GSL, is not met; the time is
+//! in the double-double steps, see below). Before the tiers: about 31 sin-equivalents from a
 //! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
 //! double-double, which removed errors up to 2.08 ulp); about 1.7 with [`JacobiFixedM`] in
 //! `elliptic-report`, 1.8 under criterion (15.5 with the theta path it used before the
@@ -313,9 +317,9 @@ pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 /// built once (`piecewise.rs`; about 90 KB for moderate m), so that each call is a
 /// reduction, a table look-up and a degree-7 polynomial.
 ///
-/// When it pays off: the construction costs about 900 fast-tier calls at a moderate m
-/// (0.3 ms to build, 30 ns per call against 370 ns, `cargo bench` on a loaded machine) and
-/// about 7000 near m = 1 (2.45 ms at m1 = 1e-12); below that, call [`jacobi_sn_cn_dn`]
+/// When it pays off: the construction costs about 1000 fast-tier calls at a moderate m
+/// (0.28 ms to build, 34 ns per call against 317 ns, `cargo bench` on a loaded machine) and
+/// about 6400 near m = 1 (1.80 ms at m1 = 1e-12); below that, call [`jacobi_sn_cn_dn`]
 /// with the fresh parameter.
 ///
 /// ```

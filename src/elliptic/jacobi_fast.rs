@@ -1,5 +1,6 @@
-//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the theta
-//! quotients of `theta.rs` with everything but the argument in plain double.
+//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the Maclaurin
+//! series for small |u|, otherwise the theta quotients of `theta.rs` with everything but the
+//! argument in plain double.
 //!
 //! # Method
 //!
@@ -45,22 +46,34 @@
 //! (`examples/fast_sweep.rs`); the largest errors are at x near 1/2, where the constants
 //! and corrections in double reach 0.2-0.35 and their roundings add up.
 //!
-//! Cost (`ELLIPTIC.md`: `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
-//! every routine in the same interleaved rounds, shared 2-core machine, sin 20 ns): 309 ns
-//! per call against 177 ns for GSL 2.7's `gsl_sf_elljac_e` and 461 ns for the accurate tier,
-//! so 1.5 times faster than the accurate tier and 1.75 times slower than GSL — the target
-//! of issue 13 (1.5 times faster than GSL) is not met. (`cargo bench --features gsl`, another
-//! run: 370 ns, GSL 177, accurate 571.) Where the time goes (first version, m = 0.3,
-//! |u| < 0.4, no reduction, sin at 11.7 ns): the nome table 17 ns, the constants in double
-//! 39 ns, the working variable in double-double 72 ns (now from the `EPSHAT` table, off the
-//! nome's chain: the whole tier gained about a fifth), the quotients at v 60 ns; arguments
-//! that need the reduction cost about twice the unreduced ones (the finer tables, the
-//! double-double logarithm of the period for m > 1/2, a second exponential). The
-//! double-double steps form long chains of dependent operations (Dekker's products without
-//! an FMA instruction; a build with `+fma` gained about a fifth more), and the constants are
-//! recomputed per call. What remains to try: tables for the γ (independent polynomials
-//! instead of four divisions), the period of m > 1/2 from a table and ln m1 in double, and a
-//! run-time FMA dispatch of the whole kernel.
+//! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
+//! every routine in the same interleaved rounds, shared 2-core machine; three consecutive
+//! runs): 154.4-154.5 ns per call against 119.4-119.8 ns for GSL 2.7's `gsl_sf_elljac_e`,
+//! so GSL's time is 0.77-0.78 of ours (0.57 before the series path, `ELLIPTIC.md` of the
+//! previous round; 0.58 against 0.74 with and without it in one run of
+//! `examples/fast_regions.rs`); the accurate tier 315.6-316.0 ns (ratio 0.38). The target
+//! of issue 13 (1.5 times faster than GSL, about 80 ns on these runs) is not met. By path
+//! (`examples/fast_regions.rs`, one run, GSL on the same points): series (412 of the 1024
+//! points) 31 ns, 3.75 times faster than GSL there (138 ns before); unreduced theta
+//! quotients 82 ns for m <= 1/2 (64 points, GSL/fast 1.06) and 163 ns for m > 1/2 (281,
+//! 0.75); reduced 182 ns for m <= 1/2 (92, 0.52) and 428 ns for m > 1/2 (175, 0.28). The
+//! imaginary case (m > 1/2: e^{-y} in double-double, two double-double quotients, k' as a
+//! double-double square root) takes four fifths of the time, and in its reduced part the
+//! double-double logarithm of the period (`DD::ln_f64_fine`, `imag_period_fine`) 29 %
+//! (perf). The double-double steps form long chains of dependent operations (Dekker's
+//! products without an FMA instruction; a build with `+fma` gained about a fifth).
+//!
+//! Why not another method (measured, not assumed): Fukushima's conditional duplication
+//! (Numer. Math. 123 (2013) 585-605) in plain double, its easiest part alone (u <= K/2, K
+//! given, series at u 2^-n <= 1/16 and n doublings), costs 6 to 10 sin-equivalents and is
+//! off by 4 ulp in sn and 8-103 ulp in cn, dn (`examples/duplication_floor.rs`); a
+//! plain-double theta quotient's easiest case alone costs 3.3-3.9 sin-equivalents at 1.3 ulp
+//! (`examples/theta_floor.rs`). Only the doubling-free end of the first, the series, is
+//! cheap and accurate, and it is the short path here. What remains to try: the imaginary
+//! case's reduction without the double-double logarithm (a table of ln(1/q) + ln x, or the
+//! period from K(m) of `complete.rs` in double-double), e^{-y} and the quotients with
+//! plain-double leads and first-order corrections, tables for the γ, and a run-time FMA
+//! dispatch of the whole kernel.
 
 use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
 use super::jacobi::{sn_cn_dn_param, split};

@@ -397,7 +397,7 @@ pub fn measure_with_peer(rounds: usize, peer: Option<Peer>) -> EllipticReport {
     push(
         "jacobi_sn_cn_dn (fresh m)",
         ("sn_cn_dn", "fast"),
-        "nome table + theta quotients in double, dd argument (jacobi_fast.rs)",
+        "Maclaurin series for u up to 1/16; nome table + theta quotients in double, dd argument (jacobi_fast.rs)",
         take(&mut e, &[0, 1, 2]),
         snb,
     );
