@@ -21,19 +21,19 @@
 //! * sin, cos of the reduced argument (FDLIBM kernels, leading part and tail) and e^{-y}
 //!   (`dd::exp_neg`) as double-double leads.
 //!
+//! The parameter constants (ratios of θ2(0), θ3(0), θ4(0)) and the series corrections are
+//! in double; each result is lead + (tail + lead η) with η = (1 + γ)(1 + δ) - 1 in double,
+//! one final rounding.
+//!
 //! Short path: for |u| <= `SERIES_U_MAX` (1/16) and 0 < m < 1 the Maclaurin series of sn,
 //! 1 - cn and 1 - dn (DLMF 22.10.1-3, to u^13, coefficients as polynomials in m from
 //! `gen_series.py`), no parameter constant at all: 0.50 ulp at most against `hp.rs`
 //! (unit test `series_path_is_within_one_ulp_of_the_double_double_path`).
 //!
-//! The parameter constants (ratios of θ2(0), θ3(0), θ4(0)) and the series corrections are
-//! in double; each result is lead + (tail + lead η) with η = (1 + γ)(1 + δ) - 1 in double,
-//! one final rounding.
-//!
 //! Domain and special cases: 0 <= m <= 1 given as (m, m1), finite |u| <= `FAST_U_MAX`
-//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2; every other input (m = 0 and m = 1, m < 0,
-//! m > 1, NaN, infinities, huge u, subnormal m1, a reduced argument within v 2^-14 of a
-//! zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
+//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2 (the series takes any 0 < m < 1); every
+//! other input (m = 0 and m = 1, m < 0, m > 1, NaN, infinities, huge u, subnormal m1 beyond
+//! the series, a reduced argument within v 2^-14 of a zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
 //! values (sin, cos, 1 at m = 0; tanh, sech, sech at m = 1) and the IEEE behaviour are the
 //! accurate tier's. The tables of ω (`EPSHAT`, `EPSHAT_FINE`) are generated with the nome's
 //! by `gen_tables.py`.
