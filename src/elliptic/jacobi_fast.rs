@@ -1,5 +1,6 @@
-//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the theta
-//! quotients of `theta.rs` with everything but the argument in plain double.
+//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the Maclaurin
+//! series for small |u|, otherwise the theta quotients of `theta.rs` with everything but the
+//! argument in plain double.
 //!
 //! # Method
 //!
@@ -24,10 +25,15 @@
 //! in double; each result is lead + (tail + lead η) with η = (1 + γ)(1 + δ) - 1 in double,
 //! one final rounding.
 //!
+//! Short path: for |u| <= `SERIES_U_MAX` (1/16) and 0 < m < 1 the Maclaurin series of sn,
+//! 1 - cn and 1 - dn (DLMF 22.10.1-3, to u^13, coefficients as polynomials in m from
+//! `gen_series.py`), no parameter constant at all: 0.50 ulp at most against `hp.rs`
+//! (unit test `series_path_is_within_one_ulp_of_the_double_double_path`).
+//!
 //! Domain and special cases: 0 <= m <= 1 given as (m, m1), finite |u| <= `FAST_U_MAX`
-//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2; every other input (m = 0 and m = 1, m < 0,
-//! m > 1, NaN, infinities, huge u, subnormal m1, a reduced argument within v 2^-14 of a
-//! zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
+//! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2 (the series takes any 0 < m < 1); every
+//! other input (m = 0 and m = 1, m < 0, m > 1, NaN, infinities, huge u, subnormal m1 beyond
+//! the series, a reduced argument within v 2^-14 of a zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
 //! values (sin, cos, 1 at m = 0; tanh, sech, sech at m = 1) and the IEEE behaviour are the
 //! accurate tier's. The tables of ω (`EPSHAT`, `EPSHAT_FINE`) are generated with the nome's
 //! by `gen_tables.py`.
@@ -40,22 +46,34 @@
 //! (`examples/fast_sweep.rs`); the largest errors are at x near 1/2, where the constants
 //! and corrections in double reach 0.2-0.35 and their roundings add up.
 //!
-//! Cost (`ELLIPTIC.md`: `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
-//! every routine in the same interleaved rounds, shared 2-core machine, sin 20 ns): 309 ns
-//! per call against 177 ns for GSL 2.7's `gsl_sf_elljac_e` and 461 ns for the accurate tier,
-//! so 1.5 times faster than the accurate tier and 1.75 times slower than GSL — the target
-//! of issue 13 (1.5 times faster than GSL) is not met. (`cargo bench --features gsl`, another
-//! run: 370 ns, GSL 177, accurate 571.) Where the time goes (first version, m = 0.3,
-//! |u| < 0.4, no reduction, sin at 11.7 ns): the nome table 17 ns, the constants in double
-//! 39 ns, the working variable in double-double 72 ns (now from the `EPSHAT` table, off the
-//! nome's chain: the whole tier gained about a fifth), the quotients at v 60 ns; arguments
-//! that need the reduction cost about twice the unreduced ones (the finer tables, the
-//! double-double logarithm of the period for m > 1/2, a second exponential). The
-//! double-double steps form long chains of dependent operations (Dekker's products without
-//! an FMA instruction; a build with `+fma` gained about a fifth more), and the constants are
-//! recomputed per call. What remains to try: tables for the γ (independent polynomials
-//! instead of four divisions), the period of m > 1/2 from a table and ln m1 in double, and a
-//! run-time FMA dispatch of the whole kernel.
+//! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
+//! every routine in the same interleaved rounds, shared 2-core machine; three consecutive
+//! runs): 154.4-154.5 ns per call against 119.4-119.8 ns for GSL 2.7's `gsl_sf_elljac_e`,
+//! so GSL's time is 0.77-0.78 of ours (0.57 before the series path, `ELLIPTIC.md` of the
+//! previous round; 0.58 against 0.74 with and without it in one run of
+//! `examples/fast_regions.rs`); the accurate tier 315.6-316.0 ns (ratio 0.38). The target
+//! of issue 13 (1.5 times faster than GSL, about 80 ns on these runs) is not met. By path
+//! (`examples/fast_regions.rs`, one run, GSL on the same points): series (412 of the 1024
+//! points) 31 ns, 3.75 times faster than GSL there (138 ns before); unreduced theta
+//! quotients 82 ns for m <= 1/2 (64 points, GSL/fast 1.06) and 163 ns for m > 1/2 (281,
+//! 0.75); reduced 182 ns for m <= 1/2 (92, 0.52) and 428 ns for m > 1/2 (175, 0.28). The
+//! imaginary case (m > 1/2: e^{-y} in double-double, two double-double quotients, k' as a
+//! double-double square root) takes four fifths of the time, and in its reduced part the
+//! double-double logarithm of the period (`DD::ln_f64_fine`, `imag_period_fine`) 29 %
+//! (perf). The double-double steps form long chains of dependent operations (Dekker's
+//! products without an FMA instruction; a build with `+fma` gained about a fifth).
+//!
+//! Why not another method (measured, not assumed): Fukushima's conditional duplication
+//! (Numer. Math. 123 (2013) 585-605) in plain double, its easiest part alone (u <= K/2, K
+//! given, series at u 2^-n <= 1/16 and n doublings), costs 6 to 10 sin-equivalents and is
+//! off by 4 ulp in sn and 8-103 ulp in cn, dn (`examples/duplication_floor.rs`); a
+//! plain-double theta quotient's easiest case alone costs 3.3-3.9 sin-equivalents at 1.3 ulp
+//! (`examples/theta_floor.rs`). Only the doubling-free end of the first, the series, is
+//! cheap and accurate, and it is the short path here. What remains to try: the imaginary
+//! case's reduction without the double-double logarithm (a table of ln(1/q) + ln x, or the
+//! period from K(m) of `complete.rs` in double-double), e^{-y} and the quotients with
+//! plain-double leads and first-order corrections, tables for the γ, and a run-time FMA
+//! dispatch of the whole kernel.
 
 use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
 use super::jacobi::{sn_cn_dn_param, split};
@@ -68,6 +86,160 @@ use super::theta::{Kind, TINY_X, imag_n1_d1, imag_period_fine, nearest_integer};
 /// Largest |u| the fast tier takes (beyond it the reduction's 2^-72 would not keep 2^-58
 /// of d near the zeros often enough to pay; the accurate tier takes it).
 pub const FAST_U_MAX: f64 = 1048576.0;
+
+/// Largest |u| the Maclaurin series takes (`series`): at |u| = 1/16 the first omitted terms
+/// are below 2^-56 of sn (u^15) and of 1 - cn, 1 - dn (u^14), for every 0 <= m <= 1.
+pub(crate) const SERIES_U_MAX: f64 = 0.0625;
+
+// Generated by `gen_series.py` (exact rationals beside the doubles, lowest power of m
+// first): sn = u sum_j SERIES_SN[j](m) y^j, 1 - cn = y sum_j SERIES_A[j](m) y^j,
+// 1 - dn = m y sum_j SERIES_A[j]~(m) y^j (the row reversed), y = u².
+const SERIES_SN: [[f64; 7]; 7] = [
+    // 1, 0, 0, 0, 0, 0, 0
+    [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    // -1/6, -1/6, 0, 0, 0, 0, 0
+    [
+        -0.16666666666666666,
+        -0.16666666666666666,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    // 1/120, 7/60, 1/120, 0, 0, 0, 0
+    [
+        0.008333333333333333,
+        0.11666666666666667,
+        0.008333333333333333,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    // -1/5040, -3/112, -3/112, -1/5040, 0, 0, 0
+    [
+        -0.0001984126984126984,
+        -0.026785714285714284,
+        -0.026785714285714284,
+        -0.0001984126984126984,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    // 1/362880, 307/90720, 913/60480, 307/90720, 1/362880, 0, 0
+    [
+        2.7557319223985893e-06,
+        0.0033840388007054674,
+        0.015095899470899472,
+        0.0033840388007054674,
+        2.7557319223985893e-06,
+        0.0,
+        0.0,
+    ],
+    // -1/39916800, -11069/39916800, -82913/19958400, -82913/19958400, -11069/39916800, -1/39916800, 0
+    [
+        -2.505210838544172e-08,
+        -0.0002773017877184544,
+        -0.004154290925124258,
+        -0.004154290925124258,
+        -0.0002773017877184544,
+        -2.505210838544172e-08,
+        0.0,
+    ],
+    // 1/6227020800, 16607/1037836800, 1498117/2075673600, 3295067/1556755200, 1498117/2075673600, 16607/1037836800, 1/6227020800
+    [
+        1.6059043836821613e-10,
+        1.6001552459885793e-05,
+        0.0007217497972706306,
+        0.0021166250159305715,
+        0.0007217497972706306,
+        1.6001552459885793e-05,
+        1.6059043836821613e-10,
+    ],
+];
+const SERIES_A: [[f64; 6]; 6] = [
+    // 1/2, 0, 0, 0, 0, 0
+    [0.5, 0.0, 0.0, 0.0, 0.0, 0.0],
+    // -1/24, -1/6, 0, 0, 0, 0
+    [
+        -0.041666666666666664,
+        -0.16666666666666666,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    // 1/720, 11/180, 1/45, 0, 0, 0
+    [
+        0.001388888888888889,
+        0.06111111111111111,
+        0.022222222222222223,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    // -1/40320, -17/1680, -19/840, -1/630, 0, 0
+    [
+        -2.48015873015873e-05,
+        -0.01011904761904762,
+        -0.02261904761904762,
+        -0.0015873015873015873,
+        0.0,
+        0.0,
+    ],
+    // 1/3628800, 461/453600, 641/75600, 247/56700, 1/14175, 0
+    [
+        2.755731922398589e-07,
+        0.0010163139329805997,
+        0.008478835978835978,
+        0.004356261022927689,
+        7.054673721340387e-05,
+        0.0,
+    ],
+    // -1/479001600, -8303/119750400, -10883/5987520, -601/187110, -1013/1871100, -1/467775
+    [
+        -2.08767569878681e-09,
+        -6.933588530810753e-05,
+        -0.0018176139703917481,
+        -0.0032120143231254344,
+        -0.0005413927636149858,
+        -2.1377799155576935e-06,
+    ],
+];
+
+/// Σ row[k] m^k for k <= deg (Horner; `rev`: Σ row[deg - k] m^k).
+#[inline(always)]
+fn in_m<const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
+    let at = |k: usize| if rev { row[deg - k] } else { row[k] };
+    let mut r = at(deg);
+    for k in (0..deg).rev() {
+        r = r * m + at(k);
+    }
+    r
+}
+
+/// (sn, cn, dn)(u | m) for 0 <= u <= `SERIES_U_MAX`, 0 <= m <= 1, from the Maclaurin
+/// series (DLMF 22.10.1-3 to u^13): sn = u + u y P(y) with |y P| <= 0.0014, and 1 - cn,
+/// 1 - dn (below 0.002) from their own series, so that each result is one rounding of a
+/// leading exact term plus a small correction (about 0.5 ulp).
+#[inline(always)]
+fn series(u: f64, m: f64) -> (f64, f64, f64) {
+    let y = u * u;
+    let mut ps = in_m(&SERIES_SN[6], 6, m, false);
+    for j in (1..6).rev() {
+        ps = ps * y + in_m(&SERIES_SN[j], j, m, false);
+    }
+    let (mut pa, mut pb) = (
+        in_m(&SERIES_A[5], 5, m, false),
+        in_m(&SERIES_A[5], 5, m, true),
+    );
+    for j in (0..5).rev() {
+        pa = pa * y + in_m(&SERIES_A[j], j, m, false);
+        pb = pb * y + in_m(&SERIES_A[j], j, m, true);
+    }
+    (u + u * (y * ps), 1.0 - y * pa, 1.0 - m * (y * pb))
+}
 
 /// A reduced argument closer than v 2^-14 to a zero of sn or cn goes to the accurate tier.
 const SAFE_RATIO: f64 = 1.0 / 16384.0;
@@ -343,6 +515,10 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
     // the negated comparisons are false for NaN: NaN goes to the accurate tier
     if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) && ua <= FAST_U_MAX {
         let (kind, x) = split(p);
+        if x > 0.0 && ua <= SERIES_U_MAX {
+            let (sn, cn, dn) = series(ua, m);
+            return (if u.is_sign_negative() { -sn } else { sn }, cn, dn);
+        }
         if (kind == Kind::Real || x >= TINY_X)
             && x > 0.0
             && let Some((sn, cn, dn)) = kernel(ua, kind, x)
@@ -356,7 +532,41 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::elliptic::budget::SN_ACCURATE_ULP;
+    use crate::elliptic::hp::sn_cn_dn_dd;
     use crate::elliptic::theta::Core;
+    use crate::elliptic::ulp::ulp_error;
+
+    /// The Maclaurin path against the independent double-double path of `hp.rs` on random
+    /// points 0 < u <= `SERIES_U_MAX` (uniform and log-uniform down to 1e-6), m1 uniform and
+    /// log-uniform down to 1e-12: within the accurate tier's 1 ulp (it is one rounding of an
+    /// exact leading term plus a correction below 0.002).
+    #[test]
+    fn series_path_is_within_one_ulp_of_the_double_double_path() {
+        let mut next = crate::elliptic::report::unit_stream(3);
+        let mut worst = [0.0f64; 3];
+        for i in 0..40000 {
+            let m1 = if i % 2 == 0 {
+                next()
+            } else {
+                10f64.powf(-12.0 * next())
+            };
+            let u = if i % 3 == 0 {
+                SERIES_U_MAX * 10f64.powf(-5.0 * next())
+            } else {
+                SERIES_U_MAX * next()
+            };
+            let got = series(u, 1.0 - m1);
+            let (s, c, d) = sn_cn_dn_dd(u, m1);
+            for (w, (v, t)) in worst.iter_mut().zip([(got.0, s), (got.1, c), (got.2, d)]) {
+                *w = w.max(ulp_error(v, t));
+            }
+        }
+        for w in worst {
+            assert!(w <= SN_ACCURATE_ULP, "{worst:?}");
+        }
+        eprintln!("series path: sn, cn, dn at most {worst:?} ulp");
+    }
 
     /// ε = 1 - π/(2K) from the tables against the Newton-refined nome of the accurate tier
     /// (π/(2K) = 1/θ3(0)² to about 2^-103, so 1 - π/(2K) is checked from x = 1e-4 on, where
