@@ -765,6 +765,26 @@ step: period of am-lattice as d
 ";
     let v = verdicts(text);
     assert_eq!(get(&v, "am-lattice"), (Verdict::Holds, Verdict::Holds));
+    // the energy over one period of the am lattice, by hand: with x = r s over [0, 4K],
+    // ∫dn² = 4E and ∫sn² = 4(K − E)/m², and (1 − a) k0²/m² = −b r², so the oscillating part
+    // is (1/2r)(4 b r² E − 4 b r² (K − E)) = 2 b r (2E − K), r = k0 v/m
+    let energy = text.replace(
+        "declare constant m K d 0\n",
+        "declare constant m K E d dphi 0\ndeclare constant l 1\ndeclare constant tau0 -1\ndeclare constant E_twist -1\ndeclare function h -2\n",
+    ) + "\
+entry density
+printed: h = 1/2*(b*(tau0 + phi_s)^2 + (1 - a)*k0^2*sin(phi)^2 + a*k0^2)
+step: given
+entry am-energy
+printed: E_twist = l*(b*tau0^2 + a*k0^2) + b*tau0*dphi + 2*b*k0*v/m*(2*E - K)
+step: integrate density over period of am-lattice as E_twist with half-length l and twist-change dphi
+entry am-energy-wrong
+printed: E_twist = l*(b*tau0^2 + a*k0^2) + b*tau0*dphi + 2*b*k0*v/m*(2*E - K)*2
+step: integrate density over period of am-lattice as E_twist with half-length l and twist-change dphi
+";
+    let v = verdicts(&energy);
+    assert_eq!(get(&v, "am-energy"), (Verdict::Holds, Verdict::Holds));
+    assert_eq!(get(&v, "am-energy-wrong").1, Verdict::Fails);
     assert_eq!(get(&v, "am-wrong-rate").1, Verdict::Fails);
     assert_eq!(get(&v, "arccos-lattice"), (Verdict::Holds, Verdict::Holds));
     assert_eq!(get(&v, "am-period"), (Verdict::Holds, Verdict::Holds));

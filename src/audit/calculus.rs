@@ -168,8 +168,10 @@ pub(crate) fn energy_over_period(
     ctx: &Context,
     angle: Sym,
 ) -> Result<Expr, String> {
-    let Family::ArccosSn { rate, modulus } = &cf.family else {
-        return Err("only the elliptic profile is integrated".into());
+    let (Family::ArccosSn { rate, modulus } | Family::Am { rate, modulus }) = &cf.family else {
+        return Err(
+            "only the elliptic profiles (arccos sn, am) are integrated over a period".into(),
+        );
     };
     let (s, c) = ctx.sin_cos(angle).ok_or("no angle")?;
     let phi_s = ctx.jet(angle, 1);
