@@ -23,13 +23,16 @@ pub struct Residuals {
     pub r2: Expr,
     /// The twist equation (third moment component).
     pub r3: Expr,
+    /// The force components as eliminated: F₁, F₂ from the moment balance, F₃ from the
+    /// first two force equations.
+    pub forces: Vec<(Sym, Expr)>,
 }
 
-fn subst_jets(e: &Expr, x: Sym, v: &Expr, ctx: &Context) -> Result<Expr, String> {
+pub(crate) fn subst_jets(e: &Expr, x: Sym, v: &Expr, ctx: &Context) -> Result<Expr, String> {
     super::solve::substitute_with_jets(e, x, v, ctx)
 }
 
-fn solve_linear_in(e: &Expr, x: Sym, ctx: &Context) -> Option<Expr> {
+pub(crate) fn solve_linear_in(e: &Expr, x: Sym, ctx: &Context) -> Option<Expr> {
     super::solve::solve_from(std::slice::from_ref(e), x, 1, ctx)
 }
 
@@ -52,6 +55,7 @@ pub fn residuals(frame: &Frame, subs: &[(Sym, Expr)], ctx: &Context) -> Result<R
         Sym::new(names::F[2]),
     );
     let mut force = force;
+    let mut values = Vec::new();
     for f in [f1, f2] {
         let v = moment[..2]
             .iter()
@@ -64,6 +68,7 @@ pub fn residuals(frame: &Frame, subs: &[(Sym, Expr)], ctx: &Context) -> Result<R
             .iter()
             .map(|e| subst_jets(e, f, &v, ctx))
             .collect::<Result<_, _>>()?;
+        values.push((f, v));
     }
     let c0 = force[0]
         .coefficients_in(f3)
@@ -80,14 +85,16 @@ pub fn residuals(frame: &Frame, subs: &[(Sym, Expr)], ctx: &Context) -> Result<R
     let f3_value = solve_linear_in(&with_f3, f3, ctx)
         .ok_or("F3 is not determined by the first two force equations")?;
     let r2 = subst_jets(&force[2], f3, &f3_value, ctx)?;
+    values.push((f3, f3_value));
     Ok(Residuals {
         r1,
         r2,
         r3: moment[2].clone(),
+        forces: values,
     })
 }
 
-fn frame_and_subs(
+pub(crate) fn frame_and_subs(
     spec: &str,
     values: &Values,
     ctx: &Context,
@@ -196,7 +203,7 @@ fn vanish_along(
 }
 
 /// `x ≠ c` for a factor linear in one symbol, `f ≠ 0` otherwise.
-fn nonzero_condition(f: &Poly) -> String {
+pub(crate) fn nonzero_condition(f: &Poly) -> String {
     let syms: Vec<Sym> = f.symbols().into_iter().collect();
     if let [x] = syms.as_slice()
         && f.degree_in(*x) == 1
@@ -216,14 +223,14 @@ fn nonzero_condition(f: &Poly) -> String {
 /// times a factor free of φ that is declared nonzero; then sin φ ∈ {0, ±1}, i.e. φ = nπ/2,
 /// and each of the four is checked against all residuals. Anything else is beyond the
 /// engine (an error, not a verdict).
-struct ConstantTwists {
+pub(crate) struct ConstantTwists {
     /// How the candidates were found.
-    reason: String,
+    pub(crate) reason: String,
     /// The candidates with the residuals there.
-    candidates: Vec<(&'static str, Vec<Expr>)>,
+    pub(crate) candidates: Vec<(&'static str, Vec<Expr>)>,
 }
 
-fn constant_twists(
+pub(crate) fn constant_twists(
     all: [&Expr; 3],
     s: Sym,
     c: Sym,

@@ -71,6 +71,8 @@ pub struct Audit {
     pub conventions: Vec<(String, String)>,
     /// The answer to the central question, computed.
     pub central_answer: String,
+    /// Its proof sketch, step by step (see [`super::central`]), or why there is none.
+    pub central_proof: Result<super::central::CentralProof, String>,
 }
 
 struct State<'a> {
@@ -531,6 +533,10 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
     });
     let central_answer =
         ops::central_answer(&st.ctx, &st.global_values, angle, question.as_deref());
+    let central_proof = match question.as_deref() {
+        Some(spec) => super::central::central_proof(&st.ctx, &st.global_values, angle, spec),
+        None => Err("the ledger asks no compatibility question".into()),
+    };
     Ok(Audit {
         title: ledger.title.clone(),
         entries,
@@ -540,6 +546,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
             .map(|c| (c.name.clone(), c.meaning.clone()))
             .collect(),
         central_answer,
+        central_proof,
     })
 }
 

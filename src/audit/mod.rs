@@ -2,6 +2,7 @@
 
 pub mod along;
 pub mod calculus;
+pub mod central;
 pub mod claims;
 pub mod compare;
 pub mod compat;
