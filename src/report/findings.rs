@@ -29,7 +29,10 @@ pub struct Erratum<'a> {
 }
 
 /// The labels each entry's steps refer to, keyed by label.
-fn reference_map<'a>(audit: &'a Audit, ledger: &Ledger) -> BTreeMap<&'a str, Vec<String>> {
+pub(crate) fn reference_map<'a>(
+    audit: &'a Audit,
+    ledger: &Ledger,
+) -> BTreeMap<&'a str, Vec<String>> {
     let labels: BTreeSet<String> = ledger.entries.iter().map(|e| e.label.clone()).collect();
     audit
         .entries
@@ -190,7 +193,7 @@ pub fn survivors(audit: &Audit, ledger: &Ledger) -> Vec<SurvivorGroup> {
 }
 
 /// `(17) [`eq:comb-3`](#eqcomb-3)`: the paper's place and a link to the entry.
-fn cited(label: &str, numbering: &Numbering) -> String {
+pub(crate) fn cited(label: &str, numbering: &Numbering) -> String {
     let link = format!("[`{label}`](#{})", github_slug(label));
     match numbering.place(label) {
         Some(p) if p.starts_with('(') => format!("{p} {link}"),
@@ -217,11 +220,12 @@ pub fn errata_section(
     ledger: &Ledger,
     numbering: &Numbering,
     v: &Vocabulary,
+    printer: Option<&super::equation::EquationPrinter>,
 ) -> String {
     let rows = errata(audit, ledger);
     let mut out = format!(
         "## Errata\n\nThe {} entries whose global verdict is not holds, in the paper's order and numbering (unnumbered formulas and \
-         claims by their place in the text). Correct form: what the step gives on the true predecessors. Consequences of a failure: \
+         claims by their place in the text). Correct form: what the step gives on the true predecessors, written as an equation like the paper's (the terms that would carry a minus sign moved to the other side; the printed left side kept where the correct form is solved for it). Consequences of a failure: \
          the later entries that fail and use it, directly or through entries that fail or that hold as a form whose content comes \
          from their predecessors (here: {}). Of a convention: the later \
          entries read under the same convention. A typo has none: the paper's next step uses the right form.\n\n\
@@ -253,7 +257,9 @@ pub fn errata_section(
                 "computed {}",
                 d.trim_start_matches("\\text{").trim_end_matches('}')
             ),
-            Some(d) => math(d),
+            Some(d) => {
+                math(&super::sections::shown_derived(e, printer).unwrap_or_else(|| d.to_string()))
+            }
             None => inline_markdown(&short_note(&inlines(&e.note, v), 100), true),
         };
         let verdict = if e.global_conventions.is_empty() {

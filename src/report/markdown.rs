@@ -4,6 +4,7 @@
 //! pieces are typeset by [`super::prose`].
 
 use super::counts;
+use super::equation::EquationPrinter;
 use super::findings;
 use super::numbering::Numbering;
 use super::prose::{Inline, Vocabulary, inlines};
@@ -149,7 +150,12 @@ fn prose(text: &str, v: &Vocabulary) -> String {
     inline_markdown(&inlines(text, v), false)
 }
 
-fn entry_section(e: &AuditedEntry, is_claim: bool, v: &Vocabulary) -> String {
+fn entry_section(
+    e: &AuditedEntry,
+    is_claim: bool,
+    v: &Vocabulary,
+    printer: Option<&EquationPrinter>,
+) -> String {
     let mut out = format!("### `{}`\n\n", e.label);
     let mut conventions = e.local_conventions.clone();
     for x in &e.global_conventions {
@@ -183,7 +189,8 @@ fn entry_section(e: &AuditedEntry, is_claim: bool, v: &Vocabulary) -> String {
         }
         Some(d) => {
             out.push_str("\nDerived from first principles:\n\n");
-            out.push_str(&math_block(d));
+            let shown = super::sections::shown_derived(e, printer).unwrap_or_else(|| d.clone());
+            out.push_str(&math_block(&shown));
         }
         None => {}
     }
@@ -367,8 +374,27 @@ pub fn render(
         "\n**The central question** — which twists are compatible with all six scalar balance equations? {}\n\n",
         prose(&audit.central_answer, &v)
     ));
-    out.push_str(&findings::errata_section(audit, ledger, numbering, &v));
+    let printer = EquationPrinter::new(ledger);
+    out.push_str(&super::sections::central_answer_section(
+        audit,
+        numbering,
+        &v,
+        printer.as_ref(),
+    ));
+    out.push_str(&findings::errata_section(
+        audit,
+        ledger,
+        numbering,
+        &v,
+        printer.as_ref(),
+    ));
     out.push_str(&findings::survival_section(audit, ledger, numbering));
+    out.push_str(&super::sections::corrected_derivation_section(
+        audit,
+        ledger,
+        numbering,
+        printer.as_ref(),
+    ));
     out.push_str(&findings::verdict_rules_section(audit, numbering));
     out.push_str(&findings::smooth_lift_section(audit, numbering));
     out.push_str("## Conventions the paper changes silently\n\n");
@@ -391,7 +417,12 @@ pub fn render(
     }
     out.push_str("\n## Entries\n\n");
     for e in &audit.entries {
-        out.push_str(&entry_section(e, claims.contains(&e.label.as_str()), &v));
+        out.push_str(&entry_section(
+            e,
+            claims.contains(&e.label.as_str()),
+            &v,
+            printer.as_ref(),
+        ));
     }
     out.push_str(extra_sections);
     out

@@ -1,5 +1,6 @@
 //! Markdown, HTML, JSON and plots of what the audit produced; nothing here computes a verdict.
 
+pub mod equation;
 pub mod findings;
 pub mod html;
 pub mod json;
@@ -8,6 +9,7 @@ pub mod numbering;
 pub mod numerics;
 pub mod plots;
 pub mod prose;
+pub mod sections;
 
 use crate::audit::{Audit, LedgerError, Verdict, parse_ledger, run};
 
