@@ -326,7 +326,12 @@ fn report(
         }
     }
     if json {
-        let v = report::json::to_json(&audit, report::numerical_json(ledger.is_none()));
+        let v = report::json::report_json(
+            &audit,
+            &parsed,
+            &numbering,
+            report::numerical_json(ledger.is_none()),
+        );
         serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
     } else {
         Ok(format!(

@@ -125,6 +125,16 @@ impl EquationPrinter {
     /// `e = 0` as `lhs = rhs`, keeping the first of the printed left sides `lhs_candidates`
     /// that it fits.
     fn equation(&self, e: &Expr, lhs_candidates: &[Expr], multiple_angles: bool) -> String {
+        let (l, r) = self.sides(e, lhs_candidates, multiple_angles);
+        format!(
+            "{} = {}",
+            self.side(&l, multiple_angles),
+            self.side(&r, multiple_angles)
+        )
+    }
+
+    /// The two sides of [`Self::equation`].
+    fn sides(&self, e: &Expr, lhs_candidates: &[Expr], multiple_angles: bool) -> (Expr, Expr) {
         let ma = multiple_angles;
         // an equation's declared-nonzero denominator and rational content do not change it
         let num = e.numerator();
@@ -154,7 +164,7 @@ impl EquationPrinter {
                         Some(rhs) => (xn, self.ctx.reduce(&rhs)),
                         None => (c.mul(&xn), r.neg()),
                     };
-                    return format!("{} = {}", self.side(&lhs, false), self.side(&rhs, ma));
+                    return (lhs, rhs);
                 }
             }
         }
@@ -169,14 +179,43 @@ impl EquationPrinter {
         if left.is_zero() {
             std::mem::swap(&mut left, &mut right);
         }
-        let (left, right) = (self.ctx.reduce(&left), self.ctx.reduce(&right));
-        format!("{} = {}", self.side(&left, ma), self.side(&right, ma))
+        (self.ctx.reduce(&left), self.ctx.reduce(&right))
     }
 
     /// The derived form `e₁ = 0; e₂ = 0; …` (plain) as LaTeX equations in the paper's style,
     /// beside the printed form (plain), whose left sides and trigonometric style it keeps.
     /// `None` when the derived form is not equations `… = 0`.
     pub fn derived(&self, derived_plain: &str, printed_plain: &str) -> Option<String> {
+        let (sides, ma) = self.derived_expr_sides(derived_plain, printed_plain)?;
+        Some(
+            sides
+                .iter()
+                .map(|(l, r)| format!("{} = {}", self.side(l, ma), self.side(r, ma)))
+                .collect::<Vec<_>>()
+                .join(", \\quad "),
+        )
+    }
+
+    /// The sides of [`Self::derived`] in the ledger's plain syntax, `(lhs, rhs)` per equation.
+    pub fn derived_sides(
+        &self,
+        derived_plain: &str,
+        printed_plain: &str,
+    ) -> Option<Vec<(String, String)>> {
+        let (sides, _) = self.derived_expr_sides(derived_plain, printed_plain)?;
+        Some(
+            sides
+                .iter()
+                .map(|(l, r)| (print::plain(l), print::plain(r)))
+                .collect(),
+        )
+    }
+
+    fn derived_expr_sides(
+        &self,
+        derived_plain: &str,
+        printed_plain: &str,
+    ) -> Option<(Vec<(Expr, Expr)>, bool)> {
         let eqs: Vec<Expr> = split_outside_brackets(derived_plain, ';')
             .into_iter()
             .map(|p| {
@@ -208,13 +247,12 @@ impl EquationPrinter {
         } else {
             vec![printed.iter().filter_map(|p| left_of(p)).collect(); eqs.len()]
         };
-        Some(
-            eqs.iter()
-                .zip(lhs)
-                .map(|(e, l)| self.equation(e, &l, multiple_angles))
-                .collect::<Vec<_>>()
-                .join(", \\quad "),
-        )
+        let sides = eqs
+            .iter()
+            .zip(lhs)
+            .map(|(e, l)| self.sides(e, &l, multiple_angles))
+            .collect();
+        Some((sides, multiple_angles))
     }
 
     /// One equation `plain = 0` in the paper's style (no printed form to follow).

@@ -322,66 +322,120 @@ fn paper_coefficients(
     out
 }
 
+/// One step of the corrected derivation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DerivationStep {
+    /// The entry's label.
+    pub label: String,
+    /// The entries its step uses, in ledger order (empty: the model itself).
+    pub uses: Vec<String>,
+    /// The global verdict of the printed form (`holds`: shown as printed).
+    pub printed_verdict: Verdict,
+    /// A claim's computed truth (`true`, `false`); `None` for an equation.
+    pub claim_truth: Option<String>,
+    /// The form shown (LaTeX): printed where it holds, else the derived true form.
+    pub latex: String,
+    /// The same in the ledger's syntax.
+    pub plain: String,
+}
+
 /// The corrected derivation: every entry in ledger order, as printed where it holds
 /// globally and as the audit derives it on the true predecessors otherwise.
+pub fn corrected_derivation(
+    audit: &Audit,
+    ledger: &Ledger,
+    printer: Option<&EquationPrinter>,
+) -> Vec<DerivationStep> {
+    let refs = reference_map(audit, ledger);
+    audit
+        .entries
+        .iter()
+        .map(|e| {
+            let is_claim = ledger
+                .entries
+                .iter()
+                .any(|x| x.label == e.label && x.claim.is_some());
+            let uses = refs
+                .get(e.label.as_str())
+                .map(|r| {
+                    audit
+                        .entries
+                        .iter()
+                        .filter(|x| r.contains(&x.label))
+                        .map(|x| x.label.clone())
+                        .collect()
+                })
+                .unwrap_or_default();
+            let claim_truth = is_claim.then(|| {
+                e.derived_latex
+                    .as_deref()
+                    .map(|d| d.trim_start_matches("\\text{").trim_end_matches('}'))
+                    .unwrap_or("undecided")
+                    .to_string()
+            });
+            let (latex, plain) = if e.global == Verdict::Holds || is_claim {
+                (e.printed_latex.clone(), e.printed_plain.clone())
+            } else {
+                (
+                    shown_derived(e, printer).unwrap_or_else(|| e.printed_latex.clone()),
+                    e.derived_plain
+                        .clone()
+                        .unwrap_or_else(|| e.printed_plain.clone()),
+                )
+            };
+            DerivationStep {
+                label: e.label.clone(),
+                uses,
+                printed_verdict: e.global,
+                claim_truth,
+                latex,
+                plain,
+            }
+        })
+        .collect()
+}
+
+/// The corrected derivation's section.
 pub fn corrected_derivation_section(
     audit: &Audit,
     ledger: &Ledger,
     numbering: &Numbering,
     printer: Option<&EquationPrinter>,
 ) -> String {
-    let refs = reference_map(audit, ledger);
     let mut out = String::from(
         "## A corrected derivation\n\nThe paper's chain redone from first principles, in the paper's order and notation: each \
          entry as printed where it holds globally, and otherwise as the audit derives it by the paper's own step from the true \
          predecessors (the correct form of the errata), with the entries it uses. (The control ledger \
          `derivations/dandoloff-grahovski-corrected/ledger.txt` writes such a chain by hand and holds everywhere.)\n\n",
     );
-    for e in &audit.entries {
-        let is_claim = ledger
-            .entries
+    for step in corrected_derivation(audit, ledger, printer) {
+        let from: Vec<String> = step
+            .uses
             .iter()
-            .any(|x| x.label == e.label && x.claim.is_some());
-        let from: Vec<String> = refs
-            .get(e.label.as_str())
-            .map(|r| {
-                audit
-                    .entries
-                    .iter()
-                    .filter(|x| r.contains(&x.label))
-                    .map(|x| {
-                        numbering
-                            .number(&x.label)
-                            .map(str::to_string)
-                            .unwrap_or_else(|| {
-                                format!("[`{}`](#{})", x.label, github_slug(&x.label))
-                            })
-                    })
-                    .collect()
+            .map(|l| {
+                numbering
+                    .number(l)
+                    .map(str::to_string)
+                    .unwrap_or_else(|| format!("[`{l}`](#{})", github_slug(l)))
             })
-            .unwrap_or_default();
+            .collect();
         let from = if from.is_empty() {
             "the model".to_string()
         } else {
             from.join(", ")
         };
-        let status = match e.global {
+        let status = match step.printed_verdict {
             Verdict::Holds => "as printed".to_string(),
             v => format!("corrected (printed: {})", badge(v)),
         };
         out.push_str(&format!(
             "- {} — from {from}; {status}",
-            cited(&e.label, numbering)
+            cited(&step.label, numbering)
         ));
-        if is_claim {
-            let truth = e
-                .derived_latex
-                .as_deref()
-                .map(|d| d.trim_start_matches("\\text{").trim_end_matches('}'))
-                .unwrap_or("undecided");
+        if let Some(truth) = &step.claim_truth {
             out.push_str(&format!(
                 ": the claim is **{truth}**{}.\n",
-                if e.global == Verdict::Holds {
+                if step.printed_verdict == Verdict::Holds {
                     ""
                 } else {
                     " (see the entry)"
@@ -389,13 +443,8 @@ pub fn corrected_derivation_section(
             ));
             continue;
         }
-        let tex = if e.global == Verdict::Holds {
-            e.printed_latex.clone()
-        } else {
-            shown_derived(e, printer).unwrap_or_else(|| e.printed_latex.clone())
-        };
         out.push_str(":\n\n");
-        for line in math_block(&tex).lines() {
+        for line in math_block(&step.latex).lines() {
             out.push_str(&format!("  {line}\n"));
         }
     }
