@@ -181,6 +181,20 @@ fn generated_markdown() -> String {
     )
 }
 
+/// The seed's report and the control ledger's (which must render as well).
+fn generated_markdowns() -> Vec<String> {
+    let text = include_str!("../derivations/dandoloff-grahovski-corrected/ledger.txt");
+    let ledger = kirchhoff_audit::audit::parse_ledger(text).expect("control ledger parses");
+    let audit = kirchhoff_audit::audit::run(&ledger).expect("control ledger audits");
+    let control = report::markdown::render(
+        &audit,
+        &ledger,
+        &report::numbering::Numbering::default(),
+        &report::numerical_section(false),
+    );
+    vec![generated_markdown(), control]
+}
+
 fn gfm() -> Options {
     Options::ENABLE_TABLES | Options::ENABLE_MATH | Options::ENABLE_STRIKETHROUGH
 }
@@ -233,63 +247,66 @@ fn the_latex_checker_rejects_what_katex_rejects() {
 
 #[test]
 fn every_math_span_parses_as_latex() {
-    let md = generated_markdown();
-    let spans = math_spans(&md);
-    let display = spans.iter().filter(|s| s.1).count();
-    assert!(
-        display > 90 && spans.len() > 300,
-        "too few math spans found ({display} display, {} in all): is the parser reading the math?",
-        spans.len()
-    );
-    let bad: Vec<String> = spans
-        .iter()
-        .filter_map(|(tex, _)| latex_error(tex).map(|e| format!("{tex:?}: {e}")))
-        .collect();
-    assert!(
-        bad.is_empty(),
-        "{} math spans do not parse:\n{}",
-        bad.len(),
-        bad.join("\n")
-    );
+    for (which, md) in generated_markdowns().into_iter().enumerate() {
+        let spans = math_spans(&md);
+        let display = spans.iter().filter(|s| s.1).count();
+        assert!(
+            which > 0 || (display > 90 && spans.len() > 300),
+            "too few math spans found ({display} display, {} in all): is the parser reading the math?",
+            spans.len()
+        );
+        let bad: Vec<String> = spans
+            .iter()
+            .filter_map(|(tex, _)| latex_error(tex).map(|e| format!("{tex:?}: {e}")))
+            .collect();
+        assert!(
+            bad.is_empty(),
+            "{} math spans do not parse:\n{}",
+            bad.len(),
+            bad.join("\n")
+        );
+    }
 }
 
 #[test]
 fn inline_math_has_no_backslash_escapes_github_would_eat() {
     // GitHub applies Markdown's backslash escapes inside `$…$` (`\{` shows as `{`)
-    let md = generated_markdown();
-    for (tex, display) in math_spans(&md) {
-        if display {
-            continue;
-        }
-        let b = tex.as_bytes();
-        for i in 0..b.len().saturating_sub(1) {
-            assert!(
-                !(b[i] == b'\\' && b[i + 1].is_ascii_punctuation()),
-                "`{}` in inline math {tex:?}",
-                &tex[i..i + 2]
-            );
+    for md in generated_markdowns() {
+        for (tex, display) in math_spans(&md) {
+            if display {
+                continue;
+            }
+            let b = tex.as_bytes();
+            for i in 0..b.len().saturating_sub(1) {
+                assert!(
+                    !(b[i] == b'\\' && b[i + 1].is_ascii_punctuation()),
+                    "`{}` in inline math {tex:?}",
+                    &tex[i..i + 2]
+                );
+            }
         }
     }
 }
 
 #[test]
 fn math_carries_no_ledger_names() {
-    let md = generated_markdown();
-    for (tex, _) in math_spans(&md) {
-        for leak in [
-            "\\mathrm{bv}",
-            "\\operatorname{cross}",
-            "\\mathrm{cross",
-            "E_{twist}",
-            "\\mathrm{dphi}",
-            "\\cdot 1}",
-        ] {
-            assert!(!tex.contains(leak), "`{leak}` in {tex:?}");
+    for md in generated_markdowns() {
+        for (tex, _) in math_spans(&md) {
+            for leak in [
+                "\\mathrm{bv}",
+                "\\operatorname{cross}",
+                "\\mathrm{cross",
+                "E_{twist}",
+                "\\mathrm{dphi}",
+                "\\cdot 1}",
+            ] {
+                assert!(!tex.contains(leak), "`{leak}` in {tex:?}");
+            }
+            assert!(
+                !tex.contains("\\frac{\\frac{\\frac"),
+                "triple-nested fraction in {tex:?}"
+            );
         }
-        assert!(
-            !tex.contains("\\frac{\\frac{\\frac"),
-            "triple-nested fraction in {tex:?}"
-        );
     }
 }
 
@@ -333,54 +350,58 @@ fn github_anchors(md: &str) -> Vec<String> {
 
 #[test]
 fn every_internal_link_reaches_a_heading() {
-    let md = generated_markdown();
-    let anchors = github_anchors(&md);
-    assert!(anchors.contains(&"eqphi_s".to_string()), "{anchors:?}");
-    let links: Vec<String> = Parser::new_ext(&md, gfm())
-        .filter_map(|ev| match ev {
-            Event::Start(Tag::Link { dest_url, .. }) if dest_url.starts_with('#') => {
-                Some(dest_url[1..].to_string())
-            }
-            _ => None,
-        })
-        .collect();
-    assert!(links.len() > 46, "only {} internal links", links.len());
-    let dead: Vec<&String> = links.iter().filter(|l| !anchors.contains(l)).collect();
-    assert!(dead.is_empty(), "{} dead links: {dead:?}", dead.len());
+    for md in generated_markdowns() {
+        let anchors = github_anchors(&md);
+        assert!(anchors.contains(&"eqphi_s".to_string()), "{anchors:?}");
+        let links: Vec<String> = Parser::new_ext(&md, gfm())
+            .filter_map(|ev| match ev {
+                Event::Start(Tag::Link { dest_url, .. }) if dest_url.starts_with('#') => {
+                    Some(dest_url[1..].to_string())
+                }
+                _ => None,
+            })
+            .collect();
+        assert!(links.len() > 46, "only {} internal links", links.len());
+        let dead: Vec<&String> = links.iter().filter(|l| !anchors.contains(l)).collect();
+        assert!(dead.is_empty(), "{} dead links: {dead:?}", dead.len());
+    }
 }
 
 #[test]
 fn prose_and_tables_carry_no_ledger_syntax() {
-    let md = generated_markdown();
-    let mut in_code_block = false;
-    let mut in_cell = false;
-    let mut leaks = Vec::new();
-    for ev in Parser::new_ext(&md, gfm()) {
-        match ev {
-            Event::Start(Tag::CodeBlock(_)) => in_code_block = true,
-            Event::End(TagEnd::CodeBlock) => in_code_block = false,
-            Event::Start(Tag::TableCell) => in_cell = true,
-            Event::End(TagEnd::TableCell) => in_cell = false,
-            Event::Start(Tag::Emphasis) => leaks.push("emphasis (a stray `*` or `_`)".to_string()),
-            Event::Text(t) if !in_code_block => {
-                for needle in ["*", "^", "phi_s", "sqrt(", "cross(", "_s"] {
-                    if t.contains(needle) {
-                        leaks.push(format!("`{needle}` in {t:?}"));
+    for md in generated_markdowns() {
+        let mut in_code_block = false;
+        let mut in_cell = false;
+        let mut leaks = Vec::new();
+        for ev in Parser::new_ext(&md, gfm()) {
+            match ev {
+                Event::Start(Tag::CodeBlock(_)) => in_code_block = true,
+                Event::End(TagEnd::CodeBlock) => in_code_block = false,
+                Event::Start(Tag::TableCell) => in_cell = true,
+                Event::End(TagEnd::TableCell) => in_cell = false,
+                Event::Start(Tag::Emphasis) => {
+                    leaks.push("emphasis (a stray `*` or `_`)".to_string())
+                }
+                Event::Text(t) if !in_code_block => {
+                    for needle in ["*", "^", "phi_s", "sqrt(", "cross(", "_s"] {
+                        if t.contains(needle) {
+                            leaks.push(format!("`{needle}` in {t:?}"));
+                        }
+                    }
+                    if in_cell && t.contains('…') {
+                        leaks.push(format!("truncated cell {t:?}"));
                     }
                 }
-                if in_cell && t.contains('…') {
-                    leaks.push(format!("truncated cell {t:?}"));
-                }
+                _ => {}
             }
-            _ => {}
         }
+        assert!(
+            leaks.is_empty(),
+            "{} leaks:\n{}",
+            leaks.len(),
+            leaks.join("\n")
+        );
     }
-    assert!(
-        leaks.is_empty(),
-        "{} leaks:\n{}",
-        leaks.len(),
-        leaks.join("\n")
-    );
 }
 
 // ------------------------------------------------------------ the HTML beside it

@@ -288,3 +288,24 @@ fn json_carries_the_new_sections() {
     assert_eq!(printed["errata"], v["errata"]);
     assert_eq!(printed["central_proof"], v["central_proof"]);
 }
+
+#[test]
+fn checked_in_control_report_equals_the_generated_one() {
+    // `cargo run --release -- report --ledger derivations/dandoloff-grahovski-corrected`
+    let (audit, ledger) = audited(CONTROL);
+    let md = report::markdown::render(
+        &audit,
+        &ledger,
+        &Numbering::default(),
+        &report::numerical_section(false),
+    );
+    let dir = "derivations/dandoloff-grahovski-corrected";
+    let on_disk = std::fs::read_to_string(format!("{dir}/REPORT.md")).expect("checked in");
+    assert!(
+        md == on_disk,
+        "{dir}/REPORT.md is stale: run `cargo run --release -- report --ledger {dir}`"
+    );
+    let html = report::html::render(&md, &audit.title, &[]).expect("HTML renders");
+    let on_disk = std::fs::read_to_string(format!("{dir}/REPORT.html")).expect("checked in");
+    assert!(html == on_disk, "{dir}/REPORT.html is stale");
+}
