@@ -309,3 +309,37 @@ fn checked_in_control_report_equals_the_generated_one() {
     let on_disk = std::fs::read_to_string(format!("{dir}/REPORT.html")).expect("checked in");
     assert!(html == on_disk, "{dir}/REPORT.html is stale");
 }
+
+#[test]
+fn figures_of_failing_entries_say_so_in_their_caption() {
+    let (audit, ledger) = audited(report::SEED_LEDGER);
+    let md = report::markdown::render(
+        &audit,
+        &ledger,
+        &Numbering::seed(),
+        &report::numerical_section(true),
+    );
+    let mut noted = 0;
+    for f in report::plots::figure_captions() {
+        let paragraph = md
+            .split("\n\n")
+            .find(|p| p.contains(&f.caption))
+            .unwrap_or_else(|| panic!("caption of {} shown", f.name));
+        let fails = f.caption.split("[`").skip(1).any(|t| {
+            let label = t.split_once("`](#").map_or("", |x| x.0);
+            audit
+                .entries
+                .iter()
+                .any(|e| e.label == label && e.global == Verdict::Fails)
+        });
+        assert_eq!(
+            paragraph.contains("**Validity:**"),
+            fails,
+            "{}: {paragraph}",
+            f.name
+        );
+        noted += usize::from(fails);
+    }
+    // the two maps of the paper's C0 condition and quartic are among them
+    assert!(noted >= 2, "{noted} figures noted");
+}

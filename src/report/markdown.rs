@@ -425,6 +425,10 @@ pub fn render(
             printer.as_ref(),
         ));
     }
-    out.push_str(extra_sections);
+    out.push_str(&super::sections::annotate_figures(
+        extra_sections,
+        audit,
+        numbering,
+    ));
     out
 }

@@ -493,3 +493,54 @@ pub fn shown_derived(e: &AuditedEntry, printer: Option<&EquationPrinter>) -> Opt
         .and_then(|p| p.derived(d, &e.printed_plain))
         .or_else(|| e.derived_latex.clone())
 }
+
+/// The entry labels a caption links (`` [`label`](#…) ``), in order.
+fn linked_labels(text: &str) -> Vec<&str> {
+    text.split("[`")
+        .skip(1)
+        .filter_map(|t| t.split_once("`](#").map(|(l, _)| l))
+        .collect()
+}
+
+/// The validity note of a figure caption: the linked entries the audit finds false
+/// (global verdict `fails`), if any.
+pub fn figure_validity_note(caption: &str, audit: &Audit, numbering: &Numbering) -> Option<String> {
+    let mut failing: Vec<&str> = Vec::new();
+    for l in linked_labels(caption) {
+        let fails = audit
+            .entries
+            .iter()
+            .any(|e| e.label == l && e.global == Verdict::Fails);
+        if fails && !failing.contains(&l) {
+            failing.push(l);
+        }
+    }
+    if failing.is_empty() {
+        return None;
+    }
+    let cited_all: Vec<String> = failing.iter().map(|l| cited(l, numbering)).collect();
+    let (them, verb) = if failing.len() == 1 {
+        ("it", "fails")
+    } else {
+        ("them", "fail")
+    };
+    Some(format!(
+        "**Validity:** {} {verb} globally in this audit (see [Errata](#errata)): what the figure draws from {them} is the \
+         paper's formula as printed, evidence about the paper, not a property of the rod's equilibria.",
+        cited_all.join(", ")
+    ))
+}
+
+/// The numerical section with each figure caption followed by its validity note
+/// ([`figure_validity_note`]); captions are found as `plots::figure_captions` writes them.
+pub fn annotate_figures(extra: &str, audit: &Audit, numbering: &Numbering) -> String {
+    let mut out = extra.to_string();
+    for f in super::plots::figure_captions() {
+        let Some(note) = figure_validity_note(&f.caption, audit, numbering) else {
+            continue;
+        };
+        let at = format!("{}\n\n", f.caption);
+        out = out.replacen(&at, &format!("{} {note}\n\n", f.caption), 1);
+    }
+    out
+}
