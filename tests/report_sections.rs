@@ -343,3 +343,31 @@ fn figures_of_failing_entries_say_so_in_their_caption() {
     // the two maps of the paper's C0 condition and quartic are among them
     assert!(noted >= 2, "{noted} figures noted");
 }
+
+#[test]
+fn derived_symbols_are_defined_in_the_sections_that_use_them() {
+    // w (declare sqrt w = (1 - a)/b) and the modulus m appear in the errata's and the
+    // corrected derivation's formulas; each section defines them before its formulas
+    let (audit, ledger) = audited(report::SEED_LEDGER);
+    let md = report::markdown::render(&audit, &ledger, &Numbering::seed(), "");
+    for heading in ["Errata", "A corrected derivation"] {
+        let body = section(&md, heading);
+        let first_formula = body
+            .find("```math")
+            .or_else(|| body.find("| ("))
+            .unwrap_or(body.len());
+        for def in [
+            "$w = \\sqrt{\\frac{1 - a}{b}}$",
+            "$m$ is the elliptic modulus",
+        ] {
+            let at = body
+                .find(def)
+                .unwrap_or_else(|| panic!("{heading} defines {def}"));
+            assert!(
+                at < first_formula,
+                "{heading}: {def} after the first formula"
+            );
+        }
+    }
+    assert!(section(&md, "Notation").contains("elliptic **modulus**"));
+}

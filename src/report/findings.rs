@@ -229,7 +229,7 @@ pub fn errata_section(
          the later entries that fail and use it, directly or through entries that fail or that hold as a form whose content comes \
          from their predecessors (here: {}). Of a convention: the later \
          entries read under the same convention. A typo has none: the paper's next step uses the right form.\n\n\
-         | equation | printed | correct form | verdict | consequences |\n|---|---|---|---|---|\n",
+         {}| equation | printed | correct form | verdict | consequences |\n|---|---|---|---|---|\n",
         rows.len(),
         {
             let p: Vec<String> = audit
@@ -242,6 +242,24 @@ pub fn errata_section(
                 "none".to_string()
             } else {
                 p.join(", ")
+            }
+        },
+        {
+            let texts: Vec<&str> = rows
+                .iter()
+                .flat_map(|r| {
+                    [
+                        Some(r.entry.printed_plain.as_str()),
+                        r.entry.derived_plain.as_deref(),
+                    ]
+                })
+                .flatten()
+                .collect();
+            let defs = super::sections::symbol_definitions(ledger, v, &texts);
+            if defs.is_empty() {
+                String::new()
+            } else {
+                format!("In the table: {}.\n\n", defs.join("; "))
             }
         }
     );

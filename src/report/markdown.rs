@@ -296,10 +296,25 @@ fn notation(audit: &Audit, ledger: &Ledger, v: &Vocabulary) -> String {
             _ => {}
         }
     }
+    let modulus = ledger
+        .declarations
+        .iter()
+        .find_map(|d| match d.words.as_slice() {
+            [w, m] if w == "modulus" => Some(m.clone()),
+            _ => None,
+        });
     let mut out = String::from(
-        "## Notation\n\nThe symbols of the entries below, typeset as the report shows them. The paper's `m` is the elliptic \
-         **modulus** k (its K(m) and m′ = √(1 − m²) say so): the parameter of K, E, sn, cn and dn is m². Subscript \
-         $s$ is d/ds ($\\phi_{s} = d\\phi/ds$, $\\phi_{ss} = d^{2}\\phi/ds^{2}$). Assumed nonzero by the ledger: ",
+        "## Notation\n\nThe symbols of the entries below, typeset as the report shows them. ",
+    );
+    if let Some(m) = &modulus {
+        let m_tex = latex_name(m);
+        out.push_str(&format!(
+            "The ledger declares ${m_tex}$ the elliptic **modulus** (`declare modulus {m}`), not the parameter: K, E, sn, cn \
+             and dn of ${m_tex}$ take the parameter ${{{m_tex}}}^{{2}}$. "
+        ));
+    }
+    out.push_str(
+        "Subscript $s$ is d/ds ($\\phi_{s} = d\\phi/ds$, $\\phi_{ss} = d^{2}\\phi/ds^{2}$). Assumed nonzero by the ledger: ",
     );
     let nonzero: Vec<String> = ledger
         .declarations
@@ -394,6 +409,7 @@ pub fn render(
         audit,
         ledger,
         numbering,
+        &v,
         printer.as_ref(),
     ));
     out.push_str(&findings::verdict_rules_section(audit, numbering));

@@ -433,6 +433,7 @@ pub fn corrected_derivation_section(
     audit: &Audit,
     ledger: &Ledger,
     numbering: &Numbering,
+    v: &Vocabulary,
     printer: Option<&EquationPrinter>,
 ) -> String {
     let mut out = String::from(
@@ -441,7 +442,13 @@ pub fn corrected_derivation_section(
          predecessors (the correct form of the errata), with the entries it uses. (The control ledger \
          `derivations/dandoloff-grahovski-corrected/ledger.txt` writes such a chain by hand and holds everywhere.)\n\n",
     );
-    for step in corrected_derivation(audit, ledger, printer) {
+    let steps = corrected_derivation(audit, ledger, printer);
+    let texts: Vec<&str> = steps.iter().map(|s| s.plain.as_str()).collect();
+    let defs = symbol_definitions(ledger, v, &texts);
+    if !defs.is_empty() {
+        out.push_str(&format!("Here {}.\n\n", defs.join("; ")));
+    }
+    for step in steps {
         let from: Vec<String> = step
             .uses
             .iter()
@@ -541,6 +548,46 @@ pub fn annotate_figures(extra: &str, audit: &Audit, numbering: &Numbering) -> St
         };
         let at = format!("{}\n\n", f.caption);
         out = out.replacen(&at, &format!("{} {note}\n\n", f.caption), 1);
+    }
+    out
+}
+
+/// Definitions of the ledger's derived symbols (`declare sqrt w = …`) and of its modulus
+/// (`declare modulus m`) that occur in `texts` (ledger syntax), for the first section that
+/// uses them: `$w = \sqrt{…}$`.
+pub fn symbol_definitions(ledger: &Ledger, v: &Vocabulary, texts: &[&str]) -> Vec<String> {
+    let uses = |name: &str| {
+        texts.iter().any(|t| {
+            t.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                .any(|w| w == name)
+        })
+    };
+    let mut out = Vec::new();
+    for d in &ledger.declarations {
+        match d.words.first().map(String::as_str) {
+            Some("sqrt") => {
+                let text = d.text.trim_start_matches("sqrt").trim();
+                if let Some((name, radicand)) = text.split_once('=')
+                    && uses(name.trim())
+                {
+                    out.push(prose(
+                        &format!("{} = sqrt({})", name.trim(), radicand.trim()),
+                        v,
+                    ));
+                }
+            }
+            Some("modulus") => {
+                if let Some(m) = d.words.get(1)
+                    && uses(m)
+                {
+                    let t = latex_name(m);
+                    out.push(format!(
+                        "${t}$ is the elliptic modulus (K, E, sn, cn and dn take the parameter ${{{t}}}^{{2}}$)"
+                    ));
+                }
+            }
+            _ => {}
+        }
     }
     out
 }
