@@ -371,3 +371,43 @@ fn derived_symbols_are_defined_in_the_sections_that_use_them() {
     }
     assert!(section(&md, "Notation").contains("elliptic **modulus**"));
 }
+
+#[test]
+fn crosscheck_section_counts_the_agreements_with_the_independent_table() {
+    let (audit, ledger) = audited(report::SEED_LEDGER);
+    let md = report::markdown::render(&audit, &ledger, &Numbering::seed(), "");
+    let body = section(&md, "The independent cross-check");
+    let table = std::fs::read_to_string("derivations/dandoloff-grahovski/crosscheck/crosscheck.md")
+        .expect("the cross-check table");
+    let mut rows = 0;
+    let mut agree = 0;
+    for line in table
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| label"))
+    {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let label = cells[1].split(' ').next().unwrap_or_default();
+        let word = |c: &str| c.split(' ').next().unwrap_or_default().to_string();
+        let Some(e) = audit.entries.iter().find(|e| e.label == label) else {
+            continue;
+        };
+        rows += 1;
+        if word(cells[2]) == e.local.as_str() && word(cells[3]) == e.global.as_str() {
+            agree += 1;
+        } else {
+            assert!(
+                body.contains(&format!("[`{label}`]")),
+                "{label} listed as differing"
+            );
+        }
+    }
+    assert!(rows > 40, "{rows} rows read");
+    assert!(
+        body.contains(&format!("Of its {rows} rows, {agree} agree")),
+        "{body}"
+    );
+    // other ledgers have no cross-check
+    let (control, ledger) = audited(CONTROL);
+    let md = report::markdown::render(&control, &ledger, &Numbering::default(), "");
+    assert!(!md.contains("## The independent cross-check"));
+}

@@ -54,7 +54,7 @@ math{font-family:'Latin Modern Math','STIX Two Math','DejaVu Math TeX Gyre',math
 math[display=block]{margin:.6rem 0;overflow-x:auto;overflow-y:hidden;max-width:100%}\
 blockquote{border-left:3px solid #bbb;margin-left:0;padding-left:1rem;color:#333}\
 figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-size:.92rem;max-width:56rem}\
-a{color:#0b5cad}p{overflow-x:auto}";
+a{color:#0b5cad}p{overflow-x:auto;overflow-y:hidden;padding:.15em 0}";
 
 fn mathml(latex: &str, display: bool) -> Result<String, HtmlError> {
     let storage = Storage::new();

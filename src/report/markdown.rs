@@ -412,6 +412,18 @@ pub fn render(
         &v,
         printer.as_ref(),
     ));
+    // the seed paper's independent cross-check lives beside its ledger; other ledgers have none
+    if audit.title
+        == crate::audit::parse_ledger(super::SEED_LEDGER)
+            .map(|l| l.title)
+            .unwrap_or_default()
+    {
+        out.push_str(&super::sections::crosscheck_section(
+            audit,
+            numbering,
+            super::sections::SEED_CROSSCHECK,
+        ));
+    }
     out.push_str(&findings::verdict_rules_section(audit, numbering));
     out.push_str(&findings::smooth_lift_section(audit, numbering));
     out.push_str("## Conventions the paper changes silently\n\n");
