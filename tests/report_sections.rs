@@ -41,7 +41,12 @@ fn section<'a>(md: &'a str, heading: &str) -> &'a str {
 #[test]
 fn sections_come_in_the_issues_order() {
     let (audit, ledger) = audited(report::SEED_LEDGER);
-    let md = report::markdown::render(&audit, &ledger, &Numbering::seed(), "");
+    let md = report::markdown::render(
+        &audit,
+        &ledger,
+        &Numbering::seed(),
+        &report::numerical_section(true),
+    );
     let at = |h: &str| {
         md.find(&format!("\n## {h}\n"))
             .unwrap_or_else(|| panic!("no section {h}"))
@@ -52,6 +57,7 @@ fn sections_come_in_the_issues_order() {
         "Errata",
         "What survives",
         "A corrected derivation",
+        "Numerical cross-check",
         "Entries",
     ];
     for w in order.windows(2) {

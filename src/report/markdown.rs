@@ -430,6 +430,14 @@ pub fn render(
     for (n, m) in &audit.conventions {
         out.push_str(&format!("- `{n}`: {}.\n", prose(m, &v)));
     }
+    // the numerical evidence (its figure captions with their validity notes) before the entries
+    if !extra_sections.is_empty() {
+        out.push('\n');
+        out.push_str(
+            super::sections::annotate_figures(extra_sections, audit, numbering).trim_end(),
+        );
+        out.push('\n');
+    }
     out.push_str(
         "\n## Entries at a glance\n\n| entry | local | global | note |\n|---|---|---|---|\n",
     );
@@ -453,10 +461,5 @@ pub fn render(
             printer.as_ref(),
         ));
     }
-    out.push_str(&super::sections::annotate_figures(
-        extra_sections,
-        audit,
-        numbering,
-    ));
     out
 }
