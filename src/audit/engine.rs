@@ -77,6 +77,8 @@ pub struct Audit {
     /// The entry that asks the central question (`question:` in the ledger, else its last
     /// compatibility claim), if any.
     pub question: Option<String>,
+    /// Its proof sketch, step by step (see [`super::central`]), or why there is none.
+    pub central_proof: Result<super::central::CentralProof, String>,
 }
 
 struct State<'a> {
@@ -625,6 +627,10 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
     };
     let central_answer =
         ops::central_answer(&st.ctx, &st.global_values, angle, question.as_deref());
+    let central_proof = match question.as_deref() {
+        Some(spec) => super::central::central_proof(&st.ctx, &st.global_values, angle, spec),
+        None => Err("the ledger asks no compatibility question".into()),
+    };
     Ok(Audit {
         title: ledger.title.clone(),
         entries,
@@ -635,6 +641,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
             .collect(),
         central_answer,
         question: question_label,
+        central_proof,
     })
 }
 

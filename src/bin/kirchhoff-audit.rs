@@ -404,8 +404,10 @@ fn report(
         }
     }
     if json {
-        let v = report::json::to_json(
+        let v = report::json::report_json(
             &audit,
+            &parsed,
+            &numbering,
             report::numerics::numerical_json_for(&parsed, &audit, ledger.is_none()),
         );
         serde_json::to_string_pretty(&v).map_err(|e| e.to_string())
