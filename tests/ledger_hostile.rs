@@ -408,3 +408,30 @@ fn every_error_says_its_kind() {
         );
     }
 }
+
+#[test]
+fn a_computed_impossibility_is_flagged_in_the_audit_result() {
+    // the seed paper: the printed kink's s0 solves nothing and the quartic is not one
+    // equation of the true chain; the flag is the engine's, not read from the note's words
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("derivations/dandoloff-grahovski/ledger.txt"),
+    )
+    .expect("seed ledger");
+    let audit = run(&parse_ledger(&text).expect("reads")).expect("audits");
+    let flagged: Vec<&str> = audit
+        .entries
+        .iter()
+        .filter(|e| e.impossible.1)
+        .map(|e| e.label.as_str())
+        .collect();
+    assert!(flagged.contains(&"quartic-k0-positive"), "{flagged:?}");
+    for e in &audit.entries {
+        if e.impossible.1 {
+            assert_eq!(e.global.as_str(), "fails", "{}", e.label);
+        }
+        if e.impossible.0 {
+            assert_eq!(e.local.as_str(), "fails", "{}", e.label);
+        }
+    }
+}

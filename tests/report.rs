@@ -190,7 +190,7 @@ fn generated_markdowns() -> Vec<String> {
         &audit,
         &ledger,
         &report::numbering::Numbering::default(),
-        &report::numerical_section(false),
+        &report::numerics::numerical_section_for(&ledger, &audit, false),
     );
     vec![generated_markdown(), control]
 }

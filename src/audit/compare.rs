@@ -137,6 +137,7 @@ pub fn compare_derived(
                                 factor: None,
                                 difference: None,
                                 note: m,
+                                impossible: false,
                             };
                         }
                     }
@@ -156,6 +157,7 @@ pub(crate) fn cmp(agrees: bool, note: impl Into<String>) -> Comparison {
         factor: None,
         difference: None,
         note: note.into(),
+        impossible: false,
     }
 }
 
@@ -210,6 +212,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                             note: format!(
                                 "The printed form{which} is not a nonzero multiple of the derived one."
                             ),
+                            impossible: false,
                         };
                     }
                 }
@@ -228,6 +231,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                 } else {
                     format!("Agrees up to the nonzero factor {}.", factors.join("; "))
                 },
+                impossible: false,
             }
         }
         (Value::Conditions(p, u), Value::Conditions(d, _)) => {
@@ -299,6 +303,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                         "Its s-derivative is {} × φ_s × the integrated equation: a first integral.",
                         print::plain(&l)
                     ),
+                    impossible: false,
                 },
                 _ => Comparison {
                     agrees: false,
@@ -308,6 +313,7 @@ pub fn compare(printed: &Value, derived: &Value, ctx: &Context, angle: Sym) -> C
                         "Its s-derivative is not a multiple of φ_s × the integrated equation; a first integral is {} = const.",
                         print::plain(integral)
                     ),
+                    impossible: false,
                 },
             }
         }

@@ -61,6 +61,9 @@ pub struct AuditedEntry {
     /// The entries this one's steps refer to (the dependency graph), in order of first
     /// mention, read off the grammar's label slots.
     pub references: Vec<String>,
+    /// Whether the paper's step is impossible on the printed (local) and on the true
+    /// (global) predecessors: a computed finding, its reason in the note.
+    pub impossible: (bool, bool),
 }
 
 /// A finished audit.
@@ -792,6 +795,7 @@ fn audit_entry(st: &mut State, entry: &Entry, refs: Vec<String>) -> Result<(), L
             expect: entry.expect,
             remark: entry.remark.clone(),
             step: step_text,
+            impossible: (l_cmp.impossible, g_cmp.impossible),
             local_note: l_cmp.note,
             derived_local_plain: derived_local
                 .as_ref()
@@ -814,6 +818,7 @@ fn failed(msg: String) -> Judged {
             factor: None,
             difference: None,
             note: format!("The paper's step is impossible on these predecessors: {msg}."),
+            impossible: true,
         },
         None,
     )
@@ -934,6 +939,7 @@ fn judge(
                     factor: None,
                     difference: None,
                     note,
+                    impossible: false,
                 },
                 Some(d.value.clone()),
             ));
@@ -966,6 +972,7 @@ fn judge(
                 factor: None,
                 difference: None,
                 note: String::new(),
+                impossible: false,
             },
             Some(d.value),
         ),

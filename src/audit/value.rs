@@ -18,6 +18,9 @@ pub struct Comparison {
     pub difference: Option<Expr>,
     /// A one-line account.
     pub note: String,
+    /// The paper's step is impossible on these predecessors (a computed finding, the
+    /// verdict `fails` with its reason in the note).
+    pub impossible: bool,
 }
 
 /// Why a step could not be carried out.

@@ -14,10 +14,6 @@ use crate::rod::profiles::TwistProfile;
 use crate::tolerances::LATTICE_PHASE_ULPS;
 use std::collections::{BTreeMap, BTreeSet};
 
-/// The engine's wording of a computed impossibility (`engine::failed`): the verdict is
-/// `fails` and the note gives the reason.
-pub const IMPOSSIBLE_STEP: &str = "The paper's step is impossible on these predecessors";
-
 /// One row of the errata: an entry whose global verdict is not `holds`, and the later
 /// entries that inherit its error.
 #[derive(Clone, Debug)]
@@ -387,7 +383,7 @@ pub fn verdict_rules_section(audit: &Audit, numbering: &Numbering) -> String {
         "- **fails**: none of the above. A step that is impossible on the given predecessors (a divisor that does not divide, no \
          scale solving the equation, one printed equation where the step yields several) is a computed finding: fails, with the \
          reason in its note. Here with such a reason (locally or globally): {}.\n",
-        with(&|e| e.note.contains(IMPOSSIBLE_STEP) || e.local_note.contains(IMPOSSIBLE_STEP))
+        with(&|e| e.impossible.0 || e.impossible.1)
     ));
     out.push_str(
         "- A step the engine cannot carry out is an error at its ledger line, never a verdict: the audit stops and no report is written.\n\n",
