@@ -182,17 +182,47 @@ fn generated_markdown() -> String {
 }
 
 /// The seed's report and the control ledger's (which must render as well).
-fn generated_markdowns() -> Vec<String> {
-    let text = include_str!("../derivations/dandoloff-grahovski-corrected/ledger.txt");
-    let ledger = kirchhoff_audit::audit::parse_ledger(text).expect("control ledger parses");
-    let audit = kirchhoff_audit::audit::run(&ledger).expect("control ledger audits");
-    let control = report::markdown::render(
+/// The Markdown `report --ledger` writes for a checked-in derivation other than the seed.
+fn other_markdown(text: &str) -> String {
+    let ledger = kirchhoff_audit::audit::parse_ledger(text).expect("ledger parses");
+    let audit = kirchhoff_audit::audit::run(&ledger).expect("ledger audits");
+    report::markdown::render(
         &audit,
         &ledger,
         &report::numbering::Numbering::default(),
         &report::numerics::numerical_section_for(&ledger, &audit, false),
+    )
+}
+
+fn generated_markdowns() -> Vec<String> {
+    vec![
+        generated_markdown(),
+        other_markdown(include_str!(
+            "../derivations/dandoloff-grahovski-corrected/ledger.txt"
+        )),
+        other_markdown(include_str!("../derivations/helical-equilibria/ledger.txt")),
+    ]
+}
+
+#[test]
+fn the_second_derivations_report_is_checked_in_and_fully_typeset() {
+    // `cargo run --release -- report --ledger derivations/helical-equilibria`
+    let md = other_markdown(include_str!("../derivations/helical-equilibria/ledger.txt"));
+    let on_disk = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/helical-equilibria/REPORT.md"
+    ))
+    .expect("checked in");
+    assert!(
+        md == on_disk,
+        "derivations/helical-equilibria/REPORT.md is stale: run `cargo run --release -- report --ledger derivations/helical-equilibria`"
     );
-    vec![generated_markdown(), control]
+    for m in generated_markdowns() {
+        assert!(
+            !m.contains("not typeset"),
+            "a formula the printer could not typeset"
+        );
+    }
 }
 
 fn gfm() -> Options {
@@ -352,7 +382,10 @@ fn github_anchors(md: &str) -> Vec<String> {
 fn every_internal_link_reaches_a_heading() {
     for md in generated_markdowns() {
         let anchors = github_anchors(&md);
-        assert!(anchors.contains(&"eqphi_s".to_string()), "{anchors:?}");
+        if md.contains("### `eq:phi_s`") {
+            // the seed and its control: a label with a colon loses it in the anchor
+            assert!(anchors.contains(&"eqphi_s".to_string()), "{anchors:?}");
+        }
         let links: Vec<String> = Parser::new_ext(&md, gfm())
             .filter_map(|ev| match ev {
                 Event::Start(Tag::Link { dest_url, .. }) if dest_url.starts_with('#') => {
