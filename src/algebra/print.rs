@@ -147,10 +147,20 @@ pub fn poly_latex(p: &Poly) -> String {
 
 /// Whether a declared factor reads better negated: `a − 1` is printed as `1 − a`, the way
 /// the paper writes it (a positive constant term first).
+///
+/// Without a constant term, the sign is that which makes the first term as printed (terms
+/// in name order) positive: a declared factor is stored normalised by the symbols' internal
+/// order, which depends on the order they were first seen, and the output must not.
 fn prefers_negation(p: &Poly) -> bool {
-    p.len() > 1
-        && p.as_constant().is_none()
-        && p.terms().any(|(m, c)| m.is_empty() && c.is_negative())
+    if p.len() <= 1 || p.as_constant().is_some() {
+        return false;
+    }
+    match p.terms().find(|(m, _)| m.is_empty()) {
+        Some((_, c)) => c.is_negative(),
+        None => sorted_terms(p)
+            .first()
+            .is_some_and(|(_, c)| c.is_negative()),
+    }
 }
 
 /// The constant term first, then the rest (`1 - a`), with the given printers.
@@ -349,16 +359,12 @@ fn coefficient_latex(p: &Poly, ctx: &Context) -> (String, bool) {
         let s = factor_latex(&fp);
         parts.push(if *k == 1 { s } else { format!("{s}^{{{k}}}") });
     }
-    let c = rest.content();
-    if rest.len() == 1 || rest.as_constant().is_some() {
-        // a single term: put its sign in front
-        if let Some((_, lc)) = rest.leading_term()
-            && lc.is_negative()
-        {
-            negative = !negative;
-            rest = rest.neg();
-        }
-    } else if c.is_negative() {
+    // the sign in front is that of the first term as printed (terms in name order), so
+    // that the output does not depend on the order in which symbols were first seen
+    let first_negative = sorted_terms(&rest)
+        .first()
+        .is_some_and(|(_, c)| c.is_negative());
+    if first_negative {
         negative = !negative;
         rest = rest.neg();
     }
