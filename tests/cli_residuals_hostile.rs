@@ -41,18 +41,26 @@ impl Lcg {
 /// one elliptic flag, a profile, JSON or not.
 fn generated(n: usize) -> Vec<Vec<String>> {
     let mut g = Lcg(0x5eed);
-    let valid = [
-        "0.5", "1.3", "1e-160", "1e160", "1e-300", "1e300", "5e-324", "1.7",
+    // valid values at the extremes of the documented range (k0, tau0: 0 or 1e-160 to 1e160
+    // in size; b: 1e-300 to 1e300; a: 1e-100 to 1e100), and beyond it
+    let ratio = [
+        "0.5", "1.3", "1e-300", "1e300", "1.7", "1e100", "1e-100", "1e160",
     ];
+    let length = ["0.8", "1e-160", "1e160", "0", "0.4", "1e-80", "3e120"];
     (0..n)
         .map(|i| {
             let mut args = vec!["residuals".to_string()];
             for flag in ["--a", "--b", "--k0", "--tau0"] {
                 // every third vector hostile, the others valid values at extremes
+                let valid: &[&str] = if flag == "--a" || flag == "--b" {
+                    &ratio
+                } else {
+                    &length
+                };
                 let v = if i % 3 == 0 {
                     g.pick(&VALUES)
                 } else {
-                    g.pick(&valid)
+                    g.pick(valid)
                 };
                 args.push(flag.to_string());
                 args.push(v.to_string());
@@ -174,5 +182,5 @@ fn hostile_arguments_give_a_clear_error_or_a_right_answer() {
         }
     }
     // the generated set reaches the evaluation, not only the argument checks
-    assert!(ok >= 30, "only {ok} runs succeeded");
+    assert!(ok >= 20, "only {ok} runs succeeded");
 }

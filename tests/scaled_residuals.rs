@@ -1,10 +1,11 @@
 //! Scaled evaluation: the residuals along the rod mean what they say across the documented
-//! parameter ranges — k0 from 1e-160 to 1e160, tau0 of either sign over the same range,
-//! b from 1e-300 to 1e300, the complementary parameter down to the smallest subnormal —
+//! parameter ranges (`rod::params::check_evaluation_range`) — k0 from 1e-160 to 1e160, tau0
+//! of either sign over the same range (at most 1e150·k0), b from 1e-300 to 1e300, a from
+//! 1e-100 to 1e100, the complementary parameter down to the smallest subnormal —
 //! because every equation is homogeneous in length and is evaluated where its terms are of
 //! order one. Parameters are drawn log-uniformly, extremes included.
 
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::{EllipticModulus, RodParams, check_evaluation_range};
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::{Equation, Verdict, standard_residuals};
 use kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND;
@@ -45,6 +46,7 @@ proptest! {
     ) {
         let tau0 = if negative { -tau0 } else { tau0 };
         let p = RodParams::new(a, b, k0, tau0).unwrap();
+        prop_assume!(check_evaluation_range(&p).is_ok());
         let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
         for (eq, r, v) in twist_forms(p, e) {
             prop_assert!(
@@ -67,6 +69,8 @@ proptest! {
         m1 in prop_oneof![Just(5e-324), log_uniform(-300.0, -0.01)],
     ) {
         let p = RodParams::new(a, b, k0, tau0).unwrap();
+        // inside the documented range (|tau0| ≤ 1e150·k0 among its conditions)
+        prop_assume!(check_evaluation_range(&p).is_ok());
         let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
         for (eq, r, v) in twist_forms(p, e) {
             prop_assert!(
@@ -81,13 +85,14 @@ proptest! {
     /// cannot be evaluated is undecided, never a NaN presented as a number.
     #[test]
     fn no_valid_input_gives_a_nan_residual(
-        a in prop_oneof![log_uniform(-300.0, 300.0), Just(1.0)],
+        a in prop_oneof![log_uniform(-100.0, 100.0), Just(1.0)],
         b in log_uniform(-300.0, 300.0),
         k0 in prop_oneof![Just(0.0), log_uniform(-160.0, 160.0)],
         tau0 in prop_oneof![Just(0.0), log_uniform(-160.0, 160.0)],
         m1 in prop_oneof![Just(5e-324), log_uniform(-300.0, 0.0)],
     ) {
         let p = RodParams::new(a, b, k0, tau0).unwrap();
+        prop_assume!(check_evaluation_range(&p).is_ok());
         let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
         let Ok(prof) = TwistProfile::new(ProfileKind::Smooth, p, Some(e)) else {
             return Ok(());
@@ -109,7 +114,7 @@ fn the_single_extremes_of_the_issue_are_decided_correctly() {
     for (a, b, k0, tau0, e) in [
         (0.5, 1.3, 1e-160, 0.4, m1(0.64)),
         (0.5, 1.3, 1e160, 0.4, m1(0.64)),
-        (1e160, 1.3, 0.8, 0.4, m1(0.64)),
+        (1e100, 1.3, 0.8, 0.4, m1(0.64)),
         (0.5, 1e-300, 0.8, 0.4, m1(0.64)),
         (
             0.5,

@@ -39,8 +39,10 @@ pub enum NumberClass {
 impl NumberClass {
     /// The class of a largest scaled residual.
     pub fn of(x: f64) -> NumberClass {
-        if x.is_nan() {
-            NumberClass::Undecided("the residual is not a number".into())
+        if !x.is_finite() {
+            NumberClass::Undecided(
+                "the residual cannot be evaluated in double precision here".into(),
+            )
         } else if x <= RESIDUAL_ROUNDING_BOUND {
             NumberClass::Rounding
         } else if x >= RESIDUAL_FAILURE_FLOOR {

@@ -174,10 +174,11 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
             })
             .collect();
         for e in &extra {
-            obj.insert(e.label.clone(), serde_json::json!(e.printed));
+            let finite = |x: Option<f64>| x.filter(|v| v.is_finite());
+            obj.insert(e.label.clone(), serde_json::json!(finite(e.printed)));
             obj.insert(
                 format!("{}[derived]", e.label),
-                serde_json::json!(e.derived),
+                serde_json::json!(finite(e.derived)),
             );
         }
         return serde_json::to_string_pretty(&obj).map_err(|e| e.to_string());
@@ -207,8 +208,10 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         "\nother ledger entries (printed form; derived form){}\n",
         " — n/a: not an equation along the rod"
     );
+    // n/a: not an equation along the rod, or not evaluable in double precision here
     let show = |x: Option<f64>| {
-        x.map(|v| format!("{v:.3e}"))
+        x.filter(|v| v.is_finite())
+            .map(|v| format!("{v:.3e}"))
             .unwrap_or_else(|| "n/a".into())
     };
     for e in &extra {
@@ -249,7 +252,10 @@ fn ledger_residuals(
             .map(|e| {
                 (
                     e.label.clone(),
-                    serde_json::json!({"printed": e.printed, "derived": e.derived}),
+                    serde_json::json!({
+                        "printed": e.printed.filter(|v| v.is_finite()),
+                        "derived": e.derived.filter(|v| v.is_finite()),
+                    }),
                 )
             })
             .collect();
@@ -265,8 +271,10 @@ fn ledger_residuals(
         "derived",
         "verdict"
     );
+    // n/a: not an equation along the rod, or not evaluable in double precision here
     let show = |x: Option<f64>| {
-        x.map(|v| format!("{v:.3e}"))
+        x.filter(|v| v.is_finite())
+            .map(|v| format!("{v:.3e}"))
             .unwrap_or_else(|| "n/a".into())
     };
     for e in &entries {

@@ -39,7 +39,9 @@ pub fn hard_cases() -> Vec<(String, RodParams, EllipticModulus)> {
 /// A residual as the report shows it: at rounding level it is written as the bound, so the
 /// report does not depend on the last bits of a rounding error.
 pub fn show_residual(x: f64) -> String {
-    if x <= RESIDUAL_ROUNDING_BOUND {
+    if !x.is_finite() {
+        "not evaluable ?".to_string()
+    } else if x <= RESIDUAL_ROUNDING_BOUND {
         format!("≤ {RESIDUAL_ROUNDING_BOUND:.0e} ✓")
     } else if x >= RESIDUAL_FAILURE_FLOOR {
         format!("{x:.2e} ✗")

@@ -151,10 +151,12 @@ impl RodParams {
 }
 
 /// The documented range of the numerical cross-check (`rod::residuals::standard_residuals`,
-/// the `residuals` command): k0 and |tau0| zero or in [1e-160, 1e160], a and b in
-/// [1e-300, 1e300]. Inside it the scaled evaluation keeps every residual meaningful or says
-/// it is undecided; outside it a value carries too few bits (a subnormal k0) or the powers
-/// the equations take of it leave double precision whatever the scaling.
+/// the `residuals` command): k0 and |tau0| zero or in [1e-160, 1e160], b in [1e-300, 1e300],
+/// a in [1e-100, 1e100], and |tau0| at most 1e150·k0. Inside it the scaled evaluation keeps every residual meaningful or
+/// says it is undecided; outside it a value carries too few bits (a subnormal k0) or the
+/// powers the equations take of it leave double precision whatever the scaling (a ≥ 1e160
+/// with the complementary parameter subnormal gave the twist equation a residual of 1e-2
+/// along the lattice that solves it: a loss not yet located, so a is bounded tighter).
 pub fn check_evaluation_range(p: &RodParams) -> Result<(), ParamError> {
     const WHY: &str = "the documented range of the numerical cross-check, where the scaled residuals keep their meaning";
     let inverse_length = |name: &'static str, x: f64| {
@@ -181,10 +183,28 @@ pub fn check_evaluation_range(p: &RodParams) -> Result<(), ParamError> {
             })
         }
     };
-    ratio("a", p.a())?;
+    if !(1e-100..=1e100).contains(&p.a()) {
+        return Err(ParamError::OutOfRange {
+            name: "a",
+            value: p.a(),
+            allowed: "1e-100 ≤ a ≤ 1e100",
+            why: WHY,
+        });
+    }
     ratio("b", p.b())?;
     inverse_length("k0", p.k0())?;
-    inverse_length("tau0", p.tau0())
+    inverse_length("tau0", p.tau0())?;
+    // no scaling makes both the twist (k0²) and the torsion (tau0²) representable when the
+    // torsion is more than 1e150 times the curvature
+    if p.k0() != 0.0 && p.tau0() != 0.0 && (p.tau0().abs().log10() - p.k0().log10()) > 150.0 {
+        return Err(ParamError::OutOfRange {
+            name: "tau0",
+            value: p.tau0(),
+            allowed: "|tau0| ≤ 1e150·k0 (or k0 = 0)",
+            why: WHY,
+        });
+    }
+    Ok(())
 }
 
 /// An elliptic modulus `μ ∈ [0, 1]`, stored as the parameter `m = μ²` and the

@@ -375,7 +375,16 @@ pub fn max_residuals(profile: &TwistProfile, points: &[f64]) -> Vec<EquationResi
     for &s in points {
         let st = profile.state(s);
         // a derivative of φ in the subnormal range has lost its digits before any product
-        let state_sunk = sunk(st.phi_s) || sunk(st.phi_ss) || sunk(st.phi_sss);
+        // and so has a bending curvature k0 sin φ or k0 cos φ below the normal range (a
+        // lattice's tails near m = 1 times a small k0), which a large a may multiply back
+        let k0 = profile.params().k0();
+        let product_sunk = |y: f64| k0 != 0.0 && y != 0.0 && (k0 * y).abs() < floor;
+        let state_sunk = (k0 != 0.0 && k0 * k0 < floor)
+            || sunk(st.phi_s)
+            || sunk(st.phi_ss)
+            || sunk(st.phi_sss)
+            || product_sunk(st.sin_phi)
+            || product_sunk(st.cos_phi);
         let r = point_values(profile.params(), &c0, &st);
         for ((slot, (v, w)), big) in out.iter_mut().zip(r).zip(largest.iter_mut()) {
             let value = if w == 0.0 { 0.0 } else { v.abs() / w };
