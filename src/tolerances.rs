@@ -83,3 +83,8 @@ pub const ELLIPTIC_COMPLEX_REL: f64 = 64.0 * f64::EPSILON;
 /// A claimed inequality `lhs <= rhs` checked at sample points is refuted where
 /// lhs − rhs exceeds this fraction of |lhs| + |rhs| (so rounding cannot refute it).
 pub const INEQUALITY_REFUTATION_REL: f64 = 1e-9;
+
+/// A printed form and its derived (true) form that differ are not proportional: at random
+/// points of moderate size their ratio moves by more than this, while a proportional pair
+/// keeps its ratio to rounding (about 1e-13 relative on the sizes the tests draw).
+pub const NONPROPORTIONAL_RATIO_SPREAD: f64 = 1e-6;

@@ -144,7 +144,7 @@ fn numbers_and_algebra_agree_on_every_equation_entry() {
                         });
                         if first_failing == Some(i) {
                             assert!(
-                                spread > 1e-6,
+                                spread > kirchhoff_audit::tolerances::NONPROPORTIONAL_RATIO_SPREAD,
                                 "{} equation {}: the algebra says it fails, yet printed/derived is constant ({ratios:?})",
                                 e.label,
                                 i + 1
