@@ -273,13 +273,13 @@ fn others_table(n: &Numbers, seed: bool) -> String {
     out
 }
 
-/// The paper's own numerical example: the parameters it solves for and the residuals there.
+/// The paper's recipe carried out: the parameters it solves for and the residuals there.
 fn recipe_section(n: &Numbers) -> String {
     let Some(r) = &n.recipe else {
         return String::new();
     };
     let mut out = format!(
-        "\n### The paper's own numbers\n\n{}. With $a = {}$, $b = {}$, $\\tau_{{0}} = {}$, {} has the positive roots $k_{{0}} = {}$; ",
+        "\n### The paper's recipe carried out\n\n{}. With $a = {}$, $b = {}$, $\\tau_{{0}} = {}$, {} has the positive roots $k_{{0}} = {}$; ",
         capitalised(&r.name),
         r.a,
         r.b,
@@ -336,7 +336,7 @@ fn recipe_section(n: &Numbers) -> String {
                 }
             });
         out.push_str(&format!(
-            "{} `{name}`: {fail} of the {total} forms fail at the paper's own numbers.",
+            "{} `{name}`: {fail} of the {total} forms fail at these numbers.",
             if i == 0 { "\nAlong" } else { " Along" }
         ));
     }
