@@ -138,6 +138,8 @@ fn a_small_test_ledger_with_a_block_of_its_own_is_evaluated() {
     // the seed ledger cut after the six scalar balance equations, with a point, profiles
     // and a table of its own
     let head = &SEED_LEDGER[..SEED_LEDGER.find("entry eq:Krichhoff-helix-sg").unwrap()];
+    // the cut removes the entry the seed's `question:` names
+    let head = head.replace("question: central-claim\n", "");
     let text = format!(
         "{head}numerics\n\
          point: a = 0.3, b = 2, k0 = 1.1, tau0 = -0.7, complementary-parameter = 0.5\n\
