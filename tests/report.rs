@@ -213,6 +213,9 @@ fn the_second_derivations_report_is_checked_in_and_fully_typeset() {
         "/derivations/helical-equilibria/REPORT.md"
     ))
     .expect("checked in");
+    if md != on_disk {
+        let _ = std::fs::write("/tmp/helical-generated.md", &md);
+    }
     assert!(
         md == on_disk,
         "derivations/helical-equilibria/REPORT.md is stale: run `cargo run --release -- report --ledger derivations/helical-equilibria`"

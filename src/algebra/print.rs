@@ -9,6 +9,14 @@ use super::symbol::latex_name;
 use num_traits::{One, Signed};
 use std::collections::BTreeMap;
 
+/// Whether the first term of `p` as printed (terms by degree, then by name) is negative: a
+/// sign convention that does not depend on the order symbols were first seen.
+pub fn first_term_negative(p: &Poly) -> bool {
+    sorted_terms(p)
+        .first()
+        .is_some_and(|(_, c)| c.is_negative())
+}
+
 fn sorted_terms(p: &Poly) -> Vec<(Monomial, Q)> {
     let mut terms: Vec<(Monomial, Q)> = p.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
     let key = |m: &Monomial| {
@@ -99,32 +107,44 @@ pub fn poly_plain(p: &Poly) -> String {
     poly_text(p, monomial_plain, |a| a.to_string(), "*")
 }
 
-fn den_plain(den: &BTreeMap<Factor, u32>) -> String {
+/// The denominator's factors in plain text, each signed by name order (as `prefers_negation`
+/// decides), and whether an odd number of them was negated.
+fn den_plain_signed(den: &BTreeMap<Factor, u32>) -> (String, bool) {
+    let mut flips = 0;
     let mut parts: Vec<String> = den
         .iter()
         .map(|(f, e)| {
-            let fp = f.poly();
+            let mut fp = f.poly();
+            if prefers_negation(&fp) {
+                fp = fp.neg();
+                flips += *e;
+            }
             let s = poly_plain(&fp);
             let s = if fp.len() > 1 { format!("({s})") } else { s };
             if *e == 1 { s } else { format!("{s}^{e}") }
         })
         .collect();
     parts.sort();
-    parts.join("*")
+    (parts.join("*"), flips % 2 == 1)
 }
 
 /// Plain text of an expression; the parser reads it back to an equal expression.
 pub fn plain(e: &Expr) -> String {
-    let num = poly_plain(e.numerator());
     if e.denominator().is_empty() {
-        return num;
+        return poly_plain(e.numerator());
     }
-    let num = if e.numerator().len() > 1 {
+    let (den, flip) = den_plain_signed(e.denominator());
+    let numerator = if flip {
+        e.numerator().neg()
+    } else {
+        e.numerator().clone()
+    };
+    let num = poly_plain(&numerator);
+    let num = if numerator.len() > 1 {
         format!("({num})")
     } else {
         num
     };
-    let den = den_plain(e.denominator());
     if e.denominator().len() == 1 && !den.contains('^') && !den.contains('*') {
         format!("{num}/{den}")
     } else {
@@ -206,6 +226,19 @@ fn factor_latex(p: &Poly) -> String {
     format!("({s})")
 }
 
+/// Declared factors in a printing order that does not depend on the order symbols were
+/// first seen: single symbols first, by name, then the others by their plain text.
+fn by_name(
+    exps: &std::collections::BTreeMap<super::expr::Factor, u32>,
+) -> Vec<(super::expr::Factor, u32)> {
+    let mut v: Vec<(super::expr::Factor, u32)> = exps.iter().map(|(f, k)| (*f, *k)).collect();
+    v.sort_by_key(|(f, _)| {
+        let p = f.poly();
+        (p.len() > 1, poly_plain(&p))
+    });
+    v
+}
+
 fn sign_of_factor_print(p: &Poly) -> bool {
     // true if factor_latex printed −p instead of p
     prefers_negation(p)
@@ -217,7 +250,7 @@ pub fn factored_plain(e: &Expr, ctx: &Context) -> String {
     let (rest, exps) = ctx.nonzero.strip(e.numerator());
     let mut sign = false;
     let mut parts = Vec::new();
-    for (f, k) in &exps {
+    for (f, k) in &by_name(&exps) {
         let fp = f.poly();
         let (text, flip) = if prefers_negation(&fp) {
             (constant_first_plain(&fp.neg()), true)
@@ -234,6 +267,10 @@ pub fn factored_plain(e: &Expr, ctx: &Context) -> String {
         };
         parts.push(if *k == 1 { text } else { format!("{text}^{k}") });
     }
+    let den = (!e.denominator().is_empty()).then(|| den_plain_signed(e.denominator()));
+    if den.as_ref().is_some_and(|d| d.1) {
+        sign = !sign;
+    }
     let rest = if sign { rest.neg() } else { rest };
     let head = poly_plain(&rest);
     let head = if rest.len() > 1 {
@@ -248,8 +285,8 @@ pub fn factored_plain(e: &Expr, ctx: &Context) -> String {
     } else {
         format!("{head}*{}", parts.join("*"))
     };
-    if !e.denominator().is_empty() {
-        out = format!("{out}/({})", den_plain(e.denominator()));
+    if let Some((d, _)) = den {
+        out = format!("{out}/({d})");
     }
     out
 }
@@ -261,7 +298,7 @@ pub fn latex(e: &Expr) -> String {
         return num;
     }
     let mut sign_flips = 0;
-    let den: Vec<String> = e
+    let mut den: Vec<String> = e
         .denominator()
         .iter()
         .map(|(f, k)| {
@@ -273,6 +310,7 @@ pub fn latex(e: &Expr) -> String {
             if *k == 1 { s } else { format!("{s}^{{{k}}}") }
         })
         .collect();
+    den.sort();
     let num = if sign_flips % 2 == 1 {
         poly_latex(&e.numerator().neg())
     } else {
@@ -351,7 +389,7 @@ fn coefficient_latex(p: &Poly, ctx: &Context) -> (String, bool) {
     let mut rest = rest;
     let mut parts = Vec::new();
     let mut negative = false;
-    for (f, k) in &exps {
+    for (f, k) in &by_name(&exps) {
         let fp = f.poly();
         if sign_of_factor_print(&fp) && k % 2 == 1 {
             negative = !negative;

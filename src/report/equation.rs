@@ -145,7 +145,13 @@ impl EquationPrinter {
         // an equation's declared-nonzero denominator and rational content do not change it
         let num = e.numerator();
         let c = num.content();
-        let e = Expr::from_poly(num.clone()).scale(&(Q::one() / c.abs()));
+        // the overall sign by the first term in name order (e and −e are the same equation)
+        let c = if print::first_term_negative(num) {
+            -c.abs()
+        } else {
+            c.abs()
+        };
+        let e = Expr::from_poly(num.clone()).scale(&(Q::one() / c));
         // the printed left side's symbol x, kept as x^n where e = c x^n + r
         for l in lhs_candidates {
             if let [(m, c)] = l.numerator().terms().collect::<Vec<_>>().as_slice()
