@@ -23,8 +23,8 @@
 //! (opaque index, arguments loaded from memory).
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use kirchhoff_audit::elliptic::inputs::{ExtendedRegion, bench_inputs, extended_bench_inputs};
 use kirchhoff_audit::elliptic::landen::{agm_complete_k_e, landen_sn_cn_dn, landen_sn_cn_dn_am};
-use kirchhoff_audit::elliptic::report::{ExtendedRegion, bench_inputs, extended_bench_inputs};
 use kirchhoff_audit::elliptic::*;
 
 /// GSL, the peer (`--features gsl`; the FFI declaration of `benches/peer/gsl.rs`).

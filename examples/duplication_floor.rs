@@ -26,7 +26,7 @@
 //! `cargo run --release --example duplication_floor -- 100000`
 
 use kirchhoff_audit::elliptic::dd::DD;
-use kirchhoff_audit::elliptic::report::unit_stream;
+use kirchhoff_audit::elliptic::inputs::unit_stream;
 use kirchhoff_audit::elliptic::ulp::ulp_error;
 use kirchhoff_audit::elliptic::*;
 use std::hint::black_box;

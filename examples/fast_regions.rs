@@ -7,7 +7,7 @@
 //!
 //! `cargo run --release --features gsl --example fast_regions`
 
-use kirchhoff_audit::elliptic::report::bench_inputs;
+use kirchhoff_audit::elliptic::inputs::bench_inputs;
 use kirchhoff_audit::elliptic::*;
 use std::hint::black_box;
 

@@ -9,7 +9,7 @@
 
 use kirchhoff_audit::elliptic::dd::DD;
 use kirchhoff_audit::elliptic::hp::sn_cn_dn_dd;
-use kirchhoff_audit::elliptic::report::{bench_inputs, unit_stream};
+use kirchhoff_audit::elliptic::inputs::{bench_inputs, unit_stream};
 use kirchhoff_audit::elliptic::ulp::ulp_error;
 use kirchhoff_audit::elliptic::*;
 use std::hint::black_box;

@@ -11,7 +11,7 @@
 
 use kirchhoff_audit::elliptic::dd::DD;
 use kirchhoff_audit::elliptic::hp::sn_cn_dn_dd;
-use kirchhoff_audit::elliptic::report::unit_stream;
+use kirchhoff_audit::elliptic::inputs::unit_stream;
 use kirchhoff_audit::elliptic::ulp::ulp_error;
 use kirchhoff_audit::elliptic::*;
 

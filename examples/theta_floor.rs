@@ -22,8 +22,8 @@
 
 use kirchhoff_audit::elliptic::dd::{DD, exp_neg, two_prod};
 use kirchhoff_audit::elliptic::hp::{complete_k_dd, sn_cn_dn_dd};
+use kirchhoff_audit::elliptic::inputs::unit_stream;
 use kirchhoff_audit::elliptic::kernels::{cos_dd, sin_dd};
-use kirchhoff_audit::elliptic::report::unit_stream;
 use kirchhoff_audit::elliptic::ulp::ulp_error;
 use kirchhoff_audit::elliptic::{complete_k, jacobi_sn_cn_dn};
 use std::hint::black_box;

@@ -4,6 +4,12 @@
 use std::io::Write;
 use std::process::{Command, Stdio};
 
+/// The binary's batch module, for its constants (it lives on the binary's side, not in the
+/// library).
+#[allow(dead_code)]
+#[path = "../src/bin/kirchhoff-audit/elliptic_cli.rs"]
+mod elliptic_cli;
+
 fn run(args: &[&str], stdin: &str) -> (bool, String, String) {
     let (code, out, err) = run_bytes(args, stdin.as_bytes());
     (code == Some(0), out, err)
@@ -224,7 +230,7 @@ fn elliptic_report_json_has_every_routine_with_its_figures() {
 /// field is cut, a NUL byte and a byte-order mark are shown as escapes, never raw.
 #[test]
 fn eval_errors_quote_a_short_escaped_excerpt() {
-    use kirchhoff_audit::elliptic::cli::EXCERPT_CHARS;
+    use elliptic_cli::EXCERPT_CHARS;
     let long = format!("u,m\n{},0.5\n", "7".repeat(1 << 20).replacen('7', "x", 1));
     let (code, out, err) = run_bytes(&["eval", "jacobi"], long.as_bytes());
     assert_eq!(code, MALFORMED);

@@ -9,6 +9,11 @@ use kirchhoff_audit::elliptic::ulp::{ulp_error, ulp_error_complex};
 use kirchhoff_audit::elliptic::*;
 use num_complex::Complex64;
 
+/// The binary's `elliptic-report` module (it lives on the binary's side, not in the library).
+#[allow(dead_code)]
+#[path = "../src/bin/kirchhoff-audit/elliptic_report.rs"]
+mod elliptic_report;
+
 fn data_rows(csv: &str) -> usize {
     csv.lines().filter(|l| !l.starts_with('#')).count() - 1
 }
@@ -308,7 +313,7 @@ fn complex_am_bad_input_is_nan_not_a_panic() {
 
 #[test]
 fn report_section_and_json_key() {
-    use kirchhoff_audit::elliptic::report::{extended_markdown, measure_extended};
+    use elliptic_report::{extended_markdown, measure_extended};
     let ext = measure_extended();
     assert_eq!(ext.outside_reference_rows, outside_rows().len());
     assert_eq!(ext.rows.len(), 2 * 4 + 3 * 4);
@@ -319,8 +324,8 @@ fn report_section_and_json_key() {
     let md = extended_markdown(&ext);
     assert!(md.contains("## Outside 0 <= m <= 1 and complex arguments"));
     assert!(md.contains("| am (jacobi_am_complex) |"));
-    let r = kirchhoff_audit::elliptic::report::measure(1);
-    let json = kirchhoff_audit::elliptic::report::to_json_with_extended(&r, &ext);
+    let r = elliptic_report::measure_with_peer(1, None);
+    let json = elliptic_report::to_json_with_extended(&r, &ext);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert!(v["routines"].is_array());
     // every row names its function and tier; both tiers of sn, cn, dn and the baseline are there

@@ -2,11 +2,20 @@
 //! lives in the library; this file only dispatches and turns errors into exit codes.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use kirchhoff_audit::elliptic;
 use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::standard_residuals;
 use std::process::ExitCode;
+
+// The binary's own modules live in `src/bin/kirchhoff-audit/` (a crate root resolves
+// `mod x;` beside itself, hence the paths; without a `main.rs` there Cargo sees no second
+// binary in that directory).
+/// `eval jacobi`, `eval complete`: batch evaluation, CSV in and out.
+#[path = "kirchhoff-audit/elliptic_cli.rs"]
+mod elliptic_cli;
+/// `elliptic-report`: error and speed of the elliptic routines, ELLIPTIC.md and JSON.
+#[path = "kirchhoff-audit/elliptic_report.rs"]
+mod elliptic_report;
 
 #[derive(Parser)]
 #[command(
@@ -290,9 +299,9 @@ mod gsl;
 
 /// The peer row of `elliptic-report`, with the `gsl` feature.
 #[cfg(feature = "gsl")]
-fn gsl_peer() -> Option<elliptic::report::Peer> {
+fn gsl_peer() -> Option<elliptic_report::Peer> {
     gsl::init();
-    Some(elliptic::report::Peer {
+    Some(elliptic_report::Peer {
         routine: "gsl_sf_elljac_e (GSL 2.7, peer)",
         method: "descending Landen, Bulirsch's form (GSL 2.7, system libgsl); m = 1 - m1 rounded",
         sn_cn_dn: gsl::elljac,
@@ -301,7 +310,7 @@ fn gsl_peer() -> Option<elliptic::report::Peer> {
 
 /// No peer without the `gsl` feature.
 #[cfg(not(feature = "gsl"))]
-fn gsl_peer() -> Option<elliptic::report::Peer> {
+fn gsl_peer() -> Option<elliptic_report::Peer> {
     None
 }
 
@@ -311,12 +320,12 @@ fn eval(what: &EvalWhat) -> Result<(), String> {
     match what {
         EvalWhat::Jacobi { tier } => {
             let tier = match tier {
-                TierArg::Fast => elliptic::cli::Tier::Fast,
-                TierArg::Accurate => elliptic::cli::Tier::Accurate,
+                TierArg::Fast => elliptic_cli::Tier::Fast,
+                TierArg::Accurate => elliptic_cli::Tier::Accurate,
             };
-            elliptic::cli::eval_jacobi_tier(stdin, stdout, tier).map(|_| ())
+            elliptic_cli::eval_jacobi_tier(stdin, stdout, tier).map(|_| ())
         }
-        EvalWhat::Complete => elliptic::cli::eval_complete(stdin, stdout).map(|_| ()),
+        EvalWhat::Complete => elliptic_cli::eval_complete(stdin, stdout).map(|_| ()),
     }
     .map_err(|e| format!("{e} (no output written)"))
 }
@@ -433,7 +442,7 @@ fn main() -> ExitCode {
             };
         }
         Command::EllipticReport { json, out } => {
-            return match elliptic::report::run_with_peer(
+            return match elliptic_report::run_with_peer(
                 *json,
                 out,
                 std::io::stdout().lock(),

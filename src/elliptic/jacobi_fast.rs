@@ -543,7 +543,7 @@ mod tests {
     /// exact leading term plus a correction below 0.002).
     #[test]
     fn series_path_is_within_one_ulp_of_the_double_double_path() {
-        let mut next = crate::elliptic::report::unit_stream(3);
+        let mut next = crate::elliptic::inputs::unit_stream(3);
         let mut worst = [0.0f64; 3];
         for i in 0..40000 {
             let m1 = if i % 2 == 0 {

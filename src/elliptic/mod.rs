@@ -21,8 +21,7 @@
 //! | `ulp.rs` | the error measure |
 //! | `reference.rs` | the embedded reference data |
 //! | `hp.rs` | an independent double-double path, for tests |
-//! | `report.rs` | `elliptic-report`: error and speed, ELLIPTIC.md and JSON |
-//! | `cli.rs` | batch evaluation (`eval jacobi`, `eval complete`) |
+//! | `inputs.rs` | the deterministic arguments of the timing runs, benchmarks and sweeps |
 //! | `dd.rs`, `kernels.rs`, `poly.rs`, `tables.rs` | double-double, trig kernels, generated tables |
 
 pub mod amplitude;
@@ -53,8 +52,8 @@ pub use jacobi::{
 };
 pub use parameter::Parameter;
 pub mod budget;
-pub mod cli;
 pub mod hp;
+#[doc(hidden)]
+pub mod inputs;
 pub mod reference;
-pub mod report;
 pub mod ulp;

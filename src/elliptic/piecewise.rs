@@ -532,7 +532,7 @@ mod tests {
     /// (u = n K (1 ± 1e-15)) included.
     #[test]
     fn short_reduction_agrees_with_cody_waite() {
-        let mut next = crate::elliptic::report::unit_stream(7);
+        let mut next = crate::elliptic::inputs::unit_stream(7);
         for (kind, x) in [
             (Kind::Real, 0.0),
             (Kind::Real, 0.3),

@@ -27,10 +27,12 @@
 
 use std::io::{BufRead, Write};
 
-use super::error::EllipticError;
-use super::parameter::Parameter;
-use super::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
-use super::{jacobi_am_param, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate};
+use kirchhoff_audit::elliptic::error::EllipticError;
+use kirchhoff_audit::elliptic::parameter::Parameter;
+use kirchhoff_audit::elliptic::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
+use kirchhoff_audit::elliptic::{
+    jacobi_am_param, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate,
+};
 
 /// A value with 17 significant digits, `inf`, `-inf` or `NaN`.
 pub fn format_value(x: f64) -> String {
@@ -255,17 +257,18 @@ fn read_table(
 /// Which tier `eval jacobi` evaluates sn, cn, dn with (am has one path, the same in both).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Tier {
-    /// [`jacobi_sn_cn_dn_param`](super::jacobi_sn_cn_dn_param): plain-double theta
+    /// [`jacobi_sn_cn_dn_param`](kirchhoff_audit::elliptic::jacobi_sn_cn_dn_param): plain-double theta
     /// quotients, within 2 ulp (3 on the hard cases).
     #[default]
     Fast,
-    /// [`jacobi_sn_cn_dn_param_accurate`](super::jacobi_sn_cn_dn_param_accurate):
+    /// [`jacobi_sn_cn_dn_param_accurate`](kirchhoff_audit::elliptic::jacobi_sn_cn_dn_param_accurate):
     /// double-double throughout, within 1 ulp.
     Accurate,
 }
 
 /// `eval jacobi`: CSV `u,m` or `u,m1` in, CSV `sn,cn,dn,am` out (the fast tier). Writes
-/// nothing on error.
+/// nothing on error. (For the tests; the binary names the tier.)
+#[cfg(test)]
 pub fn eval_jacobi(input: impl BufRead, output: impl Write) -> Result<usize, EllipticError> {
     eval_jacobi_tier(input, output, Tier::Fast)
 }
