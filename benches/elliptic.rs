@@ -4,7 +4,7 @@
 //! points with 1 - m log-uniform in [1e-12, 1]). `kirchhoff-audit elliptic-report` prints
 //! the same comparison with the ratios computed. A second group times the fixed-parameter
 //! form within the first quarter period and beyond it (what the reduction adds), a third
-//! its construction. The `_m1` and `_from_m1` entry points run in the first group on the
+//! its construction. The `_from_m1` entry points run in the first group on the
 //! same points (m1 = 1 - m, exact where the point gives m1). Two more groups, each with its
 //! own sin baseline on its own arguments, time the real functions for m < 0 and m > 1 and
 //! the complex ones in the strip |y| < K', near the poles and zeros and beyond the strip,
@@ -84,12 +84,12 @@ fn benches(c: &mut Criterion) {
     });
     per_call!(g, "complete_k", &pts, |p| complete_k(p.param.m()));
     per_call!(g, "complete_e", &pts, |p| complete_e(p.param.m()));
-    per_call!(g, "jacobi_sn_cn_dn_m1 (fresh m1)", &pts, |p| {
-        let (s, c, d) = jacobi_sn_cn_dn_m1(p.u, p.param.m1());
+    per_call!(g, "jacobi_sn_cn_dn_from_m1 (fresh m1)", &pts, |p| {
+        let (s, c, d) = jacobi_sn_cn_dn_from_m1(p.u, p.param.m1());
         s + c + d
     });
-    per_call!(g, "jacobi_am_m1 (fresh m1)", &pts, |p| {
-        jacobi_am_m1(p.u, p.param.m1())
+    per_call!(g, "jacobi_am_from_m1 (fresh m1)", &pts, |p| {
+        jacobi_am_from_m1(p.u, p.param.m1())
     });
     per_call!(g, "complete_k_from_m1", &pts, |p| {
         complete_k_from_m1(p.param.m1())
@@ -131,7 +131,7 @@ fn benches(c: &mut Criterion) {
     g.finish();
     // real u outside 0 <= m <= 1: u as above, m = -t or 1 + t with t log-uniform in
     // [1e-3, 1e6]; each entry point on every point (by m: `jacobi_sn_cn_dn`, by m1: the
-    // `_m1` form)
+    // `_from_m1` form)
     let mut g = c.benchmark_group("elliptic, m < 0 and m > 1 (512 calls per iteration)");
     let below = extended_bench_inputs(ExtendedRegion::NegativeM, 512);
     let above = extended_bench_inputs(ExtendedRegion::AboveOne, 512);
@@ -141,15 +141,15 @@ fn benches(c: &mut Criterion) {
             let (s, c, d) = jacobi_sn_cn_dn(p.z.re, p.param.m());
             s + c + d
         });
-        per_call!(g, format!("jacobi_sn_cn_dn_m1 ({region})"), pts, |p| {
-            let (s, c, d) = jacobi_sn_cn_dn_m1(p.z.re, p.param.m1());
+        per_call!(g, format!("jacobi_sn_cn_dn_from_m1 ({region})"), pts, |p| {
+            let (s, c, d) = jacobi_sn_cn_dn_from_m1(p.z.re, p.param.m1());
             s + c + d
         });
         per_call!(g, format!("jacobi_am ({region})"), pts, |p| {
             jacobi_am(p.z.re, p.param.m())
         });
-        per_call!(g, format!("jacobi_am_m1 ({region})"), pts, |p| {
-            jacobi_am_m1(p.z.re, p.param.m1())
+        per_call!(g, format!("jacobi_am_from_m1 ({region})"), pts, |p| {
+            jacobi_am_from_m1(p.z.re, p.param.m1())
         });
     }
     g.finish();
@@ -175,8 +175,8 @@ fn benches(c: &mut Criterion) {
             a.re + a.im
         });
     }
-    per_call!(g, "jacobi_am_complex_m1 (strip)", &strip, |p| {
-        let a = jacobi_am_complex_m1(p.z, p.param.m1());
+    per_call!(g, "jacobi_am_complex_from_m1 (strip)", &strip, |p| {
+        let a = jacobi_am_complex_from_m1(p.z, p.param.m1());
         a.re + a.im
     });
     g.finish();

@@ -166,7 +166,7 @@ fn main() {
                 0.5 * k * 10f64.powf(-4.0 * next())
             };
             let got = duplication(u, 1.0 - m1, m1);
-            let (s, c, d) = jacobi_sn_cn_dn_m1_accurate(u, m1);
+            let (s, c, d) = jacobi_sn_cn_dn_from_m1_accurate(u, m1);
             for (w, (v, t)) in worst.iter_mut().zip([(got.0, s), (got.1, c), (got.2, d)]) {
                 let e = ulp_error(v, DD::from_f64(t));
                 if e > w.0 || e.is_nan() {
@@ -207,7 +207,7 @@ fn main() {
         );
         let fast = time(
             &|u, m1| {
-                let (a, b, c) = jacobi_sn_cn_dn_m1(u, m1);
+                let (a, b, c) = jacobi_sn_cn_dn_from_m1(u, m1);
                 a + b + c
             },
             500,

@@ -28,12 +28,12 @@ fn main() {
             _ => 10f64.powf(-300.0 * next()),
         };
         let u = 10f64.powf(-3.0 + 4.5 * next()) * if i % 5 == 0 { -1.0 } else { 1.0 };
-        let (s, c, d) = jacobi_sn_cn_dn_m1(u, m1);
+        let (s, c, d) = jacobi_sn_cn_dn_from_m1(u, m1);
         // hp.rs is valid for m1 >= 1e-12; below, the accurate tier (<= 1 ulp) is the truth
         let (ts, tc, td) = if m1 >= 1e-12 {
             sn_cn_dn_dd(u, m1)
         } else {
-            let (a, b, c) = jacobi_sn_cn_dn_m1_accurate(u, m1);
+            let (a, b, c) = jacobi_sn_cn_dn_from_m1_accurate(u, m1);
             (DD::from_f64(a), DD::from_f64(b), DD::from_f64(c))
         };
         for (k, (v, t)) in [(s, ts), (c, tc), (d, td)].into_iter().enumerate() {

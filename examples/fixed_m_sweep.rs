@@ -5,7 +5,7 @@
 //! 2000, log-uniform in [1e-8, 1e4], and within 5e-4 of n K for n < 8). The reference is
 //! the independent double-double path `hp::sn_cn_dn_dd` for m1 >= 1e-12 (below, where that
 //! path loses accuracy, the fresh-parameter routines, which differ in method); am is
-//! compared with `jacobi_am_m1`. Prints the largest error per function and where.
+//! compared with `jacobi_am_from_m1`. Prints the largest error per function and where.
 //!
 //! `cargo run --release --example fixed_m_sweep -- 600`
 
@@ -47,7 +47,7 @@ fn main() {
                 let (s, c, d) = sn_cn_dn_dd(u, m1);
                 [s, c, d]
             } else {
-                let (s, c, d) = jacobi_sn_cn_dn_m1(u, m1);
+                let (s, c, d) = jacobi_sn_cn_dn_from_m1(u, m1);
                 [s, c, d].map(DD::from_f64)
             };
             let (sn, cn, dn) = j.sn_cn_dn(u);
@@ -55,7 +55,7 @@ fn main() {
                 ulp_error(sn, truth[0]),
                 ulp_error(cn, truth[1]),
                 ulp_error(dn, truth[2]),
-                ulp_error(j.am(u), DD::from_f64(jacobi_am_m1(u, m1))),
+                ulp_error(j.am(u), DD::from_f64(jacobi_am_from_m1(u, m1))),
             ];
             let w = &mut worst[usize::from(m1 < 1e-12)];
             for f in 0..4 {
@@ -67,7 +67,7 @@ fn main() {
         }
     }
     for (w, against) in worst.iter().zip(["hp::sn_cn_dn_dd", "the fresh routines"]) {
-        println!("against {against} (am: against jacobi_am_m1):");
+        println!("against {against} (am: against jacobi_am_from_m1):");
         for (name, (e, u, m1)) in names.iter().zip(w) {
             println!("  {name}: {e:.3} ulp at u = {u:e}, m1 = {m1:e}");
         }

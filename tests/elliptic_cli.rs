@@ -78,7 +78,7 @@ fn eval_jacobi_takes_the_complementary_parameter() {
         .split(',')
         .map(|v| v.parse().unwrap())
         .collect();
-    let (sn, cn, dn) = kirchhoff_audit::elliptic::jacobi_sn_cn_dn_m1(2.0, 1e-300);
+    let (sn, cn, dn) = kirchhoff_audit::elliptic::jacobi_sn_cn_dn_from_m1(2.0, 1e-300);
     assert_eq!(row[..3], [sn, cn, dn]);
 }
 

@@ -102,7 +102,10 @@ fn edge_rows_within_budget_by_m_and_m1_entry_points() {
     check("by value", |u, p| {
         let m1_given = p.m1() != 1.0 - p.m() || p.m1() < 0.0 || p.m1() < 1e-300;
         let ((s, c, d), a) = if m1_given {
-            (jacobi_sn_cn_dn_m1(u, p.m1()), jacobi_am_m1(u, p.m1()))
+            (
+                jacobi_sn_cn_dn_from_m1(u, p.m1()),
+                jacobi_am_from_m1(u, p.m1()),
+            )
         } else {
             (jacobi_sn_cn_dn(u, p.m()), jacobi_am(u, p.m()))
         };
@@ -117,7 +120,7 @@ fn subnormal_m1_beyond_the_quarter_period_has_the_signs_of_the_period() {
         let k = complete_k_from_m1(m1);
         let kp = m1.sqrt();
         for u in [k + 1.0, 400.0, 1.5 * k] {
-            let (_, cn, dn) = jacobi_sn_cn_dn_m1(u, m1);
+            let (_, cn, dn) = jacobi_sn_cn_dn_from_m1(u, m1);
             assert!(cn < 0.0, "m1={m1:e} u={u}: cn = {cn:e}");
             assert!(
                 dn >= kp * (1.0 - f64::EPSILON),

@@ -67,11 +67,11 @@ fn sn_cn_dn_am_outside_unit_range_within_budget() {
     for r in outside_rows() {
         let (sn, cn, dn) = match r.given {
             GivenAs::M => jacobi_sn_cn_dn(r.u, r.value),
-            GivenAs::M1 => jacobi_sn_cn_dn_m1(r.u, r.value),
+            GivenAs::M1 => jacobi_sn_cn_dn_from_m1(r.u, r.value),
         };
         let am = match r.given {
             GivenAs::M => jacobi_am(r.u, r.value),
-            GivenAs::M1 => jacobi_am_m1(r.u, r.value),
+            GivenAs::M1 => jacobi_am_from_m1(r.u, r.value),
         };
         // the parameter-struct entry point gives the same values
         assert_eq!(
@@ -135,7 +135,7 @@ fn complex_sn_cn_dn_am_within_budget() {
         let (sn, cn, dn) = jacobi_sn_cn_dn_complex_param(r.z(), p);
         let am = match r.given {
             GivenAs::M => jacobi_am_complex(r.z(), r.value),
-            GivenAs::M1 => jacobi_am_complex_m1(r.z(), r.value),
+            GivenAs::M1 => jacobi_am_complex_from_m1(r.z(), r.value),
         };
         assert_eq!(
             am.re.to_bits(),
@@ -214,8 +214,8 @@ fn complex_am_is_the_real_am_on_the_real_axis() {
         }
     }
     for m1 in [1e-300, 1e-12, 0.25] {
-        let a = jacobi_am_complex_m1(Complex64::new(3.5, 0.0), m1);
-        assert_eq!(a.re, jacobi_am_m1(3.5, m1));
+        let a = jacobi_am_complex_from_m1(Complex64::new(3.5, 0.0), m1);
+        assert_eq!(a.re, jacobi_am_from_m1(3.5, m1));
     }
 }
 
@@ -407,7 +407,7 @@ fn outside_extremes_are_finite_or_nan_without_panics() {
     for u in [0.3, 7.0, 1e3] {
         assert_eq!(
             jacobi_sn_cn_dn(u, 1.0 + f64::EPSILON),
-            jacobi_sn_cn_dn_m1(u, -f64::EPSILON)
+            jacobi_sn_cn_dn_from_m1(u, -f64::EPSILON)
         );
     }
 }

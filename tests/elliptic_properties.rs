@@ -32,7 +32,7 @@ proptest! {
     #[test]
     fn sn_cn_dn_match_the_double_double_path(u in -60.0f64..60.0, m1 in m1_strategy()) {
         let (s, c, d) = sn_cn_dn_dd(u, m1);
-        let (sn, cn, dn) = jacobi_sn_cn_dn_m1(u, m1);
+        let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1(u, m1);
         prop_assert!(ulp_error(sn, s) <= SN_ULP, "sn u={u} m1={m1}: {} ulp", ulp_error(sn, s));
         prop_assert!(ulp_error(cn, c) <= CN_ULP, "cn u={u} m1={m1}: {} ulp", ulp_error(cn, c));
         prop_assert!(ulp_error(dn, d) <= DN_ULP, "dn u={u} m1={m1}: {} ulp", ulp_error(dn, d));
@@ -46,7 +46,7 @@ proptest! {
     #[test]
     fn accurate_tier_matches_the_double_double_path(u in -200.0f64..200.0, m1 in m1_strategy()) {
         let (s, c, d) = sn_cn_dn_dd(u, m1);
-        let (sn, cn, dn) = jacobi_sn_cn_dn_m1_accurate(u, m1);
+        let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1_accurate(u, m1);
         prop_assert!(ulp_error(sn, s) <= SN_ACCURATE_ULP, "sn u={u} m1={m1}: {} ulp", ulp_error(sn, s));
         prop_assert!(ulp_error(cn, c) <= CN_ACCURATE_ULP, "cn u={u} m1={m1}: {} ulp", ulp_error(cn, c));
         prop_assert!(ulp_error(dn, d) <= DN_ACCURATE_ULP, "dn u={u} m1={m1}: {} ulp", ulp_error(dn, d));
@@ -62,7 +62,7 @@ proptest! {
         let off = 10f64.powf(rel) * if neg { -1.0 } else { 1.0 };
         let u = n as f64 * k * (1.0 + off);
         let (s, c, d) = sn_cn_dn_dd(u, m1);
-        let (sn, cn, dn) = jacobi_sn_cn_dn_m1(u, m1);
+        let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1(u, m1);
         prop_assert!(ulp_error(sn, s) <= FAST_HARD_ULP, "sn u={u} m1={m1}: {} ulp", ulp_error(sn, s));
         prop_assert!(ulp_error(cn, c) <= FAST_HARD_ULP, "cn u={u} m1={m1}: {} ulp", ulp_error(cn, c));
         prop_assert!(ulp_error(dn, d) <= FAST_HARD_ULP, "dn u={u} m1={m1}: {} ulp", ulp_error(dn, d));
@@ -116,7 +116,7 @@ proptest! {
 
     #[test]
     fn sn_squared_plus_cn_squared_is_one(u in -1e4f64..1e4, m1 in m1_strategy()) {
-        let (sn, cn, dn) = jacobi_sn_cn_dn_m1(u, m1);
+        let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1(u, m1);
         let m = 1.0 - m1;
         prop_assert!((sn * sn + cn * cn - 1.0).abs() <= ELLIPTIC_IDENTITY_ABS);
         prop_assert!((dn * dn + m * sn * sn - 1.0).abs() <= ELLIPTIC_IDENTITY_ABS);
@@ -155,12 +155,12 @@ proptest! {
         let k = complete_k_from_m1(m1);
         let v = u + 2.0 * n as f64 * k;
         let tol = ELLIPTIC_PERIOD_ULPS * f64::EPSILON * (v.abs() + u.abs() + 2.0 * k * n.abs() as f64 + 4.0);
-        let (s0, c0, d0) = jacobi_sn_cn_dn_m1(u, m1);
-        let (s1, c1, d1) = jacobi_sn_cn_dn_m1(v, m1);
+        let (s0, c0, d0) = jacobi_sn_cn_dn_from_m1(u, m1);
+        let (s1, c1, d1) = jacobi_sn_cn_dn_from_m1(v, m1);
         let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
         prop_assert!((s1 - sign * s0).abs() <= tol && (c1 - sign * c0).abs() <= tol && (d1 - d0).abs() <= tol,
             "u={u} n={n} m1={m1}: ({s0}, {c0}, {d0}) and ({s1}, {c1}, {d1})");
-        let shift = jacobi_am_m1(v, m1) - jacobi_am_m1(u, m1) - n as f64 * std::f64::consts::PI;
+        let shift = jacobi_am_from_m1(v, m1) - jacobi_am_from_m1(u, m1) - n as f64 * std::f64::consts::PI;
         prop_assert!(shift.abs() <= tol, "am shift {shift}, tol {tol}");
     }
 
@@ -193,9 +193,9 @@ proptest! {
     #[test]
     fn am_is_smooth_and_increasing(u in 0.0f64..100.0, m1 in m1_strategy()) {
         let h = 1e-3;
-        let (a0, a1) = (jacobi_am_m1(u, m1), jacobi_am_m1(u + h, m1));
+        let (a0, a1) = (jacobi_am_from_m1(u, m1), jacobi_am_from_m1(u + h, m1));
         prop_assert!(a1 > a0 && a1 - a0 <= h * (1.0 + 1e-12));
-        let (sn, cn, _) = jacobi_sn_cn_dn_m1(u, m1);
+        let (sn, cn, _) = jacobi_sn_cn_dn_from_m1(u, m1);
         prop_assert!((a0.sin() - sn).abs() <= 4.0 * f64::EPSILON * (1.0 + a0.abs()));
         prop_assert!((a0.cos() - cn).abs() <= 4.0 * f64::EPSILON * (1.0 + a0.abs()));
     }
@@ -222,7 +222,7 @@ proptest! {
     fn am_stays_within_budget_against_the_lift_of_the_dd_path(u in 0.0f64..60.0, m1 in m1_strategy()) {
         // am = atan2(sn, cn) + 2πj with the dd values; j from the fast am itself
         let (s, c, _) = sn_cn_dn_dd(u, m1);
-        let a = jacobi_am_m1(u, m1);
+        let a = jacobi_am_from_m1(u, m1);
         let base = s.hi.atan2(c.hi);
         let j = ((a - base) / std::f64::consts::TAU).round();
         let truth = base + std::f64::consts::TAU * j;

@@ -79,11 +79,11 @@ fn sn_cn_dn_am_within_budget_on_reference_set() {
     check_jacobi("fast tier", fast_tier, |r| {
         let (sn, cn, dn) = match r.given {
             GivenAs::M => jacobi_sn_cn_dn(r.u, r.value),
-            GivenAs::M1 => jacobi_sn_cn_dn_m1(r.u, r.value),
+            GivenAs::M1 => jacobi_sn_cn_dn_from_m1(r.u, r.value),
         };
         let am = match r.given {
             GivenAs::M => jacobi_am(r.u, r.value),
-            GivenAs::M1 => jacobi_am_m1(r.u, r.value),
+            GivenAs::M1 => jacobi_am_from_m1(r.u, r.value),
         };
         (sn, cn, dn, am)
     });
@@ -94,7 +94,7 @@ fn accurate_tier_within_budget_on_reference_set() {
     check_jacobi("accurate tier", accurate_tier, |r| {
         let (sn, cn, dn) = match r.given {
             GivenAs::M => jacobi_sn_cn_dn_accurate(r.u, r.value),
-            GivenAs::M1 => jacobi_sn_cn_dn_m1_accurate(r.u, r.value),
+            GivenAs::M1 => jacobi_sn_cn_dn_from_m1_accurate(r.u, r.value),
         };
         (sn, cn, dn, jacobi_am_param(r.u, r.parameter()))
     });

@@ -29,12 +29,12 @@ fn jacobi_functions_at_m_zero_and_one() {
         assert_eq!(jacobi_sn_cn_dn(u, 0.0).2, 1.0);
         let (s, c, _) = jacobi_sn_cn_dn(u, 0.0);
         assert!((s - u.sin()).abs() <= f64::EPSILON && (c - u.cos()).abs() <= f64::EPSILON);
-        let (s, c, d) = jacobi_sn_cn_dn_m1(u, 0.0);
+        let (s, c, d) = jacobi_sn_cn_dn_from_m1(u, 0.0);
         assert!((s - u.tanh()).abs() <= f64::EPSILON);
         assert!((c - 1.0 / u.cosh()).abs() <= 2.0 * f64::EPSILON * c && c == d);
         assert!((jacobi_am(u, 1.0) - u.sinh().atan()).abs() <= 2.0 * f64::EPSILON);
     }
-    assert_eq!(jacobi_sn_cn_dn_m1(f64::INFINITY, 0.0), (1.0, 0.0, 0.0));
+    assert_eq!(jacobi_sn_cn_dn_from_m1(f64::INFINITY, 0.0), (1.0, 0.0, 0.0));
     assert_eq!(jacobi_am(f64::INFINITY, 1.0), FRAC_PI_2);
     assert_eq!(jacobi_am(f64::NEG_INFINITY, 0.5), f64::NEG_INFINITY);
 }

@@ -120,6 +120,6 @@ pub fn jacobi_am(u: f64, m: f64) -> f64 {
 }
 
 /// am(u | m) with the parameter given as m1 = 1 - m (exact near m = 1).
-pub fn jacobi_am_m1(u: f64, m1: f64) -> f64 {
+pub fn jacobi_am_from_m1(u: f64, m1: f64) -> f64 {
     jacobi_am_param(u, Parameter::from_m1_unchecked(m1))
 }

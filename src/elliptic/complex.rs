@@ -286,6 +286,6 @@ pub fn jacobi_am_complex(z: Complex64, m: f64) -> Complex64 {
 }
 
 /// am(z | m) with the parameter given as m1 = 1 - m (exact near m = 1).
-pub fn jacobi_am_complex_m1(z: Complex64, m1: f64) -> Complex64 {
+pub fn jacobi_am_complex_from_m1(z: Complex64, m1: f64) -> Complex64 {
     jacobi_am_complex_param(z, Parameter::from_m1_unchecked(m1))
 }

@@ -3,7 +3,7 @@
 //!
 //! # Tiers
 //!
-//! * Fast (the default: [`jacobi_sn_cn_dn`], `_m1`, `_param`, `eval jacobi`):
+//! * Fast (the default: [`jacobi_sn_cn_dn`], `_from_m1`, `_param`, `eval jacobi`):
 //!   `jacobi_fast.rs`, the Maclaurin series for |u| <= 1/16 and otherwise the same theta
 //!   quotients with only the argument in double-double, within 2 ulp on the bulk and 3 on
 //!   the hard cases; it hands m outside [0, 1], huge u, subnormal m1 and arguments next to
@@ -255,7 +255,7 @@ pub(crate) fn sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 ///
 /// Defined for all real u and m: for 0 <= m <= 1 by the theta quotients, for m < 0 and
 /// m > 1 by DLMF 22.17.1–2. sn is odd in u, cn and dn are even; period 4K(m) (sn, cn),
-/// 2K(m) (dn). For m close to 1 use [`jacobi_sn_cn_dn_m1`], which takes m1 = 1 - m exactly.
+/// 2K(m) (dn). For m close to 1 use [`jacobi_sn_cn_dn_from_m1`], which takes m1 = 1 - m exactly.
 ///
 /// ```
 /// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn;
@@ -282,8 +282,8 @@ pub fn jacobi_sn_cn_dn_accurate(u: f64, m: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m_unchecked(m))
 }
 
-/// The accurate tier of [`jacobi_sn_cn_dn_m1`].
-pub fn jacobi_sn_cn_dn_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
+/// The accurate tier of [`jacobi_sn_cn_dn_from_m1`].
+pub fn jacobi_sn_cn_dn_from_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
 }
 
@@ -298,12 +298,12 @@ pub fn jacobi_sn_cn_dn_param_accurate(u: f64, p: Parameter) -> (f64, f64, f64) {
 /// tanh(u) by about m1 e^{2u}/16 and the difference is resolved.
 ///
 /// ```
-/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_m1;
-/// let (sn, cn, dn) = jacobi_sn_cn_dn_m1(2.0, 0.0);
+/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_from_m1;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1(2.0, 0.0);
 /// assert!((sn - 2f64.tanh()).abs() < 1e-16 && (cn - 1.0 / 2f64.cosh()).abs() < 1e-16);
 /// assert_eq!(cn, dn);
 /// ```
-pub fn jacobi_sn_cn_dn_m1(u: f64, m1: f64) -> (f64, f64, f64) {
+pub fn jacobi_sn_cn_dn_from_m1(u: f64, m1: f64) -> (f64, f64, f64) {
     sn_cn_dn_fast(u, Parameter::from_m1_unchecked(m1))
 }
 

@@ -2,7 +2,9 @@
 //! measured error against a high-precision reference.
 //!
 //! Convention: **parameter m = k²** in every name (DLMF §19.2, §22.1 write the modulus k);
-//! `_m1` variants take the complementary parameter m1 = 1 - m exactly, and [`Parameter`]
+//! the `_from_m1` forms ([`complete_k_from_m1`], [`jacobi_sn_cn_dn_from_m1`], …) take the
+//! complementary parameter m1 = 1 - m exactly, as the constructors [`Parameter::from_m1`]
+//! and [`JacobiFixedM::from_m1`] do, and the `_param` forms take a [`Parameter`], which
 //! carries both. Modulus constructors: [`Parameter::from_modulus`],
 //! [`JacobiFixedM::from_modulus`].
 //!
@@ -24,36 +26,60 @@
 //! | `inputs.rs` | the deterministic arguments of the timing runs, benchmarks and sweeps |
 //! | `dd.rs`, `kernels.rs`, `poly.rs`, `tables.rs` | double-double, trig kernels, generated tables |
 
+// The public API: the functions re-exported below, their modules, the budgets.
 pub mod amplitude;
+pub mod budget;
 pub mod complete;
 pub mod complex;
-pub mod dd;
 pub mod error;
 pub mod jacobi;
-mod jacobi_fast;
-pub mod kernels;
-pub mod landen;
 pub mod parameter;
+
+// Not part of the public API (hidden from the docs, no stability promise): for the crate's
+// tests, benchmarks, examples and reports (`elliptic-report` in the binary).
+/// Not part of the public API: double-double arithmetic, for the crate's tests, benchmarks
+/// and reports (the values of [`hp`], [`ulp`], [`reference`]).
+#[doc(hidden)]
+pub mod dd;
+/// Not part of the public API: the independent double-double path, for the crate's tests.
+#[doc(hidden)]
+pub mod hp;
+/// Not part of the public API: the deterministic arguments of the crate's timing runs,
+/// benchmarks and sweeps.
+#[doc(hidden)]
+pub mod inputs;
+/// Not part of the public API: the double-double sin and cos kernels of the fast path, for
+/// the crate's examples that measure its floor.
+#[doc(hidden)]
+pub mod kernels;
+/// Not part of the public API: the classic baselines (AGM, descending Landen) that the
+/// crate's benchmarks and `elliptic-report` measure against.
+#[doc(hidden)]
+pub mod landen;
+/// Not part of the public API: the embedded reference data, for the crate's tests and
+/// reports.
+#[doc(hidden)]
+pub mod reference;
+/// Not part of the public API: the error measure in ulps, for the crate's tests and reports.
+#[doc(hidden)]
+pub mod ulp;
+
+// Internals.
+mod jacobi_fast;
 mod piecewise;
 mod poly;
 mod tables;
 mod theta;
 
-pub use amplitude::{jacobi_am, jacobi_am_m1, jacobi_am_param};
+pub use amplitude::{jacobi_am, jacobi_am_from_m1, jacobi_am_param};
 pub use complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 pub use complex::{
-    jacobi_am_complex, jacobi_am_complex_m1, jacobi_am_complex_param, jacobi_sn_cn_dn_complex,
+    jacobi_am_complex, jacobi_am_complex_from_m1, jacobi_am_complex_param, jacobi_sn_cn_dn_complex,
     jacobi_sn_cn_dn_complex_param,
 };
 pub use error::EllipticError;
 pub use jacobi::{
-    JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_accurate, jacobi_sn_cn_dn_m1,
-    jacobi_sn_cn_dn_m1_accurate, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate,
+    JacobiFixedM, jacobi_sn_cn_dn, jacobi_sn_cn_dn_accurate, jacobi_sn_cn_dn_from_m1,
+    jacobi_sn_cn_dn_from_m1_accurate, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate,
 };
 pub use parameter::Parameter;
-pub mod budget;
-pub mod hp;
-#[doc(hidden)]
-pub mod inputs;
-pub mod reference;
-pub mod ulp;

@@ -890,7 +890,7 @@ pub fn measure_extended_rounds(rounds: usize) -> ExtendedReport {
         });
     };
 
-    // real u: jacobi_sn_cn_dn / _m1 and jacobi_am / _m1, as the rows give the parameter
+    // real u: jacobi_sn_cn_dn / _from_m1 and jacobi_am / _from_m1, as the rows give the parameter
     let outside_budgets = [
         SN_OUTSIDE_ULP,
         CN_OUTSIDE_ULP,
