@@ -41,6 +41,16 @@ const GD_TAIL: f64 = 40.0;
 const HUGE_U: f64 = 9.8e297;
 
 /// am for a [`Parameter`]; see [`jacobi_am`].
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, jacobi_am_param, jacobi_sn_cn_dn_param};
+/// // sin am = sn, cos am = cn
+/// let p = Parameter::from_m(0.5)?;
+/// let a = jacobi_am_param(0.8, p);
+/// let (sn, cn, _) = jacobi_sn_cn_dn_param(0.8, p);
+/// assert!((a.sin() - sn).abs() < 1e-15 && (a.cos() - cn).abs() < 1e-15);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_am_param(u: f64, p: Parameter) -> f64 {
     let (m, m1) = (p.m(), p.m1());
     if u.is_nan() || m.is_nan() || m1.is_nan() {
@@ -120,6 +130,13 @@ pub fn jacobi_am(u: f64, m: f64) -> f64 {
 }
 
 /// am(u | m) with the parameter given as m1 = 1 - m (exact near m = 1).
+///
+/// ```
+/// use kirchhoff_audit::elliptic::jacobi_am_from_m1;
+/// // m1 = 0: am(u | 1) = gd(u) = atan(sinh u); m1 = 1: am(u | 0) = u
+/// assert!((jacobi_am_from_m1(1.0, 0.0) - 1f64.sinh().atan()).abs() < 1e-15);
+/// assert_eq!(jacobi_am_from_m1(0.3, 1.0), 0.3);
+/// ```
 pub fn jacobi_am_from_m1(u: f64, m1: f64) -> f64 {
     jacobi_am_param(u, Parameter::from_m1_unchecked(m1))
 }

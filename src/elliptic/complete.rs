@@ -243,6 +243,13 @@ pub fn complete_e(m: f64) -> f64 {
 }
 
 /// E as a function of the complementary parameter m1 = 1 - m (m1 >= 0); E(m1 = 0) = 1.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{complete_e, complete_e_from_m1};
+/// assert_eq!(complete_e_from_m1(0.0), 1.0);
+/// assert!((complete_e_from_m1(1.0) - std::f64::consts::FRAC_PI_2).abs() < 4e-16);
+/// assert!((complete_e_from_m1(0.5) - complete_e(0.5)).abs() < 4e-16);
+/// ```
 pub fn complete_e_from_m1(m1: f64) -> f64 {
     if m1 < 0.5 {
         if m1 >= 0.0 {

@@ -92,6 +92,17 @@ fn parts(x: f64, y: f64, p: Parameter) -> Parts {
 }
 
 /// (sn, cn, dn)(z | p) for complex z.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, jacobi_sn_cn_dn_complex_param};
+/// use num_complex::Complex64;
+/// // sn² + cn² = 1 and dn² + m sn² = 1 hold off the real axis too
+/// let p = Parameter::from_m1(0.4)?;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_complex_param(Complex64::new(0.7, 0.4), p);
+/// assert!((sn * sn + cn * cn - 1.0).norm() < 1e-14);
+/// assert!((dn * dn + sn * sn * p.m() - 1.0).norm() < 1e-14);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_sn_cn_dn_complex_param(
     z: Complex64,
     p: Parameter,
@@ -175,6 +186,16 @@ pub fn jacobi_sn_cn_dn_complex(z: Complex64, m: f64) -> (Complex64, Complex64, C
 }
 
 /// am(z | p) for complex z, 0 <= m <= 1; see [`jacobi_am_complex`].
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, jacobi_am_complex_param, jacobi_sn_cn_dn_complex_param};
+/// use num_complex::Complex64;
+/// let (z, p) = (Complex64::new(0.7, 0.4), Parameter::from_m(0.6)?);
+/// let a = jacobi_am_complex_param(z, p);
+/// let (sn, cn, _) = jacobi_sn_cn_dn_complex_param(z, p);
+/// assert!((a.sin() - sn).norm() < 1e-15 && (a.cos() - cn).norm() < 1e-15);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_am_complex_param(z: Complex64, p: Parameter) -> Complex64 {
     let (m, m1) = (p.m(), p.m1());
     let nan = Complex64::new(f64::NAN, f64::NAN);
@@ -286,6 +307,14 @@ pub fn jacobi_am_complex(z: Complex64, m: f64) -> Complex64 {
 }
 
 /// am(z | m) with the parameter given as m1 = 1 - m (exact near m = 1).
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{jacobi_am_complex_from_m1, jacobi_am_from_m1};
+/// use num_complex::Complex64;
+/// // on the real axis, the real amplitude
+/// let a = jacobi_am_complex_from_m1(Complex64::new(0.7, 0.0), 0.4);
+/// assert_eq!((a.re, a.im), (jacobi_am_from_m1(0.7, 0.4), 0.0));
+/// ```
 pub fn jacobi_am_complex_from_m1(z: Complex64, m1: f64) -> Complex64 {
     jacobi_am_complex_param(z, Parameter::from_m1_unchecked(m1))
 }

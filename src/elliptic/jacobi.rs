@@ -283,11 +283,28 @@ pub fn jacobi_sn_cn_dn_accurate(u: f64, m: f64) -> (f64, f64, f64) {
 }
 
 /// The accurate tier of [`jacobi_sn_cn_dn_from_m1`].
+///
+/// ```
+/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_from_m1_accurate;
+/// // m1 = 0: sn = tanh, cn = dn = sech
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1_accurate(2.0, 0.0);
+/// assert!((sn - 2f64.tanh()).abs() < 1e-16 && (cn - 1.0 / 2f64.cosh()).abs() < 1e-16);
+/// assert_eq!(cn, dn);
+/// ```
 pub fn jacobi_sn_cn_dn_from_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
 }
 
 /// The accurate tier of [`jacobi_sn_cn_dn_param`].
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, jacobi_sn_cn_dn_param_accurate};
+/// let p = Parameter::from_modulus(0.6)?;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_param_accurate(0.9, p);
+/// assert!((sn * sn + cn * cn - 1.0).abs() < 1e-15);
+/// assert!((dn * dn + p.m() * sn * sn - 1.0).abs() < 1e-15);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_sn_cn_dn_param_accurate(u: f64, p: Parameter) -> (f64, f64, f64) {
     sn_cn_dn_param(u, p)
 }
@@ -308,6 +325,16 @@ pub fn jacobi_sn_cn_dn_from_m1(u: f64, m1: f64) -> (f64, f64, f64) {
 }
 
 /// (sn, cn, dn) for a [`Parameter`] (the fast tier, as [`jacobi_sn_cn_dn`]).
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, complete_k, jacobi_sn_cn_dn, jacobi_sn_cn_dn_param};
+/// let p = Parameter::from_m(0.3)?;
+/// assert_eq!(jacobi_sn_cn_dn_param(0.5, p), jacobi_sn_cn_dn(0.5, 0.3));
+/// // sn(K) = 1, cn(K) = 0, dn(K) = k'
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_param(complete_k(0.3), p);
+/// assert!((sn - 1.0).abs() < 1e-15 && cn.abs() < 1e-15 && (dn - 0.7f64.sqrt()).abs() < 1e-15);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
     sn_cn_dn_fast(u, p)
 }
@@ -341,26 +368,65 @@ pub struct JacobiFixedM {
 
 impl JacobiFixedM {
     /// For the parameter m = k², 0 <= m <= 1.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// assert!(JacobiFixedM::new(0.5).is_ok());
+    /// assert!(JacobiFixedM::new(1.5).is_err() && JacobiFixedM::new(f64::NAN).is_err());
+    /// ```
     pub fn new(m: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_m(m)?)
     }
 
     /// For the complementary parameter m1 = 1 - m, 0 <= m1 <= 1 (exact near m = 1).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, complete_k_from_m1};
+    /// let j = JacobiFixedM::from_m1(1e-12)?;
+    /// assert!((j.quarter_period() / complete_k_from_m1(1e-12) - 1.0).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_m1(m1: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_m1(m1)?)
     }
 
     /// For the modulus k, |k| <= 1 (m = k²).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::from_modulus(0.6)?;
+    /// assert_eq!(j.parameter().m(), 0.6 * 0.6);
+    /// let (sn, cn, dn) = j.sn_cn_dn(1.1);
+    /// assert!((dn * dn + 0.36 * sn * sn - 1.0).abs() < 1e-15 && (sn * sn + cn * cn - 1.0).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_modulus(k: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_modulus(k)?)
     }
 
     /// For the complementary modulus k', |k'| <= 1 (m1 = k'²).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::from_complementary_modulus(0.8)?;
+    /// assert_eq!(j.parameter().m1(), 0.8 * 0.8);
+    /// // dn(K) = k'
+    /// assert!((j.sn_cn_dn(j.quarter_period()).2 - 0.8).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_complementary_modulus(kp: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_complementary_modulus(kp)?)
     }
 
     /// For a [`Parameter`] with 0 <= m <= 1.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, Parameter};
+    /// assert!(JacobiFixedM::from_parameter(Parameter::from_m(0.5)?).is_ok());
+    /// // the tables cover 0 <= m <= 1 only
+    /// assert!(JacobiFixedM::from_parameter(Parameter::from_m(2.0)?).is_err());
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_parameter(p: Parameter) -> Result<Self, EllipticError> {
         if !(0.0..=1.0).contains(&p.m()) || !(0.0..=1.0).contains(&p.m1()) {
             return Err(EllipticError::ParameterOutOfRange {
@@ -382,12 +448,28 @@ impl JacobiFixedM {
     }
 
     /// The parameter.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, Parameter};
+    /// assert_eq!(JacobiFixedM::new(0.25)?.parameter(), Parameter::from_m(0.25)?);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn parameter(&self) -> Parameter {
         self.param
     }
 
     /// (sn, cn, dn)(u | m), within the same ulp budgets as [`jacobi_sn_cn_dn`] (the values
     /// may differ from it in the last bit).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::new(0.8)?;
+    /// let (sn, cn, dn) = j.sn_cn_dn(3.0);
+    /// assert!((sn * sn + cn * cn - 1.0).abs() < 1e-15 && (dn * dn + 0.8 * sn * sn - 1.0).abs() < 1e-15);
+    /// // sn is odd, cn and dn even
+    /// assert_eq!(j.sn_cn_dn(-3.0), (-sn, cn, dn));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
         if !u.is_finite() {
@@ -401,6 +483,15 @@ impl JacobiFixedM {
     }
 
     /// am(u | m), the smooth lift (see [`jacobi_am`](super::jacobi_am)).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::new(0.8)?;
+    /// // am(K) = π/2, am(-u) = -am(u)
+    /// assert!((j.am(j.quarter_period()) - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// assert_eq!(j.am(-1.0), -j.am(1.0));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline]
     pub fn am(&self, u: f64) -> f64 {
         if !u.is_finite() {
@@ -414,6 +505,14 @@ impl JacobiFixedM {
     }
 
     /// The quarter period K(m).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, complete_k};
+    /// // K(0) = π/2
+    /// assert!((JacobiFixedM::new(0.0)?.quarter_period() - std::f64::consts::FRAC_PI_2).abs() < 4e-16);
+    /// assert!((JacobiFixedM::new(0.9)?.quarter_period() - complete_k(0.9)).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn quarter_period(&self) -> f64 {
         self.k
     }

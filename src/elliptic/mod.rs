@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! Jacobi elliptic functions and complete elliptic integrals in double precision, with
 //! measured error against a high-precision reference.
 //!

@@ -16,6 +16,13 @@ pub struct Parameter {
 
 impl Parameter {
     /// From the parameter m = k² (any finite real).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// assert_eq!(Parameter::from_m(0.25)?.m1(), 0.75);
+    /// assert!(Parameter::from_m(f64::NAN).is_err());
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_m(m: f64) -> Result<Self, EllipticError> {
         if !m.is_finite() {
             return Err(EllipticError::ParameterNotFinite {
@@ -27,6 +34,15 @@ impl Parameter {
     }
 
     /// From the complementary parameter m1 = 1 - m = k'² (any finite real).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// // m1 is kept exactly: m = 1 - 1e-300 rounds to 1, m1 does not
+    /// let p = Parameter::from_m1(1e-300)?;
+    /// assert_eq!((p.m(), p.m1()), (1.0, 1e-300));
+    /// assert!(Parameter::from_m1(f64::INFINITY).is_err());
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_m1(m1: f64) -> Result<Self, EllipticError> {
         if !m1.is_finite() {
             return Err(EllipticError::ParameterNotFinite {
@@ -38,6 +54,13 @@ impl Parameter {
     }
 
     /// From the modulus k (m = k², m1 = (1 - k)(1 + k)).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// let p = Parameter::from_modulus(0.5)?;
+    /// assert_eq!((p.m(), p.m1()), (0.25, 0.75));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_modulus(k: f64) -> Result<Self, EllipticError> {
         if !k.is_finite() {
             return Err(EllipticError::ParameterNotFinite {
@@ -52,6 +75,13 @@ impl Parameter {
     }
 
     /// From the complementary modulus k' (m1 = k'², m = (1 - k')(1 + k')).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// let p = Parameter::from_complementary_modulus(0.5)?;
+    /// assert_eq!((p.m(), p.m1()), (0.75, 0.25));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_complementary_modulus(kp: f64) -> Result<Self, EllipticError> {
         if !kp.is_finite() {
             return Err(EllipticError::ParameterNotFinite {
@@ -66,30 +96,67 @@ impl Parameter {
     }
 
     /// No validation (NaN propagates).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// assert_eq!(Parameter::from_m_unchecked(0.25), Parameter::from_m(0.25)?);
+    /// assert!(Parameter::from_m_unchecked(f64::NAN).m1().is_nan());
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn from_m_unchecked(m: f64) -> Self {
         Parameter { m, m1: 1.0 - m }
     }
 
     /// No validation (NaN propagates).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// assert_eq!(Parameter::from_m1_unchecked(0.25), Parameter::from_m1(0.25)?);
+    /// assert!(Parameter::from_m1_unchecked(f64::NAN).m().is_nan());
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn from_m1_unchecked(m1: f64) -> Self {
         Parameter { m: 1.0 - m1, m1 }
     }
 
     /// m = k².
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// assert_eq!(Parameter::from_m1(0.25)?.m(), 0.75);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn m(&self) -> f64 {
         self.m
     }
 
     /// m1 = 1 - m.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::Parameter;
+    /// assert_eq!(Parameter::from_m(0.75)?.m1(), 0.25);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn m1(&self) -> f64 {
         self.m1
     }
 
     /// The complementary parameter (m1, m): the parameter of the imaginary transformation.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{Parameter, complete_k, complete_k_from_m1};
+    /// let p = Parameter::from_m(0.3)?;
+    /// let q = p.complementary();
+    /// assert_eq!((q.m(), q.m1()), (p.m1(), p.m()));
+    /// assert_eq!(q.complementary(), p);
+    /// // K'(m) = K(m1)
+    /// assert_eq!(complete_k(q.m()), complete_k_from_m1(p.m()));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn complementary(&self) -> Parameter {
         Parameter {
