@@ -9,11 +9,11 @@
 //! Between the rows, `tests/elliptic_properties.rs` compares with the independent
 //! double-double path (`hp.rs`). Randomized sweeps far beyond its case counts (1.5 million
 //! sn, cn, dn points against `hp.rs`, 14000 Jacobi points against mpmath) found no value over
-//! budget after the fixes of the two proptest regressions: sn 0.70, cn 0.73, dn 0.58, am 1.25
+//! budget: sn 0.70, cn 0.73, dn 0.58, am 1.25
 //! at most; the fixed-parameter tables (`piecewise.rs`) below 1 ulp on a million points
 //! (`examples/fixed_m_sweep.rs`). For K and E (piecewise polynomials, `complete.rs`),
 //! 30 million points against double-double AGMs (K against `hp.rs`), m1 down to 1e-300 and 2.9 million m < 0 included:
-//! K 0.68, E 0.74 at most (both points are now hard cases). Every point a sweep once found
+//! K 0.68, E 0.74 at most (both points are hard cases). Every point a sweep once found
 //! over budget is a hard case of the reference data (`tests/data/elliptic_reference.py`).
 //!
 //! Beyond 0 <= m <= 1 and real u (the second group of constants): `tests/elliptic_extended.rs`

@@ -33,8 +33,7 @@
 //! J. Comput. Appl. Math. 282 (2015) 71-76, and "Fast computation of complete elliptic
 //! integrals and Jacobian elliptic functions", Celest. Mech. Dyn. Astron. 105 (2009) 305-328
 //! (direct polynomials for small m, the two analytic factors of the logarithmic form near
-//! m = 1), with polynomial fits of our own (near-minimax, Chebyshev interpolation). Before,
-//! K went through the nome table and θ3² in double-double (3.6 sin-equivalents). The AGM
+//! m = 1), with polynomial fits of our own (near-minimax, Chebyshev interpolation). The AGM
 //! baseline is in `landen.rs`.
 //!
 //! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and

@@ -1,3 +1,6 @@
+//! Not part of the public API (hidden from the docs), for the crate's tests, benchmarks and
+//! reports (the values of `hp`, `ulp`, `reference`).
+//!
 //! Double-double arithmetic: a value is the unevaluated sum `hi + lo` with
 //! `|lo| <= ulp(hi)/2`, about 106 significant bits.
 //!

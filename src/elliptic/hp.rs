@@ -1,3 +1,5 @@
+//! Not part of the public API (hidden from the docs), for the crate's tests and sweeps.
+//!
 //! An independent high-precision path, used only by the tests: no table, no nome, no theta
 //! series, nothing shared with the fast routines except double-double arithmetic (`dd.rs`).
 //!

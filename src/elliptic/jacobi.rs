@@ -10,7 +10,7 @@
 //!   a zero to the accurate tier. GSL's `gsl_sf_elljac_e` takes 0.77-0.78 of its time on
 //!   the bulk arguments of `elliptic-report` (same runs; the target of 1.5 is not met, see
 //!   `jacobi_fast.rs`).
-//! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_m1_accurate`, `_param_accurate`,
+//! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_from_m1_accurate`, `_param_accurate`,
 //!   `eval jacobi --tier accurate`): the double-double path below, within 1 ulp.
 //! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. It pays off from about
 //!   1000 calls at one moderate m (construction about 0.28 ms against 0.28 us saved per call
@@ -62,27 +62,15 @@
 //! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
 //! tier's in `jacobi_fast.rs`): 315.6-316.0 ns against 119.4-119.8 ns for GSL's
 //! `gsl_sf_elljac_e` in the interleaved rounds of three runs of `elliptic-report --features
-//! gsl` (2026-12-18; 461 against 177 ns in an earlier run), so GSL's time is 0.38 of ours,
-//! 2.6 times GSL's time (the goal of issue 13, no slower than GSL, is not met; the time is
-//! in the double-double steps, see below). Before the tiers: about 31 sin-equivalents from a
-//! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
-//! double-double, which removed errors up to 2.08 ulp); about 1.7 with [`JacobiFixedM`] in
-//! `elliptic-report`, 1.8 under criterion (15.5 with the theta path it used before the
-//! tables; 1.9 and 2.0–2.1 before the short reduction of `piecewise.rs`). The
-//! fresh-parameter target of issue 3 (4 sin-equivalents at 2 ulp) is not met. Without a
-//! reduction (|u| <= 1/2, bulk parameters) the theta path still costs about 20, and a
-//! profile puts half of all fresh-path time in the error-free sums and products of the
-//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`). The method in plain double
-//! is measured by `examples/theta_floor.rs`: its easiest case alone (m <= 1/2, no
-//! reduction, the parameter constants given for free) costs 3.3 to 3.9 sin-equivalents at
-//! up to 1.3 ulp, before the constants (about 1.5), the reduction and the imaginary case
-//! (an exponential of the argument; ln m1 for the period) — so its floor over the bulk is
-//! above 4 (a plain-double version of the whole path reached 2.08 ulp). The fastest
-//! published double-precision method, Fukushima's conditional duplication (Numer. Math. 123
-//! (2013) 585-605), reports errors of "less than a few machine epsilons", i.e. it trades
-//! away the 2 ulp; per-m tables cost 0.1 ms to build. A build with FMA (`-C target-cpu=native`) brings the fresh path to
-//! about 22 (a run-time FMA dispatch was tried on the tables and gained nothing measurable
-//! there, 2.0 with it against 1.9 without under criterion, so it was not kept).
+//! gsl` (2026-12-18): 2.6 times GSL's time (the goal of issue 13, no slower than GSL, is not
+//! met). A profile puts half of the time in the error-free sums and products of the
+//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`); the method's floor in plain
+//! double is measured by `examples/theta_floor.rs` (its easiest case alone, m <= 1/2 with
+//! no reduction, 3.3 to 3.9 sin-equivalents at up to 1.3 ulp). [`JacobiFixedM`]: about 1.7
+//! sin-equivalents per call in `elliptic-report`, 1.8 under criterion. Fukushima's
+//! conditional duplication (Numer. Math. 123 (2013) 585-605), the fastest published
+//! double-precision method, reports errors of "less than a few machine epsilons", i.e. it
+//! does not keep the 1 ulp of this tier.
 
 use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::dd::{DD, two_sum};

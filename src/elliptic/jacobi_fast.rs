@@ -49,12 +49,10 @@
 //! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
 //! every routine in the same interleaved rounds, shared 2-core machine; three consecutive
 //! runs): 154.4-154.5 ns per call against 119.4-119.8 ns for GSL 2.7's `gsl_sf_elljac_e`,
-//! so GSL's time is 0.77-0.78 of ours (0.57 before the series path, `ELLIPTIC.md` of the
-//! previous round; 0.58 against 0.74 with and without it in one run of
-//! `examples/fast_regions.rs`); the accurate tier 315.6-316.0 ns (ratio 0.38). The target
+//! so GSL's time is 0.77-0.78 of ours; the accurate tier 315.6-316.0 ns (ratio 0.38). The target
 //! of issue 13 (1.5 times faster than GSL, about 80 ns on these runs) is not met. By path
 //! (`examples/fast_regions.rs`, one run, GSL on the same points): series (412 of the 1024
-//! points) 31 ns, 3.75 times faster than GSL there (138 ns before); unreduced theta
+//! points) 31 ns, 3.75 times faster than GSL there; unreduced theta
 //! quotients 82 ns for m <= 1/2 (64 points, GSL/fast 1.06) and 163 ns for m > 1/2 (281,
 //! 0.75); reduced 182 ns for m <= 1/2 (92, 0.52) and 428 ns for m > 1/2 (175, 0.28). The
 //! imaginary case (m > 1/2: e^{-y} in double-double, two double-double quotients, k' as a

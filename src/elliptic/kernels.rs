@@ -1,3 +1,6 @@
+//! Not part of the public API (hidden from the docs), for the crate's examples that measure
+//! the fast path's floor.
+//!
 //! sin and cos on |x| <= π/4 of a double-double argument, returning double-double.
 //!
 //! Method: the minimax polynomials of FDLIBM's `__kernel_sin` / `__kernel_cos`

@@ -1,3 +1,6 @@
+//! Not part of the public API (hidden from the docs), for the crate's benchmarks and
+//! `elliptic-report`.
+//!
 //! Classic baselines, kept for comparison in `elliptic-report` and the benchmarks:
 //!
 //! * K and E by the arithmetic-geometric mean (DLMF 19.8.1, 19.8.2; Abramowitz & Stegun
@@ -6,8 +9,8 @@
 //! * sn, cn, dn by the descending Landen transformation in Bulirsch's form (R. Bulirsch,
 //!   Numer. Math. 7 (1965) 78-90; the method of GSL's `gsl_sf_elljac_e`): the AGM from
 //!   (1, k'), one sin and cos of a_N u, then a descent by divisions only (no asin per step,
-//!   unlike the angle form A&S 16.4.3 of Cephes' `ellpj`, which this file used before and
-//!   which cost 2.4 times GSL's time); am = atan2(sn, cn) lifted to π u/(2K).
+//!   unlike the angle form A&S 16.4.3 of Cephes' `ellpj`, measured at 2.4 times GSL's
+//!   time); am = atan2(sn, cn) lifted to π u/(2K).
 //!
 //! Domain 0 <= m <= 1 given as (m, m1). No argument reduction: the error grows with |u|
 //! (φ_N carries the rounding of 2^N a_N u), which is the behaviour of the libraries the issue

@@ -26,6 +26,13 @@
 //! | `hp.rs` | an independent double-double path, for tests |
 //! | `inputs.rs` | the deterministic arguments of the timing runs, benchmarks and sweeps |
 //! | `dd.rs`, `kernels.rs`, `poly.rs`, `tables.rs` | double-double, trig kernels, generated tables |
+//!
+//! The public API is the functions and types re-exported here and the modules `amplitude`,
+//! `budget`, `complete`, `complex`, `error`, `jacobi`, `parameter`. `dd`, `hp`, `inputs`,
+//! `kernels`, `landen`, `reference` and `ulp` are reachable (for the crate's tests,
+//! benchmarks, examples and the binary's `elliptic-report`) but hidden from the
+//! documentation and not part of the API; the rest is private. The report and the batch
+//! evaluation (`eval jacobi`, `eval complete`) are the binary's (`src/bin/kirchhoff-audit/`).
 
 // The public API: the functions re-exported below, their modules, the budgets.
 pub mod amplitude;
@@ -37,31 +44,24 @@ pub mod jacobi;
 pub mod parameter;
 
 // Not part of the public API (hidden from the docs, no stability promise): for the crate's
-// tests, benchmarks, examples and reports (`elliptic-report` in the binary).
-/// Not part of the public API: double-double arithmetic, for the crate's tests, benchmarks
-/// and reports (the values of [`hp`], [`ulp`], [`reference`]).
+// tests, benchmarks, examples and reports (`elliptic-report` in the binary). dd: double-double
+// arithmetic, the values of hp, ulp, reference; hp: the independent double-double path;
+// inputs: the deterministic arguments of timing runs, benchmarks and sweeps; kernels: the
+// double-double sin and cos of the fast path, for the examples that measure its floor;
+// landen: the classic baselines the benchmarks and the report measure against; reference:
+// the embedded reference data; ulp: the error measure.
 #[doc(hidden)]
 pub mod dd;
-/// Not part of the public API: the independent double-double path, for the crate's tests.
 #[doc(hidden)]
 pub mod hp;
-/// Not part of the public API: the deterministic arguments of the crate's timing runs,
-/// benchmarks and sweeps.
 #[doc(hidden)]
 pub mod inputs;
-/// Not part of the public API: the double-double sin and cos kernels of the fast path, for
-/// the crate's examples that measure its floor.
 #[doc(hidden)]
 pub mod kernels;
-/// Not part of the public API: the classic baselines (AGM, descending Landen) that the
-/// crate's benchmarks and `elliptic-report` measure against.
 #[doc(hidden)]
 pub mod landen;
-/// Not part of the public API: the embedded reference data, for the crate's tests and
-/// reports.
 #[doc(hidden)]
 pub mod reference;
-/// Not part of the public API: the error measure in ulps, for the crate's tests and reports.
 #[doc(hidden)]
 pub mod ulp;
 

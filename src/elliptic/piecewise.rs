@@ -5,8 +5,7 @@
 //!
 //! * Reduction: u >= 0 is reduced by the half period, r = u - n 2K with |r| <= K (1 + 2^-50),
 //!   in double-double (Cody–Waite: for n < 2^11, 2K split into two 42-bit parts and a
-//!   remainder, the leading part of r one error-free subtraction after n (this halved what
-//!   a reduction adds to a call, 22 against 11 ns before, 17 after); up to n < 2^28 three
+//!   remainder, the leading part of r one error-free subtraction after n; up to n < 2^28 three
 //!   25-bit parts and a remainder, so that only the product with the remainder rounds;
 //!   beyond, the exact product n 2K_hi and one correction of n, whose quotient is then off
 //!   by up to n 2^-52). From
@@ -66,7 +65,7 @@
 //! argument: the reduced argument carries an absolute error of about |u| 2^-104 (from 2K),
 //! so a result of size y keeps the budget while |u| 2^-104 <~ y 2^-53: near the zeros (y
 //! just above 1e-8) up to |u| of about 1e7 to 1e8 whatever K (the reference set has such rows
-//! up to u = 3.4e8, found by a review at 8.5 ulp before the third Cody–Waite part), away from
+//! up to u = 3.4e8), away from
 //! them much further (u = 1e10 rows). The short reduction (n < 2^11) was reviewed on 355 000
 //! points per parameter (u within 1e-15 to 1e-9 of every zero n K up to n = 4094, at the
 //! table split, around the limit 2047.5 2K; m = 0, 0.3, m1 = 0.5 down to 1e-12): sn 1.04,

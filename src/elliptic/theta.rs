@@ -65,7 +65,7 @@
 //! (u = 1e10 is in the reference set). The quotient v/P is corrected once (above about 2^51
 //! its rounding is off by a period or more); from 2^52 quarter periods on the parity that
 //! picks the octant is no longer exact in a double, and sn, cn, dn are NaN (am is
-//! (π/2) v/P, right to rounding). (Before, u = 1e18 gave sn = -6.3e8.)
+//! (π/2) v/P, right to rounding).
 
 use super::dd::{DD, exp_neg, fast_two_sum, mad, two_prod, two_sum};
 use super::kernels::{cos_dd, sin_dd};

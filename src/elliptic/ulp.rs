@@ -1,3 +1,5 @@
+//! Not part of the public API (hidden from the docs), for the crate's tests and reports.
+//!
 //! The error measure of the elliptic module, as issue 3 states it: error in ulps of the true
 //! value, except where the true value is within 1e-8 of zero, where the absolute error is
 //! counted in ulps of 1 (2^-52). For complex values (`ulp_error_complex`) the same measure
