@@ -9,6 +9,11 @@ use kirchhoff_audit::elliptic::ulp::{ulp_error, ulp_error_complex};
 use kirchhoff_audit::elliptic::*;
 use num_complex::Complex64;
 
+/// The binary's `elliptic-report` module (it lives on the binary's side, not in the library).
+#[allow(dead_code)]
+#[path = "../src/bin/kirchhoff-audit/elliptic_report.rs"]
+mod elliptic_report;
+
 fn data_rows(csv: &str) -> usize {
     csv.lines().filter(|l| !l.starts_with('#')).count() - 1
 }
@@ -62,11 +67,11 @@ fn sn_cn_dn_am_outside_unit_range_within_budget() {
     for r in outside_rows() {
         let (sn, cn, dn) = match r.given {
             GivenAs::M => jacobi_sn_cn_dn(r.u, r.value),
-            GivenAs::M1 => jacobi_sn_cn_dn_m1(r.u, r.value),
+            GivenAs::M1 => jacobi_sn_cn_dn_from_m1(r.u, r.value),
         };
         let am = match r.given {
             GivenAs::M => jacobi_am(r.u, r.value),
-            GivenAs::M1 => jacobi_am_m1(r.u, r.value),
+            GivenAs::M1 => jacobi_am_from_m1(r.u, r.value),
         };
         // the parameter-struct entry point gives the same values
         assert_eq!(
@@ -130,7 +135,7 @@ fn complex_sn_cn_dn_am_within_budget() {
         let (sn, cn, dn) = jacobi_sn_cn_dn_complex_param(r.z(), p);
         let am = match r.given {
             GivenAs::M => jacobi_am_complex(r.z(), r.value),
-            GivenAs::M1 => jacobi_am_complex_m1(r.z(), r.value),
+            GivenAs::M1 => jacobi_am_complex_from_m1(r.z(), r.value),
         };
         assert_eq!(
             am.re.to_bits(),
@@ -209,8 +214,8 @@ fn complex_am_is_the_real_am_on_the_real_axis() {
         }
     }
     for m1 in [1e-300, 1e-12, 0.25] {
-        let a = jacobi_am_complex_m1(Complex64::new(3.5, 0.0), m1);
-        assert_eq!(a.re, jacobi_am_m1(3.5, m1));
+        let a = jacobi_am_complex_from_m1(Complex64::new(3.5, 0.0), m1);
+        assert_eq!(a.re, jacobi_am_from_m1(3.5, m1));
     }
 }
 
@@ -308,7 +313,7 @@ fn complex_am_bad_input_is_nan_not_a_panic() {
 
 #[test]
 fn report_section_and_json_key() {
-    use kirchhoff_audit::elliptic::report::{extended_markdown, measure_extended};
+    use elliptic_report::{extended_markdown, measure_extended};
     let ext = measure_extended();
     assert_eq!(ext.outside_reference_rows, outside_rows().len());
     assert_eq!(ext.rows.len(), 2 * 4 + 3 * 4);
@@ -319,8 +324,8 @@ fn report_section_and_json_key() {
     let md = extended_markdown(&ext);
     assert!(md.contains("## Outside 0 <= m <= 1 and complex arguments"));
     assert!(md.contains("| am (jacobi_am_complex) |"));
-    let r = kirchhoff_audit::elliptic::report::measure(1);
-    let json = kirchhoff_audit::elliptic::report::to_json_with_extended(&r, &ext);
+    let r = elliptic_report::measure_with_peer(1, None);
+    let json = elliptic_report::to_json_with_extended(&r, &ext);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert!(v["routines"].is_array());
     // every row names its function and tier; both tiers of sn, cn, dn and the baseline are there
@@ -402,7 +407,7 @@ fn outside_extremes_are_finite_or_nan_without_panics() {
     for u in [0.3, 7.0, 1e3] {
         assert_eq!(
             jacobi_sn_cn_dn(u, 1.0 + f64::EPSILON),
-            jacobi_sn_cn_dn_m1(u, -f64::EPSILON)
+            jacobi_sn_cn_dn_from_m1(u, -f64::EPSILON)
         );
     }
 }

@@ -33,8 +33,7 @@
 //! J. Comput. Appl. Math. 282 (2015) 71-76, and "Fast computation of complete elliptic
 //! integrals and Jacobian elliptic functions", Celest. Mech. Dyn. Astron. 105 (2009) 305-328
 //! (direct polynomials for small m, the two analytic factors of the logarithmic form near
-//! m = 1), with polynomial fits of our own (near-minimax, Chebyshev interpolation). Before,
-//! K went through the nome table and θ3² in double-double (3.6 sin-equivalents). The AGM
+//! m = 1), with polynomial fits of our own (near-minimax, Chebyshev interpolation). The AGM
 //! baseline is in `landen.rs`.
 //!
 //! Special cases: K(1) = +inf, E(1) = 1; K(m) = E(m) = NaN for m > 1 (complex values) and
@@ -243,6 +242,13 @@ pub fn complete_e(m: f64) -> f64 {
 }
 
 /// E as a function of the complementary parameter m1 = 1 - m (m1 >= 0); E(m1 = 0) = 1.
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{complete_e, complete_e_from_m1};
+/// assert_eq!(complete_e_from_m1(0.0), 1.0);
+/// assert!((complete_e_from_m1(1.0) - std::f64::consts::FRAC_PI_2).abs() < 4e-16);
+/// assert!((complete_e_from_m1(0.5) - complete_e(0.5)).abs() < 4e-16);
+/// ```
 pub fn complete_e_from_m1(m1: f64) -> f64 {
     if m1 < 0.5 {
         if m1 >= 0.0 {

@@ -3,14 +3,14 @@
 //!
 //! # Tiers
 //!
-//! * Fast (the default: [`jacobi_sn_cn_dn`], `_m1`, `_param`, `eval jacobi`):
+//! * Fast (the default: [`jacobi_sn_cn_dn`], `_from_m1`, `_param`, `eval jacobi`):
 //!   `jacobi_fast.rs`, the Maclaurin series for |u| <= 1/16 and otherwise the same theta
 //!   quotients with only the argument in double-double, within 2 ulp on the bulk and 3 on
 //!   the hard cases; it hands m outside [0, 1], huge u, subnormal m1 and arguments next to
 //!   a zero to the accurate tier. GSL's `gsl_sf_elljac_e` takes 0.77-0.78 of its time on
 //!   the bulk arguments of `elliptic-report` (same runs; the target of 1.5 is not met, see
 //!   `jacobi_fast.rs`).
-//! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_m1_accurate`, `_param_accurate`,
+//! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_from_m1_accurate`, `_param_accurate`,
 //!   `eval jacobi --tier accurate`): the double-double path below, within 1 ulp.
 //! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. It pays off from about
 //!   1000 calls at one moderate m (construction about 0.28 ms against 0.28 us saved per call
@@ -62,27 +62,15 @@
 //! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
 //! tier's in `jacobi_fast.rs`): 315.6-316.0 ns against 119.4-119.8 ns for GSL's
 //! `gsl_sf_elljac_e` in the interleaved rounds of three runs of `elliptic-report --features
-//! gsl` (2026-12-18; 461 against 177 ns in an earlier run), so GSL's time is 0.38 of ours,
-//! 2.6 times GSL's time (the goal of issue 13, no slower than GSL, is not met; the time is
-//! in the double-double steps, see below). Before the tiers: about 31 sin-equivalents from a
-//! fresh m over the bulk (18.6 before the theta corrections and e^{-y} were carried in
-//! double-double, which removed errors up to 2.08 ulp); about 1.7 with [`JacobiFixedM`] in
-//! `elliptic-report`, 1.8 under criterion (15.5 with the theta path it used before the
-//! tables; 1.9 and 2.0–2.1 before the short reduction of `piecewise.rs`). The
-//! fresh-parameter target of issue 3 (4 sin-equivalents at 2 ulp) is not met. Without a
-//! reduction (|u| <= 1/2, bulk parameters) the theta path still costs about 20, and a
-//! profile puts half of all fresh-path time in the error-free sums and products of the
-//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`). The method in plain double
-//! is measured by `examples/theta_floor.rs`: its easiest case alone (m <= 1/2, no
-//! reduction, the parameter constants given for free) costs 3.3 to 3.9 sin-equivalents at
-//! up to 1.3 ulp, before the constants (about 1.5), the reduction and the imaginary case
-//! (an exponential of the argument; ln m1 for the period) — so its floor over the bulk is
-//! above 4 (a plain-double version of the whole path reached 2.08 ulp). The fastest
-//! published double-precision method, Fukushima's conditional duplication (Numer. Math. 123
-//! (2013) 585-605), reports errors of "less than a few machine epsilons", i.e. it trades
-//! away the 2 ulp; per-m tables cost 0.1 ms to build. A build with FMA (`-C target-cpu=native`) brings the fresh path to
-//! about 22 (a run-time FMA dispatch was tried on the tables and gained nothing measurable
-//! there, 2.0 with it against 1.9 without under criterion, so it was not kept).
+//! gsl` (2026-12-18): 2.6 times GSL's time (the goal of issue 13, no slower than GSL, is not
+//! met). A profile puts half of the time in the error-free sums and products of the
+//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`); the method's floor in plain
+//! double is measured by `examples/theta_floor.rs` (its easiest case alone, m <= 1/2 with
+//! no reduction, 3.3 to 3.9 sin-equivalents at up to 1.3 ulp). [`JacobiFixedM`]: about 1.7
+//! sin-equivalents per call in `elliptic-report`, 1.8 under criterion. Fukushima's
+//! conditional duplication (Numer. Math. 123 (2013) 585-605), the fastest published
+//! double-precision method, reports errors of "less than a few machine epsilons", i.e. it
+//! does not keep the 1 ulp of this tier.
 
 use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::dd::{DD, two_sum};
@@ -255,7 +243,7 @@ pub(crate) fn sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
 ///
 /// Defined for all real u and m: for 0 <= m <= 1 by the theta quotients, for m < 0 and
 /// m > 1 by DLMF 22.17.1–2. sn is odd in u, cn and dn are even; period 4K(m) (sn, cn),
-/// 2K(m) (dn). For m close to 1 use [`jacobi_sn_cn_dn_m1`], which takes m1 = 1 - m exactly.
+/// 2K(m) (dn). For m close to 1 use [`jacobi_sn_cn_dn_from_m1`], which takes m1 = 1 - m exactly.
 ///
 /// ```
 /// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn;
@@ -282,12 +270,29 @@ pub fn jacobi_sn_cn_dn_accurate(u: f64, m: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m_unchecked(m))
 }
 
-/// The accurate tier of [`jacobi_sn_cn_dn_m1`].
-pub fn jacobi_sn_cn_dn_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
+/// The accurate tier of [`jacobi_sn_cn_dn_from_m1`].
+///
+/// ```
+/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_from_m1_accurate;
+/// // m1 = 0: sn = tanh, cn = dn = sech
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1_accurate(2.0, 0.0);
+/// assert!((sn - 2f64.tanh()).abs() < 1e-16 && (cn - 1.0 / 2f64.cosh()).abs() < 1e-16);
+/// assert_eq!(cn, dn);
+/// ```
+pub fn jacobi_sn_cn_dn_from_m1_accurate(u: f64, m1: f64) -> (f64, f64, f64) {
     sn_cn_dn_param(u, Parameter::from_m1_unchecked(m1))
 }
 
 /// The accurate tier of [`jacobi_sn_cn_dn_param`].
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, jacobi_sn_cn_dn_param_accurate};
+/// let p = Parameter::from_modulus(0.6)?;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_param_accurate(0.9, p);
+/// assert!((sn * sn + cn * cn - 1.0).abs() < 1e-15);
+/// assert!((dn * dn + p.m() * sn * sn - 1.0).abs() < 1e-15);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_sn_cn_dn_param_accurate(u: f64, p: Parameter) -> (f64, f64, f64) {
     sn_cn_dn_param(u, p)
 }
@@ -298,16 +303,26 @@ pub fn jacobi_sn_cn_dn_param_accurate(u: f64, p: Parameter) -> (f64, f64, f64) {
 /// tanh(u) by about m1 e^{2u}/16 and the difference is resolved.
 ///
 /// ```
-/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_m1;
-/// let (sn, cn, dn) = jacobi_sn_cn_dn_m1(2.0, 0.0);
+/// use kirchhoff_audit::elliptic::jacobi_sn_cn_dn_from_m1;
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_from_m1(2.0, 0.0);
 /// assert!((sn - 2f64.tanh()).abs() < 1e-16 && (cn - 1.0 / 2f64.cosh()).abs() < 1e-16);
 /// assert_eq!(cn, dn);
 /// ```
-pub fn jacobi_sn_cn_dn_m1(u: f64, m1: f64) -> (f64, f64, f64) {
+pub fn jacobi_sn_cn_dn_from_m1(u: f64, m1: f64) -> (f64, f64, f64) {
     sn_cn_dn_fast(u, Parameter::from_m1_unchecked(m1))
 }
 
 /// (sn, cn, dn) for a [`Parameter`] (the fast tier, as [`jacobi_sn_cn_dn`]).
+///
+/// ```
+/// use kirchhoff_audit::elliptic::{Parameter, complete_k, jacobi_sn_cn_dn, jacobi_sn_cn_dn_param};
+/// let p = Parameter::from_m(0.3)?;
+/// assert_eq!(jacobi_sn_cn_dn_param(0.5, p), jacobi_sn_cn_dn(0.5, 0.3));
+/// // sn(K) = 1, cn(K) = 0, dn(K) = k'
+/// let (sn, cn, dn) = jacobi_sn_cn_dn_param(complete_k(0.3), p);
+/// assert!((sn - 1.0).abs() < 1e-15 && cn.abs() < 1e-15 && (dn - 0.7f64.sqrt()).abs() < 1e-15);
+/// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+/// ```
 pub fn jacobi_sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
     sn_cn_dn_fast(u, p)
 }
@@ -341,26 +356,65 @@ pub struct JacobiFixedM {
 
 impl JacobiFixedM {
     /// For the parameter m = k², 0 <= m <= 1.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// assert!(JacobiFixedM::new(0.5).is_ok());
+    /// assert!(JacobiFixedM::new(1.5).is_err() && JacobiFixedM::new(f64::NAN).is_err());
+    /// ```
     pub fn new(m: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_m(m)?)
     }
 
     /// For the complementary parameter m1 = 1 - m, 0 <= m1 <= 1 (exact near m = 1).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, complete_k_from_m1};
+    /// let j = JacobiFixedM::from_m1(1e-12)?;
+    /// assert!((j.quarter_period() / complete_k_from_m1(1e-12) - 1.0).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_m1(m1: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_m1(m1)?)
     }
 
     /// For the modulus k, |k| <= 1 (m = k²).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::from_modulus(0.6)?;
+    /// assert_eq!(j.parameter().m(), 0.6 * 0.6);
+    /// let (sn, cn, dn) = j.sn_cn_dn(1.1);
+    /// assert!((dn * dn + 0.36 * sn * sn - 1.0).abs() < 1e-15 && (sn * sn + cn * cn - 1.0).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_modulus(k: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_modulus(k)?)
     }
 
     /// For the complementary modulus k', |k'| <= 1 (m1 = k'²).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::from_complementary_modulus(0.8)?;
+    /// assert_eq!(j.parameter().m1(), 0.8 * 0.8);
+    /// // dn(K) = k'
+    /// assert!((j.sn_cn_dn(j.quarter_period()).2 - 0.8).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_complementary_modulus(kp: f64) -> Result<Self, EllipticError> {
         Self::from_parameter(Parameter::from_complementary_modulus(kp)?)
     }
 
     /// For a [`Parameter`] with 0 <= m <= 1.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, Parameter};
+    /// assert!(JacobiFixedM::from_parameter(Parameter::from_m(0.5)?).is_ok());
+    /// // the tables cover 0 <= m <= 1 only
+    /// assert!(JacobiFixedM::from_parameter(Parameter::from_m(2.0)?).is_err());
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn from_parameter(p: Parameter) -> Result<Self, EllipticError> {
         if !(0.0..=1.0).contains(&p.m()) || !(0.0..=1.0).contains(&p.m1()) {
             return Err(EllipticError::ParameterOutOfRange {
@@ -382,12 +436,28 @@ impl JacobiFixedM {
     }
 
     /// The parameter.
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, Parameter};
+    /// assert_eq!(JacobiFixedM::new(0.25)?.parameter(), Parameter::from_m(0.25)?);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn parameter(&self) -> Parameter {
         self.param
     }
 
     /// (sn, cn, dn)(u | m), within the same ulp budgets as [`jacobi_sn_cn_dn`] (the values
     /// may differ from it in the last bit).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::new(0.8)?;
+    /// let (sn, cn, dn) = j.sn_cn_dn(3.0);
+    /// assert!((sn * sn + cn * cn - 1.0).abs() < 1e-15 && (dn * dn + 0.8 * sn * sn - 1.0).abs() < 1e-15);
+    /// // sn is odd, cn and dn even
+    /// assert_eq!(j.sn_cn_dn(-3.0), (-sn, cn, dn));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline(always)]
     pub fn sn_cn_dn(&self, u: f64) -> (f64, f64, f64) {
         if !u.is_finite() {
@@ -401,6 +471,15 @@ impl JacobiFixedM {
     }
 
     /// am(u | m), the smooth lift (see [`jacobi_am`](super::jacobi_am)).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::JacobiFixedM;
+    /// let j = JacobiFixedM::new(0.8)?;
+    /// // am(K) = π/2, am(-u) = -am(u)
+    /// assert!((j.am(j.quarter_period()) - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// assert_eq!(j.am(-1.0), -j.am(1.0));
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     #[inline]
     pub fn am(&self, u: f64) -> f64 {
         if !u.is_finite() {
@@ -414,6 +493,14 @@ impl JacobiFixedM {
     }
 
     /// The quarter period K(m).
+    ///
+    /// ```
+    /// use kirchhoff_audit::elliptic::{JacobiFixedM, complete_k};
+    /// // K(0) = π/2
+    /// assert!((JacobiFixedM::new(0.0)?.quarter_period() - std::f64::consts::FRAC_PI_2).abs() < 4e-16);
+    /// assert!((JacobiFixedM::new(0.9)?.quarter_period() - complete_k(0.9)).abs() < 1e-15);
+    /// # Ok::<(), kirchhoff_audit::elliptic::EllipticError>(())
+    /// ```
     pub fn quarter_period(&self) -> f64 {
         self.k
     }
