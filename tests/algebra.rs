@@ -411,9 +411,14 @@ fn latex_uses_the_papers_notation_and_is_deterministic() {
     assert_eq!(t1, t2);
     assert!(t1.contains("(1 - a)^{2}"), "{t1}");
     assert!(t1.contains("\\tau_{0}") && t1.contains("\\phi_{s}"), "{t1}");
+    // declared factors by name, single symbols first, whatever order they were seen in
     assert_eq!(
         print::factored_plain(&p("-9*(1 - a)^2*k0^4"), &c),
-        "-9*(1 - a)^2*k0^4"
+        "-9*k0^4*(1 - a)^2"
+    );
+    assert_eq!(
+        print::factored_plain(&p("-9*k0^4*(1 - a)^2"), &c),
+        "-9*k0^4*(1 - a)^2"
     );
 }
 

@@ -321,7 +321,7 @@ pub fn latex(e: &Expr) -> String {
 
 /// LaTeX grouped by the s-dependent symbols (jets, sines and cosines, forces), with each
 /// coefficient written as a rational times powers of declared-nonzero factors times the
-/// rest: `-9 (1 - a)^{2} k_{0}^{4} \cos^{2}…` instead of the expanded polynomial.
+/// rest: `-9 k_{0}^{4} (1 - a)^{2} \cos^{2}…` instead of the expanded polynomial.
 pub fn latex_grouped(e: &Expr, ctx: &Context) -> String {
     if e.is_zero() {
         return "0".to_string();
