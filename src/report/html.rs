@@ -48,7 +48,7 @@ impl std::error::Error for HtmlError {}
 
 const STYLE: &str = "body{font-family:Georgia,'DejaVu Serif',serif;max-width:72rem;margin:2rem auto;padding:0 1rem;line-height:1.45;color:#1b1b1b}\
 h1,h2,h3{font-family:'DejaVu Sans',Helvetica,sans-serif;line-height:1.2}h3{margin-top:2.2rem;border-top:1px solid #ddd;padding-top:.8rem}\
-table{border-collapse:collapse;margin:1rem 0;font-size:.92rem}th,td{border:1px solid #bbb;padding:.25rem .5rem;vertical-align:top}th{background:#f0f0f0}\
+table{border-collapse:collapse;margin:1rem 0;font-size:.92rem;display:block;overflow-x:auto;max-width:100%}th,td{border:1px solid #bbb;padding:.25rem .5rem;vertical-align:top}th{background:#f0f0f0}\
 code{font-family:'DejaVu Sans Mono',monospace;font-size:.88em;background:#f4f4f4;padding:0 .2em}\
 math{font-family:'Latin Modern Math','STIX Two Math','DejaVu Math TeX Gyre',math}\
 math[display=block]{margin:.6rem 0;overflow-x:auto;overflow-y:hidden;max-width:100%}\
