@@ -383,12 +383,19 @@ fn report(
     } else {
         Vec::new()
     };
-    // the paper's own numbering: embedded for the seed, else numbering.tsv beside the ledger
+    // the paper's own numbering and cross-check table: embedded for the seed, else the files
+    // beside the ledger (numbering.tsv, crosscheck/crosscheck.md)
     let numbering = match ledger {
         None => report::numbering::Numbering::seed(),
-        Some(dir) => std::fs::read_to_string(dir.join("numbering.tsv"))
-            .map(|t| report::numbering::Numbering::parse(&t))
-            .unwrap_or_default(),
+        Some(dir) => {
+            let numbering = std::fs::read_to_string(dir.join("numbering.tsv"))
+                .map(|t| report::numbering::Numbering::parse(&t))
+                .unwrap_or_default();
+            match std::fs::read_to_string(dir.join("crosscheck").join("crosscheck.md")) {
+                Ok(table) => numbering.with_crosscheck(table),
+                Err(_) => numbering,
+            }
+        }
     };
     let md = report::markdown::render(
         &audit,

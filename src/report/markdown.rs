@@ -412,16 +412,10 @@ pub fn render(
         &v,
         printer.as_ref(),
     ));
-    // the seed paper's independent cross-check lives beside its ledger; other ledgers have none
-    if audit.title
-        == crate::audit::parse_ledger(super::SEED_LEDGER)
-            .map(|l| l.title)
-            .unwrap_or_default()
-    {
+    // an independent cross-check, where the derivation keeps one beside its ledger
+    if let Some(table) = numbering.crosscheck() {
         out.push_str(&super::sections::crosscheck_section(
-            audit,
-            numbering,
-            super::sections::SEED_CROSSCHECK,
+            audit, numbering, table,
         ));
     }
     out.push_str(&findings::verdict_rules_section(audit, numbering));

@@ -2,6 +2,9 @@
 //! beside the ledger (generated from the paper's LaTeX by the derivation's script, e.g.
 //! `derivations/dandoloff-grahovski/number_equations.py`, which counts the numbered rows as
 //! LaTeX does). The crate needs no LaTeX at run time: the table is data, like the ledger.
+//! The same value carries the other file a derivation may keep beside its ledger: the table
+//! of an independent cross-check (`crosscheck/crosscheck.md`), which the report compares
+//! with the audit.
 
 use std::collections::BTreeMap;
 
@@ -9,10 +12,12 @@ use std::collections::BTreeMap;
 pub const SEED_NUMBERING: &str =
     include_str!("../../derivations/dandoloff-grahovski/numbering.tsv");
 
-/// Ledger label → the place in the paper: `(N)`, `(N)–(M)`, or `text after (N)`, ….
+/// Ledger label → the place in the paper: `(N)`, `(N)–(M)`, or `text after (N)`, …; and the
+/// derivation's independent cross-check table, where it has one.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Numbering {
     places: BTreeMap<String, String>,
+    crosscheck: Option<String>,
 }
 
 impl Numbering {
@@ -26,12 +31,28 @@ impl Numbering {
             .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
             .filter(|(k, v)| !k.is_empty() && !v.is_empty())
             .collect();
-        Numbering { places }
+        Numbering {
+            places,
+            crosscheck: None,
+        }
     }
 
-    /// The seed paper's numbering.
+    /// The same, with the derivation's cross-check table (`crosscheck/crosscheck.md`).
+    pub fn with_crosscheck(self, table: impl Into<String>) -> Numbering {
+        Numbering {
+            crosscheck: Some(table.into()),
+            ..self
+        }
+    }
+
+    /// The cross-check table, if the derivation has one.
+    pub fn crosscheck(&self) -> Option<&str> {
+        self.crosscheck.as_deref()
+    }
+
+    /// The seed paper's numbering and cross-check table, embedded like its ledger.
     pub fn seed() -> Numbering {
-        Numbering::parse(SEED_NUMBERING)
+        Numbering::parse(SEED_NUMBERING).with_crosscheck(super::sections::SEED_CROSSCHECK)
     }
 
     /// Where the entry stands in the paper, if the table says.
