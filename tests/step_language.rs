@@ -883,6 +883,19 @@ fn leading_asymptotics_in_the_modulus_and_in_a_constant() {
         format!("{text}\nentry hidden\nprinted: d = 0\nstep: leading d of period-d as b -> 0\n");
     let e = ledger_error(&hidden);
     assert!(e.contains("depends on b through its declaration"), "{e}");
+    // a logarithm of m' other than K's ln(4/m') hides the limit as m -> 1
+    let other_log = format!(
+        "{text}\nentry with-log\nprinted: X = M2*K\nstep: given\nentry with-log-limit\nprinted: X = 0\nstep: leading X of with-log as m -> 1\n"
+    )
+    .replace(
+        "declare constant A B C -4\n",
+        "declare constant A B C -4\ndeclare constant X 0\ndeclare log M2 = mp\n",
+    );
+    let e = ledger_error(&other_log);
+    assert!(
+        e.contains("M2 depends on mp through its declaration"),
+        "{e}"
+    );
     // a plain constant: the lowest power
     let plain = "title: t\ndeclare constant x y 0\ndeclare nonzero x\ndeclare nonzero x + 5\nentry e\nprinted: y = (3*x^2 + 2*x)/(x + 5)\nstep: given\nentry lead\nprinted: y = 2/5*x\nstep: leading y of e as x -> 0\n";
     assert_eq!(

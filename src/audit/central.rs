@@ -115,12 +115,8 @@ pub fn central_proof(
         alpha = alpha.neg();
         f = f.neg();
     }
-    // the integration constant: the ledger's C0 if it declares one, else C0 declared here
-    let mut tmp = ctx.clone();
-    let c0 = Sym::new("C0");
-    if !tmp.is_known(c0) {
-        tmp.constant("C0", -2);
-    }
+    let tmp = with_integration_constant(ctx);
+    let c0 = Sym::new(INTEGRATION_CONSTANT);
     // α φ_s² + 2 (G(φ) − G(0)) − C0 = 0, G = ∫ f dφ
     let g = trig::integrate_dangle(&f, angle, ctx);
     if g.contains(angle) {
@@ -242,4 +238,18 @@ pub fn central_proof(
         constant_reason: twists.reason,
         constant_twists,
     })
+}
+
+/// The name of the first integral's constant in the proof sketch.
+pub const INTEGRATION_CONSTANT: &str = "C0";
+
+/// `ctx` with the integration constant declared (a constant of dimension L⁻², the
+/// dimension of b φ_s²) where the ledger does not declare it: the proof's formulas use it,
+/// and whoever reads them back (the report's printer) needs the same context.
+pub fn with_integration_constant(ctx: &Context) -> Context {
+    let mut out = ctx.clone();
+    if !out.is_known(Sym::new(INTEGRATION_CONSTANT)) {
+        out.constant(INTEGRATION_CONSTANT, -2);
+    }
+    out
 }

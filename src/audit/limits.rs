@@ -53,6 +53,11 @@ pub(crate) fn leading(
     }
     let modulus = ctx.modulus();
     let is_modulus = modulus == Some(x);
+    let mp = if is_modulus {
+        complementary(ctx, x)
+    } else {
+        None
+    };
     // symbols whose value hides x: roots, logarithms, relations
     let hidden = ctx
         .roots()
@@ -60,14 +65,26 @@ pub(crate) fn leading(
         .map(|r| (r.sym, r.radicand.clone()))
         .chain(ctx.logs().iter().cloned())
         .chain(ctx.relations().iter().cloned())
-        .filter(|(s, v)| v.contains(x) && f.contains(*s))
-        .map(|(s, _)| s)
-        .find(|s| !is_modulus || Some(*s) != complementary(ctx, x));
-    if let Some(h) = hidden {
+        .filter(|(s, _)| f.contains(*s) && Some(*s) != mp)
+        .find_map(|(s, v)| {
+            // as m → 1 the expansion is in m′: what hides m′ hides the limit too, except
+            // the logarithm ln(4/m′) the expansion itself uses
+            let of_mp = target == Target::One
+                && mp.is_some_and(|mp| v.contains(mp))
+                && !is_four_over(ctx, &v, mp);
+            if v.contains(x) {
+                Some((s, x))
+            } else if of_mp {
+                mp.map(|mp| (s, mp))
+            } else {
+                None
+            }
+        });
+    if let Some((h, by)) = hidden {
         return lim(format!(
             "{} depends on {} through its declaration: write it out before taking the limit",
             h.name(),
-            x.name()
+            by.name()
         ));
     }
     let num = f.numerator().clone();
@@ -100,15 +117,10 @@ pub(crate) fn leading(
                     m = x.name()
                 ));
             };
-            let four_over = Expr::int(4).div(&Expr::symbol(mp), &ctx.nonzero).ok();
             let l = ctx
                 .logs()
                 .iter()
-                .find(|(_, a)| {
-                    four_over
-                        .as_ref()
-                        .is_some_and(|fo| ctx.reduce(&a.sub(fo)).is_zero())
-                })
+                .find(|(_, a)| is_four_over(ctx, a, Some(mp)))
                 .map(|(s, _)| *s);
             let uses_k = f.contains(Sym::new("K"));
             let subs_k = match (l, uses_k) {
@@ -170,6 +182,14 @@ fn in_complementary(p: &Poly, x: Sym, xp: Sym) -> Poly {
         );
     }
     out
+}
+
+/// Whether `v` is 4/m′ (the argument of K's logarithm as m → 1).
+fn is_four_over(ctx: &Context, v: &Expr, mp: Option<Sym>) -> bool {
+    let Some(mp) = mp else { return false };
+    Expr::int(4)
+        .div(&Expr::symbol(mp), &ctx.nonzero)
+        .is_ok_and(|fo| ctx.reduce(&v.sub(&fo)).is_zero())
 }
 
 /// The complementary modulus: a symbol x′ with the declared relation x′² = 1 − x².

@@ -48,13 +48,9 @@ fn split_outside_brackets(s: &str, sep: char) -> Vec<&str> {
 impl EquationPrinter {
     /// A printer for this ledger's symbols; `None` if its declarations do not build.
     pub fn new(ledger: &Ledger) -> Option<EquationPrinter> {
-        let (mut ctx, angle) = build_context(ledger).ok()?;
-        // the central proof's integration constant, when the ledger does not declare one
-        // (`audit::central` declares it the same way for its own computation)
-        let c0 = crate::algebra::Sym::new("C0");
-        if !ctx.is_known(c0) {
-            ctx.constant("C0", -2);
-        }
+        let (ctx, angle) = build_context(ledger).ok()?;
+        // the central proof's formulas use its integration constant, declared or not
+        let ctx = crate::audit::central::with_integration_constant(&ctx);
         Some(EquationPrinter { ctx, angle })
     }
 
