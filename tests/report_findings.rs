@@ -75,7 +75,7 @@ fn errata_rows_are_exactly_the_entries_not_holding_globally() {
         .collect();
     assert_eq!(rows, labels_where(&audit, |v| v != Verdict::Holds));
     // and the data the table renders agrees
-    let data: Vec<String> = errata(&audit, &ledger)
+    let data: Vec<String> = errata(&audit)
         .iter()
         .map(|r| r.entry.label.clone())
         .collect();
@@ -121,7 +121,7 @@ fn every_seed_entry_has_a_place_in_the_papers_numbering() {
 fn consequences_fail_come_later_and_depend_on_the_erratum() {
     let (audit, ledger) = seed();
     let pos = |l: &str| audit.entries.iter().position(|e| e.label == l).unwrap();
-    let rows = errata(&audit, &ledger);
+    let rows = errata(&audit);
     assert!(rows.iter().any(|r| !r.consequences.is_empty()));
     for r in &rows {
         match r.entry.global {
@@ -186,7 +186,7 @@ fn corrected_paper_has_no_errata_and_everything_survives() {
         .expect("the corrected ledger is checked in");
     let ledger = parse_ledger(&text).expect("corrected ledger parses");
     let audit = run(&ledger).expect("corrected ledger audits");
-    assert!(errata(&audit, &ledger).is_empty());
+    assert!(errata(&audit).is_empty());
     let grouped: usize = survivors(&audit, &ledger)
         .iter()
         .map(|g| g.labels.len())

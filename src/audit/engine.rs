@@ -429,41 +429,6 @@ fn check_steps(
     Ok(refs)
 }
 
-/// Labels an entry's steps refer to, guessed from its words (any word that is a label).
-/// The audit's own dependency graph is [`AuditedEntry::references`], read off the grammar's
-/// label slots; this guess remains for callers that hold a ledger but no audit.
-pub fn references(
-    entry: &Entry,
-    labels: &BTreeSet<String>,
-    definitions: &[(String, String, usize)],
-) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut texts: Vec<String> = entry.steps.iter().map(|s| s.1.clone()).collect();
-    for (name, body, _) in definitions {
-        if entry
-            .steps
-            .iter()
-            .any(|s| s.1.starts_with(&format!("on {name}:")))
-        {
-            texts.push(body.clone());
-        }
-    }
-    for step in &texts {
-        for t in label_tokens(step) {
-            if labels.contains(t) && !out.contains(&t.to_string()) {
-                out.push(t.to_string());
-            }
-        }
-    }
-    out
-}
-
-/// The words of a step that could be labels (`eq:x#2` gives `eq:x`).
-fn label_tokens(step: &str) -> impl Iterator<Item = &str> {
-    step.split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')')
-        .map(|tok| tok.split('#').next().unwrap_or(""))
-}
-
 fn order(
     ledger: &Ledger,
     references: &BTreeMap<String, Vec<String>>,

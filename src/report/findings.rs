@@ -2,12 +2,11 @@
 //! own numbering with what each error leads to, what survives, the verdict rules as the
 //! engine applies them, and the smooth lift of the lattice angle that the numbers use.
 //! Nothing here decides a verdict; the lists are filters of the audit's entries and their
-//! references (`audit::engine::references`), the numbers come from `rod::profiles`.
+//! references (`AuditedEntry::references`), the numbers come from `rod::profiles`.
 
 use super::markdown::{badge, github_slug, inline_markdown, short_note};
 use super::numbering::Numbering;
 use super::prose::{Vocabulary, inlines};
-use crate::audit::engine::references;
 use crate::audit::{Audit, AuditedEntry, Ledger, Verdict};
 use crate::elliptic::JacobiFixedM;
 use crate::rod::profiles::TwistProfile;
@@ -25,21 +24,11 @@ pub struct Erratum<'a> {
 }
 
 /// The labels each entry's steps refer to, keyed by label.
-pub(crate) fn reference_map<'a>(
-    audit: &'a Audit,
-    ledger: &Ledger,
-) -> BTreeMap<&'a str, Vec<String>> {
-    let labels: BTreeSet<String> = ledger.entries.iter().map(|e| e.label.clone()).collect();
+pub(crate) fn reference_map(audit: &Audit) -> BTreeMap<&str, Vec<String>> {
     audit
         .entries
         .iter()
-        .filter_map(|a| {
-            let e = ledger.entries.iter().find(|e| e.label == a.label)?;
-            Some((
-                a.label.as_str(),
-                references(e, &labels, &ledger.definitions),
-            ))
-        })
+        .map(|a| (a.label.as_str(), a.references.clone()))
         .collect()
 }
 
@@ -62,8 +51,8 @@ fn passes_errors_on(e: &AuditedEntry) -> bool {
 /// or through entries that fail or that pass errors on (see [`passes_errors_on`]). For a
 /// convention: the later entries read under the same convention. A typo has none by the
 /// verdict's definition (the paper's next step uses the right form).
-pub fn errata<'a>(audit: &'a Audit, ledger: &Ledger) -> Vec<Erratum<'a>> {
-    let refs = reference_map(audit, ledger);
+pub fn errata(audit: &Audit) -> Vec<Erratum<'_>> {
+    let refs = reference_map(audit);
     let by_label: BTreeMap<&str, &AuditedEntry> = audit
         .entries
         .iter()
@@ -123,8 +112,8 @@ pub fn errata<'a>(audit: &'a Audit, ledger: &Ledger) -> Vec<Erratum<'a>> {
 }
 
 /// The first later entry whose step uses `label`: for a typo, the paper's next step.
-fn next_user<'a>(audit: &'a Audit, ledger: &Ledger, label: &str) -> Option<&'a str> {
-    let refs = reference_map(audit, ledger);
+fn next_user<'a>(audit: &'a Audit, label: &str) -> Option<&'a str> {
+    let refs = reference_map(audit);
     audit
         .entries
         .iter()
@@ -218,7 +207,7 @@ pub fn errata_section(
     v: &Vocabulary,
     printer: Option<&super::equation::EquationPrinter>,
 ) -> String {
-    let rows = errata(audit, ledger);
+    let rows = errata(audit);
     let mut out = format!(
         "## Errata\n\nThe {} entries whose global verdict is not holds, in the paper's order and numbering (unnumbered formulas and \
          claims by their place in the text). Correct form: what the step gives on the true predecessors, written as an equation like the paper's (the terms that would carry a minus sign moved to the other side; the printed left side kept where the correct form is solved for it). Consequences of a failure: \
@@ -287,7 +276,7 @@ pub fn errata_section(
             format!("{} ({})", badge(e.global), named.join(", "))
         };
         let consequences = if e.global == Verdict::Typo {
-            match next_user(audit, ledger, &e.label) {
+            match next_user(audit, &e.label) {
                 Some(n) => format!("none: {} uses the corrected form", cited(n, numbering)),
                 None => "none".to_string(),
             }

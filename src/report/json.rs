@@ -104,7 +104,7 @@ pub fn central_proof_json(audit: &Audit) -> Value {
 pub fn findings_json(audit: &Audit, ledger: &Ledger, numbering: &Numbering) -> Value {
     let printer = EquationPrinter::new(ledger);
     let place = |l: &str| numbering.place(l).map(str::to_string);
-    let errata: Vec<Value> = findings::errata(audit, ledger)
+    let errata: Vec<Value> = findings::errata(audit)
         .iter()
         .map(|r| {
             let e = r.entry;

@@ -379,7 +379,7 @@ pub fn corrected_derivation(
     ledger: &Ledger,
     printer: Option<&EquationPrinter>,
 ) -> Vec<DerivationStep> {
-    let refs = reference_map(audit, ledger);
+    let refs = reference_map(audit);
     audit
         .entries
         .iter()
