@@ -208,6 +208,9 @@ pub fn errata_section(
     printer: Option<&super::equation::EquationPrinter>,
 ) -> String {
     let rows = errata(audit);
+    if rows.is_empty() {
+        return "## Errata\n\nNone: every entry holds globally.\n\n".to_string();
+    }
     let mut out = format!(
         "## Errata\n\nThe {} entries whose global verdict is not holds, in the paper's order and numbering (unnumbered formulas and \
          claims by their place in the text). Correct form: what the step gives on the true predecessors, written as an equation like the paper's (the terms that would carry a minus sign moved to the other side; the printed left side kept where the correct form is solved for it). Consequences of a failure: \
