@@ -173,7 +173,7 @@ fn survival_list_is_exactly_the_entries_holding_globally() {
     let holds = labels_where(&audit, |v| v == Verdict::Holds);
     assert_eq!(as_set, holds.iter().collect::<BTreeSet<_>>());
     // the groups are the same data
-    let grouped: BTreeSet<String> = survivors(&audit, &ledger)
+    let grouped: BTreeSet<String> = survivors(&audit)
         .into_iter()
         .flat_map(|g| g.labels)
         .collect();
@@ -187,10 +187,7 @@ fn corrected_paper_has_no_errata_and_everything_survives() {
     let ledger = parse_ledger(&text).expect("corrected ledger parses");
     let audit = run(&ledger).expect("corrected ledger audits");
     assert!(errata(&audit).is_empty());
-    let grouped: usize = survivors(&audit, &ledger)
-        .iter()
-        .map(|g| g.labels.len())
-        .sum();
+    let grouped: usize = survivors(&audit).iter().map(|g| g.labels.len()).sum();
     assert_eq!(grouped, audit.entries.len());
     let md = markdown(&audit, &ledger, &Numbering::default());
     assert!(linked_labels(section(&md, "Errata")).is_empty());

@@ -13,6 +13,7 @@
 //! printed and derived forms, so every renderer reads the same text.
 
 use super::compat::{self, Residuals};
+use super::step::LabelRef;
 use super::value::{Value, Values};
 use crate::algebra::{Context, Expr, Sym, print, trig};
 use num_traits::Signed;
@@ -90,15 +91,11 @@ pub fn central_proof(
     ctx: &Context,
     values: &BTreeMap<String, Value>,
     angle: Sym,
-    spec: &str,
+    (frame_ref, subs): (&LabelRef, &[(Sym, Expr)]),
 ) -> Result<CentralProof, String> {
-    let (frame, subs) = compat::frame_and_subs(spec, &Values::of(values), ctx)?;
-    let frame_label = spec
-        .split_once(" with ")
-        .map_or(spec, |x| x.0)
-        .trim()
-        .to_string();
-    let Residuals { r1, r2, r3, forces } = compat::residuals(&frame, &subs, ctx)?;
+    let frame = compat::frame_of(frame_ref, &Values::of(values))?;
+    let frame_label = frame_ref.label.clone();
+    let Residuals { r1, r2, r3, forces } = compat::residuals(&frame, subs, ctx)?;
     let phi_s = ctx.jet(angle, 1);
     let phi_ss = ctx.jet(angle, 2);
     let (sin, cos) = ctx.sin_cos(angle).ok_or("no angle")?;
@@ -222,7 +219,7 @@ pub fn central_proof(
     }
     Ok(CentralProof {
         frame: frame_label,
-        assumptions: plain_pairs(&subs),
+        assumptions: plain_pairs(subs),
         forces: plain_pairs(&forces),
         force_combination: print::plain(&r1),
         third_force: print::plain(&r2),

@@ -5,6 +5,7 @@
 //! combination R₁, the third force equation R₂ with F₃ substituted, and the twist
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
+use super::step::{Family, LabelRef, SamplePoint};
 use super::value::{Value, Values};
 use crate::algebra::{Context, Expr, Poly, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
@@ -94,41 +95,22 @@ pub fn residuals(frame: &Frame, subs: &[(Sym, Expr)], ctx: &Context) -> Result<R
     })
 }
 
-pub(crate) fn frame_and_subs(
-    spec: &str,
-    values: &Values,
-    ctx: &Context,
-) -> Result<(Frame, Vec<(Sym, Expr)>), String> {
-    let (frame_label, subs) = match spec.split_once(" with ") {
-        Some((f, s)) => (f.trim(), s.trim()),
-        None => (spec.trim(), ""),
-    };
-    let Some(Value::Frame(frame)) = values.get(frame_label) else {
-        return Err(format!("{frame_label} is not a frame"));
-    };
-    let mut out = Vec::new();
-    for item in subs.split(',').filter(|s| !s.trim().is_empty()) {
-        let (l, r) = item
-            .split_once('=')
-            .ok_or("substitutions read `X = value`")?;
-        out.push((
-            Sym::new(l.trim()),
-            crate::algebra::parse(r.trim(), ctx).map_err(|e| e.to_string())?,
-        ));
+pub(crate) fn frame_of(frame: &LabelRef, values: &Values) -> Result<Frame, String> {
+    match values.get(&frame.label) {
+        Some(Value::Frame(f)) => Ok(*f),
+        _ => Err(format!("{frame} is not a frame")),
     }
-    Ok((*frame, out))
 }
 
 fn vanish_along(
     r: &Residuals,
-    family: &str,
+    family: &Family,
     values: &Values,
     ctx: &Context,
     angle: Sym,
 ) -> Result<(bool, String), String> {
     let (s, c) = ctx.sin_cos(angle).ok_or("no angle")?;
     let jets: Vec<Sym> = (1..=3).map(|k| ctx.jet(angle, k)).collect();
-    let family = family.trim();
     let check = |exprs: [&Expr; 3],
                  f: &dyn Fn(&Expr) -> Result<Expr, String>|
      -> Result<Vec<Expr>, String> { exprs.iter().map(|e| f(e)).collect() };
@@ -160,7 +142,7 @@ fn vanish_along(
         }
     };
     match family {
-        "constant" => {
+        Family::Constant => {
             let twists = constant_twists(all, s, c, &jets, ctx)?;
             let mut lines = vec![twists.reason];
             let mut ok = !twists.candidates.is_empty();
@@ -170,7 +152,7 @@ fn vanish_along(
             }
             Ok((ok, lines.join("; ")))
         }
-        "linear a=1" => {
+        Family::LinearIsotropic => {
             let res = check(all, &|e| {
                 let mut x = e
                     .substitute(Sym::new(names::A), &Expr::int(1), &ctx.nonzero)
@@ -188,8 +170,8 @@ fn vanish_along(
                 format!("a = 1, phi = phi_s·s + const: {}", describe(&res)),
             ))
         }
-        label => {
-            let Some(Value::Profile(cf, _)) = values.get(label) else {
+        Family::Profile(label) => {
+            let Some(Value::Profile(cf, _)) = values.get(&label.label) else {
                 return Err(format!("{label} is not a profile"));
             };
             let res = check(all, &|e| profile_residual(&cf, e, ctx, angle))?;
@@ -341,20 +323,18 @@ fn profile_residual(cf: &ClosedForm, e: &Expr, ctx: &Context, angle: Sym) -> Res
 
 /// `compatible A and B … on FRAME with kappa = k0, tau = tau0`.
 pub fn compatible_claim(
-    rest: &[&str],
+    families: &[Family],
+    frame: &LabelRef,
+    assumptions: &[(Sym, Expr)],
     values: &Values,
     ctx: &Context,
     angle: Sym,
 ) -> Result<Value, String> {
-    let text = rest.join(" ");
-    let (families, spec) = text
-        .split_once(" on ")
-        .ok_or("write `compatible FAMILY [and FAMILY] on FRAME with …`")?;
-    let (frame, subs) = frame_and_subs(spec, values, ctx)?;
-    let r = residuals(&frame, &subs, ctx)?;
+    let frame = frame_of(frame, values)?;
+    let r = residuals(&frame, assumptions, ctx)?;
     let mut ok = true;
     let mut details = Vec::new();
-    for fam in families.split(" and ") {
+    for fam in families {
         let (v, d) = vanish_along(&r, fam, values, ctx, angle)?;
         ok &= v;
         details.push(d);
@@ -449,7 +429,7 @@ pub fn positive_definite_claim(
 /// that gives it linearly in known ones (the period d from its entry).
 pub fn inequality_claim(
     entry: &super::ledger::Entry,
-    points: &str,
+    points: &[SamplePoint],
     values: &Values,
     ctx: &Context,
 ) -> Result<Value, String> {
@@ -490,30 +470,22 @@ pub fn inequality_claim(
                 .map_err(|e| e.to_string())
         })
         .collect::<Result<_, String>>()?;
-    let groups: Vec<&str> = points
-        .split(';')
-        .map(str::trim)
-        .filter(|g| !g.is_empty())
-        .collect();
-    if groups.is_empty() {
-        return Err("`inequality at` needs sample points: NAME=VALUE … separated by `;`".into());
-    }
-    for group in groups {
+    for point in points {
+        let group = &point.text;
         let mut vals: std::collections::HashMap<Sym, f64> = std::collections::HashMap::new();
         let pi = Sym::new("pi");
         if ctx.is_known(pi) {
             vals.insert(pi, std::f64::consts::PI);
         }
-        for item in group.split_whitespace() {
-            let (n, v) = item
-                .split_once('=')
-                .ok_or_else(|| format!("`{item}`: a sample value reads NAME=VALUE"))?;
-            let x = ctx.resolve_alias(Sym::new(n));
-            let e = crate::algebra::parse(v, ctx).map_err(|e| e.to_string())?;
+        for (x, e) in &point.values {
             let v = e.eval_f64(&vals).ok_or_else(|| {
-                format!("`{item}`: the value must be a number or use earlier values")
+                format!(
+                    "`{}={}`: the value must be a number or use earlier values",
+                    x.name(),
+                    print::plain(e)
+                )
             })?;
-            vals.insert(x, v);
+            vals.insert(*x, v);
         }
         implied_sample_values(&mut vals, values, ctx);
         let eval = |e: &Expr| e.eval_f64(&vals);
@@ -622,7 +594,7 @@ pub fn central_answer(
     ctx: &Context,
     values: &BTreeMap<String, Value>,
     angle: Sym,
-    question: Option<&str>,
+    question: Option<(&LabelRef, &[(Sym, Expr)])>,
 ) -> String {
     let Some(spec) = question else {
         return "The ledger asks no compatibility question (no `compatible … on FRAME with …` step).".into();
@@ -638,14 +610,14 @@ fn obstruction(
     ctx: &Context,
     values: &BTreeMap<String, Value>,
     angle: Sym,
-    spec: &str,
+    (frame, subs): (&LabelRef, &[(Sym, Expr)]),
 ) -> Result<String, String> {
-    let (frame, subs) = frame_and_subs(spec, &Values::of(values), ctx)?;
+    let frame = frame_of(frame, &Values::of(values))?;
     let assumptions: Vec<String> = subs
         .iter()
         .map(|(x, v)| format!("{} = {}", x.name(), print::plain(v)))
         .collect();
-    let r = residuals(&frame, &subs, ctx)?;
+    let r = residuals(&frame, subs, ctx)?;
     let phi_ss = ctx.jet(angle, 2);
     let phi_s = ctx.jet(angle, 1);
     let pss = solve_linear_in(&r.r3, phi_ss, ctx).ok_or("the twist equation does not give φ_ss")?;

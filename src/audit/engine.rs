@@ -7,6 +7,7 @@
 use super::grammar;
 use super::ledger::{Entry, ErrorKind, Ledger, LedgerError};
 use super::ops::{self, Mode, StepError, Value, Values};
+use super::step::{First, Step, Subst};
 pub use super::value::Comparison;
 use super::verdict::Verdict;
 use crate::algebra::parser::MAX_EXPONENT;
@@ -54,6 +55,8 @@ pub struct AuditedEntry {
     pub remark: Option<String>,
     /// The step as written in the ledger.
     pub step: String,
+    /// The steps, read: typed operations (with their per-equation numbers).
+    pub operations: Vec<(Option<usize>, Step)>,
     /// Local-side note (what went wrong locally).
     pub local_note: String,
     /// The form derived on the printed predecessors, plain syntax.
@@ -103,6 +106,17 @@ struct State<'a> {
     printed_values: BTreeMap<String, Value>,
     /// every entry's label
     labels: BTreeSet<String>,
+    /// every entry's steps, read once (with their per-equation numbers)
+    steps: BTreeMap<String, Vec<(Option<usize>, Step)>>,
+    /// the ledger's definitions, read once
+    defs: BTreeMap<String, Vec<Subst>>,
+}
+
+impl State<'_> {
+    /// An entry's steps, read.
+    fn steps_of(&self, e: &Entry) -> &[(Option<usize>, Step)] {
+        self.steps.get(&e.label).map_or(&[], Vec::as_slice)
+    }
 }
 
 fn lerr(kind: ErrorKind, entry: &Entry, line: usize, message: impl Into<String>) -> LedgerError {
@@ -360,7 +374,7 @@ fn check_steps(
     ctx: &Context,
     angle: Sym,
     labels: &BTreeSet<String>,
-) -> Result<BTreeMap<String, Vec<String>>, LedgerError> {
+) -> Result<ReadSteps, LedgerError> {
     for c in &ledger.conventions {
         ops::check_convention_action(&c.action, ctx).map_err(|m| LedgerError {
             kind: ErrorKind::Declaration,
@@ -378,20 +392,24 @@ fn check_steps(
         found: Default::default(),
     };
     // a definition is checked where it is written (a substitution list, its labels known)
+    let mut defs = BTreeMap::new();
     for (name, body, line) in &ledger.definitions {
-        scope.subs(body, 1).map_err(|(_, message)| LedgerError {
+        let subs = grammar::read_subs(body, 1, &scope).map_err(|(_, message)| LedgerError {
             kind: ErrorKind::Declaration,
             line: *line,
             column: 0,
             entry: None,
             message: format!("definition `{name}`: {message}"),
         })?;
+        defs.insert(name.clone(), subs);
     }
     let mut refs: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let mut steps: BTreeMap<String, Vec<(Option<usize>, Step)>> = BTreeMap::new();
     for e in &ledger.entries {
         let mut mine: Vec<String> = Vec::new();
-        for (i, (_, step, line)) in e.steps.iter().enumerate() {
-            let found = grammar::check_step(step, grammar::step_column(e, i), &scope).map_err(
+        let mut read = Vec::new();
+        for (i, (k, step, line)) in e.steps.iter().enumerate() {
+            let checked = grammar::check_step(step, grammar::step_column(e, i), &scope).map_err(
                 |(column, message)| LedgerError {
                     kind: ErrorKind::Step,
                     line: *line,
@@ -400,11 +418,12 @@ fn check_steps(
                     message,
                 },
             )?;
-            for l in found {
+            for l in checked.references {
                 if !mine.contains(&l) {
                     mine.push(l);
                 }
             }
+            read.push((*k, checked.step));
         }
         refs.insert(e.label.clone(), mine);
         if let Some((src, line)) = &e.correction {
@@ -417,7 +436,7 @@ fn check_steps(
                 )
             })?;
         }
-        if e.claim.is_some() && e.steps.iter().any(|s| s.1.trim() == "given") {
+        if e.claim.is_some() && read.iter().any(|s| matches!(s.1.first, First::Given)) {
             return Err(lerr(
                 ErrorKind::Step,
                 e,
@@ -425,8 +444,16 @@ fn check_steps(
                 "a claim cannot be `given`: an axiom of the ledger is a printed equation; give a claim a step that checks it",
             ));
         }
+        steps.insert(e.label.clone(), read);
     }
-    Ok(refs)
+    Ok(ReadSteps { refs, steps, defs })
+}
+
+/// The ledger's steps and definitions, read once at load.
+struct ReadSteps {
+    refs: BTreeMap<String, Vec<String>>,
+    steps: BTreeMap<String, Vec<(Option<usize>, Step)>>,
+    defs: BTreeMap<String, Vec<Subst>>,
 }
 
 fn order(
@@ -523,19 +550,27 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         successors_seen: BTreeSet::new(),
         printed_values: BTreeMap::new(),
         labels: ledger.entries.iter().map(|e| e.label.clone()).collect(),
+        steps: BTreeMap::new(),
+        defs: BTreeMap::new(),
     };
+    let ReadSteps {
+        refs: references,
+        steps,
+        defs,
+    } = check_steps(ledger, &st.ctx, angle, &st.labels)?;
+    st.steps = steps;
+    st.defs = defs;
     // each printed form is read once; an entry that cannot be read is reported when its
     // turn comes (with its line), so that the error names the entry in ledger order
     st.printed_values = ledger
         .entries
         .iter()
         .filter_map(|e| {
-            ops::read_printed(e, &st.ctx, st.angle)
+            ops::read_printed(e, st.steps_of(e), &st.ctx, st.angle)
                 .ok()
                 .map(|v| (e.label.clone(), v))
         })
         .collect();
-    let references = check_steps(ledger, &st.ctx, angle, &st.labels)?;
     for i in order(ledger, &references)? {
         let refs = references
             .get(&ledger.entries[i].label)
@@ -550,18 +585,15 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         .collect();
     // the central question is the ledger's: the entry `question:` names, else its last
     // `compatible … on FRAME with …` claim; its frame and assumptions are that step's
-    let compatible_spec = |e: &Entry| {
-        e.steps.iter().find_map(|(_, step, _)| {
-            let body = step
-                .split_once(':')
-                .filter(|_| step.starts_with("on "))
-                .map_or(step.as_str(), |x| x.1)
-                .trim();
-            let body = body.strip_prefix("not ").unwrap_or(body).trim();
-            body.strip_prefix("compatible ")
-                .and_then(|rest| rest.split_once(" on "))
-                .map(|(_, spec)| spec.to_string())
-        })
+    let compatible_of = |e: &Entry| {
+        st.steps_of(e)
+            .iter()
+            .find_map(|(_, step)| match &step.first {
+                First::Compatible {
+                    frame, assumptions, ..
+                } => Some((frame, assumptions.as_slice())),
+                _ => None,
+            })
     };
     let (question_label, question) = match &ledger.question {
         Some((label, line)) => {
@@ -576,7 +608,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
                     entry: None,
                     message: format!("`question: {label}` names no entry"),
                 })?;
-            let spec = compatible_spec(e).ok_or_else(|| {
+            let spec = compatible_of(e).ok_or_else(|| {
                 lerr(
                     ErrorKind::Declaration,
                     e,
@@ -590,13 +622,12 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
             .entries
             .iter()
             .rev()
-            .find_map(|e| compatible_spec(e).map(|s| (Some(e.label.clone()), Some(s))))
+            .find_map(|e| compatible_of(e).map(|s| (Some(e.label.clone()), Some(s))))
             .unwrap_or((None, None)),
     };
-    let central_answer =
-        ops::central_answer(&st.ctx, &st.global_values, angle, question.as_deref());
-    let central_proof = match question.as_deref() {
-        Some(spec) => super::central::central_proof(&st.ctx, &st.global_values, angle, spec),
+    let central_answer = ops::central_answer(&st.ctx, &st.global_values, angle, question);
+    let central_proof = match question {
+        Some(q) => super::central::central_proof(&st.ctx, &st.global_values, angle, q),
         None => Err("the ledger asks no compatibility question".into()),
     };
     Ok(Audit {
@@ -616,7 +647,7 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
 fn audit_entry(st: &mut State, entry: &Entry, refs: Vec<String>) -> Result<(), LedgerError> {
     let printed = match st.printed_values.get(&entry.label) {
         Some(v) => v.clone(),
-        None => ops::read_printed(entry, &st.ctx, st.angle).map_err(|m| {
+        None => ops::read_printed(entry, st.steps_of(entry), &st.ctx, st.angle).map_err(|m| {
             lerr(
                 m.kind(),
                 entry,
@@ -760,6 +791,7 @@ fn audit_entry(st: &mut State, entry: &Entry, refs: Vec<String>) -> Result<(), L
             expect: entry.expect,
             remark: entry.remark.clone(),
             step: step_text,
+            operations: st.steps_of(entry).to_vec(),
             impossible: (l_cmp.impossible, g_cmp.impossible),
             local_note: l_cmp.note,
             derived_local_plain: derived_local
@@ -802,11 +834,11 @@ fn judge(
     let base = ops::Inputs {
         values,
         printed: printed_values,
-        defs: &st.ledger.definitions,
+        defs: &st.defs,
         ctx: &st.ctx,
         angle: st.angle,
     };
-    let plain_result = ops::evaluate(entry, printed, mode, &base);
+    let plain_result = ops::evaluate(entry, st.steps_of(entry), printed, mode, &base);
     let plain_cmp = match &plain_result {
         Ok(d) => Some(ops::compare_derived(printed, d, &st.ctx, st.angle)),
         Err(_) => None,
@@ -848,7 +880,7 @@ fn judge(
             values: vals,
             ..base
         };
-        let Ok(d) = ops::evaluate(entry, &read, mode, &with_vals) else {
+        let Ok(d) = ops::evaluate(entry, st.steps_of(entry), &read, mode, &with_vals) else {
             continue;
         };
         let c = ops::compare_derived(&read, &d, &st.ctx, st.angle);

@@ -14,6 +14,8 @@
 //! `CONDITIONS` the domain words of the claim (`a<1 b>0`).
 
 use super::ledger::Entry;
+use super::slots::*;
+use super::step::*;
 use crate::algebra::{Context, Sym};
 use std::collections::BTreeSet;
 
@@ -35,21 +37,36 @@ pub struct Form {
     pub pattern: &'static str,
     /// What it gives.
     pub meaning: &'static str,
+    /// Builds the typed operation from the slots the form matched.
+    build: Build,
 }
 
-const fn first(pattern: &'static str, meaning: &'static str) -> Form {
+/// An operation of either place, typed.
+#[derive(Clone, Debug)]
+pub enum Op {
+    /// A first operation.
+    First(First),
+    /// An operation after `then`.
+    Then(Then),
+}
+
+type Build = fn(&Slots) -> Result<Op, StepSyntaxError>;
+
+const fn first(pattern: &'static str, meaning: &'static str, build: Build) -> Form {
     Form {
         place: Place::First,
         pattern,
         meaning,
+        build,
     }
 }
 
-const fn then(pattern: &'static str, meaning: &'static str) -> Form {
+const fn then(pattern: &'static str, meaning: &'static str, build: Build) -> Form {
     Form {
         place: Place::Then,
         pattern,
         meaning,
+        build,
     }
 }
 
@@ -58,118 +75,154 @@ pub const GRAMMAR: &[Form] = &[
     first(
         "given",
         "the printed equation, taken as true (an axiom of the ledger; not for claims)",
+        b_given,
     ),
     first(
         "model frenet|frame|torque|energy|balance",
         "the model's laws, built from first principles",
+        b_model,
     ),
     first(
         "twist of LABEL",
         "the twist vector of a printed frame, by components",
+        b_twist,
     ),
     first(
         "project force|moment INT on LABEL reading from LABEL",
         "component INT of the force or moment balance on a frame, the twist read from an entry",
+        b_project,
     ),
     first(
         "substitute SUBS into LABEL",
         "the entry with each symbol (or its power) replaced by its value from an entry",
+        b_substitute,
     ),
     first(
         "combine TERMS",
         "the linear combination of single equations",
+        b_combine,
     ),
-    first("same as printed LABEL", "the printed value of an entry"),
+    first(
+        "same as printed LABEL",
+        "the printed value of an entry",
+        b_same_printed,
+    ),
     first(
         "same as LABEL",
         "the value of an entry (printed locally, true globally)",
+        b_same,
     ),
-    first("from LABEL", "the value of an entry"),
+    first("from LABEL", "the value of an entry", b_from),
     first(
         "first-integral of LABEL",
         "the first integral of α φ_ss + f(φ) = 0, with the integration constant of the printed form",
+        b_first_integral,
     ),
     first(
         "coefficients of LABEL in BASIS for NAMES",
         "the fitted coefficients of a printed pattern",
+        b_coefficients,
     ),
     first(
         "vanish LABEL in BASIS powers INTS for NAMES",
         "the coefficients of the given powers, each = 0",
+        b_vanish,
     ),
     first(
         "eliminate NAME in LABEL for NAMES",
         "the conditions with one unknown eliminated",
+        b_eliminate,
     ),
     first(
         "solves LABEL",
         "a closed form that solves the equation (its multiplier determined), with the condition on its free scale",
+        b_solves,
     ),
     first(
         "period of LABEL as NAME",
         "the period of an elliptic profile",
+        b_period,
     ),
     first(
         "constant NAME of LABEL along LABEL",
         "the value of a constant along a profile (a finding where it varies)",
+        b_constant,
     ),
     first(
         "solve NAME^2 of LABEL along LABEL",
         "the square of a scale for which the profile solves the equation",
+        b_solve_square,
     ),
     first(
         "integrate LABEL over period of LABEL as NAME with half-length NAME and twist-change NAME",
         "the energy over one period of a profile (exact, in K, E, π)",
+        b_integrate_period,
     ),
     first(
         "integrate LABEL over 2NAME at ANGLE = 0 as NAME",
         "the energy of the untwisted rod of that length",
+        b_integrate_untwisted,
     ),
     first(
         "leading NAME of LABEL as NAME -> INT",
         "the leading asymptotics of the quantity the entry gives, as a constant → 0 or the modulus → 0 or 1 (K ~ ln(4/m′) with a declared `log`)",
+        b_leading,
     ),
     first(
         "euler-lagrange of LABEL",
         "the Euler–Lagrange equation of a density",
+        b_euler_lagrange,
     ),
     first(
         "positive-root of LABEL in NAME^2 for CONDITIONS",
         "claim: a quadratic in the square has a positive root over the domain",
+        b_positive_root,
     ),
     first(
         "positive-definite NAME of LABEL in NAME NAME for CONDITIONS",
         "claim: a sum of two squares' terms is positive",
+        b_positive_definite,
     ),
     first(
         "compatible FAMILIES on LABEL with SUBS",
         "claim: the profiles satisfy all six balance equations",
+        b_compatible,
     ),
     first(
         "inequality at POINTS",
         "claim: the printed inequality (or chain of <, <=, >, >=) at the sample points `NAME=VALUE …; …` (other symbols from the ledger's roots, relations, modulus and true entries)",
+        b_inequality,
     ),
     then(
         "substitute SUBS",
         "the current equations with the substitutions",
+        t_substitute,
     ),
     then(
         "divide by EXPR",
         "the equations divided exactly (a finding where it does not divide)",
+        t_divide,
     ),
     then(
         "square NAME",
         "odd part squared minus even part squared in the symbol",
+        t_square,
     ),
-    then("solve for NAME", "the equation solved for the symbol"),
+    then(
+        "solve for NAME",
+        "the equation solved for the symbol",
+        t_solve,
+    ),
     then(
         "fit NAMES",
         "the printed pattern's unknown coefficients, fitted",
+        t_fit,
     ),
-    then("clear denominators", "the numerators"),
+    then("clear denominators", "the numerators", t_clear),
     then(
         "eliminate NAME^K with LABEL",
         "the resultant with an entry's equation in that power",
+        t_eliminate,
     ),
 ];
 
@@ -419,16 +472,17 @@ pub(crate) fn split_top_level(s: &str, sep: char) -> Vec<&str> {
 /// Match one operation against one form; `Ok(true)` when it matches, `Ok(false)` when its
 /// literal words differ (another form may match), an error when the literal words match
 /// but a slot is wrong.
-fn match_form(
+fn match_form<'s>(
     form: &Form,
-    op: &[Word],
-    text: &str,
+    op: &[Word<'s>],
+    text: &'s str,
     text_col: usize,
     scope: &Scope,
+    slots: &mut Vec<Slot<'s>>,
 ) -> Result<bool, StepSyntaxError> {
     let pat: Vec<&str> = form.pattern.split_whitespace().collect();
     // rest-of-operation slots: the text from that word on
-    let rest_from = |i: usize| -> (&str, usize) {
+    let rest_from = |i: usize| -> (&'s str, usize) {
         match op.get(i) {
             Some(w) => {
                 let byte = text
@@ -518,6 +572,11 @@ fn match_form(
                     }
                     _ => {}
                 }
+                slots.push(Slot {
+                    text: slot,
+                    col: c,
+                    words: Vec::new(),
+                });
                 i = end;
             }
             "NAMES" | "INTS" => {
@@ -541,6 +600,11 @@ fn match_form(
                         return Err((w.col, format!("`{}` is not a whole number", w.text)));
                     }
                 }
+                slots.push(Slot {
+                    text: "",
+                    col: op[i].col,
+                    words: op[i..end].iter().map(|w| w.text).collect(),
+                });
                 i = end;
             }
             slot => {
@@ -595,6 +659,11 @@ fn match_form(
                                 ),
                             ));
                         }
+                        slots.push(Slot {
+                            text: "",
+                            col: w.col,
+                            words: rest,
+                        });
                         i = op.len();
                         continue;
                     }
@@ -608,8 +677,17 @@ fn match_form(
                                 ),
                             ));
                         }
+                        if !lit.contains('|') {
+                            i += 1;
+                            continue;
+                        }
                     }
                 }
+                slots.push(Slot {
+                    text: w.text,
+                    col: w.col,
+                    words: vec![w.text],
+                });
                 i += 1;
             }
         }
@@ -626,13 +704,22 @@ fn match_form(
     Ok(true)
 }
 
-/// Check a whole step (`on NAME: op then op …`) against the grammar. `col` is the column of
-/// the step's first character in its ledger line; errors carry the column of the word
-/// that is wrong. Gives the labels the step refers to, in order of first mention: those
-/// its operations' label slots name and those of the definition it is applied `on` (a
-/// label is known by its place in the grammar, never by its spelling, so an entry may be
-/// called `frame` or `energy`).
-pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, StepSyntaxError> {
+/// A step read: its typed operations and the labels it refers to, in order of first
+/// mention (those its operations' label slots name and those of the definition it is
+/// applied `on`; a label is known by its place in the grammar, never by its spelling, so
+/// an entry may be called `frame` or `energy`).
+#[derive(Clone, Debug)]
+pub struct CheckedStep {
+    /// The step, typed.
+    pub step: Step,
+    /// The labels it refers to.
+    pub references: Vec<String>,
+}
+
+/// Read a whole step (`on NAME: [not] op then op …`) against the grammar into its typed
+/// operations. `col` is the column of the step's first character in its ledger line;
+/// errors carry the column of the word that is wrong.
+pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<CheckedStep, StepSyntaxError> {
     let mut refs: Vec<String> = Vec::new();
     let mut add = |labels: Vec<String>| {
         for l in labels {
@@ -643,6 +730,7 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, 
     };
     let mut body = step;
     let mut body_col = col;
+    let mut on = None;
     if let Some(rest) = step.strip_prefix("on ") {
         let Some((name, after)) = rest.split_once(':') else {
             return Err((col, "`on NAME:` needs its colon".into()));
@@ -664,9 +752,11 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, 
         let skip = step.len() - after.len();
         body_col = col + step[..skip].chars().count();
         body = after;
+        on = Some(name.to_string());
     }
     // `not CLAIM`
     let lead = body.len() - body.trim_start().len();
+    let mut negated = false;
     if let Some(rest) = body.trim_start().strip_prefix("not ") {
         body_col += body[..lead].chars().count() + 4;
         let first_word = rest.split_whitespace().next().unwrap_or("");
@@ -677,7 +767,10 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, 
             ));
         }
         body = rest;
+        negated = true;
     }
+    let mut first_op: Option<First> = None;
+    let mut then_ops: Vec<Then> = Vec::new();
     let mut offset = 0;
     for (k, op) in body.split(" then ").enumerate() {
         let op_col = body_col + body[..offset].chars().count();
@@ -693,18 +786,30 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, 
             ));
         }
         let place = if k == 0 { Place::First } else { Place::Then };
-        let mut matched = false;
+        let mut matched = None;
         // of the forms whose leading words fit, the error of the one read furthest
         let mut best: Option<StepSyntaxError> = None;
         for form in GRAMMAR.iter().filter(|f| f.place == place) {
             scope.found.borrow_mut().clear();
-            match match_form(form, &ws, op, op_col, scope) {
-                Ok(true) => {
-                    matched = true;
+            let mut slots = Vec::new();
+            let built = match_form(form, &ws, op, op_col, scope, &mut slots).and_then(|ok| {
+                if !ok {
+                    return Ok(None);
+                }
+                let s = Slots {
+                    items: slots,
+                    scope,
+                    op_col,
+                };
+                (form.build)(&s).map(Some)
+            });
+            match built {
+                Ok(Some(built)) => {
+                    matched = Some(built);
                     add(scope.found.take());
                     break;
                 }
-                Ok(false) => {}
+                Ok(None) => {}
                 Err(e) => {
                     if best.as_ref().is_none_or(|b| e.0 > b.0) {
                         best = Some(e);
@@ -712,30 +817,67 @@ pub fn check_step(step: &str, col: usize, scope: &Scope) -> Result<Vec<String>, 
                 }
             }
         }
-        if !matched && let Some(e) = best {
-            return Err(e);
-        }
-        if !matched {
-            let list: Vec<&str> = GRAMMAR
-                .iter()
-                .filter(|f| f.place == place)
-                .map(|f| f.pattern)
-                .collect();
-            return Err((
-                op_col,
-                format!(
-                    "unknown operation `{op}`: {} is one of: {}",
-                    if k == 0 {
-                        "a step starts with an operation that"
-                    } else {
-                        "an operation after `then`"
-                    },
-                    list.join("; ")
-                ),
-            ));
+        match matched {
+            Some(Op::First(f)) => first_op = Some(f),
+            Some(Op::Then(t)) => then_ops.push(t),
+            None => {
+                if let Some(e) = best {
+                    return Err(e);
+                }
+                let list: Vec<&str> = GRAMMAR
+                    .iter()
+                    .filter(|f| f.place == place)
+                    .map(|f| f.pattern)
+                    .collect();
+                return Err((
+                    op_col,
+                    format!(
+                        "unknown operation `{op}`: {} is one of: {}",
+                        if k == 0 {
+                            "a step starts with an operation that"
+                        } else {
+                            "an operation after `then`"
+                        },
+                        list.join("; ")
+                    ),
+                ));
+            }
         }
     }
-    Ok(refs)
+    let Some(first) = first_op else {
+        return Err((body_col, "the step has no operation".into()));
+    };
+    if negated && !first.is_claim() {
+        return Err((
+            body_col,
+            format!("`not` negates a claim: one of {}", CLAIMS.join(", ")),
+        ));
+    }
+    Ok(CheckedStep {
+        step: Step {
+            on,
+            negated,
+            first,
+            then: then_ops,
+            text: step.trim().to_string(),
+        },
+        references: refs,
+    })
+}
+
+/// Read a substitution list (a definition's body, `X from LABEL, X = EXPR, …`), checked.
+pub fn read_subs(text: &str, col: usize, scope: &Scope) -> Result<Vec<Subst>, StepSyntaxError> {
+    scope.subs(text, col)?;
+    let s = Slots {
+        items: vec![Slot {
+            text,
+            col,
+            words: Vec::new(),
+        }],
+        scope,
+        op_col: col,
+    };
+    s.subs(0)
 }
 
 /// The column of an entry's step value in its line (after `step:` or `step N:`).

@@ -25,14 +25,7 @@ fn lim<T>(m: impl Into<String>) -> Result<T, StepError> {
     Err(StepError::Limitation(m.into()))
 }
 
-/// Where the parameter goes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Target {
-    /// X → 0.
-    Zero,
-    /// X → 1 (the modulus only).
-    One,
-}
+pub(crate) use super::step::Target;
 
 /// `Y = leading part of f` for the entry's equations `eqs` solved for `y`.
 pub(crate) fn leading(

@@ -16,6 +16,7 @@ use super::ledger::Entry;
 use super::read::*;
 pub use super::read::{parse_printed_equations, read_printed};
 use super::solve::*;
+use super::step::*;
 pub use super::texts::{dimension_issue, printed_texts, value_texts};
 pub use super::value::*;
 use crate::algebra::{Context, Expr, Kind, Sym, print, q, trig};
@@ -30,70 +31,52 @@ struct Env<'a> {
     angle: Sym,
     values: Values<'a>,
     printed: &'a BTreeMap<String, Value>,
-    defs: &'a [(String, String, usize)],
-    on: Option<String>,
+    defs: &'a BTreeMap<String, Vec<Subst>>,
+    on: Option<&'a str>,
 }
 
 impl Env<'_> {
-    fn value(&self, label: &str) -> Result<Value, String> {
-        let (l, k) = match label.split_once('#') {
-            Some((l, k)) => (
-                l,
-                Some(
-                    k.parse::<usize>()
-                        .ok()
-                        .filter(|k| *k >= 1)
-                        .ok_or_else(|| format!("`{label}`: equations are numbered from 1"))?,
-                ),
-            ),
-            None => (label, None),
-        };
+    fn value(&self, r: &LabelRef) -> Result<Value, String> {
+        let l = r.label.as_str();
         let v = self
             .values
             .get(l)
             .ok_or_else(|| format!("no value for {l}"))?;
-        let v = match k {
+        let v = match r.equation {
             None => v,
             Some(k) => {
                 let eqs = eqs_of(&v)?;
                 Value::Eqs(vec![
-                    eqs.get(k - 1)
+                    eqs.get(k.wrapping_sub(1))
                         .cloned()
                         .ok_or_else(|| format!("{l} has no equation {k}"))?,
                 ])
             }
         };
-        Ok(match (&self.on, v) {
-            (Some(_), Value::Eqs(e)) => Value::Eqs(
-                e.iter()
-                    .map(|x| self.apply_on(x))
-                    .collect::<Result<_, _>>()?,
-            ),
-            (_, v) => v,
-        })
+        self.apply_on_value(v)
     }
 
     /// The one equation of a label's value. Where the label is printed as one equation
     /// but its value has several (the true chain gave more conditions than the paper
     /// wrote), the step is impossible: a finding, not an engine limitation.
-    fn one_equation(&self, label: &str) -> Result<Expr, StepError> {
-        let eqs = eqs_of(&self.value(label)?)?;
+    fn one_equation(&self, r: &LabelRef) -> Result<Expr, StepError> {
+        let eqs = eqs_of(&self.value(r)?)?;
         if let [e] = eqs.as_slice() {
             return Ok(e.clone());
         }
         let printed_one = self
             .printed
-            .get(label.split('#').next().unwrap_or(label))
+            .get(&r.label)
             .and_then(|v| eqs_of(v).ok())
             .is_some_and(|p| p.len() == 1);
         if printed_one {
             finding(format!(
-                "{label} is printed as one equation, but the step's input is {} equations, so there is no single equation to take it on",
+                "{r} is printed as one equation, but the step's input is {} equations, so there is no single equation to take it on",
                 eqs.len()
             ))
         } else {
             lim(format!(
-                "{label} holds {} equations; this operation takes one (name it as {label}#1, {label}#2, …)",
+                "{r} holds {} equations; this operation takes one (name it as {r}#1, {r}#2, …)",
                 eqs.len()
             ))
         }
@@ -111,87 +94,81 @@ impl Env<'_> {
     }
 
     fn apply_on(&self, e: &Expr) -> Result<Expr, String> {
-        let Some(name) = &self.on else {
+        let Some(name) = self.on else {
             return Ok(e.clone());
         };
-        let body = self
+        let subs = self
             .defs
-            .iter()
-            .find(|d| &d.0 == name)
-            .map(|d| d.1.clone())
+            .get(name)
             .ok_or_else(|| format!("no definition `{name}`"))?;
         let inner = Env { on: None, ..*self };
-        inner.substitute_all(e, &body)
+        inner.substitute_all(e, subs)
     }
 
-    fn substitute_all(&self, e: &Expr, spec: &str) -> Result<Expr, String> {
+    fn substitute_all(&self, e: &Expr, subs: &[Subst]) -> Result<Expr, String> {
         let mut cur = e.clone();
-        for item in split_top(spec, ',') {
-            cur = self.substitute_one(&cur, item.trim())?;
+        for item in subs {
+            cur = self.substitute_one(&cur, item)?;
         }
         Ok(self.ctx.reduce(&cur))
     }
 
-    fn substitute_one(&self, e: &Expr, item: &str) -> Result<Expr, String> {
-        if let Some((lhs, label)) = item.split_once(" from ") {
-            let (name, power) = match lhs.trim().split_once('^') {
-                Some((n, p)) => (
-                    n.trim(),
-                    p.trim()
-                        .parse::<u32>()
-                        .map_err(|_| format!("`{lhs}`: the power is a whole number"))?,
-                ),
-                None => (lhs.trim(), 1),
-            };
-            let x = Sym::new(name);
-            let eqs = eqs_of(&self.value(label.trim())?)?;
-            let value = solve_from(&eqs, x, power, self.ctx).ok_or_else(|| {
-                format!(
-                    "{label} gives no equation linear in {name}{} with an invertible coefficient",
-                    if power > 1 {
-                        format!("^{power}")
-                    } else {
-                        String::new()
-                    }
-                )
-            })?;
-            if power == 1 {
-                substitute_with_jets(e, x, &value, self.ctx)
-            } else {
-                Ok(self.ctx.reduce(&e.substitute_power(x, power, &value)))
+    fn substitute_one(&self, e: &Expr, item: &Subst) -> Result<Expr, String> {
+        match item {
+            Subst::From {
+                symbol,
+                power,
+                source,
+            } => {
+                let (x, power) = (*symbol, *power);
+                let eqs = eqs_of(&self.value(source)?)?;
+                let value = solve_from(&eqs, x, power, self.ctx).ok_or_else(|| {
+                    format!(
+                        "{source} gives no equation linear in {}{} with an invertible coefficient",
+                        x.name(),
+                        if power > 1 {
+                            format!("^{power}")
+                        } else {
+                            String::new()
+                        }
+                    )
+                })?;
+                if power == 1 {
+                    substitute_with_jets(e, x, &value, self.ctx)
+                } else {
+                    Ok(self.ctx.reduce(&e.substitute_power(x, power, &value)))
+                }
             }
-        } else if let Some((lhs, rhs)) = item.split_once('=') {
-            let x = self.ctx.resolve_alias(Sym::new(lhs.trim()));
-            if x == self.angle {
-                return substitute_constant_angle(e, x, rhs, self.ctx);
+            Subst::ConstantAngle { angle, text } => {
+                substitute_constant_angle(e, *angle, text, self.ctx)
             }
-            let value = crate::algebra::parse(rhs.trim(), self.ctx).map_err(|e| e.to_string())?;
-            substitute_with_jets(e, x, &value, self.ctx)
-        } else {
-            Err(format!(
-                "a substitution reads `X from LABEL`, `X^2 from LABEL` or `X = value`, not `{item}`"
-            ))
+            Subst::Value { symbol, value } => substitute_with_jets(e, *symbol, value, self.ctx),
         }
     }
 }
 
-/// Evaluate an entry's steps on the given predecessor values.
+/// Evaluate an entry's steps (read, with their per-equation numbers) on the given
+/// predecessor values.
 pub fn evaluate(
     entry: &Entry,
+    steps: &[(Option<usize>, Step)],
     printed: &Value,
     mode: Mode,
     inputs: &Inputs,
 ) -> Result<Derived, StepError> {
-    let per_eq = entry.steps.iter().any(|s| s.0.is_some());
+    let per_eq = steps.iter().any(|s| s.0.is_some());
     if !per_eq {
-        return run_step(&entry.steps[0].1, entry, printed, mode, inputs);
+        let Some((_, step)) = steps.first() else {
+            return lim(format!("{} has no step", entry.label));
+        };
+        return run_step(step, entry, printed, mode, inputs);
     }
     let mut out = Vec::new();
     let mut reading = Vec::new();
-    let mut steps: Vec<&(Option<usize>, String, usize)> = entry.steps.iter().collect();
-    steps.sort_by_key(|s| s.0.unwrap_or(0));
-    for s in steps {
-        let d = run_step(&s.1, entry, printed, mode, inputs)?;
+    let mut sorted: Vec<&(Option<usize>, Step)> = steps.iter().collect();
+    sorted.sort_by_key(|s| s.0.unwrap_or(0));
+    for (_, step) in sorted {
+        let d = run_step(step, entry, printed, mode, inputs)?;
         out.extend(eqs_of(&d.value)?);
         reading.extend(d.reading);
     }
@@ -202,29 +179,23 @@ pub fn evaluate(
 }
 
 fn run_step(
-    step: &str,
+    step: &Step,
     entry: &Entry,
     printed: &Value,
     mode: Mode,
     inputs: &Inputs,
 ) -> Result<Derived, StepError> {
-    let (on, body) = strip_on(step);
     let env = Env {
         ctx: inputs.ctx,
         angle: inputs.angle,
         values: inputs.values,
         printed: inputs.printed,
         defs: inputs.defs,
-        on,
+        on: step.on.as_deref(),
     };
+    let mut d = first(&step.first, entry, printed, mode, &env)?;
     // `not CLAIM`: the claim negated
-    let (negated, body) = match body.strip_prefix("not ") {
-        Some(rest) => (true, rest.trim_start()),
-        None => (false, body),
-    };
-    let ops: Vec<&str> = body.split(" then ").map(str::trim).collect();
-    let mut d = first(ops[0], entry, printed, mode, &env)?;
-    if negated {
+    if step.negated {
         let Value::Claim { truth, detail } = d.value else {
             return lim(
                 "`not` negates a claim (compatible, positive-root, positive-definite, inequality)",
@@ -238,12 +209,12 @@ fn run_step(
             ),
         };
     }
-    check_size(&d.value, ops[0])?;
-    for op in &ops[1..] {
+    check_size(&d.value, step.first.keyword())?;
+    for op in &step.then {
         // `on NAME:` holds for the whole step: between operations too
         d.value = env.apply_on_value(d.value)?;
         d.value = then(op, d.value, &env)?;
-        check_size(&d.value, op)?;
+        check_size(&d.value, op.keyword())?;
     }
     d.value = env.apply_on_value(d.value)?;
     Ok(d)
@@ -389,31 +360,30 @@ fn density_of(eqs: &[Expr], label: &str, ctx: &Context) -> Result<(Sym, Expr), S
 }
 
 fn first(
-    op: &str,
+    op: &First,
     entry: &Entry,
     printed: &Value,
     mode: Mode,
     env: &Env,
 ) -> Result<Derived, StepError> {
     let ctx = env.ctx;
-    let w = words(op);
-    match w.as_slice() {
+    match op {
         // an axiom of the ledger: the printed form is taken as true
-        ["given"] => plain(printed.clone()),
-        ["euler-lagrange", "of", label] => {
+        First::Given => plain(printed.clone()),
+        First::EulerLagrange(label) => {
             let eqs = eqs_of(&env.value(label)?)?;
-            let (_, h) = density_of(&eqs, label, ctx)?;
+            let (_, h) = density_of(&eqs, &label.to_string(), ctx)?;
             plain(Value::Eqs(vec![euler_lagrange(&h, env.angle, ctx)?]))
         }
-        ["model", "frenet"] => plain(Value::Eqs(first_principles::laws::frenet(ctx))),
-        ["model", "torque"] => plain(Value::Eqs(vec![first_principles::laws::torque(ctx)])),
-        ["model", "balance"] => plain(Value::Eqs(first_principles::laws::balance_laws(ctx))),
-        ["model", "energy"] => {
+        First::Model(Law::Frenet) => plain(Value::Eqs(first_principles::laws::frenet(ctx))),
+        First::Model(Law::Torque) => plain(Value::Eqs(vec![first_principles::laws::torque(ctx)])),
+        First::Model(Law::Balance) => plain(Value::Eqs(first_principles::laws::balance_laws(ctx))),
+        First::Model(Law::Energy) => {
             plain(Value::Eqs(vec![ctx.reduce(
                 &sym("H_s").sub(&first_principles::laws::energy_density(ctx)),
             )]))
         }
-        ["model", "frame"] => {
+        First::Model(Law::Frame) => {
             let Value::Frame(f) = printed else {
                 return lim("not a frame");
             };
@@ -444,7 +414,7 @@ fn first(
             }
             plain(Value::Frame(Box::new(fixed)))
         }
-        ["twist", "of", label] => {
+        First::TwistOf(label) => {
             let Value::Frame(f) = env.value(label)? else {
                 return lim(format!("{label} is not a frame"));
             };
@@ -454,19 +424,13 @@ fn first(
                 .collect();
             plain(Value::Eqs(eqs))
         }
-        [
-            "project",
-            kind @ ("force" | "moment"),
-            j,
-            "on",
+        First::Project {
+            balance,
+            component: j,
             frame,
-            "reading",
-            "from",
             twist,
-        ] => {
-            let j: usize = j
-                .parse()
-                .map_err(|_| "the component is 1, 2 or 3".to_string())?;
+        } => {
+            let j = *j;
             if !(1..=3).contains(&j) {
                 return lim("the component is 1, 2 or 3");
             }
@@ -474,10 +438,9 @@ fn first(
                 return lim(format!("{frame} is not a frame"));
             };
             let bal = first_principles::balance(&f, ctx).map_err(|e| e.to_string())?;
-            let e = if *kind == "force" {
-                bal.force[j - 1].clone()
-            } else {
-                bal.moment[j - 1].clone()
+            let e = match balance {
+                Balance::Force => bal.force[j - 1].clone(),
+                Balance::Moment => bal.moment[j - 1].clone(),
             };
             let tw = eqs_of(&env.value(twist)?)?;
             let mut reading = Vec::new();
@@ -492,41 +455,35 @@ fn first(
                 reading,
             })
         }
-        ["substitute", ..] => {
-            let rest = op.trim_start_matches("substitute").trim();
-            let (spec, label) = rest
-                .rsplit_once(" into ")
-                .ok_or("write `substitute … into LABEL`")?;
-            let eqs = eqs_of(&env.value(label.trim())?)?;
+        First::Substitute { subs, into } => {
+            let eqs = eqs_of(&env.value(into)?)?;
             let out = eqs
                 .iter()
-                .map(|e| env.substitute_all(e, spec))
+                .map(|e| env.substitute_all(e, subs))
                 .collect::<Result<_, _>>()?;
             plain(Value::Eqs(out))
         }
-        ["combine", ..] => {
-            let rest = op.trim_start_matches("combine").trim();
+        First::Combine(terms) => {
             let mut acc = Expr::zero();
-            for part in split_top(rest, ',') {
-                let part = part.trim();
-                let (coef, label) = part
-                    .rsplit_once(' ')
-                    .ok_or("write `combine COEF LABEL, COEF LABEL`")?;
-                let c = crate::algebra::parse(coef.trim(), ctx).map_err(|e| e.to_string())?;
-                let eq = env.one_equation(label.trim())?;
-                acc = acc.add(&c.mul(&eq));
+            for term in terms {
+                let eq = env.one_equation(&term.label)?;
+                acc = acc.add(&term.coefficient.mul(&eq));
             }
             plain(Value::Eqs(vec![ctx.reduce(&acc)]))
         }
-        ["same", "as", "printed", label] => plain(
-            match env.printed.get(*label).cloned().ok_or("no such entry")? {
+        First::SameAsPrinted(label) => plain(
+            match env
+                .printed
+                .get(&label.label)
+                .cloned()
+                .ok_or("no such entry")?
+            {
                 Value::Pattern(e, _) => Value::Eqs(e),
                 v => v,
             },
         ),
-        ["same", "as", label] => plain(env.value(label)?),
-        ["from", label] => plain(env.value(label)?),
-        ["first-integral", "of", label] => {
+        First::SameAs(label) | First::From(label) => plain(env.value(label)?),
+        First::FirstIntegral(label) => {
             let src = &env.one_equation(label)?;
             let (h, s) = first_integral(src, env.angle, ctx)?;
             plain(Value::FirstIntegral {
@@ -534,16 +491,12 @@ fn first(
                 source: s,
             })
         }
-        [
-            "coefficients",
-            "of",
-            label,
-            "in",
-            basis,
-            "for",
-            unknowns @ ..,
-        ] if *basis == format!("cos(2*{})", env.angle.name()) => {
-            let (pattern, all_unknowns) = match env.printed.get(*label) {
+        First::Coefficients {
+            of: label,
+            basis: _,
+            unknowns,
+        } => {
+            let (pattern, all_unknowns) = match env.printed.get(&label.label) {
                 Some(Value::Pattern(p, u)) => (p.clone(), u.clone()),
                 _ => {
                     return lim(format!(
@@ -555,29 +508,19 @@ fn first(
             let fit = fit_pattern(&pattern, &v, &all_unknowns, env.angle, ctx)?;
             let eqs = unknowns
                 .iter()
-                .map(|u| {
-                    let s = Sym::new(u);
-                    let val = fit.get(&s).ok_or(format!("{u} is not fitted"))?;
-                    Ok(ctx.reduce(&Expr::symbol(s).sub(val)))
+                .map(|s| {
+                    let val = fit.get(s).ok_or(format!("{} is not fitted", s.name()))?;
+                    Ok(ctx.reduce(&Expr::symbol(*s).sub(val)))
                 })
                 .collect::<Result<_, String>>()?;
             plain(Value::Eqs(eqs))
         }
-        ["vanish", label, "in", basis, "powers", rest @ ..]
-            if *basis == format!("sin({})^2", env.angle.name()) =>
-        {
-            let split = rest
-                .iter()
-                .position(|w| *w == "for")
-                .ok_or("write `… powers 1 0 2 for A B C`")?;
-            let powers: Vec<usize> = rest[..split]
-                .iter()
-                .map(|p| {
-                    p.parse()
-                        .map_err(|_| "powers are whole numbers".to_string())
-                })
-                .collect::<Result<_, _>>()?;
-            let unknowns: Vec<Sym> = rest[split + 1..].iter().map(|u| Sym::new(u)).collect();
+        First::Vanish {
+            of: label,
+            basis: _,
+            powers,
+            unknowns,
+        } => {
             let e = &env.one_equation(label)?;
             let coeffs = trig::in_sin_squared(e, env.angle, ctx).map_err(|e| e.to_string())?;
             let mut conds: Vec<Expr> = powers
@@ -589,19 +532,25 @@ fn first(
                     conds.push(c.clone());
                 }
             }
-            plain(Value::Conditions(conds, unknowns))
+            plain(Value::Conditions(conds, unknowns.clone()))
         }
-        ["eliminate", x, "in", label, "for", unknowns @ ..] => {
+        First::Eliminate {
+            unknown: x,
+            of: label,
+            keep,
+        } => {
             let conds = eqs_of(&env.value(label)?)?;
-            let x = Sym::new(x);
-            let pos = conds
+            let x = *x;
+            let Some((pos, value)) = conds
                 .iter()
-                .position(|c| solve_from(std::slice::from_ref(c), x, 1, ctx).is_some())
-                .ok_or(StepError::Finding(format!(
+                .enumerate()
+                .find_map(|(i, c)| solve_from(std::slice::from_ref(c), x, 1, ctx).map(|v| (i, v)))
+            else {
+                return finding(format!(
                     "no condition of {label} can be solved for {}",
                     x.name()
-                )))?;
-            let value = solve_from(std::slice::from_ref(&conds[pos]), x, 1, ctx).expect("checked");
+                ));
+            };
             let out = conds
                 .iter()
                 .enumerate()
@@ -612,12 +561,9 @@ fn first(
                         .map_err(|_| "division".to_string())
                 })
                 .collect::<Result<_, _>>()?;
-            plain(Value::Conditions(
-                out,
-                unknowns.iter().map(|u| Sym::new(u)).collect(),
-            ))
+            plain(Value::Conditions(out, keep.clone()))
         }
-        ["solves", label] => {
+        First::Solves(label) => {
             let Value::Profile(cf, _) = printed else {
                 return lim("not a profile");
             };
@@ -648,19 +594,17 @@ fn first(
                 -n
             ))
         }
-        ["leading", y, "of", label, "as", x, "->", to] => {
-            let target = match *to {
-                "0" => super::limits::Target::Zero,
-                "1" => super::limits::Target::One,
-                _ => return lim(format!("`-> {to}`: a limit is taken to 0 or to 1")),
-            };
+        First::Leading {
+            quantity,
+            of: label,
+            parameter,
+            target,
+        } => {
             let eqs = eqs_of(&env.value(label)?)?;
-            let y = ctx.resolve_alias(Sym::new(y));
-            let x = ctx.resolve_alias(Sym::new(x));
-            let e = super::limits::leading(&eqs, y, x, target, ctx)?;
+            let e = super::limits::leading(&eqs, *quantity, *parameter, *target, ctx)?;
             plain(Value::Eqs(vec![e]))
         }
-        ["period", "of", label, "as", name] => {
+        First::Period { of: label, name } => {
             let Value::Profile(cf, _) = env.value(label)? else {
                 return lim(format!("{label} is not a profile"));
             };
@@ -671,15 +615,20 @@ fn first(
             // the period is 4K/(N |r|), whatever the direction the profile turns
             let inv_rate = inverse_of_modulus(rate, ctx)?;
             let d = ctx.reduce(&sym("K").scale(&q(4, cf.multiplier.abs())).mul(&inv_rate));
-            let name = declared(name, ctx)?;
+            let name = declared(name.name(), ctx)?;
             plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(name).sub(&d))]))
         }
-        ["constant", c, "of", label, "along", profile] => {
+        First::Constant {
+            constant: cs,
+            of: label,
+            along: profile,
+        } => {
             let Value::Profile(cf, cond) = env.value(profile)? else {
                 return lim(format!("{profile} is not a profile"));
             };
             let eqs = eqs_of(&env.value(label)?)?;
-            let cs = Sym::new(c);
+            let cs = *cs;
+            let c = cs.name();
             let value =
                 solve_from(&eqs, cs, 1, ctx).ok_or(format!("{label} cannot be solved for {c}"))?;
             let along = cf
@@ -701,72 +650,51 @@ fn first(
             }
             plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(cs).sub(&along))]))
         }
-        ["solve", square, "of", label, "along", profile] => {
-            let Some(name) = square.strip_suffix("^2") else {
-                return lim(format!(
-                    "`solve {square}`: write the constant squared, as s0^2"
-                ));
-            };
+        First::SolveSquare {
+            scale,
+            of: label,
+            along: profile,
+        } => {
             let Value::Profile(cf, cond) = env.value(profile)? else {
                 return lim(format!("{profile} is not a profile"));
             };
             let e = &env.one_equation(label)?;
+            let name = scale.name();
             let scale = declared(name, ctx)?;
             match cond.or_else(|| solves(&cf, e, Some(scale), ctx, env.angle).ok().flatten()) {
                 Some(c) => plain(Value::Eqs(vec![c])),
                 None => finding(format!("no {name} makes {profile} solve {label}")),
             }
         }
-        [
-            "integrate",
+        First::IntegratePeriod {
             density,
-            "over",
-            "period",
-            "of",
             profile,
-            "as",
             result,
-            "with",
-            "half-length",
-            l,
-            "and",
-            "twist-change",
-            dphi,
-        ] => {
+            half_length,
+            twist_change,
+        } => {
             let Value::Profile(cf, _) = env.value(profile)? else {
                 return lim(format!("{profile} is not a profile"));
             };
             let eqs = eqs_of(&env.value(density)?)?;
-            let (_, h) = density_of(&eqs, density, ctx)?;
+            let (_, h) = density_of(&eqs, &density.to_string(), ctx)?;
             let names = [
-                declared(result, ctx)?,
-                declared(l, ctx)?,
-                declared(dphi, ctx)?,
+                declared(result.name(), ctx)?,
+                declared(half_length.name(), ctx)?,
+                declared(twist_change.name(), ctx)?,
             ];
             let e = energy_over_period(&h, &cf, names[1], names[2], ctx, env.angle)?;
             plain(Value::Eqs(vec![
                 ctx.reduce(&Expr::symbol(names[0]).sub(&e)),
             ]))
         }
-        [
-            "integrate",
+        First::IntegrateUntwisted {
             density,
-            "over",
-            length,
-            "at",
-            at_angle,
-            "=",
-            "0",
-            "as",
+            half_length,
             result,
-        ] if *at_angle == env.angle.name() => {
-            let Some(l) = length.strip_prefix('2') else {
-                return lim(format!(
-                    "`over {length}`: write the length as twice a declared constant, as 2l"
-                ));
-            };
+        } => {
             let eqs = eqs_of(&env.value(density)?)?;
-            let (_, h) = density_of(&eqs, density, ctx)?;
+            let (_, h) = density_of(&eqs, &density.to_string(), ctx)?;
             let (s, c) = ctx.sin_cos(env.angle).ok_or("no angle")?;
             let mut h0 = h.clone();
             for (x, v) in [(s, Expr::zero()), (c, Expr::int(1))] {
@@ -779,98 +707,70 @@ fn first(
                     .substitute(ctx.jet(env.angle, k), &Expr::zero(), &ctx.nonzero)
                     .map_err(|_| "division".to_string())?;
             }
-            let two_l = Expr::symbol(declared(l, ctx)?).scale(&q(2, 1));
+            let two_l = Expr::symbol(declared(half_length.name(), ctx)?).scale(&q(2, 1));
             plain(Value::Eqs(vec![ctx.reduce(
-                &Expr::symbol(declared(result, ctx)?).sub(&h0.mul(&two_l)),
+                &Expr::symbol(declared(result.name(), ctx)?).sub(&h0.mul(&two_l)),
             )]))
         }
-        [
-            "positive-root",
-            "of",
-            label,
-            "in",
-            square,
-            "for",
-            "a<1",
-            "b>0",
-        ] => {
-            let Some(name) = square.strip_suffix("^2") else {
-                return lim(format!("`in {square}`: write the unknown squared, as k0^2"));
-            };
+        First::PositiveRoot { of: label, unknown } => {
             let e = &env.one_equation(label)?;
-            plain(positive_root_claim(e, declared(name, ctx)?, ctx)?)
+            plain(positive_root_claim(e, declared(unknown.name(), ctx)?, ctx)?)
         }
-        ["compatible", rest @ ..] => plain(super::compat::compatible_claim(
-            rest,
+        First::Compatible {
+            families,
+            frame,
+            assumptions,
+        } => plain(super::compat::compatible_claim(
+            families,
+            frame,
+            assumptions,
             &env.values,
             ctx,
             env.angle,
         )?),
-        [
-            "positive-definite",
-            c,
-            "of",
-            label,
-            "in",
-            x,
-            y,
-            "for",
-            "a<1",
-            "b>0",
-        ] => {
+        First::PositiveDefinite {
+            constant,
+            of: label,
+            variables: (x, y),
+        } => {
             let eqs = eqs_of(&env.value(label)?)?;
-            let cs = Sym::new(c);
-            let value =
-                solve_from(&eqs, cs, 1, ctx).ok_or(format!("{label} cannot be solved for {c}"))?;
-            let vars = (declared(x, ctx)?, declared(y, ctx)?);
+            let value = solve_from(&eqs, *constant, 1, ctx)
+                .ok_or(format!("{label} cannot be solved for {}", constant.name()))?;
+            let vars = (declared(x.name(), ctx)?, declared(y.name(), ctx)?);
             plain(super::compat::positive_definite_claim(&value, vars, ctx)?)
         }
-        ["inequality", "at", "samples"] => lim(
-            "`inequality at samples` no longer takes its sample points from the engine: write them, as `inequality at a=1/2 b=1 k0=1 tau0=1/10 m=9/10 dphi=-2*pi; …`",
-        ),
-        ["inequality", "at", ..] => {
-            let points = op.split_once(" at ").map_or("", |x| x.1);
-            plain(super::compat::inequality_claim(
-                entry,
-                points,
-                &env.values,
-                ctx,
-            )?)
-        }
-        _ => lim(format!("unknown operation `{op}`")),
+        First::Inequality(points) => plain(super::compat::inequality_claim(
+            entry,
+            points,
+            &env.values,
+            ctx,
+        )?),
     }
 }
 
-fn then(op: &str, v: Value, env: &Env) -> Result<Value, StepError> {
+fn then(op: &Then, v: Value, env: &Env) -> Result<Value, StepError> {
     let ctx = env.ctx;
-    let w = words(op);
     let eqs = eqs_of(&v)?;
-    match w.as_slice() {
-        ["substitute", ..] => {
-            let spec = op.trim_start_matches("substitute").trim();
-            Ok(Value::Eqs(
-                eqs.iter()
-                    .map(|e| env.substitute_all(e, spec))
-                    .collect::<Result<_, _>>()?,
-            ))
-        }
-        ["divide", "by", d] => {
-            let d = crate::algebra::parse(d, ctx).map_err(|e| e.to_string())?;
-            Ok(Value::Eqs(
-                eqs.iter()
-                    .map(|e| {
-                        ctx.divide_exact(e, &d).ok_or_else(|| {
-                            StepError::Finding(format!(
-                                "{} does not divide the equation",
-                                print::plain(&d)
-                            ))
-                        })
+    match op {
+        Then::Substitute(subs) => Ok(Value::Eqs(
+            eqs.iter()
+                .map(|e| env.substitute_all(e, subs))
+                .collect::<Result<_, _>>()?,
+        )),
+        Then::DivideBy(d) => Ok(Value::Eqs(
+            eqs.iter()
+                .map(|e| {
+                    ctx.divide_exact(e, d).ok_or_else(|| {
+                        StepError::Finding(format!(
+                            "{} does not divide the equation",
+                            print::plain(d)
+                        ))
                     })
-                    .collect::<Result<_, _>>()?,
-            ))
-        }
-        ["square", x] => {
-            let x = Sym::new(x);
+                })
+                .collect::<Result<_, _>>()?,
+        )),
+        Then::Square(x) => {
+            let x = *x;
             let terms: usize = eqs.iter().map(|e| e.numerator().len()).sum();
             if terms.saturating_mul(terms) > 4 * MAX_STEP_TERMS {
                 return lim(format!(
@@ -895,8 +795,8 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, StepError> {
                     .collect(),
             ))
         }
-        ["solve", "for", x] => {
-            let x = Sym::new(x);
+        Then::SolveFor(x) => {
+            let x = *x;
             let value =
                 solve_from(&eqs, x, 1, ctx).ok_or(StepError::Finding(format!(
                     "the equation cannot be solved for {}: it is not linear in it with an invertible coefficient",
@@ -904,16 +804,14 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, StepError> {
                 )))?;
             Ok(Value::Eqs(vec![ctx.reduce(&Expr::symbol(x).sub(&value))]))
         }
-        ["fit", ..] => Ok(Value::Eqs(eqs)),
-        ["eliminate", x2, "with", label] => {
-            let (name, power) = x2
-                .split_once('^')
-                .ok_or("write `eliminate m^2 with LABEL`")?;
-            let power: u32 = power
-                .parse()
-                .map_err(|_| "the power is a whole number".to_string())?;
-            let x = Sym::new(name);
-            let z = Sym::new(&format!("{name}_pow{power}"));
+        Then::Fit(_) => Ok(Value::Eqs(eqs)),
+        Then::EliminatePower {
+            symbol: x,
+            power,
+            with: label,
+        } => {
+            let (x, power) = (*x, *power);
+            let z = Sym::new(&format!("{}_pow{power}", x.name()));
             let o = &env.one_equation(label)?;
             let lift = |e: &Expr| -> Result<Expr, StepError> {
                 let n = Expr::from_poly(e.numerator().clone()).substitute_power(
@@ -940,11 +838,10 @@ fn then(op: &str, v: Value, env: &Env) -> Result<Value, StepError> {
                     .collect::<Result<_, StepError>>()?,
             ))
         }
-        ["clear", "denominators"] => Ok(Value::Eqs(
+        Then::ClearDenominators => Ok(Value::Eqs(
             eqs.iter()
                 .map(|e| Expr::from_poly(e.numerator().clone()))
                 .collect(),
         )),
-        _ => lim(format!("unknown operation `{op}`")),
     }
 }

@@ -2,6 +2,7 @@
 //! a frame or a closed-form profile, parsed at their ledger line and column.
 
 use super::ledger::{Entry, ErrorKind};
+use super::step::{First, Law, Step};
 use super::value::*;
 use crate::algebra::AlgebraError;
 use crate::algebra::parser::Pos;
@@ -12,23 +13,6 @@ use crate::rod::first_principles::{self, Frame, Vec3};
 use std::fmt;
 
 // ---------------------------------------------------------------- reading printed forms
-
-pub(crate) fn first_op(entry: &Entry) -> String {
-    entry
-        .steps
-        .first()
-        .map(|s| strip_on(&s.1).1.trim().to_string())
-        .unwrap_or_default()
-}
-
-pub(crate) fn strip_on(step: &str) -> (Option<String>, &str) {
-    if let Some(rest) = step.strip_prefix("on ")
-        && let Some((name, body)) = rest.split_once(':')
-    {
-        return (Some(name.trim().to_string()), body.trim());
-    }
-    (None, step.trim())
-}
 
 /// Why a printed form cannot be read: a size limit of the language, or its syntax.
 #[derive(Clone, Debug, PartialEq)]
@@ -120,8 +104,13 @@ pub fn parse_printed_equations(
 }
 
 /// The printed form of an entry as a value.
-pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, ReadError> {
-    let op = first_op(entry);
+pub fn read_printed(
+    entry: &Entry,
+    steps: &[(Option<usize>, Step)],
+    ctx: &Context,
+    angle: Sym,
+) -> Result<Value, ReadError> {
+    let op = steps.first().map(|s| &s.1.first);
     if let Some(claim) = &entry.claim {
         return Ok(Value::Claim {
             truth: true,
@@ -129,13 +118,13 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, R
         });
     }
     let (src, line) = entry.printed.clone().ok_or("no printed form")?;
-    if op.starts_with("inequality") {
+    if matches!(op, Some(First::Inequality(_))) {
         return Ok(Value::Claim {
             truth: true,
             detail: src,
         });
     }
-    if op.starts_with("solves ") {
+    if matches!(op, Some(First::Solves(_))) {
         let (profile, cond) = match src.split_once(';') {
             Some((p, c)) => (p, Some(c)),
             None => (src.as_str(), None),
@@ -149,34 +138,17 @@ pub fn read_printed(entry: &Entry, ctx: &Context, angle: Sym) -> Result<Value, R
         return Ok(Value::Profile(cf, cond));
     }
     let eqs = parse_eqs(&src, line, entry.printed_column, ctx)?;
-    if op == "model frame" {
+    if matches!(op, Some(First::Model(Law::Frame))) {
         return Ok(frame_from_eqs(&eqs, ctx).map(|f| Value::Frame(Box::new(f)))?);
     }
-    if let Some(step) = entry.steps.iter().find(|s| s.1.contains(" then fit ")) {
-        let names = step.1.split(" then fit ").nth(1).unwrap_or("");
-        let unknowns: Vec<Sym> = names
-            .split(" then ")
-            .next()
-            .unwrap_or("")
-            .split_whitespace()
-            .map(Sym::new)
-            .collect();
-        if unknowns.is_empty() {
-            return Err(ReadError::from(
-                "`then fit` names the unknown coefficients, as in `then fit A B C`",
-            ));
-        }
-        return Ok(Value::Pattern(eqs, unknowns));
+    if let Some(unknowns) = steps.iter().find_map(|s| s.1.fitted()) {
+        return Ok(Value::Pattern(eqs, unknowns.to_vec()));
     }
-    if op.starts_with("vanish ") || op.starts_with("eliminate ") {
-        let unknowns = op
-            .split(" for ")
-            .nth(1)
-            .unwrap_or("")
-            .split_whitespace()
-            .map(Sym::new)
-            .collect();
-        return Ok(Value::Conditions(eqs, unknowns));
+    match op {
+        Some(First::Vanish { unknowns, .. }) | Some(First::Eliminate { keep: unknowns, .. }) => {
+            return Ok(Value::Conditions(eqs, unknowns.clone()));
+        }
+        _ => {}
     }
     Ok(Value::Eqs(eqs))
 }

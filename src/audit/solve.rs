@@ -173,7 +173,7 @@ pub(crate) fn substitute_constant_angle(
 
 /// The number of quarter turns in `0`, `pi`, `-pi`, `pi/2`, `3*pi/2`, `-3*pi/2`, `2*pi`, …
 /// (None for anything else).
-fn quarter_turns(v: &str) -> Option<i64> {
+pub(crate) fn quarter_turns(v: &str) -> Option<i64> {
     let v: String = v.chars().filter(|c| !c.is_whitespace()).collect();
     if v == "0" {
         return Some(0);

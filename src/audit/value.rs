@@ -171,8 +171,8 @@ pub struct Inputs<'a> {
     pub values: Values<'a>,
     /// Every entry's printed value.
     pub printed: &'a BTreeMap<String, Value>,
-    /// The ledger's `define` lines: (name, substitutions, line).
-    pub defs: &'a [(String, String, usize)],
+    /// The ledger's `define` lines, read: name → substitutions.
+    pub defs: &'a BTreeMap<String, Vec<super::step::Subst>>,
     /// The symbols and relations.
     pub ctx: &'a Context,
     /// The twist angle φ.

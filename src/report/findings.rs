@@ -123,22 +123,6 @@ fn next_user<'a>(audit: &'a Audit, label: &str) -> Option<&'a str> {
         .find(|x| refs.get(x).is_some_and(|r| r.iter().any(|r| r == label)))
 }
 
-/// The operation a step begins with (`project`, `substitute`, …), past an `on NAME:` prefix.
-fn step_kind(ledger: &Ledger, label: &str) -> String {
-    let step = ledger
-        .entries
-        .iter()
-        .find(|e| e.label == label)
-        .and_then(|e| e.steps.first())
-        .map(|s| s.1.as_str())
-        .unwrap_or("");
-    let step = match step.strip_prefix("on ") {
-        Some(rest) => rest.split_once(':').map_or(rest, |x| x.1),
-        None => step,
-    };
-    step.split_whitespace().next().unwrap_or("").to_string()
-}
-
 /// A group of surviving entries: their local verdict and the operation of their step.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SurvivorGroup {
@@ -152,7 +136,7 @@ pub struct SurvivorGroup {
 
 /// What survives: the entries that hold globally, grouped by whether the paper's step gives
 /// them and by the operation of their step, groups in the order of their first entry.
-pub fn survivors(audit: &Audit, ledger: &Ledger) -> Vec<SurvivorGroup> {
+pub fn survivors(audit: &Audit) -> Vec<SurvivorGroup> {
     let mut groups: Vec<SurvivorGroup> = Vec::new();
     for local_holds in [true, false] {
         for e in audit
@@ -160,7 +144,11 @@ pub fn survivors(audit: &Audit, ledger: &Ledger) -> Vec<SurvivorGroup> {
             .iter()
             .filter(|e| e.global == Verdict::Holds && (e.local == Verdict::Holds) == local_holds)
         {
-            let kind = step_kind(ledger, &e.label);
+            let kind = e
+                .operations
+                .first()
+                .map_or("", |s| s.1.first.keyword())
+                .to_string();
             match groups
                 .iter_mut()
                 .find(|g| g.local_holds == local_holds && g.step_kind == kind)
@@ -304,8 +292,8 @@ pub fn errata_section(
 }
 
 /// The survival list.
-pub fn survival_section(audit: &Audit, ledger: &Ledger, numbering: &Numbering) -> String {
-    let groups = survivors(audit, ledger);
+pub fn survival_section(audit: &Audit, numbering: &Numbering) -> String {
+    let groups = survivors(audit);
     let total: usize = groups.iter().map(|g| g.labels.len()).sum();
     let mut out = format!(
         "## What survives\n\nThe {total} entries that hold globally, grouped by the operation of the paper's step (the step language's \

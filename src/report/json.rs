@@ -120,7 +120,7 @@ pub fn findings_json(audit: &Audit, ledger: &Ledger, numbering: &Numbering) -> V
             })
         })
         .collect();
-    let survives: Vec<Value> = findings::survivors(audit, ledger)
+    let survives: Vec<Value> = findings::survivors(audit)
         .iter()
         .map(|g| {
             json!({

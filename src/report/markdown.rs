@@ -404,7 +404,7 @@ pub fn render(
         &v,
         printer.as_ref(),
     ));
-    out.push_str(&findings::survival_section(audit, ledger, numbering));
+    out.push_str(&findings::survival_section(audit, numbering));
     out.push_str(&super::sections::corrected_derivation_section(
         audit,
         ledger,

@@ -1,0 +1,522 @@
+//! From the words a grammar form matched to the typed operation of the syntax tree: one
+//! constructor per form of `grammar.rs`, reading its slots (labels, symbols, powers,
+//! expressions, substitution lists) into the types of `step.rs`.
+
+use super::grammar::{Op, Scope, StepSyntaxError, split_top_level};
+use super::step::*;
+use crate::algebra::{Expr, Sym};
+
+/// One slot a form matched: its text (for slots that take the rest of an operation), its
+/// column in the ledger line, and its words (for slots of one or more words).
+#[derive(Clone, Debug)]
+pub struct Slot<'s> {
+    pub(crate) text: &'s str,
+    pub(crate) col: usize,
+    pub(crate) words: Vec<&'s str>,
+}
+
+/// The slots of one matched form, in order, with what is needed to read them.
+pub struct Slots<'s, 'a> {
+    pub(crate) items: Vec<Slot<'s>>,
+    pub(crate) scope: &'a Scope<'a>,
+    pub(crate) op_col: usize,
+}
+
+impl Slots<'_, '_> {
+    fn slot(&self, i: usize) -> Result<&Slot<'_>, StepSyntaxError> {
+        self.items.get(i).ok_or((
+            self.op_col,
+            format!("the operation lacks its slot {}", i + 1),
+        ))
+    }
+
+    fn word(&self, i: usize) -> Result<&str, StepSyntaxError> {
+        let s = self.slot(i)?;
+        Ok(s.words.first().copied().unwrap_or(s.text))
+    }
+
+    fn err<T>(&self, i: usize, message: impl Into<String>) -> Result<T, StepSyntaxError> {
+        let col = self.items.get(i).map_or(self.op_col, |s| s.col);
+        Err((col, message.into()))
+    }
+
+    fn sym(&self, name: &str) -> Sym {
+        self.scope.ctx.resolve_alias(Sym::new(name))
+    }
+
+    pub(crate) fn label(&self, i: usize) -> Result<LabelRef, StepSyntaxError> {
+        let t = self.word(i)?.trim_end_matches(',');
+        Ok(label_ref(t))
+    }
+
+    fn name(&self, i: usize) -> Result<Sym, StepSyntaxError> {
+        Ok(self.sym(self.word(i)?))
+    }
+
+    fn names(&self, i: usize) -> Result<Vec<Sym>, StepSyntaxError> {
+        Ok(self.slot(i)?.words.iter().map(|w| self.sym(w)).collect())
+    }
+
+    fn ints(&self, i: usize) -> Result<Vec<usize>, StepSyntaxError> {
+        let s = self.slot(i)?;
+        s.words
+            .iter()
+            .map(|w| {
+                w.parse::<usize>()
+                    .map_err(|_| (s.col, format!("`{w}` is not a whole number")))
+            })
+            .collect()
+    }
+
+    fn int(&self, i: usize) -> Result<usize, StepSyntaxError> {
+        let w = self.word(i)?;
+        w.parse::<usize>()
+            .or_else(|_| self.err(i, format!("`{w}` is not a whole number")))
+    }
+
+    fn power(&self, i: usize) -> Result<(Sym, u32), StepSyntaxError> {
+        let w = self.word(i)?;
+        let Some((base, p)) = w.split_once('^') else {
+            return self.err(
+                i,
+                format!("`{w}`: write the symbol with its power, as k0^2"),
+            );
+        };
+        let p = p
+            .parse::<u32>()
+            .or_else(|_| self.err(i, format!("`{w}`: the power is a whole number")))?;
+        Ok((self.sym(base), p))
+    }
+
+    fn twice(&self, i: usize) -> Result<Sym, StepSyntaxError> {
+        let w = self.word(i)?;
+        match w.strip_prefix('2') {
+            Some(n) if !n.is_empty() => Ok(self.sym(n)),
+            _ => self.err(i, format!("`{w}`: write twice a declared length, as 2l")),
+        }
+    }
+
+    fn basis(&self, i: usize) -> Result<Basis, StepSyntaxError> {
+        let a = self.scope.angle.name();
+        let w = self.word(i)?;
+        if w == format!("cos(2*{a})") {
+            Ok(Basis::Cos2)
+        } else if w == format!("sin({a})^2") {
+            Ok(Basis::SinSquared)
+        } else {
+            self.err(
+                i,
+                format!("`{w}`: a basis is cos(2*{a}) or sin({a})^2 (the twist angle is {a})"),
+            )
+        }
+    }
+
+    fn expr_text(&self, text: &str, col: usize) -> Result<Expr, StepSyntaxError> {
+        crate::algebra::parse(text.trim(), self.scope.ctx)
+            .map_err(|e| (col, format!("`{}`: {e}", text.trim())))
+    }
+
+    fn expr(&self, i: usize) -> Result<Expr, StepSyntaxError> {
+        let s = self.slot(i)?;
+        self.expr_text(s.text, s.col)
+    }
+
+    /// The items of a comma-separated slot, each with its column.
+    fn items_of(&self, i: usize) -> Result<Vec<(&str, usize)>, StepSyntaxError> {
+        let s = self.slot(i)?;
+        let mut out = Vec::new();
+        let mut offset = 0;
+        for item in split_top_level(s.text, ',') {
+            let lead = item.len() - item.trim_start().len();
+            let c = s.col + s.text[..offset + lead].chars().count();
+            offset += item.len() + 1;
+            if !item.trim().is_empty() {
+                out.push((item.trim(), c));
+            }
+        }
+        Ok(out)
+    }
+
+    pub(crate) fn subs(&self, i: usize) -> Result<Vec<Subst>, StepSyntaxError> {
+        let mut out = Vec::new();
+        for (item, c) in self.items_of(i)? {
+            let ws: Vec<&str> = item.split_whitespace().collect();
+            if let [x, "from", l] = ws.as_slice() {
+                let (name, power) = match x.split_once('^') {
+                    Some((n, p)) => (
+                        n,
+                        p.parse::<u32>()
+                            .map_err(|_| (c, format!("`{x}`: the power is a whole number")))?,
+                    ),
+                    None => (*x, 1),
+                };
+                out.push(Subst::From {
+                    symbol: self.sym(name),
+                    power,
+                    source: label_ref(l),
+                });
+            } else if let Some((lhs, rhs)) = item.split_once('=') {
+                let symbol = self.sym(lhs.trim());
+                let rhs_col = c
+                    + item[..lhs.len() + 1].chars().count()
+                    + (rhs.len() - rhs.trim_start().len());
+                if symbol == self.scope.angle {
+                    let text = rhs.trim();
+                    if super::solve::quarter_turns(text).is_none() {
+                        return Err((
+                            rhs_col,
+                            format!(
+                                "`{} = {text}`: a constant angle is a multiple of pi/2 (0, pi/2, pi, -pi/2, 3*pi/2, …), whose sine and cosine are exact",
+                                symbol.name()
+                            ),
+                        ));
+                    }
+                    out.push(Subst::ConstantAngle {
+                        angle: symbol,
+                        text: text.to_string(),
+                    });
+                } else {
+                    out.push(Subst::Value {
+                        symbol,
+                        value: self.expr_text(rhs, rhs_col)?,
+                    });
+                }
+            } else {
+                return Err((
+                    c,
+                    format!(
+                        "`{item}`: a substitution reads `X from LABEL`, `X^2 from LABEL` or `X = value`"
+                    ),
+                ));
+            }
+        }
+        Ok(out)
+    }
+
+    fn terms(&self, i: usize) -> Result<Vec<Term>, StepSyntaxError> {
+        let mut out = Vec::new();
+        for (item, c) in self.items_of(i)? {
+            let Some((coef, label)) = item.rsplit_once(char::is_whitespace) else {
+                return Err((c, format!("`{item}`: a term reads `COEF LABEL`")));
+            };
+            out.push(Term {
+                coefficient: self.expr_text(coef, c)?,
+                label: label_ref(label.trim()),
+            });
+        }
+        Ok(out)
+    }
+
+    fn families(&self, i: usize) -> Result<Vec<Family>, StepSyntaxError> {
+        let s = self.slot(i)?;
+        s.text
+            .split(" and ")
+            .map(|fam| {
+                let ws: Vec<&str> = fam.split_whitespace().collect();
+                match ws.as_slice() {
+                    ["constant"] => Ok(Family::Constant),
+                    ["linear", "a=1"] => Ok(Family::LinearIsotropic),
+                    [l] => Ok(Family::Profile(label_ref(l))),
+                    _ => Err((
+                        s.col,
+                        format!(
+                            "`{}`: a family is `constant`, `linear a=1` or a label",
+                            fam.trim()
+                        ),
+                    )),
+                }
+            })
+            .collect()
+    }
+
+    fn points(&self, i: usize) -> Result<Vec<SamplePoint>, StepSyntaxError> {
+        let s = self.slot(i)?;
+        let mut out = Vec::new();
+        for group in s.text.split(';').map(str::trim).filter(|g| !g.is_empty()) {
+            let mut values = Vec::new();
+            for item in group.split_whitespace() {
+                let Some((n, v)) = item.split_once('=') else {
+                    return Err((s.col, format!("`{item}`: a sample value reads NAME=VALUE")));
+                };
+                values.push((self.sym(n), self.expr_text(v, s.col)?));
+            }
+            out.push(SamplePoint {
+                text: group.to_string(),
+                values,
+            });
+        }
+        if out.is_empty() {
+            return Err((
+                s.col,
+                "`inequality at` needs sample points: NAME=VALUE … separated by `;`".into(),
+            ));
+        }
+        Ok(out)
+    }
+}
+
+/// `LABEL` or `LABEL#k` (k checked from 1 by the grammar).
+fn label_ref(t: &str) -> LabelRef {
+    match t.split_once('#') {
+        Some((l, k)) => LabelRef {
+            label: l.to_string(),
+            equation: k.parse().ok(),
+        },
+        None => LabelRef::new(t),
+    }
+}
+
+type Built = Result<Op, StepSyntaxError>;
+
+fn f(op: First) -> Built {
+    Ok(Op::First(op))
+}
+
+fn t(op: Then) -> Built {
+    Ok(Op::Then(op))
+}
+
+pub(crate) fn b_given(_: &Slots) -> Built {
+    f(First::Given)
+}
+
+pub(crate) fn b_model(s: &Slots) -> Built {
+    let law = match s.word(0)? {
+        "frenet" => Law::Frenet,
+        "frame" => Law::Frame,
+        "torque" => Law::Torque,
+        "energy" => Law::Energy,
+        "balance" => Law::Balance,
+        w => return s.err(0, format!("`model {w}`: no such law")),
+    };
+    f(First::Model(law))
+}
+
+pub(crate) fn b_twist(s: &Slots) -> Built {
+    f(First::TwistOf(s.label(0)?))
+}
+
+pub(crate) fn b_project(s: &Slots) -> Built {
+    let balance = if s.word(0)? == "force" {
+        Balance::Force
+    } else {
+        Balance::Moment
+    };
+    let component = s.int(1)?;
+    if !(1..=3).contains(&component) {
+        return s.err(1, "the component is 1, 2 or 3");
+    }
+    f(First::Project {
+        balance,
+        component,
+        frame: s.label(2)?,
+        twist: s.label(3)?,
+    })
+}
+
+pub(crate) fn b_substitute(s: &Slots) -> Built {
+    f(First::Substitute {
+        subs: s.subs(0)?,
+        into: s.label(1)?,
+    })
+}
+
+pub(crate) fn b_combine(s: &Slots) -> Built {
+    f(First::Combine(s.terms(0)?))
+}
+
+pub(crate) fn b_same_printed(s: &Slots) -> Built {
+    f(First::SameAsPrinted(s.label(0)?))
+}
+
+pub(crate) fn b_same(s: &Slots) -> Built {
+    f(First::SameAs(s.label(0)?))
+}
+
+pub(crate) fn b_from(s: &Slots) -> Built {
+    f(First::From(s.label(0)?))
+}
+
+pub(crate) fn b_first_integral(s: &Slots) -> Built {
+    f(First::FirstIntegral(s.label(0)?))
+}
+
+pub(crate) fn b_coefficients(s: &Slots) -> Built {
+    let basis = s.basis(1)?;
+    if basis != Basis::Cos2 {
+        let a = s.scope.angle.name();
+        return s.err(
+            1,
+            format!(
+                "a pattern's coefficients are fitted in cos(2*{a}); sin({a})^2 is for `vanish`"
+            ),
+        );
+    }
+    f(First::Coefficients {
+        of: s.label(0)?,
+        basis,
+        unknowns: s.names(2)?,
+    })
+}
+
+pub(crate) fn b_vanish(s: &Slots) -> Built {
+    let basis = s.basis(1)?;
+    if basis != Basis::SinSquared {
+        let a = s.scope.angle.name();
+        return s.err(
+            1,
+            format!("`vanish` takes the coefficients of powers of sin({a})^2"),
+        );
+    }
+    f(First::Vanish {
+        of: s.label(0)?,
+        basis,
+        powers: s.ints(2)?,
+        unknowns: s.names(3)?,
+    })
+}
+
+pub(crate) fn b_eliminate(s: &Slots) -> Built {
+    f(First::Eliminate {
+        unknown: s.name(0)?,
+        of: s.label(1)?,
+        keep: s.names(2)?,
+    })
+}
+
+pub(crate) fn b_solves(s: &Slots) -> Built {
+    f(First::Solves(s.label(0)?))
+}
+
+pub(crate) fn b_period(s: &Slots) -> Built {
+    f(First::Period {
+        of: s.label(0)?,
+        name: s.name(1)?,
+    })
+}
+
+pub(crate) fn b_constant(s: &Slots) -> Built {
+    f(First::Constant {
+        constant: s.name(0)?,
+        of: s.label(1)?,
+        along: s.label(2)?,
+    })
+}
+
+pub(crate) fn b_solve_square(s: &Slots) -> Built {
+    let (scale, _) = s.power(0)?;
+    f(First::SolveSquare {
+        scale,
+        of: s.label(1)?,
+        along: s.label(2)?,
+    })
+}
+
+pub(crate) fn b_integrate_period(s: &Slots) -> Built {
+    f(First::IntegratePeriod {
+        density: s.label(0)?,
+        profile: s.label(1)?,
+        result: s.name(2)?,
+        half_length: s.name(3)?,
+        twist_change: s.name(4)?,
+    })
+}
+
+pub(crate) fn b_integrate_untwisted(s: &Slots) -> Built {
+    f(First::IntegrateUntwisted {
+        density: s.label(0)?,
+        half_length: s.twice(1)?,
+        result: s.name(3)?,
+    })
+}
+
+pub(crate) fn b_leading(s: &Slots) -> Built {
+    let target = match s.word(3)? {
+        "0" => Target::Zero,
+        "1" => Target::One,
+        w => return s.err(3, format!("`-> {w}`: a limit is taken to 0 or to 1")),
+    };
+    f(First::Leading {
+        quantity: s.name(0)?,
+        of: s.label(1)?,
+        parameter: s.name(2)?,
+        target,
+    })
+}
+
+pub(crate) fn b_euler_lagrange(s: &Slots) -> Built {
+    f(First::EulerLagrange(s.label(0)?))
+}
+
+pub(crate) fn b_positive_root(s: &Slots) -> Built {
+    let (unknown, _) = s.power(1)?;
+    f(First::PositiveRoot {
+        of: s.label(0)?,
+        unknown,
+    })
+}
+
+pub(crate) fn b_positive_definite(s: &Slots) -> Built {
+    f(First::PositiveDefinite {
+        constant: s.name(0)?,
+        of: s.label(1)?,
+        variables: (s.name(2)?, s.name(3)?),
+    })
+}
+
+pub(crate) fn b_compatible(s: &Slots) -> Built {
+    let mut assumptions = Vec::new();
+    for sub in s.subs(2)? {
+        match sub {
+            Subst::Value { symbol, value } => assumptions.push((symbol, value)),
+            _ => {
+                return s.err(
+                    2,
+                    "a compatibility claim's assumptions are values, `X = EXPR` (constant curvature and torsion)",
+                );
+            }
+        }
+    }
+    f(First::Compatible {
+        families: s.families(0)?,
+        frame: s.label(1)?,
+        assumptions,
+    })
+}
+
+pub(crate) fn b_inequality(s: &Slots) -> Built {
+    f(First::Inequality(s.points(0)?))
+}
+
+pub(crate) fn t_substitute(s: &Slots) -> Built {
+    t(Then::Substitute(s.subs(0)?))
+}
+
+pub(crate) fn t_divide(s: &Slots) -> Built {
+    t(Then::DivideBy(s.expr(0)?))
+}
+
+pub(crate) fn t_square(s: &Slots) -> Built {
+    t(Then::Square(s.name(0)?))
+}
+
+pub(crate) fn t_solve(s: &Slots) -> Built {
+    t(Then::SolveFor(s.name(0)?))
+}
+
+pub(crate) fn t_fit(s: &Slots) -> Built {
+    t(Then::Fit(s.names(0)?))
+}
+
+pub(crate) fn t_clear(_: &Slots) -> Built {
+    t(Then::ClearDenominators)
+}
+
+pub(crate) fn t_eliminate(s: &Slots) -> Built {
+    let (symbol, power) = s.power(0)?;
+    t(Then::EliminatePower {
+        symbol,
+        power,
+        with: s.label(1)?,
+    })
+}
