@@ -944,6 +944,29 @@ pub fn parse(src: &str, ctx: &Context) -> Result<Expr, AlgebraError> {
     Ok(parse_expr(src, Pos { line: 1, col: 1 })?.eval(ctx)?)
 }
 
+/// Split at `sep` outside brackets, keeping the pieces' positions (by length).
+pub(crate) fn split_top_level(s: &str, sep: char) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut depth = 0i32;
+    let mut start = 0;
+    for (i, c) in s.char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            c if c == sep && depth == 0 => {
+                out.push(&s[start..i]);
+                start = i + c.len_utf8();
+            }
+            _ => {}
+        }
+    }
+    out.push(&s[start..]);
+    if out.iter().all(|p| p.trim().is_empty()) {
+        return Vec::new();
+    }
+    out
+}
+
 #[cfg(test)]
 mod latex_tests {
     use super::*;

@@ -268,7 +268,7 @@ pub(crate) fn energy_over_period(
         total = total.add(&coeff_e.mul(&over_2k));
     }
     // over one period ds = dx/|r|: a decreasing profile has the same energy per period
-    let inv_rate = super::ops::inverse_of_modulus(rate, ctx)?;
+    let inv_rate = inverse_of_modulus(rate, ctx)?;
     let j = ctx.reduce(&total.scale(&q(half_periods, 1)).mul(&inv_rate));
     let e = constant
         .mul(&Expr::symbol(half_length))
@@ -321,4 +321,49 @@ pub(crate) fn determined_multiplier(
         ));
     }
     Ok(i64::from(j / k))
+}
+
+/// 1/|r| for a rate whose sign the declarations decide (`declare positive …`).
+pub(crate) fn inverse_of_modulus(rate: &Expr, ctx: &Context) -> Result<Expr, String> {
+    let inv = ctx
+        .invert(rate)
+        .ok_or("the rate of the elliptic argument is not invertible")?;
+    match ctx.sign_of(rate) {
+        Some(1) => Ok(inv),
+        Some(_) => Ok(inv.neg()),
+        None => Err(format!(
+            "the sign of the rate {} is not known, so neither is the length of a period: declare the constants it is made of positive (as `declare positive k0 m`)",
+            crate::algebra::print::plain(rate)
+        )),
+    }
+}
+
+/// The density an equation defines and its value: the one declared function symbol (kind
+/// `Function`, such as the energy density h) that the equations solve for linearly.
+pub(crate) fn density_of(eqs: &[Expr], label: &str, ctx: &Context) -> Result<(Sym, Expr), String> {
+    let mut found: Vec<(Sym, Expr)> = Vec::new();
+    for e in eqs {
+        for x in e.symbols() {
+            if !matches!(ctx.kind(x), Some(Kind::Function)) || found.iter().any(|(y, _)| *y == x) {
+                continue;
+            }
+            if let Some(v) = solve_from(eqs, x, 1, ctx) {
+                found.push((x, v));
+            }
+        }
+    }
+    match found.len() {
+        1 => Ok(found.remove(0)),
+        0 => Err(format!(
+            "{label} defines no density: it must solve for one declared function symbol (such as h = …)"
+        )),
+        _ => Err(format!(
+            "{label} defines more than one function symbol ({}): a density equation names one",
+            found
+                .iter()
+                .map(|(x, _)| x.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
 }

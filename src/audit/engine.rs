@@ -384,7 +384,7 @@ fn check_steps(
             message: format!("convention `{}`: {m}", c.name),
         })?;
     }
-    let scope = grammar::Scope {
+    let scope = super::slots::Scope {
         labels,
         ctx,
         definitions: &ledger.definitions,

@@ -1,10 +1,203 @@
-//! From the words a grammar form matched to the typed operation of the syntax tree: one
-//! constructor per form of `grammar.rs`, reading its slots (labels, symbols, powers,
-//! expressions, substitution lists) into the types of `step.rs`.
+//! A grammar form's slots, checked and read: each slot's words checked against the
+//! ledger's labels and declared symbols (`Scope`), and one constructor per form of
+//! `grammar.rs` reading the slots it matched (labels, symbols, powers, expressions,
+//! substitution lists) into the typed operations of `step.rs`.
 
-use super::grammar::{Op, Scope, StepSyntaxError, split_top_level};
 use super::step::*;
-use crate::algebra::{Expr, Sym};
+pub(crate) use crate::algebra::parser::split_top_level;
+use crate::algebra::{Context, Expr, Sym};
+use std::collections::BTreeSet;
+
+/// What a step check can see: the labels, the symbols, the definitions, the angle.
+pub struct Scope<'a> {
+    /// Every entry's label.
+    pub labels: &'a BTreeSet<String>,
+    /// The declared symbols.
+    pub ctx: &'a Context,
+    /// The `define` names.
+    pub definitions: &'a [(String, String, usize)],
+    /// The twist angle.
+    pub angle: Sym,
+    /// The labels the operation being matched refers to (its `LABEL` slots, the labels of
+    /// its substitutions, terms and families), gathered while it is checked.
+    pub found: std::cell::RefCell<Vec<String>>,
+}
+
+/// A word of a step with its column in the ledger line (from 1).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Word<'s> {
+    pub(crate) text: &'s str,
+    pub(crate) col: usize,
+}
+
+pub(crate) fn words_with_columns(text: &str, col0: usize) -> Vec<Word<'_>> {
+    let mut out = Vec::new();
+    let mut start: Option<usize> = None;
+    for (i, c) in text
+        .char_indices()
+        .chain(std::iter::once((text.len(), ' ')))
+    {
+        if c.is_whitespace() {
+            if let Some(st) = start.take() {
+                out.push(Word {
+                    text: &text[st..i],
+                    col: col0 + text[..st].chars().count(),
+                });
+            }
+        } else if start.is_none() {
+            start = Some(i);
+        }
+    }
+    out
+}
+
+/// A step error: the column in the ledger line and what is wrong.
+pub type StepSyntaxError = (usize, String);
+
+impl Scope<'_> {
+    pub(crate) fn label(&self, w: Word) -> Result<(), StepSyntaxError> {
+        let t = w.text.trim_end_matches(',');
+        let (l, k) = match t.split_once('#') {
+            Some((l, k)) => (l, Some(k)),
+            None => (t, None),
+        };
+        if !self.labels.contains(l) {
+            return Err((w.col, format!("`{l}` is not the label of any entry")));
+        }
+        if let Some(k) = k
+            && k.parse::<usize>().map_or(true, |k| k == 0)
+        {
+            return Err((
+                w.col,
+                format!("`{t}`: equations of an entry are numbered from 1, as {l}#2"),
+            ));
+        }
+        let mut found = self.found.borrow_mut();
+        if !found.iter().any(|f| f == l) {
+            found.push(l.to_string());
+        }
+        Ok(())
+    }
+
+    pub(crate) fn name(&self, w: Word) -> Result<(), StepSyntaxError> {
+        let s = self.ctx.resolve_alias(Sym::new(w.text));
+        if self.ctx.is_known(s) || self.ctx.angle_alias_of(s).is_some() {
+            Ok(())
+        } else {
+            Err((
+                w.col,
+                format!("`{}` is not a declared symbol (declare it first)", w.text),
+            ))
+        }
+    }
+
+    pub(crate) fn power(&self, w: Word, fixed: Option<u32>) -> Result<(), StepSyntaxError> {
+        let Some((base, p)) = w.text.split_once('^') else {
+            return Err((
+                w.col,
+                format!("`{}`: write the symbol with its power, as k0^2", w.text),
+            ));
+        };
+        let ok = p
+            .parse::<u32>()
+            .is_ok_and(|p| p >= 1 && fixed.is_none_or(|f| f == p));
+        if !ok {
+            return Err((
+                w.col,
+                format!(
+                    "`{}`: the power must be {}",
+                    w.text,
+                    fixed.map_or("a whole number".to_string(), |f| f.to_string())
+                ),
+            ));
+        }
+        self.name(Word {
+            text: base,
+            col: w.col,
+        })
+    }
+
+    pub(crate) fn basis(&self, w: Word) -> Result<(), StepSyntaxError> {
+        let a = self.angle.name();
+        let allowed = [format!("cos(2*{a})"), format!("sin({a})^2")];
+        if allowed.iter().any(|x| x == w.text) {
+            Ok(())
+        } else {
+            Err((
+                w.col,
+                format!(
+                    "`{}`: a basis is {} or {} (the twist angle is {a})",
+                    w.text, allowed[0], allowed[1]
+                ),
+            ))
+        }
+    }
+
+    /// `X from LABEL, X^2 from LABEL, X = EXPR` (the text from column `col`).
+    pub(crate) fn subs(&self, text: &str, col: usize) -> Result<(), StepSyntaxError> {
+        if text.trim().is_empty() {
+            return Err((
+                col,
+                "the substitutions are missing (write `X from LABEL` or `X = value`)".into(),
+            ));
+        }
+        let mut offset = 0;
+        for item in split_top_level(text, ',') {
+            let c = col + text[..offset].chars().count();
+            offset += item.len() + 1;
+            let ws = words_with_columns(item, c);
+            match ws.as_slice() {
+                [x, from, l] if from.text == "from" => {
+                    if x.text.contains('^') {
+                        self.power(*x, None)?;
+                    } else {
+                        self.name(*x)?;
+                    }
+                    self.label(*l)?;
+                }
+                [x, ..] if item.contains('=') => {
+                    let lhs = item.split_once('=').map_or("", |p| p.0).trim();
+                    self.name(Word {
+                        text: lhs,
+                        col: x.col,
+                    })?;
+                }
+                _ => {
+                    let first = ws.first().map_or(c, |w| w.col);
+                    return Err((
+                        first,
+                        format!(
+                            "`{}`: a substitution reads `X from LABEL`, `X^2 from LABEL` or `X = value`",
+                            item.trim()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `EXPR LABEL, EXPR LABEL, …`.
+    pub(crate) fn terms(&self, text: &str, col: usize) -> Result<(), StepSyntaxError> {
+        let mut offset = 0;
+        let items = split_top_level(text, ',');
+        if items.is_empty() {
+            return Err((col, "`combine` needs terms `COEF LABEL, COEF LABEL`".into()));
+        }
+        for item in items {
+            let c = col + text[..offset].chars().count();
+            offset += item.len() + 1;
+            let ws = words_with_columns(item, c);
+            match ws.as_slice() {
+                [_, .., l] if ws.len() >= 2 => self.label(*l)?,
+                _ => {
+                    return Err((c, format!("`{}`: a term reads `COEF LABEL`", item.trim())));
+                }
+            }
+        }
+        Ok(())
+    }
+}
 
 /// One slot a form matched: its text (for slots that take the rest of an operation), its
 /// column in the ledger line, and its words (for slots of one or more words).

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 /// The pieces of `s` between `sep` outside brackets, blank pieces dropped.
 pub(crate) fn split_top(s: &str, sep: char) -> Vec<&str> {
-    super::grammar::split_top_level(s, sep)
+    crate::algebra::parser::split_top_level(s, sep)
         .into_iter()
         .filter(|p| !p.trim().is_empty())
         .collect()

@@ -414,6 +414,15 @@ impl Step {
     }
 }
 
+/// An operation of either place, typed.
+#[derive(Clone, Debug)]
+pub enum Op {
+    /// A first operation.
+    First(First),
+    /// An operation after `then`.
+    Then(Then),
+}
+
 /// A ledger's definition `define NAME = SUBS`, read.
 #[derive(Clone, Debug)]
 pub struct Definition {

@@ -183,3 +183,15 @@ pub struct Inputs<'a> {
 pub(crate) fn words(op: &str) -> Vec<&str> {
     op.split_whitespace().collect()
 }
+
+/// The most terms an intermediate result of a step may have.
+pub const MAX_STEP_TERMS: usize = 20_000;
+/// The largest total degree an intermediate result of a step may have.
+pub const MAX_STEP_DEGREE: u32 = 256;
+
+pub(crate) fn plain(value: Value) -> Result<Derived, StepError> {
+    Ok(Derived {
+        value,
+        reading: vec![],
+    })
+}
