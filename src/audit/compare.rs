@@ -2,52 +2,40 @@
 //! conditions), reading it under conventions, and normalising derived forms to the printed.
 
 use super::calculus::fit_pattern;
-use super::ledger::Convention;
 use super::solve::*;
+use super::step::{ConventionRule, Rewrite};
 use super::value::*;
 use crate::algebra::{Context, Expr, Kind, Poly, Sym, equivalence, print};
 use std::collections::BTreeMap;
 
 // ---------------------------------------------------------------- comparison
 
-/// Apply conventions to a printed value.
+/// Apply conventions to a printed value (each to the values of its kind).
 pub fn apply_conventions(
     v: &Value,
-    convs: &[&Convention],
+    convs: &[&ConventionRule],
     ctx: &Context,
     _angle: Sym,
 ) -> Result<Value, String> {
     let mut v = v.clone();
     for c in convs {
-        let w = words(&c.action);
-        v = match (w.as_slice(), v) {
-            (["halve-profile"], Value::Profile(cf, cond)) => {
-                Value::Profile(scaled_profile(&cf, 1, 2)?, cond)
+        v = match (&c.rewrite, v) {
+            (Rewrite::ScaleProfile { p, q }, Value::Profile(cf, cond)) => {
+                Value::Profile(scaled_profile(&cf, *p, *q)?, cond)
             }
-            (["scale-profile", factor], Value::Profile(cf, cond)) => {
-                let (p, q) = profile_factor(factor)?;
-                Value::Profile(scaled_profile(&cf, p, q)?, cond)
-            }
-            (["substitute", ..], Value::Eqs(eqs)) => {
-                let spec = c.action.trim_start_matches("substitute").trim();
+            (Rewrite::Substitute(items), Value::Eqs(eqs)) => {
                 let mut eqs = eqs;
-                for item in split_top(spec, ',') {
-                    let (lhs, rhs) = item
-                        .split_once('=')
-                        .ok_or("a substitution convention reads `substitute X = value, …`")?;
-                    let x = Sym::new(lhs.trim());
-                    let value =
-                        crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+                for (x, value) in items {
                     eqs = eqs
                         .iter()
-                        .map(|e| substitute_with_jets(e, x, &value, ctx))
+                        .map(|e| substitute_with_jets(e, *x, value, ctx))
                         .collect::<Result<_, _>>()?;
                 }
                 Value::Eqs(eqs)
             }
-            (["swap", x, y], Value::Eqs(eqs)) => {
+            (Rewrite::Swap(x, y), Value::Eqs(eqs)) => {
                 // exchange two symbols at once (through a fresh name)
-                let (x, y) = (Sym::new(x), Sym::new(y));
+                let (x, y) = (*x, *y);
                 let tmp = Sym::new("swap·tmp");
                 Value::Eqs(
                     eqs.iter()
@@ -67,6 +55,45 @@ pub fn apply_conventions(
         };
     }
     Ok(v)
+}
+
+/// Read a convention's action: `halve-profile`, `scale-profile P/Q`,
+/// `substitute X = EXPR, …` or `swap X Y`, its symbols declared.
+pub fn read_convention_action(action: &str, ctx: &Context) -> Result<Rewrite, String> {
+    let w = words(action);
+    let known = |x: &str| {
+        let s = ctx.resolve_alias(Sym::new(x));
+        if ctx.is_known(s) {
+            Ok(s)
+        } else {
+            Err(format!("`{x}` is not a declared symbol"))
+        }
+    };
+    match w.as_slice() {
+        ["halve-profile"] => Ok(Rewrite::ScaleProfile { p: 1, q: 2 }),
+        ["scale-profile", f] => profile_factor(f).map(|(p, q)| Rewrite::ScaleProfile { p, q }),
+        ["swap", x, y] if x != y => Ok(Rewrite::Swap(known(x)?, known(y)?)),
+        ["substitute", ..] => {
+            let spec = action.trim_start_matches("substitute").trim();
+            let items = split_top(spec, ',');
+            if items.is_empty() {
+                return Err("a substitution convention reads `substitute X = value, …`".into());
+            }
+            let mut out = Vec::new();
+            for item in items {
+                let (lhs, rhs) = item
+                    .split_once('=')
+                    .ok_or("a substitution convention reads `substitute X = value, …`")?;
+                let x = known(lhs.trim())?;
+                let value = crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
+                out.push((x, value));
+            }
+            Ok(Rewrite::Substitute(out))
+        }
+        _ => Err(format!(
+            "unknown action `{action}`: a convention's action is `halve-profile` (the printed profile is twice the angle), `scale-profile P/Q` (its multiplier is Q/P times the true one), `substitute X = value, …` (a symbol written for a value) or `swap X Y` (two symbols exchanged)"
+        )),
+    }
 }
 
 /// `P/Q` (or `P`) of `scale-profile`: nonzero integers.
@@ -454,7 +481,7 @@ pub fn normalise_to(printed: &Value, derived: &Value, ctx: &Context) -> Value {
 pub fn per_equation(
     printed: &Value,
     derived: &Value,
-    convs: &[&Convention],
+    convs: &[&ConventionRule],
     ctx: &Context,
     angle: Sym,
 ) -> Option<Vec<String>> {

@@ -7,7 +7,7 @@
 use super::grammar;
 use super::ledger::{Entry, ErrorKind, Ledger, LedgerError};
 use super::ops::{self, Mode, StepError, Value, Values};
-use super::step::{First, Step, Subst};
+use super::step::{ConventionRule, First, Step, Subst};
 pub use super::value::Comparison;
 use super::verdict::Verdict;
 use crate::algebra::parser::MAX_EXPONENT;
@@ -87,8 +87,7 @@ pub struct Audit {
     pub central_proof: Result<super::central::CentralProof, String>,
 }
 
-struct State<'a> {
-    ledger: &'a Ledger,
+struct State {
     ctx: Context,
     /// value for local use (printed, or corrected if typo)
     local_values: BTreeMap<String, Value>,
@@ -110,9 +109,10 @@ struct State<'a> {
     steps: BTreeMap<String, Vec<(Option<usize>, Step)>>,
     /// the ledger's definitions, read once
     defs: BTreeMap<String, Vec<Subst>>,
+    rules: BTreeMap<String, ConventionRule>,
 }
 
-impl State<'_> {
+impl State {
     /// An entry's steps, read.
     fn steps_of(&self, e: &Entry) -> &[(Option<usize>, Step)] {
         self.steps.get(&e.label).map_or(&[], Vec::as_slice)
@@ -375,14 +375,22 @@ fn check_steps(
     angle: Sym,
     labels: &BTreeSet<String>,
 ) -> Result<ReadSteps, LedgerError> {
+    let mut rules = BTreeMap::new();
     for c in &ledger.conventions {
-        ops::check_convention_action(&c.action, ctx).map_err(|m| LedgerError {
+        let rewrite = ops::read_convention_action(&c.action, ctx).map_err(|m| LedgerError {
             kind: ErrorKind::Declaration,
             line: c.line,
             column: 0,
             entry: None,
             message: format!("convention `{}`: {m}", c.name),
         })?;
+        rules.insert(
+            c.name.clone(),
+            ConventionRule {
+                name: c.name.clone(),
+                rewrite,
+            },
+        );
     }
     let scope = super::slots::Scope {
         labels,
@@ -446,7 +454,12 @@ fn check_steps(
         }
         steps.insert(e.label.clone(), read);
     }
-    Ok(ReadSteps { refs, steps, defs })
+    Ok(ReadSteps {
+        refs,
+        steps,
+        defs,
+        rules,
+    })
 }
 
 /// The ledger's steps and definitions, read once at load.
@@ -454,6 +467,7 @@ struct ReadSteps {
     refs: BTreeMap<String, Vec<String>>,
     steps: BTreeMap<String, Vec<(Option<usize>, Step)>>,
     defs: BTreeMap<String, Vec<Subst>>,
+    rules: BTreeMap<String, ConventionRule>,
 }
 
 fn order(
@@ -539,7 +553,6 @@ fn order(
 pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
     let (ctx, angle) = build_context(ledger)?;
     let mut st = State {
-        ledger,
         ctx,
         local_values: BTreeMap::new(),
         global_values: BTreeMap::new(),
@@ -552,14 +565,17 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
         labels: ledger.entries.iter().map(|e| e.label.clone()).collect(),
         steps: BTreeMap::new(),
         defs: BTreeMap::new(),
+        rules: BTreeMap::new(),
     };
     let ReadSteps {
         refs: references,
         steps,
         defs,
+        rules,
     } = check_steps(ledger, &st.ctx, angle, &st.labels)?;
     st.steps = steps;
     st.defs = defs;
+    st.rules = rules;
     // each printed form is read once; an entry that cannot be read is reported when its
     // turn comes (with its line), so that the error names the entry in ledger order
     st.printed_values = ledger
@@ -854,17 +870,14 @@ fn judge(
         tries.push(names.clone());
     }
     for t in tries {
-        let convs: Vec<&super::ledger::Convention> = t
-            .iter()
-            .filter_map(|n| st.ledger.conventions.iter().find(|c| &c.name == n))
-            .collect();
+        let convs: Vec<&ConventionRule> = t.iter().filter_map(|n| st.rules.get(n)).collect();
         let Ok(read) = ops::apply_conventions(printed, &convs, &st.ctx, st.angle) else {
             continue;
         };
-        let reread: Vec<&super::ledger::Convention> = convs
+        let reread: Vec<&ConventionRule> = convs
             .iter()
             .copied()
-            .filter(|c| c.action.starts_with("halve-profile"))
+            .filter(|c| c.rewrite.rereads_profiles())
             .collect();
         let reread_profile =
             |v: &Value| ops::apply_conventions(v, &reread, &st.ctx, st.angle).unwrap_or(v.clone());
@@ -913,10 +926,7 @@ fn judge(
         }
     }
     if let Ok(d) = &plain_result {
-        let convs: Vec<&super::ledger::Convention> = names
-            .iter()
-            .filter_map(|n| st.ledger.conventions.iter().find(|c| &c.name == n))
-            .collect();
+        let convs: Vec<&ConventionRule> = names.iter().filter_map(|n| st.rules.get(n)).collect();
         if let Some(used) = ops::per_equation(printed, &d.value, &convs, &st.ctx, st.angle)
             && !used.is_empty()
         {

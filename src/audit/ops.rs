@@ -7,7 +7,9 @@
 //! `docs/STEP_LANGUAGE.md` and the error messages read) is in `grammar.rs`; the view a step
 //! runs in is `env.rs`; values and errors are `value.rs`.
 
-pub use super::compare::{apply_conventions, compare, compare_derived, normalise_to, per_equation};
+pub use super::compare::{
+    apply_conventions, compare, compare_derived, normalise_to, per_equation, read_convention_action,
+};
 pub use super::compat::central_answer;
 use super::env::Env;
 use super::ledger::Entry;
@@ -16,7 +18,6 @@ use super::solve::*;
 use super::step::*;
 pub use super::texts::{dimension_issue, printed_texts, value_texts};
 pub use super::value::*;
-use crate::algebra::{Context, Sym};
 
 /// Evaluate an entry's steps (read, with their per-equation numbers) on the given
 /// predecessor values.
@@ -108,43 +109,6 @@ fn check_size(v: &Value, op: &str) -> Result<(), StepError> {
         }
     }
     Ok(())
-}
-
-/// Check a convention's action: `halve-profile`, `scale-profile P/Q`,
-/// `substitute X = EXPR, …` or `swap X Y`. An action applies to the values of its kind (a
-/// profile, equations) and leaves others as they are.
-pub fn check_convention_action(action: &str, ctx: &Context) -> Result<(), String> {
-    let w = words(action);
-    let known = |x: &str| {
-        if ctx.is_known(Sym::new(x)) {
-            Ok(())
-        } else {
-            Err(format!("`{x}` is not a declared symbol"))
-        }
-    };
-    match w.as_slice() {
-        ["halve-profile"] => Ok(()),
-        ["scale-profile", f] => super::compare::profile_factor(f).map(|_| ()),
-        ["swap", x, y] if x != y => known(x).and(known(y)),
-        ["substitute", ..] => {
-            let spec = action.trim_start_matches("substitute").trim();
-            let items = split_top(spec, ',');
-            if items.is_empty() {
-                return Err("a substitution convention reads `substitute X = value, …`".into());
-            }
-            for item in items {
-                let (lhs, rhs) = item
-                    .split_once('=')
-                    .ok_or("a substitution convention reads `substitute X = value, …`")?;
-                known(lhs.trim())?;
-                crate::algebra::parse(rhs.trim(), ctx).map_err(|e| e.to_string())?;
-            }
-            Ok(())
-        }
-        _ => Err(format!(
-            "unknown action `{action}`: a convention's action is `halve-profile` (the printed profile is twice the angle), `scale-profile P/Q` (its multiplier is Q/P times the true one), `substitute X = value, …` (a symbol written for a value) or `swap X Y` (two symbols exchanged)"
-        )),
-    }
 }
 
 fn first(

@@ -423,6 +423,40 @@ pub enum Op {
     Then(Then),
 }
 
+/// What a convention does to a printed value, read at load.
+#[derive(Clone, Debug)]
+pub enum Rewrite {
+    /// `scale-profile P/Q` (`halve-profile` is 1/2): the printed profile's multiplier is
+    /// Q/P times the true one.
+    ScaleProfile {
+        /// P.
+        p: i64,
+        /// Q.
+        q: i64,
+    },
+    /// `substitute X = EXPR, …`: a symbol is written for a value.
+    Substitute(Vec<(Sym, Expr)>),
+    /// `swap X Y`: two symbols are exchanged.
+    Swap(Sym, Sym),
+}
+
+impl Rewrite {
+    /// Whether it re-reads closed-form profiles (and so, in local mode, the printed
+    /// predecessors' profiles too).
+    pub fn rereads_profiles(&self) -> bool {
+        matches!(self, Rewrite::ScaleProfile { .. })
+    }
+}
+
+/// A declared convention, read: its name and its rewrite.
+#[derive(Clone, Debug)]
+pub struct ConventionRule {
+    /// The name entries refer to it by.
+    pub name: String,
+    /// What it does.
+    pub rewrite: Rewrite,
+}
+
 /// A ledger's definition `define NAME = SUBS`, read.
 #[derive(Clone, Debug)]
 pub struct Definition {
