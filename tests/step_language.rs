@@ -903,3 +903,62 @@ fn leading_asymptotics_in_the_modulus_and_in_a_constant() {
         (Verdict::Holds, Verdict::Holds)
     );
 }
+
+#[test]
+fn a_claims_domain_comes_from_the_ledger_and_positivity_is_proved_or_refuted() {
+    // X^2 - p X + 1 = 0 in X = x^2 has a positive root exactly for p >= 2
+    let base = "title: domains\ndeclare constant x p 0\ndeclare nonzero x\nentry q\nprinted: x^4 - p*x^2 + 1 = 0\nstep: given\n";
+    let claim = |label: &str, step: &str| format!("entry {label}\nclaim: {label}\nstep: {step}\n");
+    let text = format!(
+        "{base}{}{}{}{}",
+        claim("above-two", "positive-root of q in x^2 for p>2"),
+        claim("above-one", "not positive-root of q in x^2 for p>1"),
+        claim("between", "positive-root of q in x^2 for p>2 p<3"),
+        claim("below", "not positive-root of q in x^2 for p<2"),
+    );
+    let v = verdicts(&text);
+    for label in ["above-two", "above-one", "between", "below"] {
+        assert_eq!(get(&v, label), (Verdict::Holds, Verdict::Holds), "{label}");
+    }
+    // positive-definite: C = (p - 1) x^2 + (3 - p) y^2 is positive definite on 1 < p < 3
+    // (proved through p = (1 + 3t)/(1 + t)), not on p > 1 (refuted at a sample point)
+    let pd = "title: pd\ndeclare constant x y p C 0\nentry c\nprinted: C = (p - 1)*x^2 + (3 - p)*y^2\nstep: given\n";
+    let text = format!(
+        "{pd}{}{}",
+        claim("interval", "positive-definite C of c in x y for p>1 p<3"),
+        claim("half-line", "not positive-definite C of c in x y for p>1"),
+    );
+    let ledger = parse_ledger(&text).expect("ledger");
+    let audit = run(&ledger).expect("audit");
+    for e in &audit.entries[1..] {
+        assert_eq!(
+            (e.local, e.global),
+            (Verdict::Holds, Verdict::Holds),
+            "{}: {}",
+            e.label,
+            e.note
+        );
+    }
+    // a symbol without a range cannot be decided: an error, not a verdict
+    let text = format!(
+        "{pd}{}",
+        claim("no-range", "positive-definite C of c in x y for x>0")
+    );
+    let e = ledger_error(&text);
+    assert!(e.contains("has no range in the claim's domain"), "{e}");
+    // a malformed condition is refused at load with its column
+    let text = format!(
+        "{pd}{}",
+        claim("bad", "positive-definite C of c in x y for p>=1")
+    );
+    let e = ledger_error(&text);
+    assert!(e.contains("NAME<BOUND or NAME>BOUND"), "{e}");
+    // a grid past the limit is refused
+    let big = "title: big\ndeclare constant x p r s y 0\ndeclare nonzero x\nentry q\nprinted: x^4 - p*x^2 + r*s*y = 0\nstep: given\n";
+    let text = format!(
+        "{big}{}",
+        claim("huge", "positive-root of q in x^2 for p>0 r>0 s>0 y>0")
+    );
+    let e = ledger_error(&text);
+    assert!(e.contains("past the limit"), "{e}");
+}

@@ -5,7 +5,7 @@
 //! combination R₁, the third force equation R₂ with F₃ substituted, and the twist
 //! equation R₃. A profile is compatible exactly when all three vanish along it.
 
-use super::step::{Family, LabelRef, SamplePoint};
+use super::step::{Condition, Family, LabelRef, SamplePoint};
 use super::value::{Value, Values};
 use crate::algebra::{Context, Expr, Poly, Sym, print, q, resultant, trig};
 use crate::rod::closed_form::ClosedForm;
@@ -345,11 +345,14 @@ pub fn compatible_claim(
     })
 }
 
-/// Whether C0(k0, τ0) = α τ0² + β k0² with α, β > 0 for a < 1, b > 0 (so C0 = 0 forces
-/// k0 = τ0 = 0): each coefficient, written in ā = 1 − a and b, has only positive terms.
+/// Whether a constant C(x, y) = α y² + β x² with α, β > 0 on the domain (so C = 0 forces
+/// x = y = 0): each coefficient, written in variables positive on the domain (a < c as
+/// c − ā, a > c as c + ā, a > 0 itself), has only positive terms — a proof, not a sample.
 pub fn positive_definite_claim(
     value: &Expr,
+    constant: Sym,
     (k0, tau0): (Sym, Sym),
+    domain: &[Condition],
     ctx: &Context,
 ) -> Result<Value, String> {
     if !value.denominator().is_empty() {
@@ -360,7 +363,6 @@ pub fn positive_definite_claim(
         ));
     }
     let num = value.numerator();
-    let mut coeffs = Vec::new();
     for (m, _) in num.terms() {
         let ek = m.iter().find(|x| x.0 == k0).map(|x| x.1).unwrap_or(0);
         let et = m.iter().find(|x| x.0 == tau0).map(|x| x.1).unwrap_or(0);
@@ -373,9 +375,8 @@ pub fn positive_definite_claim(
             ));
         }
     }
-    let mut tmp = ctx.clone();
-    let abar = tmp.constant("abar", 0);
-    let a_is = Expr::int(1).sub(&Expr::symbol(abar));
+    let mut refuted: Option<String> = None;
+    let mut proofs = Vec::new();
     for x in [k0, tau0] {
         let c = Expr::from_poly(num.clone())
             .coefficients_in(x)
@@ -383,40 +384,42 @@ pub fn positive_definite_claim(
             .cloned()
             .unwrap_or_else(Expr::zero);
         let c = c.coefficients_in(if x == k0 { tau0 } else { k0 })[0].clone();
-        let in_abar = c
-            .substitute(Sym::new(names::A), &a_is, &tmp.nonzero)
-            .map_err(|_| "division".to_string())?;
-        let positive = !in_abar.is_zero()
-            && in_abar
-                .numerator()
-                .terms()
-                .all(|(_, q)| q > &crate::algebra::Q::from_integer(0.into()));
-        coeffs.push((x, in_abar, positive));
-    }
-    let truth = coeffs.iter().all(|c| c.2);
-    let detail = coeffs
-        .iter()
-        .map(|(x, c, p)| {
-            format!(
-                "coefficient of {}² = {} in ā = 1 − a: {}",
-                x.name(),
-                print::plain(c),
-                if *p {
-                    "positive"
+        match super::claims::positive_on(&c, domain, ctx)? {
+            super::claims::Positivity::Proven(form, how) => {
+                let how = if how.is_empty() {
+                    String::new()
                 } else {
-                    "not positive for all ā, b > 0"
-                }
-            )
-        })
-        .collect::<Vec<_>>()
-        .join("; ");
+                    format!(" in {how}")
+                };
+                proofs.push(format!(
+                    "coefficient of {}² = {form}{how}: positive",
+                    x.name()
+                ));
+            }
+            super::claims::Positivity::Refuted(point) => {
+                refuted.get_or_insert(format!(
+                    "coefficient of {}² = {} is not positive at {point}",
+                    x.name(),
+                    print::plain(&c)
+                ));
+            }
+        }
+    }
+    if let Some(r) = refuted {
+        return Ok(Value::Claim {
+            truth: false,
+            detail: r,
+        });
+    }
     Ok(Value::Claim {
-        truth,
-        detail: if truth {
-            format!("C0 = 0 forces k0 = τ0 = 0 ({detail})")
-        } else {
-            detail
-        },
+        truth: true,
+        detail: format!(
+            "{} = 0 forces {} = {} = 0 ({})",
+            constant.name(),
+            k0.name(),
+            tau0.name(),
+            proofs.join("; ")
+        ),
     })
 }
 

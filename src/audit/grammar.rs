@@ -11,7 +11,8 @@
 //! (`cos(2*phi)`, `sin(phi)^2`), `EXPR` an expression (the rest of the operation),
 //! `SUBS` a list `X from LABEL, X^2 from LABEL, X = EXPR`, `TERMS` a list `EXPR LABEL, …`,
 //! `FAMILIES` a list `constant`, `linear a=1` or `LABEL`, joined by `and`, and
-//! `CONDITIONS` the domain words of the claim (`a<1 b>0`).
+//! `CONDITIONS` the claim's domain, `NAME<BOUND` / `NAME>BOUND` with rational bounds
+//! (`a<1 b>0`).
 
 use super::ledger::Entry;
 use super::slots::*;
@@ -164,12 +165,12 @@ pub const GRAMMAR: &[Form] = &[
     ),
     first(
         "positive-root of LABEL in NAME^2 for CONDITIONS",
-        "claim: a quadratic in the square has a positive root over the domain",
+        "claim: a quadratic in the square has a positive root at every point of a grid over the domain",
         b_positive_root,
     ),
     first(
         "positive-definite NAME of LABEL in NAME NAME for CONDITIONS",
-        "claim: a sum of two squares' terms is positive",
+        "claim: a sum of two squares' terms is positive on the domain (proved by positive terms in variables positive there, or refuted at a sample point)",
         b_positive_definite,
     ),
     first(
@@ -425,14 +426,12 @@ fn match_form<'s>(
                     "BASIS" => scope.basis(w)?,
                     "CONDITIONS" => {
                         let rest: Vec<&str> = op[i..].iter().map(|w| w.text).collect();
-                        if rest != ["a<1", "b>0"] {
-                            return Err((
-                                w.col,
-                                format!(
-                                    "`{}`: the domain this claim is checked on is written `a<1 b>0`",
-                                    rest.join(" ")
-                                ),
-                            ));
+                        for w in &op[i..] {
+                            let (name, _, _) = read_condition(w.text).map_err(|m| (w.col, m))?;
+                            scope.name(Word {
+                                text: name,
+                                col: w.col,
+                            })?;
                         }
                         slots.push(Slot {
                             text: "",

@@ -18,9 +18,18 @@ pub(crate) fn first(
 ) -> Result<Derived, StepError> {
     let ctx = env.ctx;
     match op {
-        First::PositiveRoot { of: label, unknown } => {
+        First::PositiveRoot {
+            of: label,
+            unknown,
+            domain,
+        } => {
             let e = &env.one_equation(label)?;
-            plain(positive_root_claim(e, declared(unknown.name(), ctx)?, ctx)?)
+            plain(positive_root_claim(
+                e,
+                declared(unknown.name(), ctx)?,
+                domain,
+                ctx,
+            )?)
         }
         First::Compatible {
             families,
@@ -38,12 +47,15 @@ pub(crate) fn first(
             constant,
             of: label,
             variables: (x, y),
+            domain,
         } => {
             let eqs = eqs_of(&env.value(label)?)?;
             let value = solve_from(&eqs, *constant, 1, ctx)
                 .ok_or(format!("{label} cannot be solved for {}", constant.name()))?;
             let vars = (declared(x.name(), ctx)?, declared(y.name(), ctx)?);
-            plain(super::compat::positive_definite_claim(&value, vars, ctx)?)
+            plain(super::compat::positive_definite_claim(
+                &value, *constant, vars, domain, ctx,
+            )?)
         }
         First::Inequality(points) => plain(super::compat::inequality_claim(
             entry,

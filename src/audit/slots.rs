@@ -422,6 +422,30 @@ impl Slots<'_, '_> {
             .collect()
     }
 
+    fn domain(&self, i: usize) -> Result<Vec<Condition>, StepSyntaxError> {
+        let s = self.slot(i)?;
+        let mut out: Vec<Condition> = Vec::new();
+        for w in &s.words {
+            let (name, above, bound) = read_condition(w).map_err(|m| (s.col, m))?;
+            let c = Condition {
+                symbol: self.sym(name),
+                above,
+                bound,
+            };
+            if out
+                .iter()
+                .any(|o| o.symbol == c.symbol && o.above == c.above)
+            {
+                return Err((
+                    s.col,
+                    format!("`{w}`: {name} is bounded on that side twice"),
+                ));
+            }
+            out.push(c);
+        }
+        Ok(out)
+    }
+
     fn points(&self, i: usize) -> Result<Vec<SamplePoint>, StepSyntaxError> {
         let s = self.slot(i)?;
         let mut out = Vec::new();
@@ -446,6 +470,26 @@ impl Slots<'_, '_> {
         }
         Ok(out)
     }
+}
+
+/// `NAME<BOUND` or `NAME>BOUND` (BOUND an integer or a fraction P/Q): the name, whether
+/// it is `>`, and the bound.
+pub(crate) fn read_condition(w: &str) -> Result<(&str, bool, crate::algebra::Q), String> {
+    let bad = || {
+        format!(
+            "`{w}`: a condition of the domain reads NAME<BOUND or NAME>BOUND with a rational bound, as a<1 b>0"
+        )
+    };
+    let (name, above, bound) = match (w.split_once('<'), w.split_once('>')) {
+        (Some((n, b)), None) => (n, false, b),
+        (None, Some((n, b))) => (n, true, b),
+        _ => return Err(bad()),
+    };
+    if name.is_empty() || bound.starts_with('=') {
+        return Err(bad());
+    }
+    let bound = bound.parse::<crate::algebra::Q>().map_err(|_| bad())?;
+    Ok((name, above, bound))
 }
 
 /// `LABEL` or `LABEL#k` (k checked from 1 by the grammar).
@@ -646,6 +690,7 @@ pub(crate) fn b_positive_root(s: &Slots) -> Built {
     f(First::PositiveRoot {
         of: s.label(0)?,
         unknown,
+        domain: s.domain(2)?,
     })
 }
 
@@ -654,6 +699,7 @@ pub(crate) fn b_positive_definite(s: &Slots) -> Built {
         constant: s.name(0)?,
         of: s.label(1)?,
         variables: (s.name(2)?, s.name(3)?),
+        domain: s.domain(4)?,
     })
 }
 

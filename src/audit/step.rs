@@ -5,7 +5,7 @@
 //! The forms and their words are in `grammar.rs` (one table); each form there names the
 //! constructor here that builds its operation from the slots it matched.
 
-use crate::algebra::{Expr, Sym};
+use crate::algebra::{Expr, Q, Sym};
 use std::fmt;
 
 /// A reference to an entry, or to its k-th equation (`LABEL#k`, k from 1).
@@ -136,6 +136,24 @@ pub enum Family {
     LinearIsotropic,
     /// The profile an entry gives.
     Profile(LabelRef),
+}
+
+/// One condition of a claim's domain: `NAME<BOUND` or `NAME>BOUND`, the bound rational.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Condition {
+    /// The symbol.
+    pub symbol: Sym,
+    /// `>` (the symbol lies above the bound) or `<`.
+    pub above: bool,
+    /// The bound.
+    pub bound: Q,
+}
+
+impl fmt::Display for Condition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let op = if self.above { '>' } else { '<' };
+        write!(f, "{}{op}{}", self.symbol.name(), self.bound)
+    }
 }
 
 /// One sample point of an inequality: `NAME=VALUE …`, as written and read.
@@ -282,6 +300,8 @@ pub enum First {
         of: LabelRef,
         /// The unknown whose square it is quadratic in.
         unknown: Sym,
+        /// The domain it is claimed on.
+        domain: Vec<Condition>,
     },
     /// `positive-definite NAME of LABEL in NAME NAME for CONDITIONS`.
     PositiveDefinite {
@@ -291,6 +311,8 @@ pub enum First {
         of: LabelRef,
         /// The two variables of the quadratic form.
         variables: (Sym, Sym),
+        /// The domain it is claimed on.
+        domain: Vec<Condition>,
     },
     /// `compatible FAMILIES on LABEL with SUBS`.
     Compatible {
