@@ -962,3 +962,52 @@ fn a_claims_domain_comes_from_the_ledger_and_positivity_is_proved_or_refuted() {
     let e = ledger_error(&text);
     assert!(e.contains("past the limit"), "{e}");
 }
+
+/// `text` with every whole-word occurrence of `from` replaced by `to`.
+fn rename_word(text: &str, from: &str, to: &str) -> String {
+    let word = |c: char| c.is_alphanumeric() || c == '_';
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find(from) {
+        let before = rest[..i].chars().next_back();
+        let after = rest[i + from.len()..].chars().next();
+        out.push_str(&rest[..i]);
+        if before.is_some_and(word) || after.is_some_and(word) {
+            out.push_str(from);
+        } else {
+            out.push_str(to);
+        }
+        rest = &rest[i + from.len()..];
+    }
+    out.push_str(rest);
+    out
+}
+
+#[test]
+fn the_names_of_k_e_and_pi_come_from_the_ledger() {
+    // the control ledger with K, E and pi renamed (declared as such) still holds everywhere
+    let text = control_ledger();
+    let mut renamed = rename_word(&text, "K", "Kc");
+    renamed = rename_word(&renamed, "E", "Ec");
+    renamed = rename_word(&renamed, "pi", "pic");
+    renamed = renamed.replace(
+        "declare modulus m\n",
+        "declare modulus m Kc Ec\ndeclare pi pic\n",
+    );
+    assert_ne!(renamed, text);
+    assert!(renamed.contains("declare modulus m Kc Ec"));
+    for (label, l, g, note) in verdicts(&renamed) {
+        assert_eq!((l, g), (Verdict::Holds, Verdict::Holds), "{label}: {note}");
+    }
+    // renamed but not declared: the period and the limits do not know Kc
+    let undeclared = renamed.replace(
+        "declare modulus m Kc Ec\ndeclare pi pic\n",
+        "declare modulus m\n",
+    );
+    let v = std::panic::catch_unwind(|| verdicts(&undeclared));
+    let all_hold = v.is_ok_and(|v| {
+        v.iter()
+            .all(|e| (e.1, e.2) == (Verdict::Holds, Verdict::Holds))
+    });
+    assert!(!all_hold, "K's name is read from the ledger, not fixed");
+}

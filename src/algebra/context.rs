@@ -59,6 +59,11 @@ pub struct Context {
     modulus: Option<Sym>,
     /// Constants standing for logarithms: (L, x) with L = ln x.
     logs: Vec<(Sym, Expr)>,
+    /// The names of K and E, the complete integrals of the modulus (`K`, `E` unless
+    /// declared otherwise).
+    complete: Option<(Sym, Sym)>,
+    /// The name of π (`pi` unless declared otherwise).
+    pi: Option<Sym>,
 }
 
 fn jet_name(base: &str, order: u32) -> String {
@@ -419,6 +424,27 @@ impl Context {
     /// The declared elliptic modulus.
     pub fn modulus(&self) -> Option<Sym> {
         self.modulus
+    }
+
+    /// Name the complete elliptic integrals K and E of the modulus.
+    pub fn declare_complete_integrals(&mut self, k: Sym, e: Sym) {
+        self.complete = Some((k, e));
+    }
+
+    /// The symbols of K and E (`K` and `E` unless declared otherwise).
+    pub fn complete_integrals(&self) -> (Sym, Sym) {
+        self.complete
+            .unwrap_or_else(|| (Sym::new("K"), Sym::new("E")))
+    }
+
+    /// Name π.
+    pub fn declare_pi(&mut self, pi: Sym) {
+        self.pi = Some(pi);
+    }
+
+    /// The symbol of π (`pi` unless declared otherwise).
+    pub fn pi(&self) -> Sym {
+        self.pi.unwrap_or_else(|| Sym::new("pi"))
     }
 
     /// Declare the dimensionless constant `sym` to stand for ln(`arg`).

@@ -886,7 +886,11 @@ fn eval_call(f: &str, args: &[Node], p: Pos, ctx: &Context) -> Result<Expr, Pars
                 "a declared radicand (or its reciprocal, or a square of declared-positive quantities times one or two of them), or a perfect rational square",
             ))
         }
-        "K" | "E" => {
+        f if f == "K" || f == "E" || {
+            let (k, e) = ctx.complete_integrals();
+            f == k.name() || f == e.name()
+        } =>
+        {
             let s = Sym::new(f);
             if !ctx.is_known(s) {
                 return Err(ParseError {

@@ -2,7 +2,6 @@
 //! forms that solve an equation, fitted coefficients, and energies over a period.
 
 use super::solve::*;
-use super::value::*;
 use crate::algebra::{Context, Expr, Kind, Poly, Q, Sym, q, trig};
 use crate::rod::closed_form::{ClosedForm, Family};
 use num_traits::One;
@@ -214,7 +213,9 @@ pub(crate) fn energy_over_period(
         .invert(&m2)
         .ok_or("the modulus must be declared nonzero")?;
     // I_n on [0, K]
-    let mut i_n = vec![sym("K"), ctx.reduce(&sym("K").sub(&sym("E")).mul(&inv_m2))];
+    let (big_k, big_e) = ctx.complete_integrals();
+    let (big_k, big_e) = (Expr::symbol(big_k), Expr::symbol(big_e));
+    let mut i_n = vec![big_k.clone(), ctx.reduce(&big_k.sub(&big_e).mul(&inv_m2))];
     let mut total = Expr::zero();
     for (mono, coeff) in along.numerator().terms() {
         let (mut esn, mut ecn, mut edn) = (0u32, 0u32, 0u32);
@@ -259,7 +260,7 @@ pub(crate) fn energy_over_period(
             for j in 1..=nn as i64 {
                 r *= q(2 * j - 1, 2 * j);
             }
-            sym("pi").scale(&r)
+            Expr::symbol(ctx.pi()).scale(&r)
         };
         let coeff_e = Expr::from_parts(
             Poly::monomial(rest, coeff.clone()),

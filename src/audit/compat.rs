@@ -476,7 +476,7 @@ pub fn inequality_claim(
     for point in points {
         let group = &point.text;
         let mut vals: std::collections::HashMap<Sym, f64> = std::collections::HashMap::new();
-        let pi = Sym::new("pi");
+        let pi = ctx.pi();
         if ctx.is_known(pi) {
             vals.insert(pi, std::f64::consts::PI);
         }
@@ -563,9 +563,9 @@ fn implied_sample_values(
             && let Some(&mv) = vals.get(&m)
         {
             let p = mv * mv;
-            vals.entry(Sym::new("K"))
+            vals.entry(ctx.complete_integrals().0)
                 .or_insert_with(|| crate::elliptic::complete_k(p));
-            vals.entry(Sym::new("E"))
+            vals.entry(ctx.complete_integrals().1)
                 .or_insert_with(|| crate::elliptic::complete_e(p));
         }
         for v in values.base.values() {

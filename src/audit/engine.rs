@@ -241,12 +241,31 @@ pub fn build_context(ledger: &Ledger) -> Result<(Context, Sym), LedgerError> {
                 let s = ctx.constant(name, 0);
                 ctx.declare_log(s, arg);
             }
-            ["modulus", name] => {
+            ["modulus", name, rest @ ..] if rest.is_empty() || rest.len() == 2 => {
+                let constant = |n: &str| {
+                    let x = ctx.resolve_alias(Sym::new(n));
+                    if matches!(ctx.kind(x), Some(Kind::Constant)) {
+                        Ok(x)
+                    } else {
+                        Err(e(&format!("`{n}` is not a declared constant")))
+                    }
+                };
+                let x = constant(name)?;
+                if let [k, big_e] = rest {
+                    let (k, big_e) = (constant(k)?, constant(big_e)?);
+                    if k == big_e || k == x || big_e == x {
+                        return Err(e("`declare modulus m K E`: three different constants"));
+                    }
+                    ctx.declare_complete_integrals(k, big_e);
+                }
+                ctx.declare_modulus(x);
+            }
+            ["pi", name] => {
                 let x = ctx.resolve_alias(Sym::new(name));
                 if !matches!(ctx.kind(x), Some(Kind::Constant)) {
                     return Err(e(&format!("`{name}` is not a declared constant")));
                 }
-                ctx.declare_modulus(x);
+                ctx.declare_pi(x);
             }
             ["positive", names @ ..] if !names.is_empty() => {
                 for n in names {

@@ -91,12 +91,15 @@ pub(crate) fn leading(
             ));
         }
         (Target::Zero, true) => {
-            let pi = Sym::new("pi");
+            let pi = ctx.pi();
             if !ctx.is_known(pi) {
-                return lim("K(m) and E(m) tend to π/2 as m → 0: declare the constant pi");
+                return lim(
+                    "K(m) and E(m) tend to π/2 as m → 0: declare the constant pi (or name π with `declare pi NAME`)",
+                );
             }
             let half_pi = Poly::symbol(pi).scale(&crate::algebra::q(1, 2));
-            let mut subs = vec![(Sym::new("K"), half_pi.clone()), (Sym::new("E"), half_pi)];
+            let (big_k, big_e) = ctx.complete_integrals();
+            let mut subs = vec![(big_k, half_pi.clone()), (big_e, half_pi)];
             if let Some(mp) = complementary(ctx, x) {
                 subs.push((mp, Poly::int(1)));
             }
@@ -115,7 +118,8 @@ pub(crate) fn leading(
                 .iter()
                 .find(|(_, a)| is_four_over(ctx, a, Some(mp)))
                 .map(|(s, _)| *s);
-            let uses_k = f.contains(Sym::new("K"));
+            let (big_k, big_e) = ctx.complete_integrals();
+            let uses_k = f.contains(big_k);
             let subs_k = match (l, uses_k) {
                 (Some(l), _) => Some(Poly::symbol(l)),
                 (None, false) => None,
@@ -127,9 +131,9 @@ pub(crate) fn leading(
                     ));
                 }
             };
-            let mut subs = vec![(Sym::new("E"), Poly::int(1)), (x, Poly::int(1))];
+            let mut subs = vec![(big_e, Poly::int(1)), (x, Poly::int(1))];
             if let Some(k) = subs_k {
-                subs.push((Sym::new("K"), k));
+                subs.push((big_k, k));
             }
             // in powers of m′: m^k = m^(k mod 2) (1 − m′²)^(k div 2), then the odd m → 1
             let r = |p: &Poly| check_cancel(&in_complementary(p, x, mp), &subs, mp);

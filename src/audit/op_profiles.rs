@@ -85,7 +85,11 @@ pub(crate) fn first(
             // φ = N(π/2 − am(r s)) or N am(r s) advances by 2π when r s advances by 4K/N:
             // the period is 4K/(N |r|), whatever the direction the profile turns
             let inv_rate = inverse_of_modulus(rate, ctx)?;
-            let d = ctx.reduce(&sym("K").scale(&q(4, cf.multiplier.abs())).mul(&inv_rate));
+            let d = ctx.reduce(
+                &Expr::symbol(ctx.complete_integrals().0)
+                    .scale(&q(4, cf.multiplier.abs()))
+                    .mul(&inv_rate),
+            );
             let name = declared(name.name(), ctx)?;
             plain(Value::Eqs(vec![ctx.reduce(&Expr::symbol(name).sub(&d))]))
         }

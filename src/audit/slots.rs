@@ -355,7 +355,7 @@ impl Slots<'_, '_> {
                     + (rhs.len() - rhs.trim_start().len());
                 if symbol == self.scope.angle {
                     let text = rhs.trim();
-                    if super::solve::quarter_turns(text).is_none() {
+                    if super::solve::quarter_turns(text, self.scope.ctx.pi().name()).is_none() {
                         return Err((
                             rhs_col,
                             format!(

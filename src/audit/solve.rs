@@ -126,7 +126,7 @@ pub(crate) fn substitute_constant_angle(
     ctx: &Context,
 ) -> Result<Expr, String> {
     let v = value.trim();
-    let quarter = quarter_turns(v).ok_or_else(|| {
+    let quarter = quarter_turns(v, ctx.pi().name()).ok_or_else(|| {
         format!(
             "`{} = {v}`: a constant angle is a multiple of pi/2 (0, pi/2, pi, -pi/2, 3*pi/2, …), whose sine and cosine are exact",
             angle.name()
@@ -173,7 +173,7 @@ pub(crate) fn substitute_constant_angle(
 
 /// The number of quarter turns in `0`, `pi`, `-pi`, `pi/2`, `3*pi/2`, `-3*pi/2`, `2*pi`, …
 /// (None for anything else).
-pub(crate) fn quarter_turns(v: &str) -> Option<i64> {
+pub(crate) fn quarter_turns(v: &str, pi: &str) -> Option<i64> {
     let v: String = v.chars().filter(|c| !c.is_whitespace()).collect();
     if v == "0" {
         return Some(0);
@@ -186,9 +186,10 @@ pub(crate) fn quarter_turns(v: &str) -> Option<i64> {
         Some((n, d)) => (n, d.parse::<i64>().ok()?),
         None => (body, 1),
     };
-    let k: i64 = match num {
-        "pi" => 1,
-        n => n.strip_suffix("*pi")?.parse().ok()?,
+    let k: i64 = if num == pi {
+        1
+    } else {
+        num.strip_suffix(pi)?.strip_suffix('*')?.parse().ok()?
     };
     match den {
         1 => Some(sign * 2 * k),
@@ -203,13 +204,13 @@ mod tests {
 
     #[test]
     fn multiples_of_a_quarter_turn_are_read_and_others_refused() {
-        assert_eq!(quarter_turns("0"), Some(0));
-        assert_eq!(quarter_turns("pi/2"), Some(1));
-        assert_eq!(quarter_turns("- pi"), Some(-2));
-        assert_eq!(quarter_turns("3*pi/2"), Some(3));
-        assert_eq!(quarter_turns("2*pi"), Some(4));
-        assert_eq!(quarter_turns("pi/4"), None);
-        assert_eq!(quarter_turns("1"), None);
-        assert_eq!(quarter_turns("x*pi"), None);
+        assert_eq!(quarter_turns("0", "pi"), Some(0));
+        assert_eq!(quarter_turns("pi/2", "pi"), Some(1));
+        assert_eq!(quarter_turns("- pi", "pi"), Some(-2));
+        assert_eq!(quarter_turns("3*pi/2", "pi"), Some(3));
+        assert_eq!(quarter_turns("2*pi", "pi"), Some(4));
+        assert_eq!(quarter_turns("pi/4", "pi"), None);
+        assert_eq!(quarter_turns("1", "pi"), None);
+        assert_eq!(quarter_turns("x*pi", "pi"), None);
     }
 }
