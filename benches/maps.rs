@@ -3,12 +3,12 @@
 //! and the cheap quartic-root map over 128 × 128 for comparison.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use kirchhoff_audit::elliptic::Parameter;
 use kirchhoff_audit::rod::maps::{energy_map_ab, linspace, quartic_positive_root_map};
-use kirchhoff_audit::rod::params::EllipticModulus;
 use std::hint::black_box;
 
 fn maps(c: &mut Criterion) {
-    let modulus = EllipticModulus::from_modulus(0.8).expect("valid modulus");
+    let modulus = Parameter::from_modulus(0.8).expect("valid modulus");
     c.bench_function("energy_map_ab 16x16", |bench| {
         bench.iter(|| {
             energy_map_ab(

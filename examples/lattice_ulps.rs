@@ -1,6 +1,6 @@
 //! Prints the largest error of the lattice profiles against tests/data/lattice_profiles.csv
 //! in units of ε·(1 + |φ|) (the quantity bounded by LATTICE_PHASE_ULPS).
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::RodParams;
 use kirchhoff_audit::rod::profiles::TwistProfile;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -10,13 +10,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let c: Vec<&str> = line.split(',').collect();
         let f = |i: usize| c[i].parse::<f64>().unwrap_or(f64::NAN);
         let p = RodParams::new(f(0), f(1), f(2), 0.0)?;
-        let e = if c[3] == "m" {
-            EllipticModulus::from_parameter(f(4))?
+        let p = if c[3] == "m" {
+            p.with_m(f(4))?
         } else {
-            EllipticModulus::from_complementary_parameter(f(4))?
+            p.with_m1(f(4))?
         };
-        let st = TwistProfile::smooth_lattice(p, e)?.state(f(5));
-        let pr = TwistProfile::printed(p, e)?.state(f(5));
+        let st = TwistProfile::smooth_lattice(p)?.state(f(5));
+        let pr = TwistProfile::printed(p)?.state(f(5));
         let unit = f64::EPSILON * (1.0 + st.phi.abs());
         let errs = [
             (st.phi - f(6)).abs() / unit,

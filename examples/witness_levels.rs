@@ -2,7 +2,7 @@
 //! residual of each equation for each profile, and the drift of both ODE witnesses with
 //! their error estimates, over `PERIODS` periods (argument 1, default 100).
 use kirchhoff_audit::rod::ode::Tolerances;
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::RodParams;
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::{Equation, residual_of, standard_residuals};
 use kirchhoff_audit::rod::witness::{full_witness, reduced_witness};
@@ -14,10 +14,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .transpose()?
         .unwrap_or(100.0);
     let tol = Tolerances::default();
-    let e = EllipticModulus::from_modulus(0.9)?;
     println!("| a | profile | f1s | f2s | f3s | f3 | sg | phi_s |");
     for a in [0.5, 1.7] {
-        let pr = RodParams::new(a, 1.3, 0.8, 0.4)?;
+        let pr = RodParams::new(a, 1.3, 0.8, 0.4)?.with_modulus(0.9)?;
         for kind in [
             ProfileKind::Smooth,
             ProfileKind::Printed,
@@ -25,7 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ProfileKind::KinkCorrected,
             ProfileKind::KinkPrinted,
         ] {
-            let p = TwistProfile::new(kind, pr, Some(e))?;
+            let p = TwistProfile::new(kind, pr)?;
             let r = standard_residuals(&p);
             let v: Vec<String> = [
                 Equation::F1s,
@@ -42,13 +41,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     for a in [0.5, 1.7] {
-        let pr = RodParams::new(a, 1.3, 0.8, 0.4)?;
-        let smooth = TwistProfile::smooth_lattice(pr, e)?;
+        let pr = RodParams::new(a, 1.3, 0.8, 0.4)?.with_modulus(0.9)?;
+        let smooth = TwistProfile::smooth_lattice(pr)?;
         let d = smooth.length_scale().ok_or("no period")?;
         let n = (periods * 4.0) as usize;
         let w = reduced_witness(&smooth, 0.0, periods * d, n, &tol)?;
         println!("a={a} smooth, reduced, {periods} periods: {w:?}");
-        let w = reduced_witness(&TwistProfile::printed(pr, e)?, 0.0, periods * d, n, &tol)?;
+        let w = reduced_witness(&TwistProfile::printed(pr)?, 0.0, periods * d, n, &tol)?;
         println!("a={a} printed, reduced, {periods} periods: {w:?}");
         let w = full_witness(&smooth, 0.0, periods * d, n, &tol)?;
         println!("a={a} smooth, full, {periods} periods: {w:?}");

@@ -9,7 +9,7 @@
 //! by sin 2φ) do not. Parameters on both sides of a = 1.
 
 use kirchhoff_audit::rod::crosscheck::{residual_rows, verdict_holds};
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::RodParams;
 
 fn expected(profile: &str, label: &str, a: f64) -> Option<bool> {
     let twist = ["eq:Krichhoff-helix-f3", "eq:Krichhoff-helix-sg", "eq:phi_s"];
@@ -61,9 +61,11 @@ fn numbers_agree_with_the_algebra_on_every_entry() {
         (1.7, 1.3, 0.8, -0.4, 0.9),
         (0.2, 0.05, 2.0, 1.0, 0.99),
     ] {
-        let p = RodParams::new(a, b, k0, tau0).unwrap();
-        let e = EllipticModulus::from_modulus(mu).unwrap();
-        for row in residual_rows(&p, &e) {
+        let p = RodParams::new(a, b, k0, tau0)
+            .unwrap()
+            .with_modulus(mu)
+            .unwrap();
+        for row in residual_rows(&p) {
             if let Some(want) = expected(row.profile, row.label, a) {
                 let got = verdict_holds(row.verdict);
                 assert_eq!(

@@ -5,15 +5,15 @@
 
 use kirchhoff_audit::report::numerics::hard_cases;
 use kirchhoff_audit::rod::crosscheck::residual_rows;
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::RodParams;
 use kirchhoff_audit::rod::profiles::TwistProfile;
 use kirchhoff_audit::rod::residuals::{Equation, max_residuals, residual_of};
 use kirchhoff_audit::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 
 #[test]
 fn every_hard_case_solves_the_twist_equation_and_fails_the_force_balance() {
-    for (name, p, mu) in hard_cases() {
-        let rows = residual_rows(&p, &mu);
+    for (name, p) in hard_cases() {
+        let rows = residual_rows(&p);
         let get = |l: &str| {
             rows.iter()
                 .find(|r| r.profile == "smooth" && r.label == l)
@@ -39,10 +39,10 @@ fn every_hard_case_solves_the_twist_equation_and_fails_the_force_balance() {
 
 #[test]
 fn a_rod_a_million_periods_long_stays_on_the_twist_equation() {
-    let p = RodParams::new(0.5, 1.3, 0.8, 0.4).expect("params");
-    let lattice =
-        TwistProfile::smooth_lattice(p, EllipticModulus::from_modulus(0.6).expect("modulus"))
-            .expect("lattice");
+    let p = RodParams::new(0.5, 1.3, 0.8, 0.4)
+        .and_then(|p| p.with_modulus(0.6))
+        .expect("params");
+    let lattice = TwistProfile::smooth_lattice(p).expect("lattice");
     let d = lattice.length_scale().expect("period");
     let far: Vec<f64> = (0..50).map(|k| 1.0e6 * d + 0.0173 * k as f64 * d).collect();
     let r = max_residuals(&lattice, &far);

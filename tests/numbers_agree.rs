@@ -166,15 +166,15 @@ fn numbers_and_algebra_agree_on_every_equation_entry() {
 #[test]
 fn ledger_entries_along_the_corrected_lattice_agree_with_the_algebra() {
     use kirchhoff_audit::audit::along::entry_residuals;
-    use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+    use kirchhoff_audit::rod::params::RodParams;
     use kirchhoff_audit::rod::profiles::TwistProfile;
     use kirchhoff_audit::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
     let ledger = parse_ledger(SEED_LEDGER).expect("ledger");
     let audit = run(&ledger).expect("audit");
-    let p = RodParams::new(0.5, 1.3, 0.8, 0.4).expect("params");
-    let lattice =
-        TwistProfile::smooth_lattice(p, EllipticModulus::from_modulus(0.6).expect("modulus"))
-            .expect("profile");
+    let p = RodParams::new(0.5, 1.3, 0.8, 0.4)
+        .and_then(|p| p.with_modulus(0.6))
+        .expect("params");
+    let lattice = TwistProfile::smooth_lattice(p).expect("profile");
     let rows = entry_residuals(&ledger, &audit, &lattice);
     let get = |l: &str| {
         rows.iter()

@@ -36,15 +36,14 @@ fn the_seed_block_carries_the_reference_point_and_its_cases() {
         .expect("the seed ledger has a numerics block");
     let p = n.point.params;
     assert_eq!((p.a(), p.b(), p.k0(), p.tau0()), (0.5, 1.3, 0.8, 0.4));
-    assert_eq!(n.point.modulus.modulus(), 0.6);
-    // every hard case differs from the reference point in something
+    assert_eq!(
+        n.point.params.parameter(),
+        Some(kirchhoff_audit::elliptic::Parameter::from_modulus(0.6).unwrap())
+    );
+    // every hard case differs from the reference point in something (the parameter is
+    // part of the rod's parameters)
     for c in &n.cases {
-        assert_ne!(
-            (c.point.params, c.point.modulus),
-            (n.point.params, n.point.modulus),
-            "{}",
-            c.name
-        );
+        assert_ne!(c.point.params, n.point.params, "{}", c.name);
     }
     assert!(n.cases.len() >= 8);
 }
@@ -110,11 +109,7 @@ fn the_recipe_from_the_ledgers_quartic_agrees_with_the_typed_quartic() {
     assert_eq!(r.solutions.len(), typed.len());
     for (s, (k0, mu)) in r.solutions.iter().zip(&typed) {
         approx::assert_relative_eq!(s.point.k0, *k0, max_relative = QUARTIC_ROOT_REL);
-        approx::assert_relative_eq!(
-            s.point.parameter,
-            mu.parameter(),
-            max_relative = QUARTIC_ROOT_REL
-        );
+        approx::assert_relative_eq!(s.point.parameter, mu.m(), max_relative = QUARTIC_ROOT_REL);
         // at the paper's own numbers the corrected lattice still fails the force balance
         let f1s = s
             .rows

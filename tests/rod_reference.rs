@@ -41,7 +41,7 @@ fn quartic_positive_roots_match_mpmath() {
 
 #[test]
 fn lattice_profiles_match_mpmath() {
-    use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+    use kirchhoff_audit::rod::params::RodParams;
     use kirchhoff_audit::rod::profiles::TwistProfile;
     use kirchhoff_audit::tolerances::LATTICE_PHASE_ULPS;
     let rows = data("lattice_profiles.csv");
@@ -49,13 +49,13 @@ fn lattice_profiles_match_mpmath() {
     for row in rows {
         let f = |i: usize| row[i].parse::<f64>().unwrap();
         let p = RodParams::new(f(0), f(1), f(2), 0.0).unwrap();
-        let e = match row[3].as_str() {
-            "m" => EllipticModulus::from_parameter(f(4)).unwrap(),
-            _ => EllipticModulus::from_complementary_parameter(f(4)).unwrap(),
+        let p = match row[3].as_str() {
+            "m" => p.with_m(f(4)).unwrap(),
+            _ => p.with_m1(f(4)).unwrap(),
         };
         let s = f(5);
-        let smooth = TwistProfile::smooth_lattice(p, e).unwrap().state(s);
-        let printed = TwistProfile::printed(p, e).unwrap().state(s);
+        let smooth = TwistProfile::smooth_lattice(p).unwrap().state(s);
+        let printed = TwistProfile::printed(p).unwrap().state(s);
         // The phase is known to a few ulps of x = α s; φ_s, φ_ss are then known to the
         // same phase error times φ_ss, φ_sss (and to a few ulps of themselves).
         let x_err = LATTICE_PHASE_ULPS * f64::EPSILON * (1.0 + smooth.phi.abs());
@@ -76,15 +76,17 @@ fn lattice_profiles_match_mpmath() {
 #[test]
 fn energy_per_period_matches_mpmath_quadrature() {
     use kirchhoff_audit::rod::maps::energy_point;
-    use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+    use kirchhoff_audit::rod::params::RodParams;
     use kirchhoff_audit::tolerances::ENERGY_QUADRATURE_REL;
     let rows = data("energy_per_period.csv");
     assert!(rows.len() >= 5);
     for row in rows {
         let f = |i: usize| row[i].parse::<f64>().unwrap();
-        let p = RodParams::new(f(0), f(1), f(2), f(3)).unwrap();
-        let e = EllipticModulus::from_modulus(f(4)).unwrap();
-        let got = energy_point(&p, &e).unwrap();
+        let p = RodParams::new(f(0), f(1), f(2), f(3))
+            .unwrap()
+            .with_modulus(f(4))
+            .unwrap();
+        let got = energy_point(&p).unwrap();
         let rel = |x: f64, y: f64| (x - y).abs() / y.abs();
         assert!(
             rel(got.quadrature, f(5)) <= ENERGY_QUADRATURE_REL,

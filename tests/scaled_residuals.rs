@@ -5,7 +5,8 @@
 //! because every equation is homogeneous in length and is evaluated where its terms are of
 //! order one. Parameters are drawn log-uniformly, extremes included.
 
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams, check_evaluation_range};
+use kirchhoff_audit::elliptic::Parameter;
+use kirchhoff_audit::rod::params::{RodParams, check_evaluation_range};
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::{Equation, Verdict, standard_residuals};
 use kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND;
@@ -20,8 +21,8 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     ]
 }
 
-fn twist_forms(p: RodParams, e: EllipticModulus) -> Vec<(Equation, f64, Verdict)> {
-    let prof = TwistProfile::new(ProfileKind::Smooth, p, Some(e)).unwrap();
+fn twist_forms(p: RodParams, e: Parameter) -> Vec<(Equation, f64, Verdict)> {
+    let prof = TwistProfile::new(ProfileKind::Smooth, p.with_parameter(e).unwrap()).unwrap();
     standard_residuals(&prof)
         .into_iter()
         .filter(|r| matches!(r.equation, Equation::F3 | Equation::SineGordon))
@@ -47,7 +48,7 @@ proptest! {
         let tau0 = if negative { -tau0 } else { tau0 };
         let p = RodParams::new(a, b, k0, tau0).unwrap();
         prop_assume!(check_evaluation_range(&p).is_ok());
-        let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+        let e = Parameter::from_m1(m1).unwrap();
         for (eq, r, v) in twist_forms(p, e) {
             prop_assert!(
                 r <= RESIDUAL_ROUNDING_BOUND && v == Verdict::Holds,
@@ -71,7 +72,7 @@ proptest! {
         let p = RodParams::new(a, b, k0, tau0).unwrap();
         // inside the documented range (|tau0| ≤ 1e150·k0 among its conditions)
         prop_assume!(check_evaluation_range(&p).is_ok());
-        let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
+        let e = Parameter::from_m1(m1).unwrap();
         for (eq, r, v) in twist_forms(p, e) {
             prop_assert!(
                 v != Verdict::Fails,
@@ -93,8 +94,8 @@ proptest! {
     ) {
         let p = RodParams::new(a, b, k0, tau0).unwrap();
         prop_assume!(check_evaluation_range(&p).is_ok());
-        let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
-        let Ok(prof) = TwistProfile::new(ProfileKind::Smooth, p, Some(e)) else {
+        let p = p.with_m1(m1).unwrap();
+        let Ok(prof) = TwistProfile::new(ProfileKind::Smooth, p) else {
             return Ok(());
         };
         for r in standard_residuals(&prof) {
@@ -110,19 +111,13 @@ proptest! {
 #[test]
 fn the_single_extremes_of_the_issue_are_decided_correctly() {
     // each of these once gave a wrong or NaN result for the twist equation
-    let m1 = |x| EllipticModulus::from_complementary_parameter(x).unwrap();
+    let m1 = |x| Parameter::from_m1(x).unwrap();
     for (a, b, k0, tau0, e) in [
         (0.5, 1.3, 1e-160, 0.4, m1(0.64)),
         (0.5, 1.3, 1e160, 0.4, m1(0.64)),
         (1e100, 1.3, 0.8, 0.4, m1(0.64)),
         (0.5, 1e-300, 0.8, 0.4, m1(0.64)),
-        (
-            0.5,
-            1.3,
-            0.8,
-            0.4,
-            EllipticModulus::from_parameter(1e-300).unwrap(),
-        ),
+        (0.5, 1.3, 0.8, 0.4, Parameter::from_m(1e-300).unwrap()),
         (0.5, 1.3, 0.8, 0.4, m1(5e-324)),
     ] {
         let p = RodParams::new(a, b, k0, tau0).unwrap();

@@ -275,23 +275,17 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<
             put(&n, jet.v[k]);
         }
     }
-    if let Some(mu) = profile.modulus() {
+    if let Some(q) = profile.parameter() {
         for n in &names.modulus {
-            put(n, mu.modulus());
+            put(n, crate::rod::params::modulus(&q));
         }
-        put(
-            "K",
-            crate::elliptic::complete_k_from_m1(mu.complementary_parameter()),
-        );
-        put(
-            "E",
-            crate::elliptic::complete_e_from_m1(mu.complementary_parameter()),
-        );
+        put("K", crate::elliptic::complete_k_from_m1(q.m1()));
+        put("E", crate::elliptic::complete_e_from_m1(q.m1()));
     }
     // one period of the twist, its half (the half-length of the integrals) and the advance
     // of φ over it; a kink's width (named by the ledger's steps, `LedgerNames`)
     if let Some(len) = profile.length_scale() {
-        match profile.modulus() {
+        match profile.parameter() {
             Some(_) => {
                 for n in &names.period {
                     put(n, len);

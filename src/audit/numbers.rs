@@ -16,8 +16,9 @@ use super::engine::{Audit, build_context};
 use super::ledger::Ledger;
 use super::numerics::{NumericPoint, Numerics, Recipe};
 use crate::algebra::{Context, Expr, Pos, Sym, parse_equations, poly::q_to_f64};
+use crate::elliptic::Parameter;
 use crate::rod::crosscheck::{WitnessRow, witness_rows};
-use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::params::RodParams;
 use crate::rod::profiles::{ProfileKind, TwistProfile};
 use crate::rod::residuals::standard_residuals;
 use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
@@ -91,16 +92,19 @@ pub struct PointValues {
 }
 
 impl PointValues {
-    fn of(p: &RodParams, mu: &EllipticModulus) -> PointValues {
-        PointValues {
+    /// The values of a rod with its elliptic parameter; `None` without one (a point of
+    /// the numerics block always has one).
+    fn of(p: &RodParams) -> Option<PointValues> {
+        let q: Parameter = p.parameter()?;
+        Some(PointValues {
             a: p.a(),
             b: p.b(),
             k0: p.k0(),
             tau0: p.tau0(),
-            modulus: mu.modulus(),
-            parameter: mu.parameter(),
-            complementary_parameter: mu.complementary_parameter(),
-        }
+            modulus: crate::rod::params::modulus(&q),
+            parameter: q.m(),
+            complementary_parameter: q.m1(),
+        })
     }
 }
 
@@ -205,7 +209,7 @@ fn cells(
 }
 
 fn point_profile(kind: ProfileKind, p: &NumericPoint) -> Option<TwistProfile> {
-    TwistProfile::new(kind, p.params, Some(p.modulus)).ok()
+    TwistProfile::new(kind, p.params).ok()
 }
 
 /// Computes the numbers of a ledger with a `numerics` block (None without one).
@@ -239,9 +243,12 @@ pub fn compute(ledger: &Ledger, audit: &Audit, transcribed: bool) -> Option<Numb
             Some(p) => cells(&case_labels, &p, ledger, audit, transcribed),
             None => vec![None; case_labels.len()],
         };
+        let Some(values) = PointValues::of(&point.params) else {
+            continue;
+        };
         cases.push(CaseRow {
             name: name.to_string(),
-            point: PointValues::of(&point.params, &point.modulus),
+            point: values,
             cells,
         });
     }
@@ -259,11 +266,11 @@ pub fn compute(ledger: &Ledger, audit: &Audit, transcribed: bool) -> Option<Numb
         .recipe
         .as_ref()
         .map(|r| carry_out(r, ledger, audit, &labels, &recipe_kinds, transcribed));
-    let witnesses = n.witness_periods.map(|periods| {
-        witness_rows(&n.point.params, &n.point.modulus, periods).map_err(|e| e.to_string())
-    });
+    let witnesses = n
+        .witness_periods
+        .map(|periods| witness_rows(&n.point.params, periods).map_err(|e| e.to_string()));
     Some(Numbers {
-        point: PointValues::of(&n.point.params, &n.point.modulus),
+        point: PointValues::of(&n.point.params)?,
         profiles: profiles.iter().map(|p| p.kind().name()).collect(),
         table,
         case_columns: n.case_table.clone(),
@@ -430,20 +437,19 @@ fn carry_out(
             }
         };
         for mu in moduli.into_iter().filter(|&x| x > 0.0 && x < 1.0) {
-            let (Ok(params), Ok(modulus)) = (
-                RodParams::new(r.a, r.b, k, r.tau0),
-                EllipticModulus::from_modulus(mu),
-            ) else {
+            let Ok(params) = RodParams::new(r.a, r.b, k, r.tau0).and_then(|p| p.with_modulus(mu))
+            else {
+                continue;
+            };
+            let Some(point) = PointValues::of(&params) else {
                 continue;
             };
             let cols: Vec<Vec<Option<Cell>>> = kinds
                 .iter()
-                .map(
-                    |&kind| match TwistProfile::new(kind, params, Some(modulus)) {
-                        Ok(p) => cells(labels, &p, ledger, audit, transcribed),
-                        Err(_) => vec![None; labels.len()],
-                    },
-                )
+                .map(|&kind| match TwistProfile::new(kind, params) {
+                    Ok(p) => cells(labels, &p, ledger, audit, transcribed),
+                    Err(_) => vec![None; labels.len()],
+                })
                 .collect();
             let rows = labels
                 .iter()
@@ -453,10 +459,7 @@ fn carry_out(
                     cells: cols.iter().map(|c| c[i].clone()).collect(),
                 })
                 .collect();
-            out.solutions.push(RecipeSolution {
-                point: PointValues::of(&params, &modulus),
-                rows,
-            });
+            out.solutions.push(RecipeSolution { point, rows });
         }
     }
     if out.solutions.is_empty() && out.error.is_none() {

@@ -23,7 +23,7 @@
 //! an error names the line, the column and what is allowed.
 
 use super::ledger::{Ledger, LedgerError};
-use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::params::RodParams;
 use crate::rod::profiles::ProfileKind;
 use std::borrow::Cow;
 
@@ -45,14 +45,12 @@ pub enum ModulusGiven {
     ComplementaryParameter(f64),
 }
 
-/// A point of the parameter space: the rod and the elliptic modulus.
+/// A point of the parameter space: the rod with its elliptic parameter.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NumericPoint {
-    /// a, b, k0, tau0.
+    /// a, b, k0, tau0 and the elliptic parameter (always given in a point).
     pub params: RodParams,
-    /// The elliptic modulus.
-    pub modulus: EllipticModulus,
-    /// How the modulus was written.
+    /// How the elliptic parameter was written.
     pub given: ModulusGiven,
 }
 
@@ -297,17 +295,13 @@ fn point(
             ));
         }
     };
-    let modulus = match given {
-        ModulusGiven::Modulus(x) => EllipticModulus::from_modulus(x),
-        ModulusGiven::Parameter(x) => EllipticModulus::from_parameter(x),
-        ModulusGiven::ComplementaryParameter(x) => EllipticModulus::from_complementary_parameter(x),
+    let params = match given {
+        ModulusGiven::Modulus(x) => params.with_modulus(x),
+        ModulusGiven::Parameter(x) => params.with_m(x),
+        ModulusGiven::ComplementaryParameter(x) => params.with_m1(x),
     }
     .map_err(|e| at(line, c, e.to_string()))?;
-    Ok(NumericPoint {
-        params,
-        modulus,
-        given,
-    })
+    Ok(NumericPoint { params, given })
 }
 
 fn label_list(
@@ -659,10 +653,10 @@ mod tests {
             "{POINT}\ncase: complementary-parameter = 1e-10 | near the kink\ncase: a = 1/2 | half"
         ))
         .unwrap();
-        assert_eq!(n.point.params, RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap());
+        let rod = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        assert_eq!(n.point.params, rod.with_modulus(0.6).unwrap());
         assert_eq!(n.cases.len(), 2);
-        assert_eq!(n.cases[0].point.modulus.complementary_parameter(), 1e-10);
-        assert_eq!(n.cases[0].point.params, n.point.params);
+        assert_eq!(n.cases[0].point.params, rod.with_m1(1e-10).unwrap());
         assert_eq!(n.cases[1].point.params.a(), 0.5);
         assert_eq!(n.cases[1].point.given, ModulusGiven::Modulus(0.6));
         assert_eq!(n.profiles.len(), 5);

@@ -2,7 +2,7 @@
 //! lives in the library; this file only dispatches and turns errors into exit codes.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::RodParams;
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::standard_residuals;
 use std::process::ExitCode;
@@ -139,13 +139,12 @@ struct ResidualsArgs {
 fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     let params = RodParams::new(args.a, args.b, args.k0, args.tau0).map_err(|e| e.to_string())?;
     kirchhoff_audit::rod::params::check_evaluation_range(&params).map_err(|e| e.to_string())?;
-    let modulus = match (args.modulus, args.parameter, args.complementary_parameter) {
-        (Some(mu), _, _) => Some(EllipticModulus::from_modulus(mu)),
-        (None, Some(m), _) => Some(EllipticModulus::from_parameter(m)),
-        (None, None, Some(m1)) => Some(EllipticModulus::from_complementary_parameter(m1)),
-        (None, None, None) => None,
+    let params = match (args.modulus, args.parameter, args.complementary_parameter) {
+        (Some(mu), _, _) => params.with_modulus(mu),
+        (None, Some(m), _) => params.with_m(m),
+        (None, None, Some(m1)) => params.with_m1(m1),
+        (None, None, None) => Ok(params),
     }
-    .transpose()
     .map_err(|e| e.to_string())?;
     let kind = match args.profile {
         Profile::Printed => ProfileKind::Printed,
@@ -154,7 +153,7 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         Profile::KinkPrinted => ProfileKind::KinkPrinted,
         Profile::KinkCorrected => ProfileKind::KinkCorrected,
     };
-    let profile = TwistProfile::new(kind, params, modulus).map_err(|e| e.to_string())?;
+    let profile = TwistProfile::new(kind, params).map_err(|e| e.to_string())?;
     if let Some(dir) = &args.ledger {
         return ledger_residuals(dir, &profile, args.json);
     }

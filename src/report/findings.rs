@@ -417,9 +417,10 @@ fn arccos_sn(j: &JacobiFixedM, x: f64) -> f64 {
 /// Evaluate the lifted lattice of `rod::profiles` (a < 1: φ = π/2 − am x) against the
 /// arccos form at the report's reference point.
 pub fn lift_numbers() -> Option<LiftNumbers> {
-    let (params, modulus) = super::numerics::reference_point();
-    let smooth = TwistProfile::smooth_lattice(params, modulus).ok()?;
-    let j = JacobiFixedM::new(modulus.parameter()).ok()?;
+    let params = super::numerics::reference_point();
+    let modulus = params.parameter()?;
+    let smooth = TwistProfile::smooth_lattice(params).ok()?;
+    let j = JacobiFixedM::new(modulus.m()).ok()?;
     let k = j.quarter_period();
     // the lifted angle repeats mod 2π after 4K in x: α = 4K/d
     let alpha = 4.0 * k / smooth.length_scale()?;
@@ -458,7 +459,7 @@ pub fn lift_numbers() -> Option<LiftNumbers> {
             params.b(),
             params.k0(),
             params.tau0(),
-            modulus.modulus(),
+            crate::rod::params::modulus(&modulus),
         ),
     })
 }

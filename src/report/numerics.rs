@@ -6,7 +6,7 @@
 use crate::audit::numbers::{Cell, Numbers, PointValues, Row, compute};
 use crate::audit::{Audit, Ledger};
 use crate::rod::crosscheck::WitnessRow;
-use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::params::RodParams;
 use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 use serde_json::{Value, json};
 
@@ -18,21 +18,17 @@ fn seed_numerics() -> crate::audit::numerics::Numerics {
         .expect("the embedded seed ledger parses and has a numerics block")
 }
 
-/// The reference point of the seed ledger's numerics block.
-pub fn reference_point() -> (RodParams, EllipticModulus) {
-    let n = seed_numerics();
-    (n.point.params, n.point.modulus)
+/// The reference point of the seed ledger's numerics block (with its elliptic parameter).
+pub fn reference_point() -> RodParams {
+    seed_numerics().point.params
 }
 
-/// The seed ledger's hard cases: (name, parameters, modulus), the reference point first.
-pub fn hard_cases() -> Vec<(String, RodParams, EllipticModulus)> {
+/// The seed ledger's hard cases: (name, parameters with the elliptic parameter), the
+/// reference point first.
+pub fn hard_cases() -> Vec<(String, RodParams)> {
     let n = seed_numerics();
-    std::iter::once(("reference".to_string(), n.point.params, n.point.modulus))
-        .chain(
-            n.cases
-                .into_iter()
-                .map(|c| (c.name, c.point.params, c.point.modulus)),
-        )
+    std::iter::once(("reference".to_string(), n.point.params))
+        .chain(n.cases.into_iter().map(|c| (c.name, c.point.params)))
         .collect()
 }
 
@@ -357,7 +353,7 @@ fn capitalised(s: &str) -> String {
 /// and the number of positive roots k0² of the paper's quartic at a few (a, b).
 fn map_tables() -> String {
     use crate::rod::maps::{energy_over_modulus, quartic_roots_in_k0};
-    let (p, _) = reference_point();
+    let p = reference_point();
     let moduli = [0.2, 0.4, 0.6, 0.8, 0.95];
     let mut out = String::from(
         "\n### Energy per period of the corrected lattice (reference point)\n\n| modulus | quadrature | corrected closed form | eq:E-periodic | untwisted (helix3) | twisted lower? | paper's inequality |\n|---:|---:|---:|---:|---:|---|---|\n",

@@ -7,12 +7,13 @@
 //!   are dropped there), with a legend below the plot.
 //! - [`numerical_figures`]: the figures of the numerical cross-check, by file name.
 
+use crate::elliptic::Parameter;
 use crate::rod::maps::{
     Map, c0_sign_map, energy_map_ab, energy_over_modulus, linspace, quartic_positive_root_map,
     residuals_over_modulus,
 };
 use crate::rod::ode::Tolerances;
-use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::params::{RodParams, lattice_parameter};
 use crate::rod::profiles::ProfileKind;
 use crate::rod::profiles::TwistProfile;
 use crate::rod::witness::{full_drift_series, reduced_drift_series};
@@ -292,8 +293,9 @@ pub fn quartic_roots_figure(tau0: f64) -> Result<String, PlotError> {
 /// Over (a, b): is the twisted lattice lower in energy than the untwisted helix
 /// (quadrature), and does the paper's final inequality hold?
 pub fn energy_figure(k0: f64, tau0: f64, modulus: f64) -> Result<String, PlotError> {
-    let e =
-        EllipticModulus::from_modulus(modulus).map_err(|e| PlotError::Backend(e.to_string()))?;
+    let e = Parameter::from_modulus(modulus)
+        .map_err(|e| PlotError::Backend(e.to_string()))
+        .and_then(|q| lattice_parameter(q).map_err(|e| PlotError::Backend(e.to_string())))?;
     let m = energy_map_ab(
         linspace(0.02, 2.0, 60),
         linspace(0.05, 3.0, 40),
@@ -365,10 +367,9 @@ pub fn witness_drift_figure(
     modulus: f64,
     periods: f64,
 ) -> Result<String, PlotError> {
-    let e =
-        EllipticModulus::from_modulus(modulus).map_err(|e| PlotError::Backend(e.to_string()))?;
     let bad = |e: &dyn std::fmt::Display| PlotError::Backend(e.to_string());
-    let smooth = TwistProfile::smooth_lattice(*p, e).map_err(|e| bad(&e))?;
+    let lattice = p.with_modulus(modulus).map_err(|e| bad(&e))?;
+    let smooth = TwistProfile::smooth_lattice(lattice).map_err(|e| bad(&e))?;
     let d = smooth.length_scale().ok_or(PlotError::EmptyData)?;
     let tol = Tolerances::default();
     let n = (periods * 10.0) as usize;

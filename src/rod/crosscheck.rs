@@ -3,7 +3,7 @@
 //! for every profile, and both ODE witnesses with their error estimates and verdicts.
 
 use super::ode::{OdeError, Tolerances};
-use super::params::{EllipticModulus, RodParams};
+use super::params::RodParams;
 use super::profiles::{ProfileError, ProfileKind, TwistProfile};
 use super::residuals::{Verdict, standard_residuals};
 use super::witness::{full_witness, reduced_witness};
@@ -22,9 +22,9 @@ pub struct ResidualRow {
     pub verdict: &'static str,
 }
 
-/// Every profile's residuals at `(p, modulus)` (profiles that do not exist there, such as
-/// a kink at `a = 1`, are skipped).
-pub fn residual_rows(p: &RodParams, modulus: &EllipticModulus) -> Vec<ResidualRow> {
+/// Every profile's residuals at `p` (profiles that do not exist there, such as a kink at
+/// `a = 1` or a lattice without an elliptic parameter, are skipped).
+pub fn residual_rows(p: &RodParams) -> Vec<ResidualRow> {
     let kinds = [
         ProfileKind::Printed,
         ProfileKind::Smooth,
@@ -34,7 +34,7 @@ pub fn residual_rows(p: &RodParams, modulus: &EllipticModulus) -> Vec<ResidualRo
     ];
     kinds
         .iter()
-        .filter_map(|&k| TwistProfile::new(k, *p, Some(*modulus)).ok())
+        .filter_map(|&k| TwistProfile::new(k, *p).ok())
         .flat_map(|prof| {
             standard_residuals(&prof)
                 .into_iter()
@@ -104,14 +104,10 @@ fn verdict(drift: f64, estimate: f64, scale: f64) -> &'static str {
 
 /// Both witnesses for the smooth and the printed lattice (reduced) and for the smooth
 /// lattice and the untwisted helix (full), over `periods` periods of the smooth lattice.
-pub fn witness_rows(
-    p: &RodParams,
-    modulus: &EllipticModulus,
-    periods: f64,
-) -> Result<Vec<WitnessRow>, CrossCheckError> {
+pub fn witness_rows(p: &RodParams, periods: f64) -> Result<Vec<WitnessRow>, CrossCheckError> {
     let tol = Tolerances::default();
-    let smooth = TwistProfile::smooth_lattice(*p, *modulus).map_err(CrossCheckError::Profile)?;
-    let printed = TwistProfile::printed(*p, *modulus).map_err(CrossCheckError::Profile)?;
+    let smooth = TwistProfile::smooth_lattice(*p).map_err(CrossCheckError::Profile)?;
+    let printed = TwistProfile::printed(*p).map_err(CrossCheckError::Profile)?;
     let d = smooth.length_scale().ok_or(CrossCheckError::NoPeriod)?;
     let n = ((periods * 4.0).ceil() as usize).max(1);
     let mut rows = Vec::new();
@@ -166,8 +162,7 @@ mod tests {
     #[test]
     fn witness_rows_agree_only_where_the_closed_form_is_right() {
         let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
-        let e = EllipticModulus::from_modulus(0.9).unwrap();
-        let rows = witness_rows(&p, &e, 10.0).unwrap();
+        let rows = witness_rows(&p.with_modulus(0.9).unwrap(), 10.0).unwrap();
         let find = |prof: &str, w: &str| {
             rows.iter()
                 .find(|r| r.profile == prof && r.witness == w)
@@ -187,8 +182,12 @@ mod tests {
     #[test]
     fn residual_rows_cover_every_profile_and_equation() {
         let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
-        let e = EllipticModulus::from_modulus(0.6).unwrap();
-        let rows = residual_rows(&p, &e);
+        let rows = residual_rows(&p.with_modulus(0.6).unwrap());
         assert_eq!(rows.len(), 5 * crate::rod::residuals::Equation::ALL.len());
+        // without an elliptic parameter only the constant twist and the kinks are there
+        assert_eq!(
+            residual_rows(&p).len(),
+            3 * crate::rod::residuals::Equation::ALL.len()
+        );
     }
 }

@@ -20,14 +20,14 @@
 //! - [`paper_final_inequality`]: both sides of the paper's last display,
 //!   `2 tau0 Δφ + (k0/μ) sqrt((1−a)/b)(E − μ'² K/3) ≤ 4π tau0 − (1/3)(k0²/μ)((1−a)/b) d < 0`.
 
-use super::params::{EllipticModulus, RodParams};
+use super::params::{RodParams, modulus};
 use super::profiles::TwistProfile;
-use crate::elliptic::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
+use crate::elliptic::{Parameter, complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use std::f64::consts::PI;
 
 /// `K(m)` and `E(m)`, from the complementary parameter near `m = 1`.
-pub fn complete_integrals(modulus: &EllipticModulus) -> (f64, f64) {
-    let (m, m1) = (modulus.parameter(), modulus.complementary_parameter());
+pub fn complete_integrals(q: &Parameter) -> (f64, f64) {
+    let (m, m1) = (q.m(), q.m1());
     if m1 < 0.5 {
         (complete_k_from_m1(m1), complete_e_from_m1(m1))
     } else {
@@ -54,7 +54,7 @@ pub struct Quadrature {
 pub fn energy_per_period_quadrature(profile: &TwistProfile, n: usize) -> Option<Quadrature> {
     let d = profile.length_scale()?;
     // Only lattices have a period to integrate over.
-    profile.modulus()?;
+    profile.parameter()?;
     let n = n.max(2) & !1;
     let h = d / n as f64;
     let p = profile.params();
@@ -73,27 +73,31 @@ pub fn energy_per_period_quadrature(profile: &TwistProfile, n: usize) -> Option<
 }
 
 /// `α = (k0/μ) sqrt(|1−a|/b)`.
-fn alpha(p: &RodParams, modulus: &EllipticModulus) -> f64 {
-    p.k0() * ((1.0 - p.a()).abs() / p.b()).sqrt() / modulus.modulus()
+fn alpha(p: &RodParams, q: &Parameter) -> f64 {
+    p.k0() * ((1.0 - p.a()).abs() / p.b()).sqrt() / modulus(q)
 }
 
-/// Period `d = 4K(m)/α` of the smooth lattice (infinite when `α = 0` or `m = 1`).
-pub fn lattice_period(p: &RodParams, modulus: &EllipticModulus) -> f64 {
-    let (k, _) = complete_integrals(modulus);
-    4.0 * k / alpha(p, modulus)
+/// Period `d = 4K(m)/α` of the smooth lattice (infinite when `α = 0` or `m = 1`); `None`
+/// when the rod has no elliptic parameter.
+pub fn lattice_period(p: &RodParams) -> Option<f64> {
+    let q = p.parameter()?;
+    let (k, _) = complete_integrals(&q);
+    Some(4.0 * k / alpha(p, &q))
 }
 
-/// The smooth lattice's energy per period in closed form (module header).
-pub fn energy_per_period_corrected(p: &RodParams, modulus: &EllipticModulus) -> f64 {
-    let (k, e) = complete_integrals(modulus);
-    let al = alpha(p, modulus);
+/// The smooth lattice's energy per period in closed form (module header); `None` when the
+/// rod has no elliptic parameter.
+pub fn energy_per_period_corrected(p: &RodParams) -> Option<f64> {
+    let q = p.parameter()?;
+    let (k, e) = complete_integrals(&q);
+    let al = alpha(p, &q);
     let d = 4.0 * k / al;
-    let c = if p.a() <= 1.0 {
-        modulus.complementary_parameter()
-    } else {
-        1.0
-    };
-    energy_no_twist(p, d) + p.b() * p.tau0() * (-2.0 * PI) + p.b() * al * (4.0 * e - 2.0 * c * k)
+    let c = if p.a() <= 1.0 { q.m1() } else { 1.0 };
+    Some(
+        energy_no_twist(p, d)
+            + p.b() * p.tau0() * (-2.0 * PI)
+            + p.b() * al * (4.0 * e - 2.0 * c * k),
+    )
 }
 
 /// `helix3`: `l (b tau0² + a k0²)` for a length `2l = d`.
@@ -102,35 +106,24 @@ pub fn energy_no_twist(p: &RodParams, d: f64) -> f64 {
 }
 
 /// The paper's `eq:E-periodic` with `Δφ = φ(l) − φ(−l)` and `2l = d`; `None` for `a > 1`
-/// (the printed square root is imaginary there).
-pub fn energy_per_period_paper(
-    p: &RodParams,
-    modulus: &EllipticModulus,
-    d: f64,
-    delta_phi: f64,
-) -> Option<f64> {
+/// (the printed square root is imaginary there) or without an elliptic parameter.
+pub fn energy_per_period_paper(p: &RodParams, d: f64, delta_phi: f64) -> Option<f64> {
+    let q = p.parameter()?;
     if p.a() > 1.0 {
         return None;
     }
-    let (k, e) = complete_integrals(modulus);
-    let mu = modulus.modulus();
-    let term = p.k0() / mu
-        * ((1.0 - p.a()) / p.b()).sqrt()
-        * (e - modulus.complementary_parameter() * k / 3.0);
+    let (k, e) = complete_integrals(&q);
+    let mu = modulus(&q);
+    let term = p.k0() / mu * ((1.0 - p.a()) / p.b()).sqrt() * (e - q.m1() * k / 3.0);
     Some(energy_no_twist(p, d) + 2.0 * p.tau0() * delta_phi + term)
 }
 
 /// Both sides of the paper's final inequality (`lhs ≤ rhs < 0` is the claim); `None`
-/// for `a > 1`.
-pub fn paper_final_inequality(
-    p: &RodParams,
-    modulus: &EllipticModulus,
-    d: f64,
-    delta_phi: f64,
-) -> Option<(f64, f64)> {
-    let e_paper = energy_per_period_paper(p, modulus, d, delta_phi)?;
+/// for `a > 1` or without an elliptic parameter.
+pub fn paper_final_inequality(p: &RodParams, d: f64, delta_phi: f64) -> Option<(f64, f64)> {
+    let e_paper = energy_per_period_paper(p, d, delta_phi)?;
     let lhs = e_paper - energy_no_twist(p, d);
-    let mu = modulus.modulus();
+    let mu = modulus(&p.parameter()?);
     let rhs = 4.0 * PI * p.tau0() - p.k0() * p.k0() / (3.0 * mu) * (1.0 - p.a()) / p.b() * d;
     Some((lhs, rhs))
 }
@@ -147,11 +140,13 @@ mod tests {
             (1.7, 1.3, 0.8, -0.4, 0.9),
             (0.2, 0.05, 2.0, 1.0, 0.3),
         ] {
-            let p = RodParams::new(a, b, k0, tau0).unwrap();
-            let m = EllipticModulus::from_modulus(mu).unwrap();
-            let prof = TwistProfile::smooth_lattice(p, m).unwrap();
+            let p = RodParams::new(a, b, k0, tau0)
+                .unwrap()
+                .with_modulus(mu)
+                .unwrap();
+            let prof = TwistProfile::smooth_lattice(p).unwrap();
             let q = energy_per_period_quadrature(&prof, 512).unwrap();
-            let c = energy_per_period_corrected(&p, &m);
+            let c = energy_per_period_corrected(&p).unwrap();
             assert!(
                 (q.value - c).abs() <= ENERGY_QUADRATURE_REL * c.abs(),
                 "a={a}: {q:?} vs {c}"
@@ -165,20 +160,24 @@ mod tests {
 
     #[test]
     fn printed_energy_formula_differs_from_the_quadrature() {
-        let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
-        let m = EllipticModulus::from_modulus(0.6).unwrap();
-        let prof = TwistProfile::smooth_lattice(p, m).unwrap();
+        let p = RodParams::new(0.5, 1.3, 0.8, 0.4)
+            .unwrap()
+            .with_modulus(0.6)
+            .unwrap();
+        let prof = TwistProfile::smooth_lattice(p).unwrap();
         let d = prof.length_scale().unwrap();
         let q = energy_per_period_quadrature(&prof, 512).unwrap().value;
-        let paper = energy_per_period_paper(&p, &m, d, -2.0 * PI).unwrap();
+        let paper = energy_per_period_paper(&p, d, -2.0 * PI).unwrap();
         assert!((paper - q).abs() > 1e-2 * q.abs(), "{paper} vs {q}");
     }
 
     #[test]
     fn paper_formulas_are_undefined_for_a_above_one() {
-        let p = RodParams::new(1.5, 1.0, 1.0, 1.0).unwrap();
-        let m = EllipticModulus::from_modulus(0.5).unwrap();
-        assert_eq!(energy_per_period_paper(&p, &m, 1.0, -2.0 * PI), None);
-        assert!(energy_per_period_corrected(&p, &m).is_finite());
+        let p = RodParams::new(1.5, 1.0, 1.0, 1.0)
+            .unwrap()
+            .with_modulus(0.5)
+            .unwrap();
+        assert_eq!(energy_per_period_paper(&p, 1.0, -2.0 * PI), None);
+        assert!(energy_per_period_corrected(&p).unwrap().is_finite());
     }
 }

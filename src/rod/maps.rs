@@ -25,8 +25,9 @@ use super::energy::{
     energy_no_twist, energy_per_period_corrected, energy_per_period_paper,
     energy_per_period_quadrature, paper_final_inequality,
 };
-use super::params::{EllipticModulus, RodParams};
+use super::params::RodParams;
 use super::profiles::{ProfileKind, TwistProfile};
+use crate::elliptic::Parameter;
 use indicatif::{ProgressBar, ProgressDrawTarget};
 use rayon::prelude::*;
 use std::io::IsTerminal;
@@ -274,10 +275,11 @@ impl EnergyPoint {
 /// Quadrature points per period in [`energy_point`].
 pub const ENERGY_POINTS_PER_PERIOD: usize = 512;
 
-/// The energies of the smooth lattice at `(p, modulus)`; `None` when the lattice has no
-/// finite period (a = 1, k0 = 0, modulus 0 or 1).
-pub fn energy_point(p: &RodParams, modulus: &EllipticModulus) -> Option<EnergyPoint> {
-    let prof = TwistProfile::smooth_lattice(*p, *modulus).ok()?;
+/// The energies of the smooth lattice at `p` (with its elliptic parameter); `None` when
+/// the lattice has no finite period (a = 1, k0 = 0, modulus 0 or 1) or `p` has no
+/// elliptic parameter.
+pub fn energy_point(p: &RodParams) -> Option<EnergyPoint> {
+    let prof = TwistProfile::smooth_lattice(*p).ok()?;
     let q = energy_per_period_quadrature(&prof, ENERGY_POINTS_PER_PERIOD)?;
     let d = prof.length_scale()?;
     let delta_phi = -2.0 * std::f64::consts::PI;
@@ -285,10 +287,10 @@ pub fn energy_point(p: &RodParams, modulus: &EllipticModulus) -> Option<EnergyPo
         period: d,
         quadrature: q.value,
         quadrature_change: q.change_from_half,
-        corrected: energy_per_period_corrected(p, modulus),
-        paper: energy_per_period_paper(p, modulus, d, delta_phi),
+        corrected: energy_per_period_corrected(p)?,
+        paper: energy_per_period_paper(p, d, delta_phi),
         no_twist: energy_no_twist(p, d),
-        inequality: paper_final_inequality(p, modulus, d, delta_phi),
+        inequality: paper_final_inequality(p, d, delta_phi),
     })
 }
 
@@ -298,11 +300,14 @@ pub fn energy_map_ab(
     b_values: Vec<f64>,
     k0: f64,
     tau0: f64,
-    modulus: EllipticModulus,
+    parameter: Parameter,
 ) -> Map<Option<EnergyPoint>> {
     sweep("a", a_values, "b", b_values, |a, b| {
-        let p = RodParams::new(a, b, k0, tau0).ok()?;
-        energy_point(&p, &modulus)
+        let p = RodParams::new(a, b, k0, tau0)
+            .ok()?
+            .with_parameter(parameter)
+            .ok()?;
+        energy_point(&p)
     })
 }
 
@@ -310,14 +315,7 @@ pub fn energy_map_ab(
 pub fn energy_over_modulus(p: &RodParams, moduli: &[f64]) -> Vec<(f64, Option<EnergyPoint>)> {
     moduli
         .par_iter()
-        .map(|&mu| {
-            (
-                mu,
-                EllipticModulus::from_modulus(mu)
-                    .ok()
-                    .and_then(|m| energy_point(p, &m)),
-            )
-        })
+        .map(|&mu| (mu, p.with_modulus(mu).ok().and_then(|p| energy_point(&p))))
         .collect()
 }
 
@@ -329,13 +327,9 @@ pub struct LatticeResiduals {
     pub twist_equation: f64,
 }
 
-fn lattice_residuals(
-    kind: ProfileKind,
-    p: &RodParams,
-    modulus: &EllipticModulus,
-) -> Option<LatticeResiduals> {
+fn lattice_residuals(kind: ProfileKind, p: &RodParams) -> Option<LatticeResiduals> {
     use super::residuals::{Equation, max_residuals, residual_of, sample_points};
-    let prof = TwistProfile::new(kind, *p, Some(*modulus)).ok()?;
+    let prof = TwistProfile::new(kind, *p).ok()?;
     prof.length_scale()?;
     let r = max_residuals(&prof, &sample_points(&prof, 2.0, 128));
     let fb = [Equation::F1s, Equation::F2s, Equation::F3s]
@@ -359,9 +353,9 @@ pub fn residuals_over_modulus(
         .map(|&mu| {
             (
                 mu,
-                EllipticModulus::from_modulus(mu)
+                p.with_modulus(mu)
                     .ok()
-                    .and_then(|m| lattice_residuals(kind, p, &m)),
+                    .and_then(|p| lattice_residuals(kind, &p)),
             )
         })
         .collect()
@@ -374,18 +368,21 @@ pub fn residual_map_ab(
     b_values: Vec<f64>,
     k0: f64,
     tau0: f64,
-    modulus: EllipticModulus,
+    parameter: Parameter,
 ) -> Map<Option<LatticeResiduals>> {
     sweep("a", a_values, "b", b_values, |a, b| {
-        let p = RodParams::new(a, b, k0, tau0).ok()?;
-        lattice_residuals(kind, &p, &modulus)
+        let p = RodParams::new(a, b, k0, tau0)
+            .ok()?
+            .with_parameter(parameter)
+            .ok()?;
+        lattice_residuals(kind, &p)
     })
 }
 
 /// The point the paper's argument selects for given `(a, b, tau0)`: each positive root
 /// `k0²` of the quartic with the modulus that makes the two C0 of `eq:compat-cond3`
 /// equal, when that modulus is in (0, 1).
-pub fn paper_compatible_point(a: f64, b: f64, tau0: f64) -> Vec<(f64, EllipticModulus)> {
+pub fn paper_compatible_point(a: f64, b: f64, tau0: f64) -> Vec<(f64, Parameter)> {
     quartic_roots(a, b, tau0)
         .k0_squared
         .into_iter()
@@ -398,7 +395,8 @@ pub fn paper_compatible_point(a: f64, b: f64, tau0: f64) -> Vec<(f64, EllipticMo
                 return None;
             }
             let m = 1.0 / (1.0 + ratio);
-            EllipticModulus::from_parameter(m).ok().map(|e| (k0, e))
+            let q = Parameter::from_m(m).ok()?;
+            super::params::lattice_parameter(q).ok().map(|q| (k0, q))
         })
         .collect()
 }
@@ -489,7 +487,7 @@ mod tests {
                 let (qa, qb, qc) = quartic_coefficients(a, b, t);
                 let y = k0 * k0;
                 assert!((qa * y * y + qb * y + qc).abs() < 1e-12 * (qb * y).abs().max(qc.abs()));
-                let paper_c0 = (1.0 - a) / b * y * e.complementary_parameter() / e.parameter();
+                let paper_c0 = (1.0 - a) / b * y * e.m1() / e.m();
                 let c0 = c0_compat(a, b, k0, t);
                 assert!(
                     (paper_c0 - c0).abs() < 1e-12 * c0.abs(),
@@ -501,7 +499,7 @@ mod tests {
 
     #[test]
     fn energy_map_has_the_undefined_region_for_a_above_one() {
-        let m = EllipticModulus::from_modulus(0.7).unwrap();
+        let m = Parameter::from_modulus(0.7).unwrap();
         let map = energy_map_ab(linspace(0.2, 1.8, 5), linspace(0.5, 2.0, 3), 1.0, 0.5, m);
         for (j, _) in map.ys.iter().enumerate() {
             for (i, &a) in map.xs.iter().enumerate() {
@@ -548,7 +546,7 @@ mod tests {
     #[test]
     fn smooth_lattice_fails_the_force_balance_on_the_whole_map_except_a_equals_one() {
         use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
-        let e = EllipticModulus::from_modulus(0.7).unwrap();
+        let e = Parameter::from_modulus(0.7).unwrap();
         let m = residual_map_ab(
             ProfileKind::Smooth,
             linspace(0.1, 2.9, 8),

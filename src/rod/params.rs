@@ -14,10 +14,12 @@
 //! - `tau0`: torsion of the centre line, any finite value (its sign is the handedness).
 //!
 //! The elliptic modulus: the paper writes `sn(x, m)` with `m` the *modulus* (it defines
-//! `m' = sqrt(1 − m²)`). We call the modulus `μ` and store the *parameter* `μ²` (the
-//! convention of DLMF 22 and of `crate::elliptic`) together with the complementary
-//! parameter `1 − μ²`, which can be given directly so that `μ → 1` loses no digits.
+//! `m' = sqrt(1 − m²)`). We call the modulus `μ`; the rod carries the *parameter* `μ²` as
+//! [`crate::elliptic::Parameter`] (the convention of DLMF 22 and of `crate::elliptic`,
+//! with the complementary parameter `1 − μ²`, which can be given directly so that `μ → 1`
+//! loses no digits), checked to lie in `[0, 1]` by [`lattice_parameter`].
 
+use crate::elliptic::Parameter;
 use std::fmt;
 
 /// What was wrong with a rod parameter or modulus.
@@ -83,17 +85,22 @@ fn finite(name: &'static str, value: f64) -> Result<f64, ParamError> {
     }
 }
 
-/// The four constants of a helical Kirchhoff rod (paper `eq:torque`, `eq:kappa_0`).
+/// The four constants of a helical Kirchhoff rod (paper `eq:torque`, `eq:kappa_0`) and,
+/// for the soliton lattices, the elliptic parameter ([`RodParams::with_parameter`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RodParams {
     a: f64,
     b: f64,
     k0: f64,
     tau0: f64,
+    /// The elliptic parameter of the soliton lattices (`None`: only the constant twists
+    /// and the kinks can be built).
+    parameter: Option<Parameter>,
 }
 
 impl RodParams {
-    /// Validates and builds the parameters: all finite, `a > 0`, `b > 0`, `k0 ≥ 0`.
+    /// Validates and builds the parameters: all finite, `a > 0`, `b > 0`, `k0 ≥ 0`; no
+    /// elliptic parameter yet.
     pub fn new(a: f64, b: f64, k0: f64, tau0: f64) -> Result<Self, ParamError> {
         let a = finite("a", a)?;
         let b = finite("b", b)?;
@@ -123,7 +130,13 @@ impl RodParams {
                 why: "k0 is the curvature |dt/ds| of the centre line; its sign is absorbed by φ → φ + π",
             });
         }
-        Ok(RodParams { a, b, k0, tau0 })
+        Ok(RodParams {
+            a,
+            b,
+            k0,
+            tau0,
+            parameter: None,
+        })
     }
 
     /// Asymmetry of the cross section (`a = 1`: symmetric).
@@ -207,79 +220,96 @@ pub fn check_evaluation_range(p: &RodParams) -> Result<(), ParamError> {
     Ok(())
 }
 
-/// An elliptic modulus `μ ∈ [0, 1]`, stored as the parameter `m = μ²` and the
-/// complementary parameter `m1 = 1 − μ²`, each accurate to rounding.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EllipticModulus {
-    m: f64,
-    m1: f64,
-}
-
 const MODULUS_WHY: &str = "the Jacobi functions of the soliton lattice need 0 ≤ μ ≤ 1";
 
-impl EllipticModulus {
-    /// From the modulus `μ` (the paper's `m`), `0 ≤ μ ≤ 1`.
-    pub fn from_modulus(mu: f64) -> Result<Self, ParamError> {
-        let mu = finite("modulus", mu)?;
-        if !(0.0..=1.0).contains(&mu) {
-            return Err(ParamError::OutOfRange {
-                name: "modulus",
-                value: mu,
-                allowed: "0 ≤ modulus ≤ 1",
-                why: MODULUS_WHY,
-            });
-        }
-        // (1 − μ)(1 + μ) keeps the digits of 1 − μ² when μ is close to 1.
-        Ok(EllipticModulus {
-            m: mu * mu,
-            m1: (1.0 - mu) * (1.0 + mu),
+fn in_unit_interval(name: &'static str, value: f64) -> Result<f64, ParamError> {
+    let value = finite(name, value)?;
+    if (0.0..=1.0).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ParamError::OutOfRange {
+            name,
+            value,
+            allowed: match name {
+                "modulus" => "0 ≤ modulus ≤ 1",
+                "parameter" => "0 ≤ parameter ≤ 1",
+                _ => "0 ≤ complementary parameter ≤ 1",
+            },
+            why: MODULUS_WHY,
+        })
+    }
+}
+
+/// The elliptic parameter of a soliton lattice, `m = μ²` with the modulus `μ ∈ [0, 1]`,
+/// checked: both `m` and `m1 = 1 − m` finite and in `[0, 1]`. The parameter is
+/// [`Parameter`] itself (m and m1, one of them exactly as given), so `μ → 1` given as
+/// `m1` loses no digits.
+pub fn lattice_parameter(q: Parameter) -> Result<Parameter, ParamError> {
+    in_unit_interval("parameter", q.m())?;
+    in_unit_interval("complementary parameter", q.m1())?;
+    Ok(q)
+}
+
+impl RodParams {
+    /// The same rod with the elliptic parameter of its lattices, checked by
+    /// [`lattice_parameter`].
+    pub fn with_parameter(self, q: Parameter) -> Result<RodParams, ParamError> {
+        Ok(RodParams {
+            parameter: Some(lattice_parameter(q)?),
+            ..self
         })
     }
 
-    /// From the parameter `m = μ²`, `0 ≤ m ≤ 1`.
-    pub fn from_parameter(m: f64) -> Result<Self, ParamError> {
-        let m = finite("parameter", m)?;
-        if !(0.0..=1.0).contains(&m) {
-            return Err(ParamError::OutOfRange {
-                name: "parameter",
-                value: m,
-                allowed: "0 ≤ parameter ≤ 1",
-                why: MODULUS_WHY,
-            });
-        }
-        Ok(EllipticModulus { m, m1: 1.0 - m })
+    /// [`RodParams::with_parameter`] from the modulus `μ` (the paper's `m`), `0 ≤ μ ≤ 1`;
+    /// `m1 = (1 − μ)(1 + μ)` keeps the digits of `1 − μ²` when `μ` is close to 1.
+    pub fn with_modulus(self, mu: f64) -> Result<RodParams, ParamError> {
+        let mu = in_unit_interval("modulus", mu)?;
+        let q = Parameter::from_modulus(mu).map_err(|_| ParamError::NotFinite {
+            name: "modulus",
+            value: mu,
+        })?;
+        self.with_parameter(q)
     }
 
-    /// From the complementary parameter `m1 = 1 − μ²`, `0 ≤ m1 ≤ 1`; use this near `μ = 1`.
-    pub fn from_complementary_parameter(m1: f64) -> Result<Self, ParamError> {
-        let m1 = finite("complementary parameter", m1)?;
-        if !(0.0..=1.0).contains(&m1) {
-            return Err(ParamError::OutOfRange {
-                name: "complementary parameter",
-                value: m1,
-                allowed: "0 ≤ complementary parameter ≤ 1",
-                why: MODULUS_WHY,
-            });
-        }
-        Ok(EllipticModulus { m: 1.0 - m1, m1 })
+    /// [`RodParams::with_parameter`] from the parameter `m = μ²`, `0 ≤ m ≤ 1`.
+    pub fn with_m(self, m: f64) -> Result<RodParams, ParamError> {
+        let m = in_unit_interval("parameter", m)?;
+        self.with_parameter(Parameter::from_m_unchecked(m))
     }
 
-    /// The modulus `μ` (the paper's `m`).
-    pub fn modulus(&self) -> f64 {
-        self.m.sqrt()
+    /// [`RodParams::with_parameter`] from the complementary parameter `m1 = 1 − μ²`,
+    /// `0 ≤ m1 ≤ 1`, kept exactly; use this near `μ = 1`.
+    pub fn with_m1(self, m1: f64) -> Result<RodParams, ParamError> {
+        let m1 = in_unit_interval("complementary parameter", m1)?;
+        self.with_parameter(Parameter::from_m1_unchecked(m1))
     }
-    /// The parameter `m = μ²` (DLMF convention).
-    pub fn parameter(&self) -> f64 {
-        self.m
+
+    /// The elliptic parameter of the lattices, if one was given.
+    pub fn parameter(&self) -> Option<Parameter> {
+        self.parameter
     }
-    /// The complementary parameter `1 − μ²`.
-    pub fn complementary_parameter(&self) -> f64 {
-        self.m1
+
+    /// The same rod with every inverse length (`k0`, `tau0`) multiplied by `2^e`: exact in
+    /// binary floating point while the values stay normal; `a`, `b` and the elliptic
+    /// parameter (dimensionless) are kept.
+    pub fn with_inverse_lengths_scaled(&self, e: i32) -> Result<RodParams, ParamError> {
+        let scale = |x: f64| super::residuals::scale_by_power_of_two(x, e);
+        let scaled = RodParams::new(self.a, self.b, scale(self.k0), scale(self.tau0))?;
+        Ok(RodParams {
+            parameter: self.parameter,
+            ..scaled
+        })
     }
-    /// The complementary modulus `μ' = sqrt(1 − μ²)` (the paper's `m'`).
-    pub fn complementary_modulus(&self) -> f64 {
-        self.m1.sqrt()
-    }
+}
+
+/// The modulus `μ = sqrt(m)` of a parameter in `[0, 1]` (the paper's `m`).
+pub fn modulus(q: &Parameter) -> f64 {
+    q.m().sqrt()
+}
+
+/// The complementary modulus `μ' = sqrt(1 − m)` (the paper's `m'`).
+pub fn complementary_modulus(q: &Parameter) -> f64 {
+    q.m1().sqrt()
 }
 
 #[cfg(test)]
@@ -329,38 +359,69 @@ mod tests {
         assert!(err.contains("b = -2") && err.contains("b > 0"), "{err}");
     }
 
+    fn rod() -> RodParams {
+        RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap()
+    }
+
     #[test]
     fn modulus_near_one_keeps_complementary_digits() {
         let mu = 1.0 - 1e-12;
-        let e = EllipticModulus::from_modulus(mu).unwrap();
+        let q = rod().with_modulus(mu).unwrap().parameter().unwrap();
         // δ = 1 − μ is exact (Sterbenz), so 1 − μ² = δ (2 − δ) to rounding.
         let delta = 1.0 - mu;
         let exact = delta * (2.0 - delta);
-        assert!((e.complementary_parameter() - exact).abs() <= 4.0 * f64::EPSILON * exact);
-        let e1 = EllipticModulus::from_complementary_parameter(1e-300).unwrap();
-        assert_eq!(e1.complementary_parameter(), 1e-300);
-        assert_eq!(e1.parameter(), 1.0);
+        assert!((q.m1() - exact).abs() <= 4.0 * f64::EPSILON * exact);
+        let q1 = rod().with_m1(1e-300).unwrap().parameter().unwrap();
+        assert_eq!((q1.m(), q1.m1()), (1.0, 1e-300));
     }
 
     #[test]
     fn the_three_ways_to_give_the_modulus_agree() {
-        let a = EllipticModulus::from_modulus(0.6).unwrap();
-        let b = EllipticModulus::from_parameter(0.36).unwrap();
-        let c = EllipticModulus::from_complementary_parameter(0.64).unwrap();
-        for e in [a, b, c] {
-            assert!((e.modulus() - 0.6).abs() < 1e-15);
-            assert!((e.complementary_modulus() - 0.8).abs() < 1e-15);
+        for p in [
+            rod().with_modulus(0.6),
+            rod().with_m(0.36),
+            rod().with_m1(0.64),
+        ] {
+            let q = p.unwrap().parameter().unwrap();
+            approx::assert_relative_eq!(modulus(&q), 0.6, max_relative = 2.0 * f64::EPSILON);
+            approx::assert_relative_eq!(
+                complementary_modulus(&q),
+                0.8,
+                max_relative = 2.0 * f64::EPSILON
+            );
         }
     }
 
     #[test]
-    fn modulus_outside_unit_interval_is_rejected() {
+    fn modulus_outside_unit_interval_is_rejected_with_its_name() {
         for bad in [-0.1, 1.0 + 1e-15, f64::NAN] {
-            assert!(EllipticModulus::from_modulus(bad).is_err());
-            assert!(EllipticModulus::from_parameter(bad).is_err());
-            assert!(EllipticModulus::from_complementary_parameter(bad).is_err());
+            for (p, name) in [
+                (rod().with_modulus(bad), "modulus"),
+                (rod().with_m(bad), "parameter"),
+                (rod().with_m1(bad), "complementary parameter"),
+            ] {
+                let err = p.unwrap_err().to_string();
+                assert!(err.starts_with(name), "{err}");
+            }
         }
-        assert!(EllipticModulus::from_modulus(0.0).is_ok());
-        assert!(EllipticModulus::from_modulus(1.0).is_ok());
+        // a Parameter built without the check is checked when the rod takes it
+        let outside = Parameter::from_m_unchecked(1.5);
+        assert!(rod().with_parameter(outside).is_err());
+        assert!(
+            rod()
+                .with_parameter(Parameter::from_m1_unchecked(-1e-300))
+                .is_err()
+        );
+        assert!(rod().with_modulus(0.0).is_ok());
+        assert!(rod().with_modulus(1.0).is_ok());
+        assert_eq!(rod().parameter(), None);
+    }
+
+    #[test]
+    fn scaling_the_inverse_lengths_keeps_the_parameter() {
+        let p = rod().with_m1(1e-20).unwrap();
+        let q = p.with_inverse_lengths_scaled(-3).unwrap();
+        assert_eq!((q.k0(), q.tau0()), (0.1, 0.05));
+        assert_eq!(q.parameter(), p.parameter());
     }
 }

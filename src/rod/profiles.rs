@@ -39,8 +39,8 @@
 //! `ψ_ss = (|c|/2) sin 2ψ`. Every profile with an `a < 1` form is used for `a > 1` in `ψ`,
 //! with `|1 − a|` in place of `1 − a`; nothing is ever NaN.
 
-use super::params::{EllipticModulus, RodParams};
-use crate::elliptic::JacobiFixedM;
+use super::params::RodParams;
+use crate::elliptic::{JacobiFixedM, Parameter};
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
 
@@ -157,7 +157,6 @@ enum Shape {
 pub struct TwistProfile {
     kind: ProfileKind,
     params: RodParams,
-    modulus: Option<EllipticModulus>,
     shape: Shape,
 }
 
@@ -174,39 +173,32 @@ impl TwistProfile {
         TwistProfile {
             kind: ProfileKind::Constant,
             params,
-            modulus: None,
             shape: Shape::Constant { phi0, sin0, cos0 },
         }
     }
 
     /// The paper's `eq:periodic` as printed, `φ = 2 arccos sn(x, μ)`, lifted smoothly to
     /// `π − 2 am(x, m)` (and for `a > 1` continued as the physics requires, `−2 am(x, m)`
-    /// with `|1 − a|`).
-    pub fn printed(
-        params: RodParams,
-        modulus: EllipticModulus,
-    ) -> Result<TwistProfile, ProfileError> {
-        TwistProfile::lattice(ProfileKind::Printed, params, modulus)
+    /// with `|1 − a|`), at the rod's elliptic parameter.
+    pub fn printed(params: RodParams) -> Result<TwistProfile, ProfileError> {
+        TwistProfile::lattice(ProfileKind::Printed, params)
     }
 
     /// The corrected soliton lattice `φ = arccos sn(x, μ)` lifted, `π/2 − am(x, m)`
-    /// (`a > 1`: `−am(x, m)`), which solves the twist equation.
-    pub fn smooth_lattice(
-        params: RodParams,
-        modulus: EllipticModulus,
-    ) -> Result<TwistProfile, ProfileError> {
-        TwistProfile::lattice(ProfileKind::Smooth, params, modulus)
+    /// (`a > 1`: `−am(x, m)`), which solves the twist equation, at the rod's elliptic
+    /// parameter.
+    pub fn smooth_lattice(params: RodParams) -> Result<TwistProfile, ProfileError> {
+        TwistProfile::lattice(ProfileKind::Smooth, params)
     }
 
-    fn lattice(
-        kind: ProfileKind,
-        params: RodParams,
-        modulus: EllipticModulus,
-    ) -> Result<TwistProfile, ProfileError> {
+    fn lattice(kind: ProfileKind, params: RodParams) -> Result<TwistProfile, ProfileError> {
         let (a, b, k0) = (params.a(), params.b(), params.k0());
-        let (m, m1) = (modulus.parameter(), modulus.complementary_parameter());
+        let q = params
+            .parameter()
+            .ok_or(ProfileError::NeedsModulus { kind })?;
+        let (m, m1) = (q.m(), q.m1());
         let rate = k0 * ((1.0 - a).abs() / b).sqrt();
-        let mu = modulus.modulus();
+        let mu = super::params::modulus(&q);
         let alpha = if rate == 0.0 {
             0.0
         } else if mu == 0.0 {
@@ -225,7 +217,6 @@ impl TwistProfile {
         Ok(TwistProfile {
             kind,
             params,
-            modulus: Some(modulus),
             shape: Shape::Lattice {
                 alpha,
                 m,
@@ -248,7 +239,6 @@ impl TwistProfile {
         Ok(TwistProfile {
             kind: ProfileKind::KinkPrinted,
             params,
-            modulus: None,
             shape: Shape::Kink {
                 s0,
                 doubled: false,
@@ -268,7 +258,6 @@ impl TwistProfile {
         Ok(TwistProfile {
             kind: ProfileKind::KinkCorrected,
             params,
-            modulus: None,
             shape: Shape::Kink {
                 s0,
                 doubled: true,
@@ -277,24 +266,14 @@ impl TwistProfile {
         })
     }
 
-    /// The profile of the given kind; lattices need `modulus`, the others ignore it.
-    pub fn new(
-        kind: ProfileKind,
-        params: RodParams,
-        modulus: Option<EllipticModulus>,
-    ) -> Result<TwistProfile, ProfileError> {
+    /// The profile of the given kind; lattices need the rod's elliptic parameter, the
+    /// others ignore it.
+    pub fn new(kind: ProfileKind, params: RodParams) -> Result<TwistProfile, ProfileError> {
         match kind {
             ProfileKind::Constant => Ok(TwistProfile::constant(params)),
             ProfileKind::KinkPrinted => TwistProfile::kink_printed(params),
             ProfileKind::KinkCorrected => TwistProfile::kink_corrected(params),
-            ProfileKind::Printed | ProfileKind::Smooth => {
-                let modulus = modulus.ok_or(ProfileError::NeedsModulus { kind })?;
-                if kind == ProfileKind::Printed {
-                    TwistProfile::printed(params, modulus)
-                } else {
-                    TwistProfile::smooth_lattice(params, modulus)
-                }
-            }
+            ProfileKind::Printed | ProfileKind::Smooth => TwistProfile::lattice(kind, params),
         }
     }
 
@@ -302,16 +281,16 @@ impl TwistProfile {
     /// multiplied by 2^e, every length divided by it: exact in binary floating point while
     /// the values stay in the normal range. A constant angle keeps its angle.
     pub fn rescaled(&self, e: i32) -> Result<TwistProfile, ProfileError> {
-        let p = &self.params;
-        let scale = |x: f64| super::residuals::scale_by_power_of_two(x, e);
-        let params = RodParams::new(p.a(), p.b(), scale(p.k0()), scale(p.tau0()))
+        let params = self
+            .params
+            .with_inverse_lengths_scaled(e)
             .map_err(|e| ProfileError::Elliptic(e.to_string()))?;
         match &self.shape {
             Shape::Constant { .. } => Ok(TwistProfile {
                 params,
                 ..self.clone()
             }),
-            _ => TwistProfile::new(self.kind, params, self.modulus),
+            _ => TwistProfile::new(self.kind, params),
         }
     }
 
@@ -323,9 +302,12 @@ impl TwistProfile {
     pub fn params(&self) -> &RodParams {
         &self.params
     }
-    /// The elliptic modulus of a lattice; `None` for the constant profile and the kinks.
-    pub fn modulus(&self) -> Option<EllipticModulus> {
-        self.modulus
+    /// The elliptic parameter of a lattice; `None` for the constant profile and the kinks.
+    pub fn parameter(&self) -> Option<Parameter> {
+        match self.shape {
+            Shape::Lattice { .. } => self.params.parameter(),
+            _ => None,
+        }
     }
 
     /// A length over which the profile does what it does: the period of φ mod 2π for a
@@ -558,17 +540,17 @@ mod tests {
         assert!(q.state(-1e6).phi.abs() < 1e-15);
     }
 
-    fn modulus(mu: f64) -> EllipticModulus {
-        EllipticModulus::from_modulus(mu).unwrap()
+    fn with_modulus(p: RodParams, mu: f64) -> RodParams {
+        p.with_modulus(mu).unwrap()
     }
 
     #[test]
     fn lattice_derivatives_are_consistent() {
         for a in [0.5, 1.7] {
             for p in [
-                TwistProfile::smooth_lattice(params(a), modulus(0.6)).unwrap(),
-                TwistProfile::printed(params(a), modulus(0.6)).unwrap(),
-                TwistProfile::smooth_lattice(params(a), modulus(0.999)).unwrap(),
+                TwistProfile::smooth_lattice(with_modulus(params(a), 0.6)).unwrap(),
+                TwistProfile::printed(with_modulus(params(a), 0.6)).unwrap(),
+                TwistProfile::smooth_lattice(with_modulus(params(a), 0.999)).unwrap(),
             ] {
                 let d = p.length_scale().unwrap();
                 for f in [0.0, 0.1, 0.26, 0.5, 0.77, 3.3] {
@@ -582,7 +564,7 @@ mod tests {
     fn smooth_lattice_solves_the_twist_equation() {
         for a in [0.2, 0.9, 1.1, 3.0] {
             let pr = params(a);
-            let p = TwistProfile::smooth_lattice(pr, modulus(0.8)).unwrap();
+            let p = TwistProfile::smooth_lattice(with_modulus(pr, 0.8)).unwrap();
             let d = p.length_scale().unwrap();
             for f in [-1.3, 0.0, 0.3, 0.61, 7.9] {
                 let st = p.state(f * d);
@@ -598,7 +580,7 @@ mod tests {
     #[test]
     fn lattice_winds_by_minus_two_pi_per_period_over_millions_of_periods() {
         for kind in [ProfileKind::Smooth, ProfileKind::Printed] {
-            let p = TwistProfile::new(kind, params(0.5), Some(modulus(0.6))).unwrap();
+            let p = TwistProfile::new(kind, with_modulus(params(0.5), 0.6)).unwrap();
             let d = p.length_scale().unwrap();
             let s = 0.3 * d;
             let phi0 = p.state(s).phi;
@@ -618,7 +600,7 @@ mod tests {
 
     #[test]
     fn lifted_angle_has_no_jumps_across_reduction_boundaries() {
-        let p = TwistProfile::smooth_lattice(params(0.5), modulus(0.9)).unwrap();
+        let p = TwistProfile::smooth_lattice(with_modulus(params(0.5), 0.9)).unwrap();
         let d = p.length_scale().unwrap();
         // Boundaries of the reduction sit at x = (2n+1) K, i.e. s = (2n+1) d/4.
         for n in [0.0, 1.0, 2e6, 4e6 + 1.0] {
@@ -635,8 +617,8 @@ mod tests {
     #[test]
     fn printed_lattice_is_twice_the_smooth_one() {
         let (s, p) = (
-            TwistProfile::smooth_lattice(params(0.5), modulus(0.6)).unwrap(),
-            TwistProfile::printed(params(0.5), modulus(0.6)).unwrap(),
+            TwistProfile::smooth_lattice(with_modulus(params(0.5), 0.6)).unwrap(),
+            TwistProfile::printed(with_modulus(params(0.5), 0.6)).unwrap(),
         );
         for x in [0.1, 2.0, 17.0] {
             let (a, b) = (s.state(x), p.state(x));
@@ -651,8 +633,7 @@ mod tests {
         // m1 = 1e-20: K ≈ 24.4; near s = 0, am(x, m) = gd(x) to O(m1), so the lattice is
         // φ = π − 2 arctan e^{s/s0} = 2 arctan e^{−s/s0}, the corrected kink mirrored.
         let pr = params(0.5);
-        let e = EllipticModulus::from_complementary_parameter(1e-20).unwrap();
-        let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+        let p = TwistProfile::smooth_lattice(pr.with_m1(1e-20).unwrap()).unwrap();
         let k = TwistProfile::kink_corrected(pr).unwrap();
         let s0 = k.length_scale().unwrap();
         for t in [-5.0, -1.0, 0.0, 0.5, 4.0] {
@@ -678,7 +659,7 @@ mod tests {
         // μ → 0: am(x) → x, φ → π/2 − α s with α = k0 sqrt(|1−a|/b)/μ.
         let pr = params(0.5);
         let mu = 1e-7;
-        let p = TwistProfile::smooth_lattice(pr, modulus(mu)).unwrap();
+        let p = TwistProfile::smooth_lattice(with_modulus(pr, mu)).unwrap();
         let alpha = 0.8 * (0.5f64 / 1.3).sqrt() / mu;
         for s in [1e-9, 1e-6, 3e-3] {
             let st = p.state(s);
@@ -687,7 +668,7 @@ mod tests {
             assert!((st.phi_s + alpha).abs() <= 1e-12 * alpha);
         }
         assert!(matches!(
-            TwistProfile::smooth_lattice(pr, modulus(0.0)),
+            TwistProfile::smooth_lattice(with_modulus(pr, 0.0)),
             Err(ProfileError::UnboundedTwistRate { .. })
         ));
     }
@@ -698,16 +679,16 @@ mod tests {
             RodParams::new(1.0, 1.3, 0.8, 0.4).unwrap(),
             RodParams::new(0.5, 1.3, 0.0, 0.4).unwrap(),
         ] {
-            let p = TwistProfile::smooth_lattice(pr, modulus(0.6)).unwrap();
+            let p = TwistProfile::smooth_lattice(with_modulus(pr, 0.6)).unwrap();
             assert_eq!(p.length_scale(), None);
             let st = p.state(123.0);
             assert_eq!((st.phi, st.phi_s, st.phi_ss), (FRAC_PI_2, 0.0, 0.0));
             // Even the modulus 0 is harmless here.
-            assert!(TwistProfile::smooth_lattice(pr, modulus(0.0)).is_ok());
+            assert!(TwistProfile::smooth_lattice(with_modulus(pr, 0.0)).is_ok());
         }
         // a → 1: the period grows like 1/sqrt(1 − a) (powers of two keep 1 − a exact).
         let d = |a: f64| {
-            TwistProfile::smooth_lattice(params(a), modulus(0.6))
+            TwistProfile::smooth_lattice(with_modulus(params(a), 0.6))
                 .unwrap()
                 .length_scale()
                 .unwrap()

@@ -193,8 +193,8 @@ impl IntegrationConstants {
     /// The constants that go with a profile (its modulus, or μ = 1 for the kinks); a
     /// constant angle φ0 has `C0 = b φ_s² − (1−a) k0² sin²φ0 = −(1−a) k0² sin²φ0`.
     pub fn for_profile(profile: &TwistProfile) -> IntegrationConstants {
-        let (m, m1) = match profile.modulus() {
-            Some(e) => (e.parameter(), e.complementary_parameter()),
+        let (m, m1) = match profile.parameter() {
+            Some(q) => (q.m(), q.m1()),
             None => (1.0, 0.0),
         };
         let mut c = IntegrationConstants::new(profile.params(), m, m1);
@@ -491,9 +491,9 @@ pub fn standard_residuals(profile: &TwistProfile) -> Vec<EquationResidual> {
     });
     // a subnormal parameter m carries fewer than 53 bits, and every derivative of a lattice
     // beyond the first is proportional to it: nothing about the twist is decided there
-    if let Some(mu) = profile.modulus()
-        && mu.parameter() > 0.0
-        && mu.parameter() < f64::MIN_POSITIVE
+    if let Some(q) = profile.parameter()
+        && q.m() > 0.0
+        && q.m() < f64::MIN_POSITIVE
     {
         for r in &mut out {
             if r.max_scaled != 0.0 {
@@ -522,7 +522,9 @@ pub fn scale_exponents(profile: &TwistProfile) -> Vec<i32> {
     // the twist rate k0·sqrt(|1 − a|/b)/μ, in logarithms so that it cannot overflow
     let mu = match profile.kind() {
         super::profiles::ProfileKind::Constant => f64::NAN,
-        _ => profile.modulus().map_or(1.0, |m| m.modulus()),
+        _ => profile
+            .parameter()
+            .map_or(1.0, |q| super::params::modulus(&q)),
     };
     let lr = if mu.is_nan() || p.k0() == 0.0 || p.a() == 1.0 {
         f64::NEG_INFINITY
@@ -688,8 +690,7 @@ mod tests {
     }
 
     fn lattice(kind: ProfileKind, a: f64, tau0: f64, mu: f64) -> TwistProfile {
-        let e = crate::rod::params::EllipticModulus::from_modulus(mu).unwrap();
-        TwistProfile::new(kind, params(a, tau0), Some(e)).unwrap()
+        TwistProfile::new(kind, params(a, tau0).with_modulus(mu).unwrap()).unwrap()
     }
 
     /// An equation's (value, scale) at s along the smooth lattice a = 0.5, tau0 = 0.4, μ = 0.6.
@@ -758,7 +759,7 @@ mod tests {
         for (a, b, tau0) in [(0.5, 1.0, 1.0), (0.2, 0.1, 2.0)] {
             for (k0, e) in crate::rod::maps::paper_compatible_point(a, b, tau0) {
                 let pr = RodParams::new(a, b, k0, tau0).unwrap();
-                let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+                let p = TwistProfile::smooth_lattice(pr.with_parameter(e).unwrap()).unwrap();
                 let r = max_residuals(&p, &sample_points(&p, 2.0, 200));
                 let case = format!("a={a} b={b} k0={k0} tau0={tau0}");
                 // The paper's C0 and that of eq:compat-cond3 agree there by construction…
@@ -799,7 +800,6 @@ mod tests {
 
     #[test]
     fn hard_cases_keep_the_verdicts() {
-        use crate::rod::params::EllipticModulus;
         // (a, b, k0, tau0, 1 − μ²): b small and large, tau0 = 0, k0 tiny, a near 1,
         // a far above 1, μ near 1 and near 0.
         let cases = [
@@ -814,8 +814,7 @@ mod tests {
         ];
         for (a, b, k0, tau0, m1) in cases {
             let pr = RodParams::new(a, b, k0, tau0).unwrap();
-            let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
-            let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+            let p = TwistProfile::smooth_lattice(pr.with_m1(m1).unwrap()).unwrap();
             let r = max_residuals(&p, &sample_points(&p, 2.0, 300));
             let case = format!("a={a} b={b} k0={k0} tau0={tau0} m1={m1}");
             assert_hold(&r, &TWIST_FORMS, &case);
@@ -837,8 +836,7 @@ mod tests {
     fn force_balance_failure_vanishes_linearly_as_the_rod_becomes_symmetric() {
         let f1s = |one_minus_a: f64| {
             let pr = RodParams::new(1.0 - one_minus_a, 1.3, 0.8, 0.4).unwrap();
-            let e = crate::rod::params::EllipticModulus::from_modulus(0.6).unwrap();
-            let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+            let p = TwistProfile::smooth_lattice(pr.with_modulus(0.6).unwrap()).unwrap();
             residual_of(
                 &max_residuals(&p, &sample_points(&p, 1.0, 400)),
                 Equation::F1s,

@@ -336,7 +336,7 @@ pub fn full_drift_series(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rod::params::{EllipticModulus, RodParams};
+    use crate::rod::params::RodParams;
     use crate::rod::profiles::ProfileKind;
     use crate::tolerances::{WITNESS_AGREEMENT_FACTOR, WITNESS_CLOSED_FORM_FLOOR};
 
@@ -406,8 +406,8 @@ mod tests {
     }
 
     fn lattice(kind: ProfileKind, a: f64, mu: f64) -> TwistProfile {
-        let e = EllipticModulus::from_modulus(mu).unwrap();
-        TwistProfile::new(kind, RodParams::new(a, 1.3, 0.8, 0.4).unwrap(), Some(e)).unwrap()
+        let p = RodParams::new(a, 1.3, 0.8, 0.4).unwrap();
+        TwistProfile::new(kind, p.with_modulus(mu).unwrap()).unwrap()
     }
 
     #[test]
@@ -435,8 +435,7 @@ mod tests {
         ];
         for (a, b, m1) in cases {
             let pr = RodParams::new(a, b, 0.8, 0.4).unwrap();
-            let e = EllipticModulus::from_complementary_parameter(m1).unwrap();
-            let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+            let p = TwistProfile::smooth_lattice(pr.with_m1(m1).unwrap()).unwrap();
             let d = p.length_scale().unwrap();
             let w = reduced_witness(&p, 0.1 * d, 3.0 * d, 60, &Tolerances::default()).unwrap();
             assert!(
@@ -455,8 +454,7 @@ mod tests {
         // then differ at O(0.1), and the drift must not be read as agreement or failure.
         use crate::tolerances::WITNESS_RESOLUTION_LIMIT;
         let pr = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
-        let e = EllipticModulus::from_complementary_parameter(1e-10).unwrap();
-        let p = TwistProfile::smooth_lattice(pr, e).unwrap();
+        let p = TwistProfile::smooth_lattice(pr.with_m1(1e-10).unwrap()).unwrap();
         let d = p.length_scale().unwrap();
         let w = reduced_witness(&p, 0.1 * d, 3.0 * d, 60, &Tolerances::default()).unwrap();
         assert!(
