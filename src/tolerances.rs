@@ -88,3 +88,75 @@ pub const INEQUALITY_REFUTATION_REL: f64 = 1e-9;
 /// points of moderate size their ratio moves by more than this, while a proportional pair
 /// keeps its ratio to rounding (about 1e-13 relative on the sizes the tests draw).
 pub const NONPROPORTIONAL_RATIO_SPREAD: f64 = 1e-6;
+
+/// sn² + cn² = 1 for m outside [0, 1], where the values come through the reciprocal-modulus
+/// (m > 1) or the imaginary-modulus (m < 0) transformation: each value carries the
+/// transformation's few extra roundings (about 45 ε absolute on the identity).
+pub const ELLIPTIC_TRANSFORMED_IDENTITY_ABS: f64 = 1e-14;
+
+/// dn² + m sn² = 1 for m outside [0, 1]: the term m sn² carries |m| times the error of sn²,
+/// so the identity holds to this times max(1 − m, m).
+pub const ELLIPTIC_TRANSFORMED_DN_REL: f64 = 1e-13;
+
+/// sin am = sn and cos am = cn for m outside [0, 1] (real u up to 10): am reached through
+/// the transformations, its sine and cosine taken in f64, absolute.
+pub const ELLIPTIC_AM_SIN_COS_ABS: f64 = 1e-13;
+
+/// |sn| ≤ 1/√m for m > 1, relative slack for the rounding of sn and of 1/√m (about 4.5 ε).
+pub const ELLIPTIC_RANGE_BOUND_REL: f64 = 1e-15;
+
+/// K and E at one m against a 17-digit mpmath value: the functions' budget (under 1 ulp)
+/// plus the rounding of the printed reference, relative (about 4.5 ε).
+pub const COMPLETE_REFERENCE_REL: f64 = 1e-15;
+
+/// sn at a multiple of its period 2K with K ≈ 347 (m1 = 1e-300): the zero of sn is reached
+/// through an argument known to ε·K, absolute.
+pub const ELLIPTIC_ZERO_AT_PERIOD_ABS: f64 = 1e-12;
+
+/// sn, cn, dn at |u| from 1e12 to 3e15·K, a fresh parameter against the fixed-parameter
+/// form: both reduce u in double-double, whose error grows like |u|·2^-104, absolute.
+pub const ELLIPTIC_LARGE_ARGUMENT_ABS: f64 = 1e-12;
+
+/// One such value (m = 1/2, u = 4.2e15) against mpmath: absolute, a few ulps of a value of
+/// order one.
+pub const ELLIPTIC_LARGE_ARGUMENT_REFERENCE_ABS: f64 = 1e-15;
+
+/// The lifted amplitude am(2·10⁶ K | m) = 10⁶ π (m < 0): the lift adds 10⁶ multiples of π
+/// to a reduced value, each a rounding of the sum (about 10⁶·ε·|am|), absolute.
+pub const ELLIPTIC_LIFTED_AMPLITUDE_ABS: f64 = 1e-8;
+
+/// Complex am against sin am = sn, cos am = cn and am(z + 2K) = am(z) + π: relative to
+/// (1 + |am|) (the sine and cosine carry am's error times |am|) and, for the shift, to
+/// (1 + K).
+pub const ELLIPTIC_COMPLEX_AM_REL: f64 = 1e-14;
+
+/// Complex am at m = 1 against the Gudermannian 2 atan(tanh(z/2)): num-complex's atan and
+/// tanh lose about 2 ulp themselves; relative to 1 + |gd|.
+pub const ELLIPTIC_COMPLEX_GD_REL: f64 = 2e-15;
+
+/// d am/dz = dn by a central difference with step h = 1e-5: truncation h²|am'''|/6 and
+/// rounding ε/h, relative to 1 + |dn|.
+pub const ELLIPTIC_COMPLEX_DERIVATIVE_REL: f64 = 1e-7;
+
+/// The series sn = u (1 − (1 + m) u²/6), dn = 1 − m u²/2 at u = 1e-150 and |m| ≈ 1e290:
+/// absolute part (the leading 1) and relative part (the truncated term O(m² u⁴) against
+/// the kept one) of the comparison.
+pub const ELLIPTIC_SERIES_ABS: f64 = 1e-15;
+/// See [`ELLIPTIC_SERIES_ABS`].
+pub const ELLIPTIC_SERIES_TRUNCATION_REL: f64 = 1e-6;
+
+/// A time per call and its multiple of the sine's time, both printed in the elliptic
+/// report's JSON with ten significant digits: their quotient against the sine's time.
+pub const REPORT_PRINTED_RATIO_REL: f64 = 1e-9;
+
+/// A closed-form slope (the lifted lattice's φ_s at x = K) against the profile's value:
+/// absolute, for a slope of order one (a few dozen roundings).
+pub const CLOSED_FORM_SLOPE_ABS: f64 = 1e-12;
+
+/// A one-sided difference quotient with step h = 1e-6·s_K against the slope it
+/// approximates: truncation h·|φ_ss|/2 for a slope and second derivative of order one.
+pub const ONE_SIDED_DIFFERENCE_ABS: f64 = 1e-5;
+
+/// |F × k| for a force computed in floating point from exact expressions of order one:
+/// a few dozen roundings (the exact form vanishes).
+pub const VANISHING_CROSS_PRODUCT_ABS: f64 = 1e-12;

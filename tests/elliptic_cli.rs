@@ -213,7 +213,11 @@ fn elliptic_report_json_has_every_routine_with_its_figures() {
             let (ns, sin_eq) = (number(r, "ns_per_call"), number(r, "sin_equivalents"));
             assert!(ns.is_finite() && ns > 0.0, "ns_per_call in {r}");
             assert!(sin_eq.is_finite() && sin_eq > 0.0, "sin_equivalents in {r}");
-            assert!((sin_eq * unit / ns - 1.0).abs() < 1e-9, "sin unit of {r}");
+            approx::assert_relative_eq!(
+                sin_eq * unit,
+                ns,
+                max_relative = kirchhoff_audit::tolerances::REPORT_PRINTED_RATIO_REL
+            );
             let (max, median) = (number(r, "max_ulp"), number(r, "median_ulp"));
             assert!(max.is_finite() && median.is_finite(), "errors in {r}");
             assert!(0.0 <= median && median <= max, "median and max in {r}");

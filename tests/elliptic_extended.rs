@@ -3,10 +3,15 @@
 //! `elliptic_jacobi_complex.csv`), within the budgets of `src/elliptic/budget.rs`; and the
 //! identities of the complex amplitude.
 
+use approx::assert_abs_diff_eq;
 use kirchhoff_audit::elliptic::budget::*;
 use kirchhoff_audit::elliptic::reference::{self, ComplexDD, GivenAs, complex_rows, outside_rows};
 use kirchhoff_audit::elliptic::ulp::{ulp_error, ulp_error_complex};
 use kirchhoff_audit::elliptic::*;
+use kirchhoff_audit::tolerances::{
+    ELLIPTIC_COMPLEX_AM_REL, ELLIPTIC_COMPLEX_DERIVATIVE_REL, ELLIPTIC_COMPLEX_GD_REL,
+    ELLIPTIC_RANGE_BOUND_REL, ELLIPTIC_SERIES_ABS, ELLIPTIC_SERIES_TRUNCATION_REL,
+};
 use num_complex::Complex64;
 
 /// The binary's `elliptic-report` module (it lives on the binary's side, not in the library).
@@ -194,7 +199,7 @@ fn complex_am_satisfies_sin_am_sn_and_cos_am_cn() {
         let ec = (a.cos() - cn).norm() / (scale * cn.norm().max(1.0));
         worst = worst.max(es).max(ec);
         assert!(
-            es < 1e-14 && ec < 1e-14,
+            es < ELLIPTIC_COMPLEX_AM_REL && ec < ELLIPTIC_COMPLEX_AM_REL,
             "z={} {:?}={}: {es:e} {ec:e}",
             r.z(),
             r.given,
@@ -238,22 +243,18 @@ fn complex_am_symmetries_quasi_period_and_derivative() {
             assert_eq!(jacobi_am_complex(-z, m), -a);
             // am(z + 2K) = am(z) + π
             let b = jacobi_am_complex(z + 2.0 * k, m);
-            let tol = 1e-14 * (1.0 + a.norm()) * (1.0 + k);
-            assert!(
-                (b - a - std::f64::consts::PI).norm() < tol,
-                "m={m} z={z}: {}",
-                (b - a - std::f64::consts::PI).norm()
-            );
+            let tol = ELLIPTIC_COMPLEX_AM_REL * (1.0 + a.norm()) * (1.0 + k);
+            assert_abs_diff_eq!(b.re - a.re, std::f64::consts::PI, epsilon = tol);
+            assert_abs_diff_eq!(b.im, a.im, epsilon = tol);
             // d am/dz = dn, along both directions (analytic: Cauchy-Riemann)
             let (_, _, dn) = jacobi_sn_cn_dn_complex(z, m);
             let h = 1e-5;
             for dir in [Complex64::new(h, 0.0), Complex64::new(0.0, h)] {
                 let d =
                     (jacobi_am_complex(z + dir, m) - jacobi_am_complex(z - dir, m)) / (2.0 * dir);
-                assert!(
-                    (d - dn).norm() < 1e-7 * (1.0 + dn.norm()),
-                    "m={m} z={z} dir={dir}: {d} vs {dn}"
-                );
+                let tol = ELLIPTIC_COMPLEX_DERIVATIVE_REL * (1.0 + dn.norm());
+                assert_abs_diff_eq!(d.re, dn.re, epsilon = tol);
+                assert_abs_diff_eq!(d.im, dn.im, epsilon = tol);
             }
         }
     }
@@ -277,10 +278,9 @@ fn complex_am_at_m_zero_and_one() {
         let gd = 2.0 * (z / 2.0).tanh().atan();
         let a = jacobi_am_complex(z, 1.0);
         // (the complex atan and tanh of num-complex lose about 2 ulp themselves)
-        assert!(
-            (a - gd).norm() < 2e-15 * (1.0 + gd.norm()),
-            "z={z}: {a} vs {gd}"
-        );
+        let tol = ELLIPTIC_COMPLEX_GD_REL * (1.0 + gd.norm());
+        assert_abs_diff_eq!(a.re, gd.re, epsilon = tol);
+        assert_abs_diff_eq!(a.im, gd.im, epsilon = tol);
     }
 }
 
@@ -376,7 +376,7 @@ fn outside_extremes_are_finite_or_nan_without_panics() {
                 }
                 if sn.is_finite() && m > 1.0 {
                     assert!(
-                        sn.abs() <= 1.0 / m.sqrt() * (1.0 + 1e-15),
+                        sn.abs() <= 1.0 / m.sqrt() * (1.0 + ELLIPTIC_RANGE_BOUND_REL),
                         "u={u:e} m={m:e}"
                     );
                     assert!(dn.abs() <= 1.0 && cn.abs() <= 1.0, "u={u:e} m={m:e}");
@@ -393,13 +393,15 @@ fn outside_extremes_are_finite_or_nan_without_panics() {
         let u = 1e-150;
         let (sn, cn, dn) = jacobi_sn_cn_dn(u, m);
         let (ts, td) = (-(1.0 + m) * u * u / 6.0, -m * u * u / 2.0);
-        assert!(
-            (sn / u - 1.0 - ts).abs() < 1e-15 + 1e-6 * ts.abs(),
-            "m={m:e}: {sn:e}"
+        assert_abs_diff_eq!(
+            sn / u,
+            1.0 + ts,
+            epsilon = ELLIPTIC_SERIES_ABS + ELLIPTIC_SERIES_TRUNCATION_REL * ts.abs()
         );
-        assert!(
-            (dn - 1.0 - td).abs() < 1e-15 + 1e-6 * td.abs(),
-            "m={m:e}: {dn}"
+        assert_abs_diff_eq!(
+            dn,
+            1.0 + td,
+            epsilon = ELLIPTIC_SERIES_ABS + ELLIPTIC_SERIES_TRUNCATION_REL * td.abs()
         );
         assert_eq!(cn, 1.0);
     }

@@ -1,7 +1,13 @@
 //! Special values, IEEE conventions, constructors and the complex argument.
 
+use approx::{assert_abs_diff_eq, assert_relative_eq};
 use kirchhoff_audit::elliptic::*;
-use kirchhoff_audit::tolerances::ELLIPTIC_COMPLEX_REL;
+use kirchhoff_audit::tolerances::{
+    COMPLETE_REFERENCE_REL, ELLIPTIC_AM_SIN_COS_ABS, ELLIPTIC_COMPLEX_REL,
+    ELLIPTIC_LARGE_ARGUMENT_ABS, ELLIPTIC_LARGE_ARGUMENT_REFERENCE_ABS,
+    ELLIPTIC_LIFTED_AMPLITUDE_ABS, ELLIPTIC_RANGE_BOUND_REL, ELLIPTIC_TRANSFORMED_DN_REL,
+    ELLIPTIC_TRANSFORMED_IDENTITY_ABS, ELLIPTIC_ZERO_AT_PERIOD_ABS,
+};
 use num_complex::Complex64;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -96,7 +102,7 @@ fn m1_keeps_parameters_that_m_cannot_represent() {
     let j = JacobiFixedM::from_m1(1e-300).unwrap();
     assert_eq!(j.quarter_period(), k);
     let (s, _, _) = j.sn_cn_dn(2.0 * k);
-    assert!(s.abs() < 1e-12);
+    assert_abs_diff_eq!(s, 0.0, epsilon = ELLIPTIC_ZERO_AT_PERIOD_ABS);
 }
 
 #[test]
@@ -105,22 +111,39 @@ fn negative_and_large_parameters_by_transformation() {
     for (u, m) in [(0.7, -0.5), (3.0, -3.0), (10.0, -100.0)] {
         let (s, c, d) = jacobi_sn_cn_dn(u, m);
         assert!(d >= 1.0);
-        assert!((s * s + c * c - 1.0).abs() < 1e-14);
-        assert!((d * d + m * s * s - 1.0).abs() < 1e-13 * (1.0 - m));
+        assert_abs_diff_eq!(
+            s * s + c * c,
+            1.0,
+            epsilon = ELLIPTIC_TRANSFORMED_IDENTITY_ABS
+        );
+        assert_abs_diff_eq!(
+            d * d + m * s * s,
+            1.0,
+            epsilon = ELLIPTIC_TRANSFORMED_DN_REL * (1.0 - m)
+        );
         let a = jacobi_am(u, m);
-        assert!((a.sin() - s).abs() < 1e-13 && (a.cos() - c).abs() < 1e-13);
+        assert_abs_diff_eq!(a.sin(), s, epsilon = ELLIPTIC_AM_SIN_COS_ABS);
+        assert_abs_diff_eq!(a.cos(), c, epsilon = ELLIPTIC_AM_SIN_COS_ABS);
     }
     // m > 1: |sn| <= 1/k
     for (u, m) in [(0.7, 1.5), (3.0, 4.0), (10.0, 100.0)] {
         let (s, c, d) = jacobi_sn_cn_dn(u, m);
-        assert!(s.abs() <= 1.0 / m.sqrt() + 1e-15);
-        assert!((s * s + c * c - 1.0).abs() < 1e-14);
-        assert!((d * d + m * s * s - 1.0).abs() < 1e-13 * m);
+        assert!(s.abs() <= (1.0 + ELLIPTIC_RANGE_BOUND_REL) / m.sqrt());
+        assert_abs_diff_eq!(
+            s * s + c * c,
+            1.0,
+            epsilon = ELLIPTIC_TRANSFORMED_IDENTITY_ABS
+        );
+        assert_abs_diff_eq!(
+            d * d + m * s * s,
+            1.0,
+            epsilon = ELLIPTIC_TRANSFORMED_DN_REL * m
+        );
     }
     // K and E for m < 0 through DLMF 19.7.5 (values from mpmath)
     let (k, e) = (complete_k(-3.0), complete_e(-3.0));
-    assert!((k - 1.0782578237498217).abs() < 1e-15);
-    assert!((e - 2.422112055136919).abs() < 2e-15);
+    assert_relative_eq!(k, 1.0782578237498217, max_relative = COMPLETE_REFERENCE_REL);
+    assert_relative_eq!(e, 2.422112055136919, max_relative = COMPLETE_REFERENCE_REL);
 }
 
 #[test]
@@ -181,7 +204,7 @@ fn huge_arguments_stay_in_range_and_turn_nan_where_the_period_count_is_lost() {
                 "{u} {m}"
             );
             for (a, b) in [(s, s1), (c, c1), (d, d1)] {
-                assert!((a - b).abs() <= 1e-12, "u = {u}, m = {m}: {a} against {b}");
+                assert_abs_diff_eq!(a, b, epsilon = ELLIPTIC_LARGE_ARGUMENT_ABS);
             }
         }
         // from 2^52 quarter periods on: NaN for sn, cn, dn; am is π u / (2K) to rounding
@@ -207,7 +230,7 @@ fn huge_arguments_stay_in_range_and_turn_nan_where_the_period_count_is_lost() {
     let fixed = JacobiFixedM::new(0.5).unwrap().sn_cn_dn(u).1;
     let fresh = jacobi_sn_cn_dn(u, 0.5).1;
     for c in [fixed, fresh] {
-        assert!((c - truth).abs() <= 1e-15, "cn = {c}");
+        assert_abs_diff_eq!(c, truth, epsilon = ELLIPTIC_LARGE_ARGUMENT_REFERENCE_ABS);
     }
 }
 
@@ -234,9 +257,10 @@ fn amplitude_for_negative_m_is_unbounded_up_to_infinity() {
         }
         // and below the limit the lift still meets the linear part at multiples of 2K
         let a = jacobi_am(2e6 * k, m);
-        assert!(
-            (a - 1e6 * std::f64::consts::PI).abs() <= 1e-8,
-            "am(2e6 K|{m}) = {a}"
+        assert_abs_diff_eq!(
+            a,
+            1e6 * std::f64::consts::PI,
+            epsilon = ELLIPTIC_LIFTED_AMPLITUDE_ABS
         );
     }
     for m in [1.5, 4.0] {

@@ -235,15 +235,16 @@ fn smooth_lift_agrees_inside_the_quarter_period_and_jumps_at_k() {
     // independent value of the lift's slope at x = K: −(k0/μ) √((1−a)/b) · μ′ (dn K = μ′)
     let (a, b, k0, _, mu) = n.point;
     let expected = -(k0 / mu) * ((1.0 - a) / b).sqrt() * (1.0 - mu * mu).sqrt();
-    assert!((n.lifted_slope - expected).abs() < 1e-12, "{n:?}");
+    use kirchhoff_audit::tolerances::{CLOSED_FORM_SLOPE_ABS, ONE_SIDED_DIFFERENCE_ABS};
+    approx::assert_abs_diff_eq!(n.lifted_slope, expected, epsilon = CLOSED_FORM_SLOPE_ABS);
     let (left, right) = n.arccos_slopes;
-    assert!(
-        (left - expected).abs() < 1e-5 && (right + expected).abs() < 1e-5,
-        "{n:?}"
-    );
-    assert!(
-        (n.printed_jump - 4.0 * expected.abs()).abs() < 1e-5,
-        "{n:?}"
+    // the arccos form's slope flips sign at K
+    approx::assert_abs_diff_eq!(left, expected, epsilon = ONE_SIDED_DIFFERENCE_ABS);
+    approx::assert_abs_diff_eq!(right, -expected, epsilon = ONE_SIDED_DIFFERENCE_ABS);
+    approx::assert_abs_diff_eq!(
+        n.printed_jump,
+        4.0 * expected.abs(),
+        epsilon = ONE_SIDED_DIFFERENCE_ABS
     );
     assert!(n.at_k.0 < n.bound && n.at_k.1 < n.bound);
 }

@@ -135,7 +135,11 @@ fn constant_twist_forces_are_parallel_to_the_darboux_vector() {
             assert!(t.holds, "{} holds", t.angle);
             assert_eq!(t.forces.len(), 3);
             let cross = force_cross_darboux(&ctx, &t.forces, phi, &at);
-            assert!(cross < 1e-12, "{}: |F × k| = {cross}", t.angle);
+            approx::assert_abs_diff_eq!(
+                cross,
+                0.0,
+                epsilon = kirchhoff_audit::tolerances::VANISHING_CROSS_PRODUCT_ABS
+            );
         }
     }
 }
