@@ -8,7 +8,8 @@
 //! exact solution φ ≡ 0 comb-2 … comb-4 hold while comb-1 (misprint) and comb-5 (division
 //! by sin 2φ) do not. Parameters on both sides of a = 1.
 
-use kirchhoff_audit::rod::crosscheck::{residual_rows, verdict_holds};
+use kirchhoff_audit::rod::crosscheck::residual_rows;
+use kirchhoff_audit::rod::numeric_class::NumericClass;
 use kirchhoff_audit::rod::params::RodParams;
 
 fn expected(profile: &str, label: &str, a: f64) -> Option<bool> {
@@ -67,13 +68,13 @@ fn numbers_agree_with_the_algebra_on_every_entry() {
             .unwrap();
         for row in residual_rows(&p) {
             if let Some(want) = expected(row.profile, row.label, a) {
-                let got = verdict_holds(row.verdict);
+                let got = row.class.is_rounding();
                 assert_eq!(
                     got, want,
-                    "a={a}: {} {} = {:e} ({})",
-                    row.profile, row.label, row.max_scaled, row.verdict
+                    "a={a}: {} {} = {:e} ({:?})",
+                    row.profile, row.label, row.max_scaled, row.class
                 );
-                assert_ne!(row.verdict, "undecided", "{row:?}");
+                assert!(!matches!(row.class, NumericClass::Undecided(_)), "{row:?}");
                 checked += 1;
             }
         }

@@ -1,10 +1,11 @@
 //! The numbers of a derivation come from its ledger: the `numerics` block says where to
 //! evaluate, `audit::numbers` computes, for any ledger, with no code specific to it.
 
-use kirchhoff_audit::audit::numbers::{NumberClass, compute};
+use kirchhoff_audit::audit::numbers::compute;
 use kirchhoff_audit::audit::{parse_ledger, run};
 use kirchhoff_audit::report::SEED_LEDGER;
 use kirchhoff_audit::rod::maps::paper_compatible_point;
+use kirchhoff_audit::rod::numeric_class::NumericClass;
 use kirchhoff_audit::tolerances::QUARTIC_ROOT_REL;
 
 const CORRECTED: &str = include_str!("../derivations/dandoloff-grahovski-corrected/ledger.txt");
@@ -13,7 +14,7 @@ fn class_of(
     n: &kirchhoff_audit::audit::numbers::Numbers,
     label: &str,
     profile: &str,
-) -> NumberClass {
+) -> NumericClass {
     let col = n
         .profiles
         .iter()
@@ -59,19 +60,19 @@ fn the_corrected_ledger_gets_its_numbers_without_code_of_its_own() {
     // untwisted helix solves the balance
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f3", "smooth"),
-        NumberClass::Rounding
+        NumericClass::Rounding
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f1s", "smooth"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f1s", "constant"),
-        NumberClass::Rounding
+        NumericClass::Rounding
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-sg", "printed"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     // the hard cases keep the twist equation at rounding level on the corrected lattice
     let sg = n
@@ -85,7 +86,7 @@ fn the_corrected_ledger_gets_its_numbers_without_code_of_its_own() {
             .unwrap_or_else(|| panic!("{}: no sg", c.name));
         assert_eq!(
             cell.class,
-            NumberClass::Rounding,
+            NumericClass::Rounding,
             "{}: {}",
             c.name,
             cell.residual
@@ -123,7 +124,7 @@ fn the_recipe_from_the_ledgers_quartic_agrees_with_the_typed_quartic() {
             .unwrap();
         assert_eq!(
             f1s.cells[smooth].as_ref().unwrap().class,
-            NumberClass::Failure
+            NumericClass::Failure
         );
     }
 }
@@ -149,15 +150,15 @@ fn a_small_test_ledger_with_a_block_of_its_own_is_evaluated() {
     assert_eq!(n.point.complementary_parameter, 0.5);
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f3", "smooth"),
-        NumberClass::Rounding
+        NumericClass::Rounding
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f3", "printed"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f1s", "smooth"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     assert!(n.cases.len() == 1 && n.witnesses.is_none() && n.recipe.is_none());
 }

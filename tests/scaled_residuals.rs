@@ -6,9 +6,10 @@
 //! order one. Parameters are drawn log-uniformly, extremes included.
 
 use kirchhoff_audit::elliptic::Parameter;
+use kirchhoff_audit::rod::numeric_class::NumericClass;
 use kirchhoff_audit::rod::params::{RodParams, check_evaluation_range};
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
-use kirchhoff_audit::rod::residuals::{Equation, Verdict, standard_residuals};
+use kirchhoff_audit::rod::residuals::{Equation, standard_residuals};
 use kirchhoff_audit::tolerances::RESIDUAL_ROUNDING_BOUND;
 use proptest::prelude::*;
 
@@ -21,12 +22,12 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     ]
 }
 
-fn twist_forms(p: RodParams, e: Parameter) -> Vec<(Equation, f64, Verdict)> {
+fn twist_forms(p: RodParams, e: Parameter) -> Vec<(Equation, f64, NumericClass)> {
     let prof = TwistProfile::new(ProfileKind::Smooth, p.with_parameter(e).unwrap()).unwrap();
     standard_residuals(&prof)
         .into_iter()
         .filter(|r| matches!(r.equation, Equation::F3 | Equation::SineGordon))
-        .map(|r| (r.equation, r.max_scaled, r.verdict()))
+        .map(|r| (r.equation, r.max_scaled, r.class()))
         .collect()
 }
 
@@ -51,7 +52,7 @@ proptest! {
         let e = Parameter::from_m1(m1).unwrap();
         for (eq, r, v) in twist_forms(p, e) {
             prop_assert!(
-                r <= RESIDUAL_ROUNDING_BOUND && v == Verdict::Holds,
+                r <= RESIDUAL_ROUNDING_BOUND && v == NumericClass::Rounding,
                 "{}: {r:e} ({v:?}) at a={a} b={b:e} k0={k0:e} tau0={tau0:e} m1={m1:e}",
                 eq.label()
             );
@@ -75,7 +76,7 @@ proptest! {
         let e = Parameter::from_m1(m1).unwrap();
         for (eq, r, v) in twist_forms(p, e) {
             prop_assert!(
-                v != Verdict::Fails,
+                v != NumericClass::Failure,
                 "{}: {r:e} reported failing at a={a} b={b:e} k0={k0:e} tau0={tau0:e} m1={m1:e}",
                 eq.label()
             );
@@ -100,7 +101,7 @@ proptest! {
         };
         for r in standard_residuals(&prof) {
             prop_assert!(
-                !r.max_scaled.is_nan() || r.verdict() == Verdict::Undecided,
+                !r.max_scaled.is_nan() || matches!(r.class(), NumericClass::Undecided(_)),
                 "{}: NaN taken for a verdict at a={a:e} b={b:e} k0={k0:e} tau0={tau0:e} m1={m1:e}",
                 r.equation.label()
             );
@@ -124,7 +125,7 @@ fn the_single_extremes_of_the_issue_are_decided_correctly() {
         for (eq, r, v) in twist_forms(p, e) {
             assert_eq!(
                 v,
-                Verdict::Holds,
+                NumericClass::Rounding,
                 "{}: {r:e} at a={a:e} b={b:e} k0={k0:e} {e:?}",
                 eq.label()
             );

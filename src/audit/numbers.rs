@@ -18,43 +18,12 @@ use super::numerics::{NumericPoint, Numerics, Recipe};
 use crate::algebra::{Context, Expr, Pos, Sym, parse_equations, poly::q_to_f64};
 use crate::elliptic::Parameter;
 use crate::rod::crosscheck::{WitnessRow, witness_rows};
+use crate::rod::numeric_class::NumericClass;
 use crate::rod::params::RodParams;
 use crate::rod::profiles::{ProfileKind, TwistProfile};
 use crate::rod::residuals::standard_residuals;
-use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 use serde::Serialize;
 use std::collections::HashMap;
-
-/// What a largest scaled residual says.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "class", content = "reason", rename_all = "lowercase")]
-pub enum NumberClass {
-    /// At rounding level (≤ [`RESIDUAL_ROUNDING_BOUND`]): the form holds along the profile.
-    Rounding,
-    /// An O(1) fraction of itself (≥ [`RESIDUAL_FAILURE_FLOOR`]): the form fails.
-    Failure,
-    /// Neither, with the reason.
-    Undecided(String),
-}
-
-impl NumberClass {
-    /// The class of a largest scaled residual.
-    pub fn of(x: f64) -> NumberClass {
-        if !x.is_finite() {
-            NumberClass::Undecided(
-                "the residual cannot be evaluated in double precision here".into(),
-            )
-        } else if x <= RESIDUAL_ROUNDING_BOUND {
-            NumberClass::Rounding
-        } else if x >= RESIDUAL_FAILURE_FLOOR {
-            NumberClass::Failure
-        } else {
-            NumberClass::Undecided(format!(
-                "between rounding level ({RESIDUAL_ROUNDING_BOUND:e}) and the failure floor ({RESIDUAL_FAILURE_FLOOR:e})"
-            ))
-        }
-    }
-}
 
 /// One entry's largest scaled residual along one profile.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -64,7 +33,7 @@ pub struct Cell {
     /// Where along the rod (None where the source does not say).
     pub at_s: Option<f64>,
     /// What it says.
-    pub class: NumberClass,
+    pub class: NumericClass,
 }
 
 /// One row of a table: an entry, one cell per column (None: not evaluable there).
@@ -176,7 +145,7 @@ fn cell(x: Option<f64>, at_s: Option<f64>) -> Option<Cell> {
     x.map(|residual| Cell {
         residual,
         at_s,
-        class: NumberClass::of(residual),
+        class: NumericClass::of(residual),
     })
 }
 
@@ -199,7 +168,12 @@ fn cells(
         .iter()
         .map(|l| {
             if let Some(r) = rod.iter().find(|r| r.equation.label() == *l) {
-                return cell(Some(r.max_scaled), Some(r.at_s));
+                // the transcription knows when its terms lost their scale
+                return Some(Cell {
+                    residual: r.max_scaled,
+                    at_s: Some(r.at_s),
+                    class: r.class(),
+                });
             }
             let a = along.get_or_insert_with(|| entry_residuals(ledger, audit, profile));
             let e = a.iter().find(|e| e.label == *l);

@@ -205,12 +205,13 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         } else {
             "n/a".to_string()
         };
-        out += &format!(
-            "{:<36} {:>12}  {}\n",
-            r.equation.label(),
-            value,
-            r.verdict().word()
-        );
+        // f1 and f2 define F1 and F2: their residual is zero by construction, said so
+        let word = if r.equation.holds_by_construction() && r.class().is_rounding() {
+            "defines F"
+        } else {
+            r.class().word()
+        };
+        out += &format!("{:<36} {:>12}  {}\n", r.equation.label(), value, word);
     }
     out += &format!(
         "\nother ledger entries (printed form; derived form){}\n",
@@ -240,7 +241,7 @@ fn ledger_residuals(
     profile: &TwistProfile,
     json: bool,
 ) -> Result<String, String> {
-    use kirchhoff_audit::audit::numbers::NumberClass;
+    use kirchhoff_audit::rod::numeric_class::NumericClass;
     let path = dir.join("ledger.txt");
     let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let ledger = kirchhoff_audit::audit::parse_ledger_bytes(&bytes)
@@ -248,12 +249,7 @@ fn ledger_residuals(
     let audit =
         kirchhoff_audit::audit::run(&ledger).map_err(|e| format!("{}: {e}", path.display()))?;
     let entries = kirchhoff_audit::audit::along::entry_residuals(&ledger, &audit, profile);
-    let word = |x: Option<f64>| match x.map(NumberClass::of) {
-        None => "n/a",
-        Some(NumberClass::Rounding) => "holds",
-        Some(NumberClass::Failure) => "FAILS",
-        Some(NumberClass::Undecided(_)) => "undecided",
-    };
+    let word = |x: Option<f64>| x.map_or("n/a", |x| NumericClass::of(x).word());
     if json {
         let obj: serde_json::Map<String, serde_json::Value> = entries
             .iter()

@@ -6,6 +6,7 @@
 use crate::audit::numbers::{Cell, Numbers, PointValues, Row, compute};
 use crate::audit::{Audit, Ledger};
 use crate::rod::crosscheck::WitnessRow;
+use crate::rod::numeric_class::NumericClass;
 use crate::rod::params::RodParams;
 use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 use serde_json::{Value, json};
@@ -32,23 +33,27 @@ pub fn hard_cases() -> Vec<(String, RodParams)> {
         .collect()
 }
 
-/// A residual as the report shows it: at rounding level it is written as the bound, so the
-/// report does not depend on the last bits of a rounding error.
-pub fn show_residual(x: f64) -> String {
-    if !x.is_finite() {
-        "not evaluable ?".to_string()
-    } else if x <= RESIDUAL_ROUNDING_BOUND {
-        format!("≤ {RESIDUAL_ROUNDING_BOUND:.0e} ✓")
-    } else if x >= RESIDUAL_FAILURE_FLOOR {
-        format!("{x:.2e} ✗")
-    } else {
-        format!("{x:.2e} ?")
+/// A residual as the report shows it, by its class: at rounding level it is written as the
+/// bound, so the report does not depend on the last bits of a rounding error; undecided is
+/// marked `?` (and "not evaluable" where there is no number to show).
+pub fn show_classified(x: f64, class: &NumericClass) -> String {
+    match class {
+        NumericClass::Rounding => format!("≤ {RESIDUAL_ROUNDING_BOUND:.0e} ✓"),
+        NumericClass::Failure => format!("{x:.2e} ✗"),
+        NumericClass::Undecided(_) if !x.is_finite() => "not evaluable ?".to_string(),
+        NumericClass::Undecided(_) => format!("{x:.2e} ?"),
     }
+}
+
+/// A residual of the ledger evaluator as the report shows it ([`show_classified`] with
+/// [`NumericClass::of`]).
+pub fn show_residual(x: f64) -> String {
+    show_classified(x, &NumericClass::of(x))
 }
 
 fn show_cell(c: &Option<Cell>) -> String {
     c.as_ref()
-        .map(|c| show_residual(c.residual))
+        .map(|c| show_classified(c.residual, &c.class))
         .unwrap_or_else(|| "–".into())
 }
 
@@ -321,13 +326,7 @@ fn recipe_section(n: &Numbers) -> String {
             .flat_map(|s| &s.rows)
             .fold((0, 0), |(f, t), row| {
                 match row.cells.get(i).and_then(|c| c.as_ref()) {
-                    Some(c) => (
-                        f + usize::from(matches!(
-                            c.class,
-                            crate::audit::numbers::NumberClass::Failure
-                        )),
-                        t + 1,
-                    ),
+                    Some(c) => (f + usize::from(c.class == NumericClass::Failure), t + 1),
                     None => (f, t),
                 }
             });

@@ -2,10 +2,11 @@
 //! them; nothing here formats Markdown): the largest scaled residual of every equation
 //! for every profile, and both ODE witnesses with their error estimates and verdicts.
 
+use super::numeric_class::NumericClass;
 use super::ode::{OdeError, Tolerances};
 use super::params::RodParams;
 use super::profiles::{ProfileError, ProfileKind, TwistProfile};
-use super::residuals::{Verdict, standard_residuals};
+use super::residuals::standard_residuals;
 use super::witness::{full_witness, reduced_witness};
 use crate::tolerances::{
     WITNESS_AGREEMENT_FACTOR, WITNESS_CLOSED_FORM_FLOOR, WITNESS_RESOLUTION_LIMIT,
@@ -19,7 +20,8 @@ pub struct ResidualRow {
     pub label: &'static str,
     pub max_scaled: f64,
     pub at_s: f64,
-    pub verdict: &'static str,
+    /// What the residual says.
+    pub class: NumericClass,
 }
 
 /// Every profile's residuals at `p` (profiles that do not exist there, such as a kink at
@@ -43,7 +45,7 @@ pub fn residual_rows(p: &RodParams) -> Vec<ResidualRow> {
                     label: r.equation.label(),
                     max_scaled: r.max_scaled,
                     at_s: r.at_s,
-                    verdict: r.verdict().word(),
+                    class: r.class(),
                 })
         })
         .collect()
@@ -141,11 +143,6 @@ pub fn witness_rows(p: &RodParams, periods: f64) -> Result<Vec<WitnessRow>, Cros
         });
     }
     Ok(rows)
-}
-
-/// True when a verdict word means the equation holds (or defines a force).
-pub fn verdict_holds(word: &str) -> bool {
-    word == Verdict::Holds.word() || word == Verdict::ByConstruction.word()
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@ pub mod energy;
 pub mod first_principles;
 pub mod jet;
 pub mod maps;
+pub mod numeric_class;
 pub mod ode;
 pub mod params;
 pub mod profiles;

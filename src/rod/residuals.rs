@@ -18,6 +18,7 @@
 //! and a form that fails shows an O(1) fraction of its own size.
 
 use super::jet::Jet;
+use super::numeric_class::NumericClass;
 use super::params::RodParams;
 use super::profiles::{TwistProfile, TwistState};
 
@@ -543,46 +544,13 @@ pub fn scale_exponents(profile: &TwistProfile) -> Vec<i32> {
     out
 }
 
-/// Verdict on one residual against the named bounds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Verdict {
-    /// Below [`crate::tolerances::RESIDUAL_ROUNDING_BOUND`].
-    Holds,
-    /// Above [`crate::tolerances::RESIDUAL_FAILURE_FLOOR`].
-    Fails,
-    /// In between: neither rounding nor an O(1) failure.
-    Undecided,
-    /// `f1`, `f2`: they define F1, F2.
-    ByConstruction,
-}
-
 impl EquationResidual {
-    /// The verdict on this residual.
-    pub fn verdict(&self) -> Verdict {
-        use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
-        if !self.well_scaled || self.max_scaled.is_nan() {
-            Verdict::Undecided
-        } else if self.equation.holds_by_construction() {
-            Verdict::ByConstruction
-        } else if self.max_scaled <= RESIDUAL_ROUNDING_BOUND {
-            Verdict::Holds
-        } else if self.max_scaled >= RESIDUAL_FAILURE_FLOOR {
-            Verdict::Fails
-        } else {
-            Verdict::Undecided
-        }
-    }
-}
-
-impl Verdict {
-    /// A word for tables.
-    pub fn word(&self) -> &'static str {
-        match self {
-            Verdict::Holds => "holds",
-            Verdict::Fails => "FAILS",
-            Verdict::Undecided => "undecided",
-            Verdict::ByConstruction => "defines F",
-        }
+    /// The class of this residual ([`NumericClass::of_evaluation`]: undecided, with the
+    /// reason, where its terms lost their scale). `f1` and `f2` define F1 and F2, so their
+    /// residual is zero and they are at rounding level by construction
+    /// ([`Equation::holds_by_construction`]).
+    pub fn class(&self) -> NumericClass {
+        NumericClass::of_evaluation(self.max_scaled, self.well_scaled)
     }
 }
 
