@@ -307,9 +307,7 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<
     }
     // the model's energy density along the rod (the ledger's own density symbol, such as h,
     // is defined by its equations: `defined_values`)
-    let density = 0.5
-        * (b * (tau0 + st.phi_s).powi(2) + (1.0 - a) * k0 * k0 * st.sin_phi.powi(2) + a * k0 * k0);
-    put("H_s", density);
+    put("H_s", crate::rod::energy::energy_density(p, &st));
     v
 }
 

@@ -1,7 +1,9 @@
 //! Elastic energy per period of the twisted helix (paper `helix1`, `eq:E-periodic`,
 //! `helix3` and the final inequality).
 //!
-//! Density (paper `helix1`): `h = ½ [b (tau0 + φ_s)² + (1−a) k0² sin²φ + a k0²]`.
+//! Density: the model's `½ M·k` ([`super::first_principles::energy_density_at`]) on the
+//! helix's twist vector `(k0 sin φ, k0 cos φ, tau0 + φ_s)` (paper `eq:kappa_0`), which is
+//! the paper's `helix1`, `h = ½ [b (tau0 + φ_s)² + (1−a) k0² sin²φ + a k0²]`.
 //!
 //! - [`energy_per_period_quadrature`]: `∫ h ds` over one period `d` of φ mod 2π by the
 //!   trapezoidal rule, which converges geometrically for a smooth periodic integrand over
@@ -21,7 +23,7 @@
 //!   `2 tau0 Δφ + (k0/μ) sqrt((1−a)/b)(E − μ'² K/3) ≤ 4π tau0 − (1/3)(k0²/μ)((1−a)/b) d < 0`.
 
 use super::params::{RodParams, modulus};
-use super::profiles::TwistProfile;
+use super::profiles::{TwistProfile, TwistState};
 use crate::elliptic::{Parameter, complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use std::f64::consts::PI;
 
@@ -35,11 +37,16 @@ pub fn complete_integrals(q: &Parameter) -> (f64, f64) {
     }
 }
 
-/// The energy density `h` (paper `helix1`) at one point.
-pub fn energy_density(p: &RodParams, phi_s: f64, sin_phi: f64) -> f64 {
-    let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
-    let k3 = tau0 + phi_s;
-    0.5 * (b * k3 * k3 + (1.0 - a) * k0 * k0 * sin_phi * sin_phi + a * k0 * k0)
+/// The energy density `h = ½ M·k` at one point of a twist profile: the model's density
+/// ([`super::first_principles::energy_density_at`]) on the twist vector
+/// `(k0 sin φ, k0 cos φ, tau0 + φ_s)` (paper `eq:kappa_0`).
+pub fn energy_density(p: &RodParams, st: &TwistState) -> f64 {
+    let kappa = [
+        p.k0() * st.sin_phi,
+        p.k0() * st.cos_phi,
+        p.tau0() + st.phi_s,
+    ];
+    super::first_principles::energy_density_at(p.a(), p.b(), kappa)
 }
 
 /// A quadrature value with the change from halving the number of points.
@@ -61,7 +68,7 @@ pub fn energy_per_period_quadrature(profile: &TwistProfile, n: usize) -> Option<
     let f: Vec<f64> = (0..n)
         .map(|i| {
             let st = profile.state(-0.5 * d + h * i as f64);
-            energy_density(p, st.phi_s, st.sin_phi)
+            energy_density(p, &st)
         })
         .collect();
     let full: f64 = f.iter().sum::<f64>() * h;
@@ -100,9 +107,10 @@ pub fn energy_per_period_corrected(p: &RodParams) -> Option<f64> {
     )
 }
 
-/// `helix3`: `l (b tau0² + a k0²)` for a length `2l = d`.
+/// `helix3`: `l (b tau0² + a k0²)` for a length `2l = d`: the density of the untwisted
+/// helix (φ ≡ 0, constant along the rod) times `d`.
 pub fn energy_no_twist(p: &RodParams, d: f64) -> f64 {
-    0.5 * d * (p.b() * p.tau0() * p.tau0() + p.a() * p.k0() * p.k0())
+    d * energy_density(p, &TwistProfile::constant(*p).state(0.0))
 }
 
 /// The paper's `eq:E-periodic` with `Δφ = φ(l) − φ(−l)` and `2l = d`; `None` for `a > 1`
@@ -179,5 +187,26 @@ mod tests {
             .unwrap();
         assert_eq!(energy_per_period_paper(&p, 1.0, -2.0 * PI), None);
         assert!(energy_per_period_corrected(&p).unwrap().is_finite());
+    }
+
+    #[test]
+    fn the_untwisted_energy_is_helix3_from_the_models_density() {
+        // l (b tau0² + a k0²) with 2l = d = 2, by hand
+        let p = RodParams::new(0.5, 1.3, 0.8, 0.4).unwrap();
+        approx::assert_relative_eq!(
+            energy_no_twist(&p, 2.0),
+            1.3 * 0.16 + 0.5 * 0.64,
+            max_relative = crate::tolerances::EXACT_VS_F64_REL
+        );
+        // and the density of a twisted state is ½(κ₁² + a κ₂² + b κ₃²) of eq:kappa_0's κ
+        let st = TwistProfile::smooth_lattice(p.with_modulus(0.6).unwrap())
+            .unwrap()
+            .state(0.3);
+        let (k1, k2, k3) = (0.8 * st.sin_phi, 0.8 * st.cos_phi, 0.4 + st.phi_s);
+        approx::assert_relative_eq!(
+            energy_density(&p, &st),
+            0.5 * (k1 * k1 + 0.5 * k2 * k2 + 1.3 * k3 * k3),
+            max_relative = crate::tolerances::EXACT_VS_F64_REL
+        );
     }
 }

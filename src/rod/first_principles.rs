@@ -344,6 +344,52 @@ pub mod laws {
     }
 }
 
+/// The symbols [`energy_density_at`] gives values to, in its argument order.
+const DENSITY_ARGUMENTS: [&str; 5] = [names::A, names::B, names::K[0], names::K[1], names::K[2]];
+
+/// The terms of [`laws::energy_density`] as (coefficient, powers of a, b, κ₁, κ₂, κ₃), read
+/// once from the exact polynomial.
+fn density_terms() -> &'static [(f64, [i32; 5])] {
+    static TERMS: std::sync::OnceLock<Vec<(f64, [i32; 5])>> = std::sync::OnceLock::new();
+    TERMS.get_or_init(|| {
+        let e = laws::energy_density(&base_context());
+        assert!(
+            e.denominator().is_empty(),
+            "the model's energy density is a polynomial"
+        );
+        e.numerator()
+            .terms()
+            .map(|(m, c)| {
+                let mut powers = [0i32; 5];
+                for &(s, k) in m {
+                    let i = DENSITY_ARGUMENTS
+                        .iter()
+                        .position(|n| Sym::new(n) == s)
+                        .expect("the energy density is written in a, b and the κᵢ only");
+                    powers[i] = k as i32;
+                }
+                (crate::algebra::poly::q_to_f64(c), powers)
+            })
+            .collect()
+    })
+}
+
+/// The model's energy density ½ M·k ([`laws::energy_density`], the torque law's
+/// stiffnesses 1, a, b on the twist components) in floating point: the exact polynomial
+/// evaluated at `a`, `b` and `kappa` = (κ₁, κ₂, κ₃). The numerical layer's only density:
+/// nothing else writes the formula again.
+pub fn energy_density_at(a: f64, b: f64, kappa: [f64; 3]) -> f64 {
+    let x = [a, b, kappa[0], kappa[1], kappa[2]];
+    density_terms()
+        .iter()
+        .map(|(c, p)| {
+            p.iter()
+                .zip(x)
+                .fold(*c, |t, (&k, v)| if k == 0 { t } else { t * v.powi(k) })
+        })
+        .sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -385,5 +431,36 @@ mod tests {
         let facts = f.facts(&ctx).unwrap();
         assert!(facts.orthonormal && facts.darboux_ok);
         assert_eq!(facts.orientation, Expr::int(-1));
+    }
+
+    #[test]
+    fn the_numeric_energy_density_is_the_exact_one_evaluated() {
+        use crate::algebra::q;
+        use crate::tolerances::EXACT_VS_F64_REL;
+        // the torque law's ½(κ₁² + a κ₂² + b κ₃²), by hand
+        assert_eq!(
+            energy_density_at(0.5, 2.0, [1.0, 2.0, 3.0]),
+            0.5 * (1.0 + 0.5 * 4.0 + 2.0 * 9.0)
+        );
+        // and the exact polynomial at rational points, in exact arithmetic
+        let e = laws::energy_density(&base_context());
+        for (a, b, k) in [
+            (q(1, 2), q(13, 10), [q(3, 5), q(-4, 5), q(7, 10)]),
+            (q(17, 10), q(1, 20), [q(-2, 1), q(1, 3), q(5, 1)]),
+        ] {
+            let mut at = std::collections::HashMap::new();
+            at.insert(Sym::new(names::A), a.clone());
+            at.insert(Sym::new(names::B), b.clone());
+            for (n, x) in names::K.iter().zip(&k) {
+                at.insert(Sym::new(n), x.clone());
+            }
+            let exact = crate::algebra::poly::q_to_f64(&e.eval_exact(&at).unwrap());
+            let f = |x: &crate::algebra::Q| crate::algebra::poly::q_to_f64(x);
+            approx::assert_relative_eq!(
+                energy_density_at(f(&a), f(&b), [f(&k[0]), f(&k[1]), f(&k[2])]),
+                exact,
+                max_relative = EXACT_VS_F64_REL
+            );
+        }
     }
 }
