@@ -176,3 +176,84 @@ fn a_block_naming_an_unknown_entry_is_an_error_at_its_column() {
     assert!(e.to_string().contains("eq:nowhere"), "{e}");
     assert!(e.column > 1, "{e}");
 }
+
+/// The ledger evaluator (the ledger's own printed forms, `audit::along`) and the seed's
+/// transcription (`rod::residuals`) never contradict each other on the seed's table: at the
+/// reference point and every hard case, along every profile, wherever both decide (rounding
+/// level or failure) they decide alike. eq:dens holds along the corrected lattice only read
+/// as the paper means it (its global verdict's convention C0-rescaled), and near the kink
+/// (1 − m² = 1e-10) the lattice's C0 is a small difference of large terms at s = 0: both
+/// decided alike here. One difference of reading remains, asserted as such: eq:dens for
+/// a > 1.
+#[test]
+fn the_ledger_evaluator_never_contradicts_the_transcription_on_the_seed_table() {
+    use kirchhoff_audit::audit::along::entry_residuals;
+    use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
+    use kirchhoff_audit::rod::residuals::standard_residuals;
+    let ledger = parse_ledger(SEED_LEDGER).unwrap();
+    let audit = run(&ledger).unwrap();
+    let n = ledger.numerics.as_ref().unwrap();
+    let points = std::iter::once(("reference", n.point.params))
+        .chain(n.cases.iter().map(|c| (c.name.as_str(), c.point.params)));
+    let (mut both, mut dens_read) = (0, 0);
+    for (name, p) in points {
+        for &kind in &n.profiles {
+            let Ok(profile) = TwistProfile::new(kind, p) else {
+                continue;
+            };
+            let rod = standard_residuals(&profile);
+            let along = entry_residuals(&ledger, &audit, &profile);
+            for label in &n.table {
+                let r = rod.iter().find(|r| r.equation.label() == label).unwrap();
+                let e = along.iter().find(|e| &e.label == label).unwrap();
+                let x = e
+                    .printed_read
+                    .or(e.printed)
+                    .expect("an equation along the rod");
+                let (cr, ce) = (r.class(), NumericClass::of(x));
+                // near the kink the lattice's C0 is taken where it is computed without
+                // cancellation (at s = 0 it is a difference of terms 1e10 times larger)
+                let near_kink = p.parameter().is_some_and(|q| q.m1() < 1e-8);
+                if near_kink && kind == ProfileKind::Smooth && label == "eq:phi_s" {
+                    assert_eq!(ce, NumericClass::Rounding, "{name}: {x:e}");
+                }
+                if matches!(cr, NumericClass::Undecided(_))
+                    || matches!(ce, NumericClass::Undecided(_))
+                {
+                    continue;
+                }
+                // the two readings of eq:dens part for a > 1: the transcription gives C0 the
+                // value eq:dens:C0 prints, ((1 − a)/b) k0² (m'/m)², the profile's constant
+                // only for a < 1; the ledger evaluator the profile's own constant, rescaled
+                // as the convention says (what remains before the transcription can go)
+                if label == "eq:dens" && p.a() > 1.0 && cr != ce {
+                    assert_eq!(
+                        (cr, ce),
+                        (NumericClass::Failure, NumericClass::Rounding),
+                        "{name}"
+                    );
+                    continue;
+                }
+                assert_eq!(
+                    cr,
+                    ce,
+                    "{name}, {}, {label}: transcription {:e}, ledger {x:e}",
+                    kind.name(),
+                    r.max_scaled
+                );
+                both += 1;
+                if label == "eq:dens" && kind == ProfileKind::Smooth && p.a() < 1.0 {
+                    assert!(
+                        e.printed_read.is_some(),
+                        "{name}: eq:dens read under its convention"
+                    );
+                    assert_eq!(ce, NumericClass::Rounding, "{name}");
+                    dens_read += 1;
+                }
+            }
+        }
+    }
+    // every point and profile, nearly every cell decided by both
+    assert!(both >= 500, "only {both} cells decided by both");
+    assert!(dens_read >= 7, "{dens_read}");
+}

@@ -30,6 +30,46 @@ pub struct EntryResidual {
     pub printed_at: Option<f64>,
     /// Where the derived form's residual is largest.
     pub derived_at: Option<f64>,
+    /// Of the printed form read as the audit's global verdict reads it: under the
+    /// conventions that verdict names, where the verdict is `convention` and each of them
+    /// substitutes values (`substitute C0 = C0/b`); None otherwise.
+    pub printed_read: Option<f64>,
+    /// Where that residual is largest.
+    pub printed_read_at: Option<f64>,
+}
+
+/// The value substitutions of the named conventions, where every one of them is a
+/// `substitute X = E, …` action whose right sides read in `ctx`; None otherwise (no
+/// convention, or one that rewrites the profile or the frame).
+fn convention_substitutions(
+    names: &[String],
+    ledger: &Ledger,
+    ctx: &Context,
+) -> Option<Vec<(Sym, Expr)>> {
+    if names.is_empty() {
+        return None;
+    }
+    let mut out = Vec::new();
+    for n in names {
+        let c = ledger.conventions.iter().find(|c| &c.name == n)?;
+        let items = c.action.trim().strip_prefix("substitute ")?;
+        for item in items.split(',') {
+            let (x, e) = item.split_once('=')?;
+            let e = crate::algebra::parse(e.trim(), ctx).ok()?;
+            out.push((Sym::new(x.trim()), e));
+        }
+    }
+    Some(out)
+}
+
+/// The values of a point with each substituted symbol given its substitute's value there
+/// (all right sides evaluated on the original values, as a simultaneous substitution).
+fn substituted(v: &HashMap<Sym, f64>, subs: &[(Sym, Expr)]) -> Option<HashMap<Sym, f64>> {
+    let mut out = v.clone();
+    for (x, e) in subs {
+        out.insert(*x, e.eval_f64(v)?);
+    }
+    Some(out)
 }
 
 fn equations(text: &str, ctx: &Context) -> Option<Vec<Expr>> {
@@ -229,6 +269,70 @@ fn defined_values(
     added
 }
 
+/// A value with the sum of the magnitudes of its numerator's terms (how much rounding it can
+/// carry); `None` if a symbol has no value.
+fn with_magnitude(e: &Expr, v: &HashMap<Sym, f64>) -> Option<(f64, f64)> {
+    let value = e.eval_f64(v)?;
+    let mut mag = 0.0;
+    for (m, c) in e.numerator().terms() {
+        let mut t = q_to_f64(c);
+        for &(s, k) in m {
+            t *= v.get(&s)?.powi(k as i32);
+        }
+        mag += t.abs();
+    }
+    let den = e.denominator_poly().eval_f64(v)?;
+    Some((value, mag / den.abs()))
+}
+
+/// The integration constants the holding first integrals define (each constant symbol still
+/// without a value that one of them determines linearly), each taken at the candidate point
+/// where it is computed with the least cancellation: the smallest magnitude of the known
+/// part relative to the constant's coefficient (near m = 1 a lattice's C0 is a small
+/// difference of large terms at s = 0, and exact where sin φ = 0).
+fn integration_constants(
+    candidates: &[HashMap<Sym, f64>],
+    integrals: &[&Vec<Expr>],
+    ctx: &Context,
+) -> Vec<(Sym, f64)> {
+    let mut out: Vec<(Sym, f64)> = Vec::new();
+    for e in integrals.iter().flat_map(|set| set.iter()) {
+        let mut best: Option<(Sym, f64, f64)> = None;
+        for v in candidates {
+            let unknown: Vec<Sym> = e
+                .symbols()
+                .into_iter()
+                .filter(|s| !v.contains_key(s) && !out.iter().any(|(x, _)| x == s))
+                .collect();
+            let [x] = unknown.as_slice() else {
+                continue;
+            };
+            if ctx.kind(*x) != Some(Kind::Constant) {
+                continue;
+            }
+            let mut v = v.clone();
+            v.extend(out.iter().copied());
+            let c = e.coefficients_in(*x);
+            let [a0, a1] = c.as_slice() else {
+                continue;
+            };
+            if let (Some((p, mag)), Some(q)) = (with_magnitude(a0, &v), a1.eval_f64(&v))
+                && q != 0.0
+                && (-p / q).is_finite()
+            {
+                let error = mag / q.abs();
+                if best.is_none_or(|(_, _, e)| error < e) {
+                    best = Some((*x, -p / q, error));
+                }
+            }
+        }
+        if let Some((x, value, _)) = best {
+            out.push((x, value));
+        }
+    }
+    out
+}
+
 fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<Sym, f64> {
     let p = profile.params();
     let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
@@ -346,9 +450,9 @@ pub fn entry_residuals(
         v
     };
     // integration constants: the true first integral reads "… = const", so the constant's
-    // name comes from a printed first integral the audit found to hold globally; its value at
-    // s = 0 (constant along the profile, so the other points test it)
-    let mut origin = at(0.0);
+    // name comes from a printed first integral the audit found to hold globally; its value
+    // at s = 0 or a sample point, wherever it is computed most accurately (constant along
+    // the profile, so the other points test it)
     let integrals: Vec<Vec<Expr>> = audit
         .entries
         .iter()
@@ -356,9 +460,13 @@ pub fn entry_residuals(
         .filter_map(|e| equations(&e.printed_plain, &ctx))
         .collect();
     let integrals: Vec<&Vec<Expr>> = integrals.iter().collect();
-    let constants = defined_values(&mut origin, &integrals, &ctx, Kind::Constant);
     let all: Vec<&Vec<Expr>> = derived.iter().flatten().collect();
     let arcs = sample_points(profile, 3.0, 24);
+    let candidates: Vec<HashMap<Sym, f64>> = std::iter::once(0.0)
+        .chain(arcs.iter().copied())
+        .map(&at)
+        .collect();
+    let constants = integration_constants(&candidates, &integrals, &ctx);
     let points: Vec<HashMap<Sym, f64>> = arcs
         .iter()
         .map(|&s| {
@@ -368,13 +476,18 @@ pub fn entry_residuals(
             v
         })
         .collect();
-    // the largest residual and its arc length (a NaN is kept, so that it cannot hide)
-    let worst = |eqs: &Option<Vec<Expr>>| -> Option<(f64, f64)> {
+    // the largest residual and its arc length (a NaN is kept, so that it cannot hide),
+    // with the point's values substituted as a convention reads them
+    let worst_read = |eqs: &Option<Vec<Expr>>, subs: &[(Sym, Expr)]| -> Option<(f64, f64)> {
         let eqs = eqs.as_ref()?;
         let mut w: (f64, f64) = (0.0, arcs.first().copied().unwrap_or(0.0));
         for e in eqs {
             for (p, &s) in points.iter().zip(&arcs) {
-                let r = scaled(e, p)?;
+                let r = if subs.is_empty() {
+                    scaled(e, p)?
+                } else {
+                    scaled(e, &substituted(p, subs)?)?
+                };
                 if r > w.0 || r.is_nan() {
                     w = (r, s);
                 }
@@ -382,6 +495,7 @@ pub fn entry_residuals(
         }
         Some(w)
     };
+    let worst = |eqs: &Option<Vec<Expr>>| worst_read(eqs, &[]);
     audit
         .entries
         .iter()
@@ -393,12 +507,20 @@ pub fn entry_residuals(
                 equations(&e.printed_plain, &ctx)
             };
             let (p, d) = (worst(&printed), worst(derived));
+            let read = if e.global == Verdict::Convention {
+                convention_substitutions(&e.global_conventions, ledger, &ctx)
+                    .and_then(|subs| worst_read(&printed, &subs))
+            } else {
+                None
+            };
             EntryResidual {
                 label: e.label.clone(),
                 printed: p.map(|x| x.0),
                 derived: d.map(|x| x.0),
                 printed_at: p.map(|x| x.1),
                 derived_at: d.map(|x| x.1),
+                printed_read: read.map(|x| x.0),
+                printed_read_at: read.map(|x| x.1),
             }
         })
         .collect()

@@ -150,7 +150,8 @@ fn cell(x: Option<f64>, at_s: Option<f64>) -> Option<Cell> {
 }
 
 /// The cells of `labels` along one profile: from the seed transcription when `transcribed`
-/// and it has the label, else from the ledger evaluator (printed form).
+/// and it has the label, else from the ledger evaluator (the printed form, read under its
+/// conventions where the audit's global verdict is `convention`).
 fn cells(
     labels: &[&str],
     profile: &TwistProfile,
@@ -176,8 +177,13 @@ fn cells(
                 });
             }
             let a = along.get_or_insert_with(|| entry_residuals(ledger, audit, profile));
-            let e = a.iter().find(|e| e.label == *l);
-            cell(e.and_then(|e| e.printed), e.and_then(|e| e.printed_at))
+            let e = a.iter().find(|e| e.label == *l)?;
+            // the printed form as the audit reads it (under its conventions), where it is
+            // read so; else as printed
+            match e.printed_read {
+                Some(r) => cell(Some(r), e.printed_read_at),
+                None => cell(e.printed, e.printed_at),
+            }
         })
         .collect()
 }
