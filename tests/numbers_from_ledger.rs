@@ -108,9 +108,10 @@ fn the_recipe_from_the_ledgers_quartic_agrees_with_the_typed_quartic() {
     assert_eq!(r.error, None);
     let typed = paper_compatible_point(r.a, r.b, r.tau0);
     assert_eq!(r.solutions.len(), typed.len());
-    for (s, (k0, mu)) in r.solutions.iter().zip(&typed) {
-        approx::assert_relative_eq!(s.point.k0, *k0, max_relative = QUARTIC_ROOT_REL);
-        approx::assert_relative_eq!(s.point.parameter, mu.m(), max_relative = QUARTIC_ROOT_REL);
+    for (s, p) in r.solutions.iter().zip(&typed) {
+        approx::assert_relative_eq!(s.point.k0, p.k0(), max_relative = QUARTIC_ROOT_REL);
+        let m = p.parameter().expect("the typed point has its modulus").m();
+        approx::assert_relative_eq!(s.point.parameter, m, max_relative = QUARTIC_ROOT_REL);
         // at the paper's own numbers the corrected lattice still fails the force balance
         let f1s = s
             .rows

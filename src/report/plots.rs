@@ -7,13 +7,12 @@
 //!   are dropped there), with a legend below the plot.
 //! - [`numerical_figures`]: the figures of the numerical cross-check, by file name.
 
-use crate::elliptic::Parameter;
 use crate::rod::maps::{
     Map, c0_sign_map, energy_map_ab, energy_over_modulus, linspace, quartic_positive_root_map,
     residuals_over_modulus,
 };
 use crate::rod::ode::Tolerances;
-use crate::rod::params::{RodParams, lattice_parameter};
+use crate::rod::params::RodParams;
 use crate::rod::profiles::ProfileKind;
 use crate::rod::profiles::TwistProfile;
 use crate::rod::witness::{full_drift_series, reduced_drift_series};
@@ -268,14 +267,17 @@ fn cat(label: &str, color: RGBColor) -> Category {
 
 /// Where the paper's `eq:compat-cond3` gives C0 > 0, over (a, b).
 pub fn c0_sign_figure(k0: f64, tau0: f64) -> Result<String, PlotError> {
-    let m = c0_sign_map(linspace(0.05, 6.0, 120), linspace(0.05, 3.0, 60), k0, tau0);
+    // a and b vary over the map; 1 and 1 only make the base a rod
+    let base = RodParams::new(1.0, 1.0, k0, tau0).map_err(|e| PlotError::Backend(e.to_string()))?;
+    let m = c0_sign_map(&base, linspace(0.05, 6.0, 120), linspace(0.05, 3.0, 60));
     let cats = [
         cat("C₀ < 0", RED),
         cat("C₀ = 0", BLACK),
         cat("C₀ > 0", BLUE),
     ];
     let title = format!("sign of C₀ (eq:compat-cond3), k₀ = {k0}, τ₀ = {tau0}");
-    category_map_svg(&m, &title, &cats, |&v| (v + 1) as usize)
+    // every (a, b) of the axes is a rod (a, b > 0): no cell is None
+    category_map_svg(&m, &title, &cats, |v| v.map_or(1, |v| (v + 1) as usize))
 }
 
 /// Number of positive roots k0² of the paper's quartic, over (a, b).
@@ -293,16 +295,11 @@ pub fn quartic_roots_figure(tau0: f64) -> Result<String, PlotError> {
 /// Over (a, b): is the twisted lattice lower in energy than the untwisted helix
 /// (quadrature), and does the paper's final inequality hold?
 pub fn energy_figure(k0: f64, tau0: f64, modulus: f64) -> Result<String, PlotError> {
-    let e = Parameter::from_modulus(modulus)
-        .map_err(|e| PlotError::Backend(e.to_string()))
-        .and_then(|q| lattice_parameter(q).map_err(|e| PlotError::Backend(e.to_string())))?;
-    let m = energy_map_ab(
-        linspace(0.02, 2.0, 60),
-        linspace(0.05, 3.0, 40),
-        k0,
-        tau0,
-        e,
-    );
+    // a and b vary over the map; 1 and 1 only make the base a rod
+    let base = RodParams::new(1.0, 1.0, k0, tau0)
+        .and_then(|p| p.with_modulus(modulus))
+        .map_err(|e| PlotError::Backend(e.to_string()))?;
+    let m = energy_map_ab(&base, linspace(0.02, 2.0, 60), linspace(0.05, 3.0, 40));
     let cats = [
         cat("no lattice", BLACK),
         cat("twist lower, paper's inequality holds", GREEN),
@@ -570,7 +567,8 @@ mod tests {
 
     #[test]
     fn category_map_draws_one_rectangle_per_cell_and_the_legend() {
-        let m = c0_sign_map(linspace(0.1, 5.0, 6), linspace(0.1, 2.0, 4), 1.0, 0.0);
+        let base = RodParams::new(1.0, 1.0, 1.0, 0.0).unwrap();
+        let m = c0_sign_map(&base, linspace(0.1, 5.0, 6), linspace(0.1, 2.0, 4));
         let cats = [
             Category {
                 label: "C0 < 0".into(),
@@ -581,8 +579,13 @@ mod tests {
                 color: BLUE,
             },
         ];
-        let svg =
-            category_map_svg(&m, "sign of C0", &cats, |&v| if v < 0 { 0 } else { 1 }).unwrap();
+        let svg = category_map_svg(
+            &m,
+            "sign of C0",
+            &cats,
+            |&v| if v < Some(0) { 0 } else { 1 },
+        )
+        .unwrap();
         assert!(svg.starts_with("<svg"));
         assert!(
             svg.contains("C0 &lt; 0") || svg.contains("C0 < 0"),

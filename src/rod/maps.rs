@@ -34,8 +34,9 @@ use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
-/// C0 of `eq:compat-cond3`.
-pub fn c0_compat(a: f64, b: f64, k0: f64, tau0: f64) -> f64 {
+/// C0 of `eq:compat-cond3` for the rod `p`.
+pub fn c0_compat(p: &RodParams) -> f64 {
+    let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
     b * tau0 * tau0 / 12.0 + ((1.0 - a) / 4.0 + b / 2.0) * k0 * k0
 }
 
@@ -85,9 +86,10 @@ pub fn quartic_roots_in_k0(a: f64, b: f64, tau0: f64) -> Vec<f64> {
 }
 
 /// The coefficients `A`, `B`, `C` of `eq:comb-coeff` for a given C0 (normalisation of
-/// `eq:phi_s`).
-pub fn comb_coefficients(a: f64, b: f64, k0: f64, tau0: f64, c0: f64) -> (f64, f64, f64) {
-    let (k2, t2) = (k0 * k0, tau0 * tau0);
+/// `eq:phi_s`) for the rod `p`.
+pub fn comb_coefficients(p: &RodParams, c0: f64) -> (f64, f64, f64) {
+    let (a, b) = (p.a(), p.b());
+    let (k2, t2) = (p.k0() * p.k0(), p.tau0() * p.tau0());
     let g = 2.0 * (b + a - 1.0) * k2 - 4.0 * c0 - b * t2;
     let qa = -9.0 * (1.0 - a).powi(2) * k2 * k2;
     let qb = -8.0 * b * t2 * (1.0 - a) * k2 - 6.0 * (1.0 - a) * k2 * g;
@@ -96,7 +98,7 @@ pub fn comb_coefficients(a: f64, b: f64, k0: f64, tau0: f64, c0: f64) -> (f64, f
 }
 
 /// Scaled residuals (|lhs − rhs| / (|lhs| + |rhs|)) of the paper's parameter conditions at
-/// `(a, b, k0, tau0)`, with `C0` from `eq:compat-cond3` and `r = (μ'/μ)²` from equating it
+/// the rod's `(a, b, k0, tau0)`, with `C0` from `eq:compat-cond3` and `r = (μ'/μ)²` from equating it
 /// with the C0 of `eq:dens`, `r = C0 b / ((1−a) k0²)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CompatResiduals {
@@ -109,10 +111,10 @@ pub struct CompatResiduals {
 }
 
 /// The residuals of `eq:compat-cond` and `eq:compat-cond2` (see [`CompatResiduals`]).
-pub fn compat_residuals(a: f64, b: f64, k0: f64, tau0: f64) -> CompatResiduals {
-    let c0 = c0_compat(a, b, k0, tau0);
-    let r = c0 * b / ((1.0 - a) * k0 * k0);
-    let (qa, qb, qc) = comb_coefficients(a, b, k0, tau0, c0);
+pub fn compat_residuals(p: &RodParams) -> CompatResiduals {
+    let c0 = c0_compat(p);
+    let r = c0 * p.b() / ((1.0 - p.a()) * p.k0() * p.k0());
+    let (qa, qb, qc) = comb_coefficients(p, c0);
     let rel = |l: f64, rhs: f64| {
         let w = l.abs() + rhs.abs();
         if w == 0.0 { 0.0 } else { (l - rhs).abs() / w }
@@ -216,17 +218,18 @@ where
     }
 }
 
-/// Sign of C0 of `eq:compat-cond3` over `(a, b)` for given `k0`, `tau0`: −1, 0 or +1.
-pub fn c0_sign_map(a_values: Vec<f64>, b_values: Vec<f64>, k0: f64, tau0: f64) -> Map<i8> {
+/// Sign of C0 of `eq:compat-cond3` over `(a, b)` at the curvature and torsion of `base`:
+/// −1, 0 or +1 (`None` where `(a, b)` is not a rod).
+pub fn c0_sign_map(base: &RodParams, a_values: Vec<f64>, b_values: Vec<f64>) -> Map<Option<i8>> {
     sweep("a", a_values, "b", b_values, |a, b| {
-        let c0 = c0_compat(a, b, k0, tau0);
-        if c0 > 0.0 {
+        let c0 = c0_compat(&base.with_stiffnesses(a, b).ok()?);
+        Some(if c0 > 0.0 {
             1
         } else if c0 < 0.0 {
             -1
         } else {
             0
-        }
+        })
     })
 }
 
@@ -294,20 +297,15 @@ pub fn energy_point(p: &RodParams) -> Option<EnergyPoint> {
     })
 }
 
-/// Energies over `(a, b)` at fixed `k0`, `tau0`, modulus (`None` where invalid).
+/// Energies over `(a, b)` at the curvature, torsion and elliptic parameter of `base`
+/// (`None` where invalid).
 pub fn energy_map_ab(
+    base: &RodParams,
     a_values: Vec<f64>,
     b_values: Vec<f64>,
-    k0: f64,
-    tau0: f64,
-    parameter: Parameter,
 ) -> Map<Option<EnergyPoint>> {
     sweep("a", a_values, "b", b_values, |a, b| {
-        let p = RodParams::new(a, b, k0, tau0)
-            .ok()?
-            .with_parameter(parameter)
-            .ok()?;
-        energy_point(&p)
+        energy_point(&base.with_stiffnesses(a, b).ok()?)
     })
 }
 
@@ -361,42 +359,37 @@ pub fn residuals_over_modulus(
         .collect()
 }
 
-/// The lattice residuals over `(a, b)` at fixed `k0`, `tau0`, modulus.
+/// The lattice residuals over `(a, b)` at the curvature, torsion and elliptic parameter
+/// of `base`.
 pub fn residual_map_ab(
     kind: ProfileKind,
+    base: &RodParams,
     a_values: Vec<f64>,
     b_values: Vec<f64>,
-    k0: f64,
-    tau0: f64,
-    parameter: Parameter,
 ) -> Map<Option<LatticeResiduals>> {
     sweep("a", a_values, "b", b_values, |a, b| {
-        let p = RodParams::new(a, b, k0, tau0)
-            .ok()?
-            .with_parameter(parameter)
-            .ok()?;
-        lattice_residuals(kind, &p)
+        lattice_residuals(kind, &base.with_stiffnesses(a, b).ok()?)
     })
 }
 
 /// The point the paper's argument selects for given `(a, b, tau0)`: each positive root
 /// `k0²` of the quartic with the modulus that makes the two C0 of `eq:compat-cond3`
-/// equal, when that modulus is in (0, 1).
-pub fn paper_compatible_point(a: f64, b: f64, tau0: f64) -> Vec<(f64, Parameter)> {
+/// equal, when that modulus is in (0, 1): each as the rod (a, b, k0, tau0) with that
+/// elliptic parameter.
+pub fn paper_compatible_point(a: f64, b: f64, tau0: f64) -> Vec<RodParams> {
     quartic_roots(a, b, tau0)
         .k0_squared
         .into_iter()
         .filter(|&y| y > 0.0)
         .filter_map(|y| {
-            let k0 = y.sqrt();
+            let p = RodParams::new(a, b, y.sqrt(), tau0).ok()?;
             // (μ'/μ)² = 1/μ² − 1 = C0 b / ((1−a) k0²).
-            let ratio = c0_compat(a, b, k0, tau0) * b / ((1.0 - a) * y);
+            let ratio = c0_compat(&p) * b / ((1.0 - a) * y);
             if !(ratio.is_finite() && ratio > 0.0) {
                 return None;
             }
-            let m = 1.0 / (1.0 + ratio);
-            let q = Parameter::from_m(m).ok()?;
-            super::params::lattice_parameter(q).ok().map(|q| (k0, q))
+            p.with_parameter(Parameter::from_m(1.0 / (1.0 + ratio)).ok()?)
+                .ok()
         })
         .collect()
 }
@@ -408,14 +401,15 @@ mod tests {
     #[test]
     fn c0_is_negative_only_beyond_a_equals_one_plus_two_b() {
         // At k0 = 1, tau0 = 0: C0 = (1 − a)/4 + b/2, zero on a = 1 + 2b.
-        assert!(c0_compat(3.0 - 1e-9, 1.0, 1.0, 0.0) > 0.0);
-        assert!(c0_compat(3.0 + 1e-9, 1.0, 1.0, 0.0) < 0.0);
-        let m = c0_sign_map(linspace(0.1, 5.0, 50), linspace(0.1, 3.0, 30), 1.0, 0.0);
+        let rod = |a: f64| RodParams::new(a, 1.0, 1.0, 0.0).unwrap();
+        assert!(c0_compat(&rod(3.0 - 1e-9)) > 0.0);
+        assert!(c0_compat(&rod(3.0 + 1e-9)) < 0.0);
+        let m = c0_sign_map(&rod(1.0), linspace(0.1, 5.0, 50), linspace(0.1, 3.0, 30));
         for (j, &b) in m.ys.iter().enumerate() {
             for (i, &a) in m.xs.iter().enumerate() {
                 let want = if a > 1.0 + 2.0 * b { -1 } else { 1 };
                 if (a - 1.0 - 2.0 * b).abs() > 1e-12 {
-                    assert_eq!(*m.at(i, j), want, "a={a} b={b}");
+                    assert_eq!(*m.at(i, j), Some(want), "a={a} b={b}");
                 }
             }
         }
@@ -483,12 +477,14 @@ mod tests {
         for (a, b, t) in [(0.5, 1.0, 1.0), (0.2, 0.1, 2.0), (0.9, 5.0, 0.3)] {
             let pts = paper_compatible_point(a, b, t);
             assert!(!pts.is_empty(), "a={a} b={b}");
-            for (k0, e) in pts {
+            for p in pts {
+                assert_eq!((p.a(), p.b(), p.tau0()), (a, b, t));
+                let e = p.parameter().unwrap();
                 let (qa, qb, qc) = quartic_coefficients(a, b, t);
-                let y = k0 * k0;
+                let y = p.k0() * p.k0();
                 assert!((qa * y * y + qb * y + qc).abs() < 1e-12 * (qb * y).abs().max(qc.abs()));
                 let paper_c0 = (1.0 - a) / b * y * e.m1() / e.m();
-                let c0 = c0_compat(a, b, k0, t);
+                let c0 = c0_compat(&p);
                 assert!(
                     (paper_c0 - c0).abs() < 1e-12 * c0.abs(),
                     "{paper_c0} vs {c0}"
@@ -499,8 +495,11 @@ mod tests {
 
     #[test]
     fn energy_map_has_the_undefined_region_for_a_above_one() {
-        let m = Parameter::from_modulus(0.7).unwrap();
-        let map = energy_map_ab(linspace(0.2, 1.8, 5), linspace(0.5, 2.0, 3), 1.0, 0.5, m);
+        let base = RodParams::new(1.0, 1.0, 1.0, 0.5)
+            .unwrap()
+            .with_modulus(0.7)
+            .unwrap();
+        let map = energy_map_ab(&base, linspace(0.2, 1.8, 5), linspace(0.5, 2.0, 3));
         for (j, _) in map.ys.iter().enumerate() {
             for (i, &a) in map.xs.iter().enumerate() {
                 // a = 1 (the middle column): no lattice, no period.
@@ -523,7 +522,7 @@ mod tests {
                 .into_iter()
                 .filter(|&y| y > 0.0)
             {
-                let r = compat_residuals(a, b, y.sqrt(), t);
+                let r = compat_residuals(&RodParams::new(a, b, y.sqrt(), t).unwrap());
                 // C0 of eq:compat-cond3 is the solution of B = −2A …
                 assert!(
                     r.b_equals_minus_2a <= 1e3 * RESIDUAL_ROUNDING_BOUND,
@@ -546,14 +545,15 @@ mod tests {
     #[test]
     fn smooth_lattice_fails_the_force_balance_on_the_whole_map_except_a_equals_one() {
         use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
-        let e = Parameter::from_modulus(0.7).unwrap();
+        let base = RodParams::new(1.0, 1.0, 1.0, 0.5)
+            .unwrap()
+            .with_modulus(0.7)
+            .unwrap();
         let m = residual_map_ab(
             ProfileKind::Smooth,
+            &base,
             linspace(0.1, 2.9, 8),
             linspace(0.2, 3.0, 5),
-            1.0,
-            0.5,
-            e,
         );
         for v in m.values.iter().flatten() {
             assert!(v.twist_equation <= RESIDUAL_ROUNDING_BOUND, "{v:?}");

@@ -284,6 +284,26 @@ impl RodParams {
         self.with_parameter(Parameter::from_m1_unchecked(m1))
     }
 
+    /// The same rod with other stiffnesses `a`, `b` (curvature, torsion and elliptic
+    /// parameter kept), validated as [`RodParams::new`].
+    pub fn with_stiffnesses(&self, a: f64, b: f64) -> Result<RodParams, ParamError> {
+        let p = RodParams::new(a, b, self.k0, self.tau0)?;
+        Ok(RodParams {
+            parameter: self.parameter,
+            ..p
+        })
+    }
+
+    /// The same rod with another curvature `k0` (the rest kept), validated as
+    /// [`RodParams::new`].
+    pub fn with_k0(&self, k0: f64) -> Result<RodParams, ParamError> {
+        let p = RodParams::new(self.a, self.b, k0, self.tau0)?;
+        Ok(RodParams {
+            parameter: self.parameter,
+            ..p
+        })
+    }
+
     /// The elliptic parameter of the lattices, if one was given.
     pub fn parameter(&self) -> Option<Parameter> {
         self.parameter

@@ -725,9 +725,9 @@ mod tests {
     #[test]
     fn smooth_lattice_fails_even_where_the_paper_says_it_is_compatible() {
         for (a, b, tau0) in [(0.5, 1.0, 1.0), (0.2, 0.1, 2.0)] {
-            for (k0, e) in crate::rod::maps::paper_compatible_point(a, b, tau0) {
-                let pr = RodParams::new(a, b, k0, tau0).unwrap();
-                let p = TwistProfile::smooth_lattice(pr.with_parameter(e).unwrap()).unwrap();
+            for pr in crate::rod::maps::paper_compatible_point(a, b, tau0) {
+                let k0 = pr.k0();
+                let p = TwistProfile::smooth_lattice(pr).unwrap();
                 let r = max_residuals(&p, &sample_points(&p, 2.0, 200));
                 let case = format!("a={a} b={b} k0={k0} tau0={tau0}");
                 // The paper's C0 and that of eq:compat-cond3 agree there by construction…
