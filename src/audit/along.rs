@@ -14,6 +14,7 @@ use super::verdict::Verdict;
 use crate::algebra::{Context, Expr, Kind, Pos, Sym, parse_equations, poly::q_to_f64};
 use crate::rod::profiles::TwistProfile;
 use crate::rod::residuals::{forces, sample_points};
+use crate::tolerances::RESIDUAL_ROUNDING_BOUND;
 use std::collections::HashMap;
 
 /// One entry's largest scaled residuals along the rod (None: not evaluable there — a
@@ -286,10 +287,12 @@ fn with_magnitude(e: &Expr, v: &HashMap<Sym, f64>) -> Option<(f64, f64)> {
 }
 
 /// The integration constants the holding first integrals define (each constant symbol still
-/// without a value that one of them determines linearly), each taken at the candidate point
-/// where it is computed with the least cancellation: the smallest magnitude of the known
-/// part relative to the constant's coefficient (near m = 1 a lattice's C0 is a small
-/// difference of large terms at s = 0, and exact where sin φ = 0).
+/// without a value that one of them determines linearly), from the candidate points (the
+/// first is s = 0). Where the value is the same at every candidate to rounding (relative to
+/// the size of the terms it is computed from, [`RESIDUAL_ROUNDING_BOUND`]), the profile has
+/// that constant and it is taken where it is computed with the least cancellation (near
+/// m = 1 a lattice's C0 is a small difference of large terms at s = 0, and exact where
+/// sin φ = 0); along a profile that has no such constant, its value at s = 0.
 fn integration_constants(
     candidates: &[HashMap<Sym, f64>],
     integrals: &[&Vec<Expr>],
@@ -297,7 +300,8 @@ fn integration_constants(
 ) -> Vec<(Sym, f64)> {
     let mut out: Vec<(Sym, f64)> = Vec::new();
     for e in integrals.iter().flat_map(|set| set.iter()) {
-        let mut best: Option<(Sym, f64, f64)> = None;
+        // (symbol, value, size of the terms it is computed from) at each candidate
+        let mut at: Vec<(Sym, f64, f64)> = Vec::new();
         for v in candidates {
             let unknown: Vec<Sym> = e
                 .symbols()
@@ -320,15 +324,22 @@ fn integration_constants(
                 && q != 0.0
                 && (-p / q).is_finite()
             {
-                let error = mag / q.abs();
-                if best.is_none_or(|(_, _, e)| error < e) {
-                    best = Some((*x, -p / q, error));
-                }
+                at.push((*x, -p / q, mag / q.abs()));
             }
         }
-        if let Some((x, value, _)) = best {
-            out.push((x, value));
-        }
+        let Some(&(x, first, _)) = at.first() else {
+            continue;
+        };
+        let best = at
+            .iter()
+            .filter(|(y, _, _)| *y == x)
+            .min_by(|p, q| p.2.total_cmp(&q.2))
+            .copied()
+            .unwrap_or((x, first, 0.0));
+        let constant = at.iter().all(|&(y, value, size)| {
+            y == x && (value - best.1).abs() <= RESIDUAL_ROUNDING_BOUND * (size + best.2)
+        });
+        out.push((x, if constant { best.1 } else { first }));
     }
     out
 }
