@@ -181,11 +181,10 @@ fn a_block_naming_an_unknown_entry_is_an_error_at_its_column() {
 /// The ledger evaluator (the ledger's own printed forms, `audit::along`) and the seed's
 /// transcription (`rod::residuals`) never contradict each other on the seed's table: at the
 /// reference point and every hard case, along every profile, wherever both decide (rounding
-/// level or failure) they decide alike. eq:dens holds along the corrected lattice only read
-/// as the paper means it (its global verdict's convention C0-rescaled), and near the kink
-/// (1 − m² = 1e-10) the lattice's C0 is a small difference of large terms at s = 0: both
-/// decided alike here. One difference of reading remains, asserted as such: eq:dens for
-/// a > 1.
+/// level or failure) they decide alike. eq:dens is read as the seed's numerics block says,
+/// with the C0 eq:dens:C0 prints (the transcription's reading: the corrected lattice's own
+/// constant for a < 1, not for a > 1), and near the kink (1 − m² = 1e-10) the lattice's C0
+/// is a small difference of large terms at s = 0: both decided alike here.
 #[test]
 fn the_ledger_evaluator_never_contradicts_the_transcription_on_the_seed_table() {
     use kirchhoff_audit::audit::along::entry_residuals;
@@ -223,18 +222,6 @@ fn the_ledger_evaluator_never_contradicts_the_transcription_on_the_seed_table() 
                 {
                     continue;
                 }
-                // the two readings of eq:dens part for a > 1: the transcription gives C0 the
-                // value eq:dens:C0 prints, ((1 − a)/b) k0² (m'/m)², the profile's constant
-                // only for a < 1; the ledger evaluator the profile's own constant, rescaled
-                // as the convention says (what remains before the transcription can go)
-                if label == "eq:dens" && p.a() > 1.0 && cr != ce {
-                    assert_eq!(
-                        (cr, ce),
-                        (NumericClass::Failure, NumericClass::Rounding),
-                        "{name}"
-                    );
-                    continue;
-                }
                 assert_eq!(
                     cr,
                     ce,
@@ -246,7 +233,7 @@ fn the_ledger_evaluator_never_contradicts_the_transcription_on_the_seed_table() 
                 if label == "eq:dens" && kind == ProfileKind::Smooth && p.a() < 1.0 {
                     assert!(
                         e.printed_read.is_some(),
-                        "{name}: eq:dens read under its convention"
+                        "{name}: eq:dens read with eq:dens:C0"
                     );
                     assert_eq!(ce, NumericClass::Rounding, "{name}");
                     dens_read += 1;

@@ -17,6 +17,9 @@ use crate::rod::residuals::{forces, sample_points};
 use crate::tolerances::RESIDUAL_ROUNDING_BOUND;
 use std::collections::HashMap;
 
+/// The values of the symbols at one point along the rod.
+type Values = HashMap<Sym, f64>;
+
 /// One entry's largest scaled residuals along the rod (None: not evaluable there — a
 /// vector equation, a claim, or a symbol with no value along a profile).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -31,7 +34,9 @@ pub struct EntryResidual {
     pub printed_at: Option<f64>,
     /// Where the derived form's residual is largest.
     pub derived_at: Option<f64>,
-    /// Of the printed form read as the audit's global verdict reads it: under the
+    /// Of the printed form read as the ledger says: with the constants another entry's
+    /// printed form defines, where the numerics block's `table:` reads the row so
+    /// (`eq:dens with eq:dens:C0`); else as the audit's global verdict reads it, under the
     /// conventions that verdict names, where the verdict is `convention` and each of them
     /// substitutes values (`substitute C0 = C0/b`); None otherwise.
     pub printed_read: Option<f64>,
@@ -61,6 +66,22 @@ fn convention_substitutions(
         }
     }
     Some(out)
+}
+
+/// The definitions of constants a printed form makes: each part `X = E` (parts separated by
+/// `;`) whose left side is a declared constant X, as (X, E): what a printed value such as
+/// `C0 = (1 - a)/b*k0^2*(mp/m)^2` gives X.
+fn printed_definitions(text: &str, ctx: &Context) -> Vec<(Sym, Expr)> {
+    text.split(';')
+        .filter_map(|part| {
+            let (x, e) = part.split_once('=')?;
+            let x = Sym::new(x.trim());
+            if ctx.kind(x) != Some(Kind::Constant) || e.contains('=') {
+                return None;
+            }
+            Some((x, crate::algebra::parse(e.trim(), ctx).ok()?))
+        })
+        .collect()
 }
 
 /// The values of a point with each substituted symbol given its substitute's value there
@@ -489,24 +510,28 @@ pub fn entry_residuals(
         .collect();
     // the largest residual and its arc length (a NaN is kept, so that it cannot hide),
     // with the point's values substituted as a convention reads them
-    let worst_read = |eqs: &Option<Vec<Expr>>, subs: &[(Sym, Expr)]| -> Option<(f64, f64)> {
-        let eqs = eqs.as_ref()?;
-        let mut w: (f64, f64) = (0.0, arcs.first().copied().unwrap_or(0.0));
-        for e in eqs {
-            for (p, &s) in points.iter().zip(&arcs) {
-                let r = if subs.is_empty() {
-                    scaled(e, p)?
-                } else {
-                    scaled(e, &substituted(p, subs)?)?
-                };
-                if r > w.0 || r.is_nan() {
-                    w = (r, s);
+    let worst_by =
+        |eqs: &Option<Vec<Expr>>, read: &dyn Fn(&Values) -> Option<Values>| -> Option<(f64, f64)> {
+            let eqs = eqs.as_ref()?;
+            let mut w: (f64, f64) = (0.0, arcs.first().copied().unwrap_or(0.0));
+            for e in eqs {
+                for (p, &s) in points.iter().zip(&arcs) {
+                    let r = scaled(e, &read(p)?)?;
+                    if r > w.0 || r.is_nan() {
+                        w = (r, s);
+                    }
                 }
             }
-        }
-        Some(w)
+            Some(w)
+        };
+    let worst = |eqs: &Option<Vec<Expr>>| worst_by(eqs, &|p| Some(p.clone()));
+    let printed_text = |label: &str| {
+        audit
+            .entries
+            .iter()
+            .find(|e| e.label == label)
+            .map(|e| e.printed_plain.as_str())
     };
-    let worst = |eqs: &Option<Vec<Expr>>| worst_read(eqs, &[]);
     audit
         .entries
         .iter()
@@ -518,9 +543,19 @@ pub fn entry_residuals(
                 equations(&e.printed_plain, &ctx)
             };
             let (p, d) = (worst(&printed), worst(derived));
-            let read = if e.global == Verdict::Convention {
+            let with = ledger
+                .numerics
+                .as_ref()
+                .and_then(|n| n.readings.iter().find(|(l, _)| *l == e.label));
+            let read = if let Some((_, def)) = with {
+                let defs =
+                    printed_text(def).map_or_else(Vec::new, |t| printed_definitions(t, &ctx));
+                (!defs.is_empty())
+                    .then(|| worst_by(&printed, &|p| substituted(p, &defs)))
+                    .flatten()
+            } else if e.global == Verdict::Convention {
                 convention_substitutions(&e.global_conventions, ledger, &ctx)
-                    .and_then(|subs| worst_read(&printed, &subs))
+                    .and_then(|subs| worst_by(&printed, &|p| substituted(p, &subs)))
             } else {
                 None
             };

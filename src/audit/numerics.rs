@@ -12,7 +12,7 @@
 //! point: a = 0.5, b = 1.3, k0 = 0.8, tau0 = 0.4, modulus = 0.6
 //! case: complementary-parameter = 1e-10 | near the kink: 1 − m² = 1e-10
 //! profiles: printed, smooth, constant
-//! table: eq:Krichhoff-helix-f1s, eq:phi_s
+//! table: eq:Krichhoff-helix-f1s, eq:phi_s, eq:dens with eq:dens:C0
 //! case-table: sg = eq:Krichhoff-helix-sg, f1s = eq:Krichhoff-helix-f1s
 //! witnesses: 20 periods
 //! recipe: a = 1/2, b = 1, tau0 = 1; k0 from quartic-k0; modulus from eq:compat-cond3 | the paper's example
@@ -97,6 +97,10 @@ pub struct Numerics {
     pub profiles: Vec<ProfileKind>,
     /// The rows of the main residual table (entry labels).
     pub table: Vec<String>,
+    /// Rows read with another entry's definitions (`table: LABEL with DEF`): the printed
+    /// form of LABEL evaluated with the constants DEF's printed form defines (the paper's
+    /// value of an integration constant, say), as (LABEL, DEF).
+    pub readings: Vec<(String, String)>,
     /// The columns of the hard-case table: (heading, entry label).
     pub case_table: Vec<(String, String)>,
     /// Periods of the ODE witnesses (None: no witnesses).
@@ -304,30 +308,6 @@ fn point(
     Ok(NumericPoint { params, given })
 }
 
-fn label_list(
-    text: &str,
-    col0: usize,
-    line: usize,
-    refs: &mut Vec<(String, usize, usize)>,
-) -> Result<Vec<String>, LedgerError> {
-    let mut out = Vec::new();
-    for (l, c) in pieces(text, col0, ',') {
-        if l.is_empty() || l.contains(char::is_whitespace) {
-            return Err(at(
-                line,
-                c,
-                format!("expected entry labels separated by commas, found `{l}`"),
-            ));
-        }
-        if out.iter().any(|x: &String| x == l) {
-            return Err(at(line, c, format!("`{l}` is listed twice")));
-        }
-        refs.push((l.to_string(), line, c));
-        out.push(l.to_string());
-    }
-    Ok(out)
-}
-
 fn line_break(text: &str) -> impl Iterator<Item = (&str, &str)> {
     let mut rest = text;
     std::iter::from_fn(move || {
@@ -403,6 +383,7 @@ fn parse_block(first: usize, lines: &[(usize, &str)]) -> Result<Numerics, Ledger
     let mut raw_cases: Vec<(Vec<Assignment>, String, usize, usize)> = Vec::new();
     let mut profiles: Option<Vec<ProfileKind>> = None;
     let mut table = Vec::new();
+    let mut readings = Vec::new();
     let mut case_table = Vec::new();
     let mut witness_periods = None;
     let mut recipe = None;
@@ -479,7 +460,38 @@ fn parse_block(first: usize, lines: &[(usize, &str)]) -> Result<Numerics, Ledger
                 }
                 profiles = Some(out);
             }
-            "table" => table = label_list(value, vcol, line, &mut refs)?,
+            "table" => {
+                // `LABEL with DEF`: the row LABEL read with the constants DEF's printed form
+                // defines; a plain item is a label
+                for (piece, c) in pieces(value, vcol, ',') {
+                    let (label, def) = match piece.split_once(" with ") {
+                        Some((l, d)) => (
+                            l.trim_end(),
+                            Some((d.trim_start(), c + l.chars().count() + " with ".len())),
+                        ),
+                        None => (piece, None),
+                    };
+                    for (l, col) in std::iter::once((label, c)).chain(def) {
+                        if l.is_empty() || l.contains(char::is_whitespace) {
+                            return Err(at(
+                                line,
+                                col,
+                                format!(
+                                    "expected entry labels separated by commas (a row may read `LABEL with LABEL`), found `{piece}`"
+                                ),
+                            ));
+                        }
+                        refs.push((l.to_string(), line, col));
+                    }
+                    if table.iter().any(|x: &String| x == label) {
+                        return Err(at(line, c, format!("`{label}` is listed twice")));
+                    }
+                    table.push(label.to_string());
+                    if let Some((d, _)) = def {
+                        readings.push((label.to_string(), d.to_string()));
+                    }
+                }
+            }
             "case-table" => {
                 for (piece, c) in pieces(value, vcol, ',') {
                     let Some((head, label)) = piece.split_once('=') else {
@@ -556,6 +568,7 @@ fn parse_block(first: usize, lines: &[(usize, &str)]) -> Result<Numerics, Ledger
         cases,
         profiles: profiles.unwrap_or_else(|| ALL_PROFILES.to_vec()),
         table,
+        readings,
         case_table,
         witness_periods,
         recipe,
@@ -668,6 +681,25 @@ mod tests {
         let (rest, n) = take_block(text).unwrap();
         assert!(n.is_some());
         assert_eq!(rest, "a\r\n\r\n\r\n\rb\n");
+    }
+
+    #[test]
+    fn a_table_row_may_be_read_with_another_entrys_definitions() {
+        let n = block(&format!("{POINT}\ntable: eq:a, eq:b with eq:c, eq:d")).unwrap();
+        assert_eq!(n.table, ["eq:a", "eq:b", "eq:d"]);
+        assert_eq!(n.readings, [("eq:b".to_string(), "eq:c".to_string())]);
+        // both labels are checked against the entries, each at its own column
+        let cols: Vec<usize> = n
+            .label_refs
+            .iter()
+            .filter(|(l, _, _)| l == "eq:b" || l == "eq:c")
+            .map(|r| r.2)
+            .collect();
+        assert_eq!(cols, [14, 24]);
+        let e = block(&format!("{POINT}\ntable: eq:a with , eq:d")).unwrap_err();
+        assert!(e.message.contains("LABEL with LABEL"), "{e}");
+        let e = block(&format!("{POINT}\ntable: eq:a, eq:a with eq:b")).unwrap_err();
+        assert!(e.message.contains("listed twice"), "{e}");
     }
 
     #[test]
