@@ -1,10 +1,11 @@
 //! The numbers of a derivation come from its ledger: the `numerics` block says where to
 //! evaluate, `audit::numbers` computes, for any ledger, with no code specific to it.
 
-use kirchhoff_audit::audit::numbers::{NumberClass, compute};
+use kirchhoff_audit::audit::numbers::compute;
 use kirchhoff_audit::audit::{parse_ledger, run};
 use kirchhoff_audit::report::SEED_LEDGER;
 use kirchhoff_audit::rod::maps::paper_compatible_point;
+use kirchhoff_audit::rod::numeric_class::NumericClass;
 use kirchhoff_audit::tolerances::QUARTIC_ROOT_REL;
 
 const CORRECTED: &str = include_str!("../derivations/dandoloff-grahovski-corrected/ledger.txt");
@@ -13,7 +14,7 @@ fn class_of(
     n: &kirchhoff_audit::audit::numbers::Numbers,
     label: &str,
     profile: &str,
-) -> NumberClass {
+) -> NumericClass {
     let col = n
         .profiles
         .iter()
@@ -36,15 +37,14 @@ fn the_seed_block_carries_the_reference_point_and_its_cases() {
         .expect("the seed ledger has a numerics block");
     let p = n.point.params;
     assert_eq!((p.a(), p.b(), p.k0(), p.tau0()), (0.5, 1.3, 0.8, 0.4));
-    assert_eq!(n.point.modulus.modulus(), 0.6);
-    // every hard case differs from the reference point in something
+    assert_eq!(
+        n.point.params.parameter(),
+        Some(kirchhoff_audit::elliptic::Parameter::from_modulus(0.6).unwrap())
+    );
+    // every hard case differs from the reference point in something (the parameter is
+    // part of the rod's parameters)
     for c in &n.cases {
-        assert_ne!(
-            (c.point.params, c.point.modulus),
-            (n.point.params, n.point.modulus),
-            "{}",
-            c.name
-        );
+        assert_ne!(c.point.params, n.point.params, "{}", c.name);
     }
     assert!(n.cases.len() >= 8);
 }
@@ -60,19 +60,19 @@ fn the_corrected_ledger_gets_its_numbers_without_code_of_its_own() {
     // untwisted helix solves the balance
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f3", "smooth"),
-        NumberClass::Rounding
+        NumericClass::Rounding
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f1s", "smooth"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f1s", "constant"),
-        NumberClass::Rounding
+        NumericClass::Rounding
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-sg", "printed"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     // the hard cases keep the twist equation at rounding level on the corrected lattice
     let sg = n
@@ -86,7 +86,7 @@ fn the_corrected_ledger_gets_its_numbers_without_code_of_its_own() {
             .unwrap_or_else(|| panic!("{}: no sg", c.name));
         assert_eq!(
             cell.class,
-            NumberClass::Rounding,
+            NumericClass::Rounding,
             "{}: {}",
             c.name,
             cell.residual
@@ -108,13 +108,10 @@ fn the_recipe_from_the_ledgers_quartic_agrees_with_the_typed_quartic() {
     assert_eq!(r.error, None);
     let typed = paper_compatible_point(r.a, r.b, r.tau0);
     assert_eq!(r.solutions.len(), typed.len());
-    for (s, (k0, mu)) in r.solutions.iter().zip(&typed) {
-        approx::assert_relative_eq!(s.point.k0, *k0, max_relative = QUARTIC_ROOT_REL);
-        approx::assert_relative_eq!(
-            s.point.parameter,
-            mu.parameter(),
-            max_relative = QUARTIC_ROOT_REL
-        );
+    for (s, p) in r.solutions.iter().zip(&typed) {
+        approx::assert_relative_eq!(s.point.k0, p.k0(), max_relative = QUARTIC_ROOT_REL);
+        let m = p.parameter().expect("the typed point has its modulus").m();
+        approx::assert_relative_eq!(s.point.parameter, m, max_relative = QUARTIC_ROOT_REL);
         // at the paper's own numbers the corrected lattice still fails the force balance
         let f1s = s
             .rows
@@ -128,7 +125,7 @@ fn the_recipe_from_the_ledgers_quartic_agrees_with_the_typed_quartic() {
             .unwrap();
         assert_eq!(
             f1s.cells[smooth].as_ref().unwrap().class,
-            NumberClass::Failure
+            NumericClass::Failure
         );
     }
 }
@@ -154,15 +151,15 @@ fn a_small_test_ledger_with_a_block_of_its_own_is_evaluated() {
     assert_eq!(n.point.complementary_parameter, 0.5);
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f3", "smooth"),
-        NumberClass::Rounding
+        NumericClass::Rounding
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f3", "printed"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     assert_eq!(
         class_of(&n, "eq:Krichhoff-helix-f1s", "smooth"),
-        NumberClass::Failure
+        NumericClass::Failure
     );
     assert!(n.cases.len() == 1 && n.witnesses.is_none() && n.recipe.is_none());
 }
@@ -179,4 +176,72 @@ fn a_block_naming_an_unknown_entry_is_an_error_at_its_column() {
     let e = parse_ledger(&own).unwrap_err();
     assert!(e.to_string().contains("eq:nowhere"), "{e}");
     assert!(e.column > 1, "{e}");
+}
+
+/// The ledger evaluator (the ledger's own printed forms, `audit::along`) and the seed's
+/// transcription (`rod::residuals`) never contradict each other on the seed's table: at the
+/// reference point and every hard case, along every profile, wherever both decide (rounding
+/// level or failure) they decide alike. eq:dens is read as the seed's numerics block says,
+/// with the C0 eq:dens:C0 prints (the transcription's reading: the corrected lattice's own
+/// constant for a < 1, not for a > 1), and near the kink (1 − m² = 1e-10) the lattice's C0
+/// is a small difference of large terms at s = 0: both decided alike here.
+#[test]
+fn the_ledger_evaluator_never_contradicts_the_transcription_on_the_seed_table() {
+    use kirchhoff_audit::audit::along::entry_residuals;
+    use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
+    use kirchhoff_audit::rod::residuals::standard_residuals;
+    let ledger = parse_ledger(SEED_LEDGER).unwrap();
+    let audit = run(&ledger).unwrap();
+    let n = ledger.numerics.as_ref().unwrap();
+    let points = std::iter::once(("reference", n.point.params))
+        .chain(n.cases.iter().map(|c| (c.name.as_str(), c.point.params)));
+    let (mut both, mut dens_read) = (0, 0);
+    for (name, p) in points {
+        for &kind in &n.profiles {
+            let Ok(profile) = TwistProfile::new(kind, p) else {
+                continue;
+            };
+            let rod = standard_residuals(&profile);
+            let along = entry_residuals(&ledger, &audit, &profile);
+            for label in &n.table {
+                let r = rod.iter().find(|r| r.equation.label() == label).unwrap();
+                let e = along.iter().find(|e| &e.label == label).unwrap();
+                let x = e
+                    .printed_read
+                    .or(e.printed)
+                    .expect("an equation along the rod");
+                let (cr, ce) = (r.class(), NumericClass::of(x));
+                // near the kink the lattice's C0 is taken where it is computed without
+                // cancellation (at s = 0 it is a difference of terms 1e10 times larger)
+                let near_kink = p.parameter().is_some_and(|q| q.m1() < 1e-8);
+                if near_kink && kind == ProfileKind::Smooth && label == "eq:phi_s" {
+                    assert_eq!(ce, NumericClass::Rounding, "{name}: {x:e}");
+                }
+                if matches!(cr, NumericClass::Undecided(_))
+                    || matches!(ce, NumericClass::Undecided(_))
+                {
+                    continue;
+                }
+                assert_eq!(
+                    cr,
+                    ce,
+                    "{name}, {}, {label}: transcription {:e}, ledger {x:e}",
+                    kind.name(),
+                    r.max_scaled
+                );
+                both += 1;
+                if label == "eq:dens" && kind == ProfileKind::Smooth && p.a() < 1.0 {
+                    assert!(
+                        e.printed_read.is_some(),
+                        "{name}: eq:dens read with eq:dens:C0"
+                    );
+                    assert_eq!(ce, NumericClass::Rounding, "{name}");
+                    dens_read += 1;
+                }
+            }
+        }
+    }
+    // every point and profile, nearly every cell decided by both
+    assert!(both >= 500, "only {both} cells decided by both");
+    assert!(dens_read >= 7, "{dens_read}");
 }

@@ -14,7 +14,11 @@ use super::verdict::Verdict;
 use crate::algebra::{Context, Expr, Kind, Pos, Sym, parse_equations, poly::q_to_f64};
 use crate::rod::profiles::TwistProfile;
 use crate::rod::residuals::{forces, sample_points};
+use crate::tolerances::RESIDUAL_ROUNDING_BOUND;
 use std::collections::HashMap;
+
+/// The values of the symbols at one point along the rod.
+type Values = HashMap<Sym, f64>;
 
 /// One entry's largest scaled residuals along the rod (None: not evaluable there — a
 /// vector equation, a claim, or a symbol with no value along a profile).
@@ -30,6 +34,64 @@ pub struct EntryResidual {
     pub printed_at: Option<f64>,
     /// Where the derived form's residual is largest.
     pub derived_at: Option<f64>,
+    /// Of the printed form read as the ledger says: with the constants another entry's
+    /// printed form defines, where the numerics block's `table:` reads the row so
+    /// (`eq:dens with eq:dens:C0`); else as the audit's global verdict reads it, under the
+    /// conventions that verdict names, where the verdict is `convention` and each of them
+    /// substitutes values (`substitute C0 = C0/b`); None otherwise.
+    pub printed_read: Option<f64>,
+    /// Where that residual is largest.
+    pub printed_read_at: Option<f64>,
+}
+
+/// The value substitutions of the named conventions, where every one of them is a
+/// `substitute X = E, …` action whose right sides read in `ctx`; None otherwise (no
+/// convention, or one that rewrites the profile or the frame).
+fn convention_substitutions(
+    names: &[String],
+    ledger: &Ledger,
+    ctx: &Context,
+) -> Option<Vec<(Sym, Expr)>> {
+    if names.is_empty() {
+        return None;
+    }
+    let mut out = Vec::new();
+    for n in names {
+        let c = ledger.conventions.iter().find(|c| &c.name == n)?;
+        let items = c.action.trim().strip_prefix("substitute ")?;
+        for item in items.split(',') {
+            let (x, e) = item.split_once('=')?;
+            let e = crate::algebra::parse(e.trim(), ctx).ok()?;
+            out.push((Sym::new(x.trim()), e));
+        }
+    }
+    Some(out)
+}
+
+/// The definitions of constants a printed form makes: each part `X = E` (parts separated by
+/// `;`) whose left side is a declared constant X, as (X, E): what a printed value such as
+/// `C0 = (1 - a)/b*k0^2*(mp/m)^2` gives X.
+fn printed_definitions(text: &str, ctx: &Context) -> Vec<(Sym, Expr)> {
+    text.split(';')
+        .filter_map(|part| {
+            let (x, e) = part.split_once('=')?;
+            let x = Sym::new(x.trim());
+            if ctx.kind(x) != Some(Kind::Constant) || e.contains('=') {
+                return None;
+            }
+            Some((x, crate::algebra::parse(e.trim(), ctx).ok()?))
+        })
+        .collect()
+}
+
+/// The values of a point with each substituted symbol given its substitute's value there
+/// (all right sides evaluated on the original values, as a simultaneous substitution).
+fn substituted(v: &HashMap<Sym, f64>, subs: &[(Sym, Expr)]) -> Option<HashMap<Sym, f64>> {
+    let mut out = v.clone();
+    for (x, e) in subs {
+        out.insert(*x, e.eval_f64(v)?);
+    }
+    Some(out)
 }
 
 fn equations(text: &str, ctx: &Context) -> Option<Vec<Expr>> {
@@ -229,6 +291,80 @@ fn defined_values(
     added
 }
 
+/// A value with the sum of the magnitudes of its numerator's terms (how much rounding it can
+/// carry); `None` if a symbol has no value.
+fn with_magnitude(e: &Expr, v: &HashMap<Sym, f64>) -> Option<(f64, f64)> {
+    let value = e.eval_f64(v)?;
+    let mut mag = 0.0;
+    for (m, c) in e.numerator().terms() {
+        let mut t = q_to_f64(c);
+        for &(s, k) in m {
+            t *= v.get(&s)?.powi(k as i32);
+        }
+        mag += t.abs();
+    }
+    let den = e.denominator_poly().eval_f64(v)?;
+    Some((value, mag / den.abs()))
+}
+
+/// The integration constants the holding first integrals define (each constant symbol still
+/// without a value that one of them determines linearly), from the candidate points (the
+/// first is s = 0). Where the value is the same at every candidate to rounding (relative to
+/// the size of the terms it is computed from, [`RESIDUAL_ROUNDING_BOUND`]), the profile has
+/// that constant and it is taken where it is computed with the least cancellation (near
+/// m = 1 a lattice's C0 is a small difference of large terms at s = 0, and exact where
+/// sin φ = 0); along a profile that has no such constant, its value at s = 0.
+fn integration_constants(
+    candidates: &[HashMap<Sym, f64>],
+    integrals: &[&Vec<Expr>],
+    ctx: &Context,
+) -> Vec<(Sym, f64)> {
+    let mut out: Vec<(Sym, f64)> = Vec::new();
+    for e in integrals.iter().flat_map(|set| set.iter()) {
+        // (symbol, value, size of the terms it is computed from) at each candidate
+        let mut at: Vec<(Sym, f64, f64)> = Vec::new();
+        for v in candidates {
+            let unknown: Vec<Sym> = e
+                .symbols()
+                .into_iter()
+                .filter(|s| !v.contains_key(s) && !out.iter().any(|(x, _)| x == s))
+                .collect();
+            let [x] = unknown.as_slice() else {
+                continue;
+            };
+            if ctx.kind(*x) != Some(Kind::Constant) {
+                continue;
+            }
+            let mut v = v.clone();
+            v.extend(out.iter().copied());
+            let c = e.coefficients_in(*x);
+            let [a0, a1] = c.as_slice() else {
+                continue;
+            };
+            if let (Some((p, mag)), Some(q)) = (with_magnitude(a0, &v), a1.eval_f64(&v))
+                && q != 0.0
+                && (-p / q).is_finite()
+            {
+                at.push((*x, -p / q, mag / q.abs()));
+            }
+        }
+        let Some(&(x, first, _)) = at.first() else {
+            continue;
+        };
+        let best = at
+            .iter()
+            .filter(|(y, _, _)| *y == x)
+            .min_by(|p, q| p.2.total_cmp(&q.2))
+            .copied()
+            .unwrap_or((x, first, 0.0));
+        let constant = at.iter().all(|&(y, value, size)| {
+            y == x && (value - best.1).abs() <= RESIDUAL_ROUNDING_BOUND * (size + best.2)
+        });
+        out.push((x, if constant { best.1 } else { first }));
+    }
+    out
+}
+
 fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<Sym, f64> {
     let p = profile.params();
     let (a, b, k0, tau0) = (p.a(), p.b(), p.k0(), p.tau0());
@@ -275,23 +411,17 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<
             put(&n, jet.v[k]);
         }
     }
-    if let Some(mu) = profile.modulus() {
+    if let Some(q) = profile.parameter() {
         for n in &names.modulus {
-            put(n, mu.modulus());
+            put(n, crate::rod::params::modulus(&q));
         }
-        put(
-            "K",
-            crate::elliptic::complete_k_from_m1(mu.complementary_parameter()),
-        );
-        put(
-            "E",
-            crate::elliptic::complete_e_from_m1(mu.complementary_parameter()),
-        );
+        put("K", crate::elliptic::complete_k_from_m1(q.m1()));
+        put("E", crate::elliptic::complete_e_from_m1(q.m1()));
     }
     // one period of the twist, its half (the half-length of the integrals) and the advance
     // of φ over it; a kink's width (named by the ledger's steps, `LedgerNames`)
     if let Some(len) = profile.length_scale() {
-        match profile.modulus() {
+        match profile.parameter() {
             Some(_) => {
                 for n in &names.period {
                     put(n, len);
@@ -313,9 +443,7 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<
     }
     // the model's energy density along the rod (the ledger's own density symbol, such as h,
     // is defined by its equations: `defined_values`)
-    let density = 0.5
-        * (b * (tau0 + st.phi_s).powi(2) + (1.0 - a) * k0 * k0 * st.sin_phi.powi(2) + a * k0 * k0);
-    put("H_s", density);
+    put("H_s", crate::rod::energy::energy_density(p, &st));
     v
 }
 
@@ -354,9 +482,9 @@ pub fn entry_residuals(
         v
     };
     // integration constants: the true first integral reads "… = const", so the constant's
-    // name comes from a printed first integral the audit found to hold globally; its value at
-    // s = 0 (constant along the profile, so the other points test it)
-    let mut origin = at(0.0);
+    // name comes from a printed first integral the audit found to hold globally; its value
+    // at s = 0 or a sample point, wherever it is computed most accurately (constant along
+    // the profile, so the other points test it)
     let integrals: Vec<Vec<Expr>> = audit
         .entries
         .iter()
@@ -364,9 +492,13 @@ pub fn entry_residuals(
         .filter_map(|e| equations(&e.printed_plain, &ctx))
         .collect();
     let integrals: Vec<&Vec<Expr>> = integrals.iter().collect();
-    let constants = defined_values(&mut origin, &integrals, &ctx, Kind::Constant);
     let all: Vec<&Vec<Expr>> = derived.iter().flatten().collect();
     let arcs = sample_points(profile, 3.0, 24);
+    let candidates: Vec<HashMap<Sym, f64>> = std::iter::once(0.0)
+        .chain(arcs.iter().copied())
+        .map(&at)
+        .collect();
+    let constants = integration_constants(&candidates, &integrals, &ctx);
     let points: Vec<HashMap<Sym, f64>> = arcs
         .iter()
         .map(|&s| {
@@ -376,19 +508,29 @@ pub fn entry_residuals(
             v
         })
         .collect();
-    // the largest residual and its arc length (a NaN is kept, so that it cannot hide)
-    let worst = |eqs: &Option<Vec<Expr>>| -> Option<(f64, f64)> {
-        let eqs = eqs.as_ref()?;
-        let mut w: (f64, f64) = (0.0, arcs.first().copied().unwrap_or(0.0));
-        for e in eqs {
-            for (p, &s) in points.iter().zip(&arcs) {
-                let r = scaled(e, p)?;
-                if r > w.0 || r.is_nan() {
-                    w = (r, s);
+    // the largest residual and its arc length (a NaN is kept, so that it cannot hide),
+    // with the point's values substituted as a convention reads them
+    let worst_by =
+        |eqs: &Option<Vec<Expr>>, read: &dyn Fn(&Values) -> Option<Values>| -> Option<(f64, f64)> {
+            let eqs = eqs.as_ref()?;
+            let mut w: (f64, f64) = (0.0, arcs.first().copied().unwrap_or(0.0));
+            for e in eqs {
+                for (p, &s) in points.iter().zip(&arcs) {
+                    let r = scaled(e, &read(p)?)?;
+                    if r > w.0 || r.is_nan() {
+                        w = (r, s);
+                    }
                 }
             }
-        }
-        Some(w)
+            Some(w)
+        };
+    let worst = |eqs: &Option<Vec<Expr>>| worst_by(eqs, &|p| Some(p.clone()));
+    let printed_text = |label: &str| {
+        audit
+            .entries
+            .iter()
+            .find(|e| e.label == label)
+            .map(|e| e.printed_plain.as_str())
     };
     audit
         .entries
@@ -401,12 +543,30 @@ pub fn entry_residuals(
                 equations(&e.printed_plain, &ctx)
             };
             let (p, d) = (worst(&printed), worst(derived));
+            let with = ledger
+                .numerics
+                .as_ref()
+                .and_then(|n| n.readings.iter().find(|(l, _)| *l == e.label));
+            let read = if let Some((_, def)) = with {
+                let defs =
+                    printed_text(def).map_or_else(Vec::new, |t| printed_definitions(t, &ctx));
+                (!defs.is_empty())
+                    .then(|| worst_by(&printed, &|p| substituted(p, &defs)))
+                    .flatten()
+            } else if e.global == Verdict::Convention {
+                convention_substitutions(&e.global_conventions, ledger, &ctx)
+                    .and_then(|subs| worst_by(&printed, &|p| substituted(p, &subs)))
+            } else {
+                None
+            };
             EntryResidual {
                 label: e.label.clone(),
                 printed: p.map(|x| x.0),
                 derived: d.map(|x| x.0),
                 printed_at: p.map(|x| x.1),
                 derived_at: d.map(|x| x.1),
+                printed_read: read.map(|x| x.0),
+                printed_read_at: read.map(|x| x.1),
             }
         })
         .collect()

@@ -16,44 +16,14 @@ use super::engine::{Audit, build_context};
 use super::ledger::Ledger;
 use super::numerics::{NumericPoint, Numerics, Recipe};
 use crate::algebra::{Context, Expr, Pos, Sym, parse_equations, poly::q_to_f64};
+use crate::elliptic::Parameter;
 use crate::rod::crosscheck::{WitnessRow, witness_rows};
-use crate::rod::params::{EllipticModulus, RodParams};
+use crate::rod::numeric_class::NumericClass;
+use crate::rod::params::RodParams;
 use crate::rod::profiles::{ProfileKind, TwistProfile};
 use crate::rod::residuals::standard_residuals;
-use crate::tolerances::{RESIDUAL_FAILURE_FLOOR, RESIDUAL_ROUNDING_BOUND};
 use serde::Serialize;
 use std::collections::HashMap;
-
-/// What a largest scaled residual says.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "class", content = "reason", rename_all = "lowercase")]
-pub enum NumberClass {
-    /// At rounding level (≤ [`RESIDUAL_ROUNDING_BOUND`]): the form holds along the profile.
-    Rounding,
-    /// An O(1) fraction of itself (≥ [`RESIDUAL_FAILURE_FLOOR`]): the form fails.
-    Failure,
-    /// Neither, with the reason.
-    Undecided(String),
-}
-
-impl NumberClass {
-    /// The class of a largest scaled residual.
-    pub fn of(x: f64) -> NumberClass {
-        if !x.is_finite() {
-            NumberClass::Undecided(
-                "the residual cannot be evaluated in double precision here".into(),
-            )
-        } else if x <= RESIDUAL_ROUNDING_BOUND {
-            NumberClass::Rounding
-        } else if x >= RESIDUAL_FAILURE_FLOOR {
-            NumberClass::Failure
-        } else {
-            NumberClass::Undecided(format!(
-                "between rounding level ({RESIDUAL_ROUNDING_BOUND:e}) and the failure floor ({RESIDUAL_FAILURE_FLOOR:e})"
-            ))
-        }
-    }
-}
 
 /// One entry's largest scaled residual along one profile.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -63,7 +33,7 @@ pub struct Cell {
     /// Where along the rod (None where the source does not say).
     pub at_s: Option<f64>,
     /// What it says.
-    pub class: NumberClass,
+    pub class: NumericClass,
 }
 
 /// One row of a table: an entry, one cell per column (None: not evaluable there).
@@ -91,16 +61,19 @@ pub struct PointValues {
 }
 
 impl PointValues {
-    fn of(p: &RodParams, mu: &EllipticModulus) -> PointValues {
-        PointValues {
+    /// The values of a rod with its elliptic parameter; `None` without one (a point of
+    /// the numerics block always has one).
+    fn of(p: &RodParams) -> Option<PointValues> {
+        let q: Parameter = p.parameter()?;
+        Some(PointValues {
             a: p.a(),
             b: p.b(),
             k0: p.k0(),
             tau0: p.tau0(),
-            modulus: mu.modulus(),
-            parameter: mu.parameter(),
-            complementary_parameter: mu.complementary_parameter(),
-        }
+            modulus: crate::rod::params::modulus(&q),
+            parameter: q.m(),
+            complementary_parameter: q.m1(),
+        })
     }
 }
 
@@ -172,12 +145,13 @@ fn cell(x: Option<f64>, at_s: Option<f64>) -> Option<Cell> {
     x.map(|residual| Cell {
         residual,
         at_s,
-        class: NumberClass::of(residual),
+        class: NumericClass::of(residual),
     })
 }
 
 /// The cells of `labels` along one profile: from the seed transcription when `transcribed`
-/// and it has the label, else from the ledger evaluator (printed form).
+/// and it has the label, else from the ledger evaluator (the printed form, read under its
+/// conventions where the audit's global verdict is `convention`).
 fn cells(
     labels: &[&str],
     profile: &TwistProfile,
@@ -195,17 +169,27 @@ fn cells(
         .iter()
         .map(|l| {
             if let Some(r) = rod.iter().find(|r| r.equation.label() == *l) {
-                return cell(Some(r.max_scaled), Some(r.at_s));
+                // the transcription knows when its terms lost their scale
+                return Some(Cell {
+                    residual: r.max_scaled,
+                    at_s: Some(r.at_s),
+                    class: r.class(),
+                });
             }
             let a = along.get_or_insert_with(|| entry_residuals(ledger, audit, profile));
-            let e = a.iter().find(|e| e.label == *l);
-            cell(e.and_then(|e| e.printed), e.and_then(|e| e.printed_at))
+            let e = a.iter().find(|e| e.label == *l)?;
+            // the printed form as the audit reads it (under its conventions), where it is
+            // read so; else as printed
+            match e.printed_read {
+                Some(r) => cell(Some(r), e.printed_read_at),
+                None => cell(e.printed, e.printed_at),
+            }
         })
         .collect()
 }
 
 fn point_profile(kind: ProfileKind, p: &NumericPoint) -> Option<TwistProfile> {
-    TwistProfile::new(kind, p.params, Some(p.modulus)).ok()
+    TwistProfile::new(kind, p.params).ok()
 }
 
 /// Computes the numbers of a ledger with a `numerics` block (None without one).
@@ -239,9 +223,12 @@ pub fn compute(ledger: &Ledger, audit: &Audit, transcribed: bool) -> Option<Numb
             Some(p) => cells(&case_labels, &p, ledger, audit, transcribed),
             None => vec![None; case_labels.len()],
         };
+        let Some(values) = PointValues::of(&point.params) else {
+            continue;
+        };
         cases.push(CaseRow {
             name: name.to_string(),
-            point: PointValues::of(&point.params, &point.modulus),
+            point: values,
             cells,
         });
     }
@@ -259,11 +246,11 @@ pub fn compute(ledger: &Ledger, audit: &Audit, transcribed: bool) -> Option<Numb
         .recipe
         .as_ref()
         .map(|r| carry_out(r, ledger, audit, &labels, &recipe_kinds, transcribed));
-    let witnesses = n.witness_periods.map(|periods| {
-        witness_rows(&n.point.params, &n.point.modulus, periods).map_err(|e| e.to_string())
-    });
+    let witnesses = n
+        .witness_periods
+        .map(|periods| witness_rows(&n.point.params, periods).map_err(|e| e.to_string()));
     Some(Numbers {
-        point: PointValues::of(&n.point.params, &n.point.modulus),
+        point: PointValues::of(&n.point.params)?,
         profiles: profiles.iter().map(|p| p.kind().name()).collect(),
         table,
         case_columns: n.case_table.clone(),
@@ -430,20 +417,19 @@ fn carry_out(
             }
         };
         for mu in moduli.into_iter().filter(|&x| x > 0.0 && x < 1.0) {
-            let (Ok(params), Ok(modulus)) = (
-                RodParams::new(r.a, r.b, k, r.tau0),
-                EllipticModulus::from_modulus(mu),
-            ) else {
+            let Ok(params) = RodParams::new(r.a, r.b, k, r.tau0).and_then(|p| p.with_modulus(mu))
+            else {
+                continue;
+            };
+            let Some(point) = PointValues::of(&params) else {
                 continue;
             };
             let cols: Vec<Vec<Option<Cell>>> = kinds
                 .iter()
-                .map(
-                    |&kind| match TwistProfile::new(kind, params, Some(modulus)) {
-                        Ok(p) => cells(labels, &p, ledger, audit, transcribed),
-                        Err(_) => vec![None; labels.len()],
-                    },
-                )
+                .map(|&kind| match TwistProfile::new(kind, params) {
+                    Ok(p) => cells(labels, &p, ledger, audit, transcribed),
+                    Err(_) => vec![None; labels.len()],
+                })
                 .collect();
             let rows = labels
                 .iter()
@@ -453,10 +439,7 @@ fn carry_out(
                     cells: cols.iter().map(|c| c[i].clone()).collect(),
                 })
                 .collect();
-            out.solutions.push(RecipeSolution {
-                point: PointValues::of(&params, &modulus),
-                rows,
-            });
+            out.solutions.push(RecipeSolution { point, rows });
         }
     }
     if out.solutions.is_empty() && out.error.is_none() {

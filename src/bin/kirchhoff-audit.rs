@@ -2,7 +2,7 @@
 //! lives in the library; this file only dispatches and turns errors into exit codes.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use kirchhoff_audit::rod::params::{EllipticModulus, RodParams};
+use kirchhoff_audit::rod::params::RodParams;
 use kirchhoff_audit::rod::profiles::{ProfileKind, TwistProfile};
 use kirchhoff_audit::rod::residuals::standard_residuals;
 use std::process::ExitCode;
@@ -139,13 +139,12 @@ struct ResidualsArgs {
 fn residuals(args: &ResidualsArgs) -> Result<String, String> {
     let params = RodParams::new(args.a, args.b, args.k0, args.tau0).map_err(|e| e.to_string())?;
     kirchhoff_audit::rod::params::check_evaluation_range(&params).map_err(|e| e.to_string())?;
-    let modulus = match (args.modulus, args.parameter, args.complementary_parameter) {
-        (Some(mu), _, _) => Some(EllipticModulus::from_modulus(mu)),
-        (None, Some(m), _) => Some(EllipticModulus::from_parameter(m)),
-        (None, None, Some(m1)) => Some(EllipticModulus::from_complementary_parameter(m1)),
-        (None, None, None) => None,
+    let params = match (args.modulus, args.parameter, args.complementary_parameter) {
+        (Some(mu), _, _) => params.with_modulus(mu),
+        (None, Some(m), _) => params.with_m(m),
+        (None, None, Some(m1)) => params.with_m1(m1),
+        (None, None, None) => Ok(params),
     }
-    .transpose()
     .map_err(|e| e.to_string())?;
     let kind = match args.profile {
         Profile::Printed => ProfileKind::Printed,
@@ -154,7 +153,7 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         Profile::KinkPrinted => ProfileKind::KinkPrinted,
         Profile::KinkCorrected => ProfileKind::KinkCorrected,
     };
-    let profile = TwistProfile::new(kind, params, modulus).map_err(|e| e.to_string())?;
+    let profile = TwistProfile::new(kind, params).map_err(|e| e.to_string())?;
     if let Some(dir) = &args.ledger {
         return ledger_residuals(dir, &profile, args.json);
     }
@@ -206,12 +205,13 @@ fn residuals(args: &ResidualsArgs) -> Result<String, String> {
         } else {
             "n/a".to_string()
         };
-        out += &format!(
-            "{:<36} {:>12}  {}\n",
-            r.equation.label(),
-            value,
-            r.verdict().word()
-        );
+        // f1 and f2 define F1 and F2: their residual is zero by construction, said so
+        let word = if r.equation.holds_by_construction() && r.class().is_rounding() {
+            "defines F"
+        } else {
+            r.class().word()
+        };
+        out += &format!("{:<36} {:>12}  {}\n", r.equation.label(), value, word);
     }
     out += &format!(
         "\nother ledger entries (printed form; derived form){}\n",
@@ -241,7 +241,7 @@ fn ledger_residuals(
     profile: &TwistProfile,
     json: bool,
 ) -> Result<String, String> {
-    use kirchhoff_audit::audit::numbers::NumberClass;
+    use kirchhoff_audit::rod::numeric_class::NumericClass;
     let path = dir.join("ledger.txt");
     let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let ledger = kirchhoff_audit::audit::parse_ledger_bytes(&bytes)
@@ -249,12 +249,7 @@ fn ledger_residuals(
     let audit =
         kirchhoff_audit::audit::run(&ledger).map_err(|e| format!("{}: {e}", path.display()))?;
     let entries = kirchhoff_audit::audit::along::entry_residuals(&ledger, &audit, profile);
-    let word = |x: Option<f64>| match x.map(NumberClass::of) {
-        None => "n/a",
-        Some(NumberClass::Rounding) => "holds",
-        Some(NumberClass::Failure) => "FAILS",
-        Some(NumberClass::Undecided(_)) => "undecided",
-    };
+    let word = |x: Option<f64>| x.map_or("n/a", |x| NumericClass::of(x).word());
     if json {
         let obj: serde_json::Map<String, serde_json::Value> = entries
             .iter()
