@@ -75,7 +75,7 @@
 use super::complete::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use super::dd::{DD, two_sum};
 use super::error::EllipticError;
-use super::jacobi_fast::sn_cn_dn_fast;
+use super::jacobi_fast::{series_if_small, sn_cn_dn_fast};
 use super::parameter::Parameter;
 use super::piecewise::Tables;
 use super::theta::{Core, Kind, fast_sn_cn_dn};
@@ -233,6 +233,9 @@ pub(crate) fn sn_cn_dn_param(u: f64, p: Parameter) -> (f64, f64, f64) {
     }
     if p.m().is_infinite() || p.m1().is_infinite() {
         return (f64::NAN, f64::NAN, f64::NAN);
+    }
+    if let Some(r) = series_if_small(u, p) {
+        return r;
     }
     let (sn, cn, dn) = any_parameter(DD::from_f64(u.abs()), p);
     // sn is odd in u, cn and dn are even

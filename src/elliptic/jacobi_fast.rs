@@ -73,13 +73,16 @@
 //! plain-double leads and first-order corrections, tables for the γ, and a run-time FMA
 //! dispatch of the whole kernel.
 
-use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
+use super::dd::{DD, exp_neg, fast_two_sum, two_sum};
+use super::fast_arith::{
+    Arith, Dekker, cos_dd, div_lite, eval, eval_fine, mul, mul_f64, sqr, sqrt_f64,
+};
+use super::fast_tables::{INV_C, LN_C, LNQ_FINE};
 use super::jacobi::{sn_cn_dn_param, split};
-use super::kernels::{cos_dd, sin_dd};
+use super::kernels::sin_dd;
 use super::parameter::Parameter;
-use super::poly;
-use super::tables::{EPSHAT, EPSHAT_FINE, QHAT, QHAT_FINE};
-use super::theta::{Kind, TINY_X, imag_n1_d1, imag_period_fine, nearest_integer};
+use super::tables::{EPSHAT, EPSHAT_FINE, QHAT};
+use super::theta::{Kind, TINY_X, imag_n1_d1, nearest_integer};
 
 /// Largest |u| the fast tier takes (beyond it the reduction's 2^-72 would not keep 2^-58
 /// of d near the zeros often enough to pay; the accurate tier takes it).
@@ -307,8 +310,8 @@ fn consts(kind: Kind, qd: f64) -> Consts {
 
 /// v = u (1 - ε) for u >= 0, double-double.
 #[inline(always)]
-fn working_variable(u: f64, eps: DD) -> DD {
-    let (p, pe) = two_prod(u, eps.hi);
+fn working_variable<A: Arith>(u: f64, eps: DD) -> DD {
+    let (p, pe) = A::two_prod(u, eps.hi);
     let (h, l) = fast_two_sum(u, -p);
     DD::new_fast(h, l - pe - u * eps.lo)
 }
@@ -321,9 +324,9 @@ fn fin(lead: DD, eta: f64) -> f64 {
 
 /// (sn, cn, dn) in the real case at r in [0, π/4] (`shifted`: cd, k' sd, k' nd).
 #[inline(always)]
-fn real_at(r: DD, c: &Consts, shifted: bool) -> (f64, f64, f64) {
+fn real_at<A: Arith>(r: DD, c: &Consts, shifted: bool) -> (f64, f64, f64) {
     let s = sin_dd(r);
-    let co = cos_dd(r);
+    let co = cos_dd::<A>(r);
     let sh = s.hi + s.lo;
     let w = 1.0 - 2.0 * sh * sh; // cos 2r (enters multiplied by q)
     let (w2, ww) = (2.0 * w, w * w);
@@ -375,11 +378,11 @@ struct Hyp {
 }
 
 #[inline(always)]
-fn hyp(y: DD, c: &Consts) -> Hyp {
+fn hyp<A: Arith>(y: DD, c: &Consts) -> Hyp {
     let (h, a) = exp_neg(y);
-    let big_e = h.sqr();
+    let big_e = sqr::<A>(h);
     let ome = if y.hi < 0.5 {
-        a.mul(a.add_f64(2.0)).neg()
+        mul::<A>(a, a.add_f64(2.0)).neg()
     } else {
         big_e.neg().add_f64(1.0)
     };
@@ -408,15 +411,15 @@ fn hyp(y: DD, c: &Consts) -> Hyp {
 /// (sn, cn, dn) in the imaginary case at y in [0, P/2] from its hyperbolic pieces
 /// (`shifted`: cd, k' sd, k' nd).
 #[inline(always)]
-fn imag_at(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
+fn imag_at<A: Arith>(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
     let eta = |g: f64, e: f64, b: f64, inv: f64| ((g + e + g * e) - b) * inv;
     if shifted {
         let inv = 1.0 / (1.0 + hp.e3);
         // k' sinh y, k' cosh y = (1 ∓ E) k'/(2h): the quotient k'/(2h) once
         let two_h = hp.h.scale(2.0);
-        let k1 = DD::from_f64(x).sqrt().div_lite(two_h, 1.0 / two_h.hi);
-        let ksinh = k1.mul(hp.ome);
-        let kcosh = k1.mul(hp.ope);
+        let k1 = div_lite::<A>(sqrt_f64::<A>(x), two_h, 1.0 / two_h.hi);
+        let ksinh = mul::<A>(k1, hp.ome);
+        let kcosh = mul::<A>(k1, hp.ope);
         (
             1.0 + eta(c.g_sn, hp.e4, hp.e3, inv),
             fin(ksinh, eta(c.g_ksd, hp.n1, hp.e3, inv)),
@@ -425,8 +428,8 @@ fn imag_at(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
     } else {
         let inv = 1.0 / (1.0 + hp.d1);
         let io = 1.0 / hp.ope.hi;
-        let tanh = hp.ome.div_lite(hp.ope, io);
-        let sech = hp.h.scale(2.0).div_lite(hp.ope, io);
+        let tanh = div_lite::<A>(hp.ome, hp.ope, io);
+        let sech = div_lite::<A>(hp.h.scale(2.0), hp.ope, io);
         (
             fin(tanh, eta(c.g_sn, hp.n1, hp.d1, inv)),
             fin(sech, eta(c.g_cn, hp.e4, hp.d1, inv)),
@@ -447,46 +450,111 @@ fn octant_signs(j: u32, (a, b, c): (f64, f64, f64)) -> (f64, f64, f64) {
     }
 }
 
+/// ln x for a positive normal double x, as an unnormalised double-double (hi, lo) with
+/// error below 2^-75 max(1, |ln x|) (the roundings of the cubic term and of e ln 2): x = 2^e f, f in [1/sqrt 2, sqrt 2], c = k/128 the nearest
+/// such fraction, ln x = e ln 2 + ln c + ln(1 + t), t = (f - c)/c with |t| < 2^-7.4 formed
+/// exactly as th + tl without a division (1/c from `INV_C`, the remainder f - c - th c exact
+/// by splitting th into a 45-bit head and a tail), ln c from `LN_C` (double-double), and
+/// ln(1 + th) = th - th²/2 + th³ (1/3 - th/4 + ... - th^7/10) with th² exact (a 26-bit head
+/// squared plus the rest), + tl (1 - th + th²) (Tang, ACM TOMS 16 (1990) 378).
+#[inline(always)]
+pub(crate) fn ln_dd(x: f64) -> (f64, f64) {
+    // ln 2 in two parts, the high one with 21 trailing zero bits (FDLIBM's ln2_hi, ln2_lo)
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    let bits = x.to_bits();
+    let mut e = ((bits >> 52) & 0x7ff) as f64 - 1023.0;
+    let mut f = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    if f > std::f64::consts::SQRT_2 {
+        f *= 0.5;
+        e += 1.0;
+    }
+    let k = (f * 128.0 + 0.5) as usize; // 91..=181
+    let c = k as f64 * (1.0 / 128.0);
+    let inv = INV_C[k - 90];
+    let fc = f - c; // exact (Sterbenz)
+    let th = fc * inv;
+    let head = f64::from_bits(th.to_bits() & !0xff);
+    // head c and (th - head) c are exact (c has 8 bits); fc - head c is exact (Sterbenz)
+    let tl = ((fc - head * c) - (th - head) * c) * inv;
+    let ah = f64::from_bits(th.to_bits() & !((1u64 << 27) - 1));
+    let sq_hi = ah * ah;
+    let sq_lo = (th - ah) * (th + ah);
+    let (s, se) = fast_two_sum(th, -0.5 * sq_hi);
+    let poly = th
+        * th
+        * th
+        * (1.0 / 3.0
+            - th * (0.25
+                - th * (0.2
+                    - th * (1.0 / 6.0
+                        - th * (1.0 / 7.0 - th * (0.125 - th * (1.0 / 9.0 - th * 0.1)))))));
+    let tail = se - 0.5 * sq_lo + poly + tl * (1.0 - th + th * th);
+    let lc = LN_C[k - 90];
+    let (h1, l1) = two_sum(e * LN2_HI, lc[0]);
+    let (h2, l2) = two_sum(h1, s);
+    (h2, l1 + l2 + (lc[1] + e * LN2_LO + tail))
+}
+
+/// The quarter period P = ln(1/q)/2 of the imaginary case for a normal x in (0, 1/2], to
+/// about 2^-77 relative (bound tested: 2^-73): P = (LNQ_FINE(x) - ln x)/2 (`fast_tables.rs`).
+#[inline(always)]
+pub(crate) fn imag_period_table<A: Arith>(x: f64) -> DD {
+    let g = eval_fine::<A, 12>(&LNQ_FINE, x);
+    let (lh, ll) = ln_dd(x);
+    let (p, pe) = two_sum(g.hi, -lh);
+    let (p, pe) = fast_two_sum(p, pe + (g.lo - ll));
+    DD::new_fast(0.5 * p, 0.5 * pe)
+}
+
+/// ln(1/q) to within 1e-3 from the exponent of q and a cubic in its mantissa (a fit of
+/// log2 on [1/2, 1), error 0.0014), for q a positive normal double.
+#[inline(always)]
+fn ln_inv_q_estimate(q: f64) -> f64 {
+    let bits = q.to_bits();
+    let k = ((bits >> 52) & 0x7ff) as f64 - 1022.0;
+    let z = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3fe0_0000_0000_0000) - 1.0;
+    let l2 = ((1.231_397_19 * z - 0.424_041_991) * z + 1.479_426_43) * z + 0.000_978_983;
+    -(k + l2) * std::f64::consts::LN_2
+}
+
 /// The fast kernel for u >= 0 (finite, at most `FAST_U_MAX`), 0 <= m <= 1; `None` where the
 /// accurate tier must take over.
 #[inline(always)]
-fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+fn kernel<A: Arith>(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
     // q rounded once from the table's double-double (γ_dn = -4q/(1 + τ3) inherits its error)
-    let c = consts(kind, poly::eval(&QHAT, x).mul_f64(x * 0.0625).hi);
+    let c = consts(kind, mul_f64::<A>(eval::<A, 11>(&QHAT, x), x * 0.0625).hi);
     // ε = 1 - π/(2K) from its own table, independent of the nome's chain
-    let v = working_variable(u, poly::eval(&EPSHAT, x).mul_f64(x));
+    let v = working_variable::<A>(u, mul_f64::<A>(eval::<A, 10>(&EPSHAT, x), x));
     match kind {
         Kind::Real => {
             if v.hi <= std::f64::consts::FRAC_PI_4 {
-                return Some(real_at(v, &c, false));
+                return Some(real_at::<A>(v, &c, false));
             }
         }
         Kind::Imag => {
-            // y <= P/2 = ln(1/q)/4 <=> E² = e^{-4y} >= q; with q = f 2^k, f in [1/2, 1),
-            // ln(1/q) <= (1 - k) ln 2, so beyond that bound the reduction is certain and the
-            // exponential of v is not formed in vain
-            let k = ((c.q.to_bits() >> 52) & 0x7ff) as f64 - 1022.0;
-            if 4.0 * v.hi <= (1.0 - k) * std::f64::consts::LN_2 {
-                let hp = hyp(v, &c);
-                let e = hp.h.hi * hp.h.hi;
-                if e * e >= c.q {
-                    return Some(imag_at(&hp, &c, x, false));
-                }
+            // y <= P/2 = ln(1/q)/4 with a margin over the estimate's error; the band next to
+            // P/2 goes to the reduction (which takes M = 0 as well)
+            if 4.0 * v.hi <= ln_inv_q_estimate(c.q) - 0.004 {
+                return Some(imag_at::<A>(&hyp::<A>(v, &c), &c, x, false));
             }
         }
     }
     // reduction: ω and P to 2^-72 from the finer tables
-    let v = working_variable(u, poly::eval_fine(&EPSHAT_FINE, x).mul_f64(x));
-    let period = match kind {
-        Kind::Real => DD::FRAC_PI_2,
-        Kind::Imag => imag_period_fine(x, poly::eval_fine(&QHAT_FINE, x)),
+    let v = working_variable::<A>(u, mul_f64::<A>(eval_fine::<A, 12>(&EPSHAT_FINE, x), x));
+    let (period, inv) = match kind {
+        Kind::Real => (DD::FRAC_PI_2, std::f64::consts::FRAC_2_PI),
+        Kind::Imag => {
+            let p = imag_period_table::<A>(x);
+            (p, 1.0 / p.hi)
+        }
     };
-    let mut big_m = nearest_integer(v.hi / period.hi);
-    let mut d = v.sub(period.mul_f64(big_m));
-    let corr = nearest_integer(d.hi / period.hi);
+    let mut big_m = nearest_integer(v.hi * inv);
+    let mut d = v.sub(mul_f64::<A>(period, big_m));
+    let corr = nearest_integer(d.hi * inv);
     if corr != 0.0 {
         big_m += corr;
-        d = d.sub(period.mul_f64(corr));
+        d = d.sub(mul_f64::<A>(period, corr));
     }
     if d.hi.abs() < v.hi * SAFE_RATIO {
         return None;
@@ -499,10 +567,44 @@ fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
     };
     let shifted = matches!(j, 1 | 2 | 5 | 6);
     let t = match kind {
-        Kind::Real => real_at(r, &c, shifted),
-        Kind::Imag => imag_at(&hyp(r, &c), &c, x, shifted),
+        Kind::Real => real_at::<A>(r, &c, shifted),
+        Kind::Imag => imag_at::<A>(&hyp::<A>(r, &c), &c, x, shifted),
     };
     Some(octant_signs(j, t))
+}
+
+/// The kernel with the exact products of an FMA instruction (compiled for it; called only
+/// where the CPU has it).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn kernel_fma(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+    kernel::<super::fast_arith::Fused>(u, kind, x)
+}
+
+/// [`kernel`] with FMA products where the CPU has the instruction (detected at run time,
+/// once), otherwise with Dekker's products.
+#[inline(always)]
+fn kernel_dispatch(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the FMA instruction kernel_fma is compiled for
+            return unsafe { kernel_fma(u, kind, x) };
+        }
+    }
+    kernel::<Dekker>(u, kind, x)
+}
+
+/// The Maclaurin path for |u| <= `SERIES_U_MAX` and 0 < m < 1 (0.50 ulp, within both tiers'
+/// budgets; shared by the accurate tier, `jacobi.rs`), `None` elsewhere (NaN included).
+#[inline(always)]
+pub(crate) fn series_if_small(u: f64, p: Parameter) -> Option<(f64, f64, f64)> {
+    let (m, m1) = (p.m(), p.m1());
+    if u.abs() <= SERIES_U_MAX && m > 0.0 && m1 > 0.0 && m <= 1.0 && m1 <= 1.0 {
+        let (sn, cn, dn) = series(u.abs(), m);
+        return Some((if u.is_sign_negative() { -sn } else { sn }, cn, dn));
+    }
+    None
 }
 
 /// Fast-tier (sn, cn, dn) for a [`Parameter`]; the accurate tier outside the fast domain.
@@ -519,7 +621,7 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
         }
         if (kind == Kind::Real || x >= TINY_X)
             && x > 0.0
-            && let Some((sn, cn, dn)) = kernel(ua, kind, x)
+            && let Some((sn, cn, dn)) = kernel_dispatch(ua, kind, x)
         {
             return (if u.is_sign_negative() { -sn } else { sn }, cn, dn);
         }
@@ -530,8 +632,9 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::elliptic::budget::SN_ACCURATE_ULP;
+    use crate::elliptic::budget::{CN_ULP, DN_ULP, SN_ACCURATE_ULP, SN_ULP};
     use crate::elliptic::hp::sn_cn_dn_dd;
+    use crate::elliptic::poly;
     use crate::elliptic::theta::Core;
     use crate::elliptic::ulp::ulp_error;
 
@@ -564,6 +667,83 @@ mod tests {
             assert!(w <= SN_ACCURATE_ULP, "{worst:?}");
         }
         eprintln!("series path: sn, cn, dn at most {worst:?} ulp");
+    }
+
+    /// Both variants of the kernel (Dekker's products, and FMA products where the CPU has
+    /// the instruction) against the double-double path of `hp.rs` on random points (|u|
+    /// log-uniform in [0.0625, 31.6], m1 uniform and log-uniform down to 1e-12): within the
+    /// bulk budgets, and where one variant hands a point to the accurate tier so does the
+    /// other (the reduction's test does not depend on the products' rounding beyond 2^-72).
+    #[test]
+    fn both_product_variants_are_within_budget() {
+        let mut next = crate::elliptic::inputs::unit_stream(9);
+        let mut worst = [[0.0f64; 3]; 2];
+        for i in 0..20000 {
+            let m1 = if i % 2 == 0 {
+                next()
+            } else {
+                10f64.powf(-12.0 * next())
+            };
+            let u = 0.0625 * 10f64.powf(2.7 * next());
+            let p = Parameter::from_m1_unchecked(m1);
+            let (kind, x) = split(p);
+            if x <= 0.0 {
+                continue;
+            }
+            let truth = sn_cn_dn_dd(u, m1);
+            let mut got = vec![kernel::<Dekker>(u, kind, x)];
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU has the instruction
+                got.push(unsafe { kernel_fma(u, kind, x) });
+            }
+            for (w, g) in worst.iter_mut().zip(&got) {
+                let Some((s, c, d)) = *g else {
+                    continue;
+                };
+                for (wk, (v, t)) in w.iter_mut().zip([(s, truth.0), (c, truth.1), (d, truth.2)]) {
+                    *wk = wk.max(ulp_error(v, t));
+                }
+            }
+            if got.len() == 2 {
+                assert_eq!(got[0].is_some(), got[1].is_some(), "u={u:e} m1={m1:e}");
+            }
+        }
+        for w in worst {
+            assert!(
+                w[0] <= SN_ULP && w[1] <= CN_ULP && w[2] <= DN_ULP,
+                "{worst:?}"
+            );
+        }
+        eprintln!("kernel (Dekker, FMA): sn, cn, dn at most {worst:?} ulp");
+    }
+
+    /// The quarter period of the imaginary case from `LNQ_FINE` and `ln_dd` against the
+    /// Newton-refined nome of the accurate tier (its period ln(1/q)/2 to about 2^-103):
+    /// within 2^-73 relative, for x from the smallest the fast tier takes to 1/2; and `ln_dd`
+    /// against the double-double logarithm of `dd.rs` within 2^-75 max(1, |ln x|).
+    #[test]
+    fn imaginary_period_matches_the_refined_nome() {
+        let mut next = crate::elliptic::inputs::unit_stream(5);
+        let mut worst = 0.0f64;
+        let mut worst_ln = 0.0f64;
+        for i in 0..20000 {
+            let x = if i % 2 == 0 {
+                0.5 * next()
+            } else {
+                0.5 * 10f64.powf(-290.0 * next())
+            }
+            .max(TINY_X);
+            let truth = Core::new(Kind::Imag, x).period;
+            let p = imag_period_table::<Dekker>(x);
+            worst = worst.max(p.sub(truth).to_f64().abs() / truth.hi);
+            let (h, l) = ln_dd(x);
+            let ln = DD::ln_f64(x);
+            worst_ln = worst_ln.max(DD::new(h, l).sub(ln).to_f64().abs() / ln.hi.abs().max(1.0));
+        }
+        assert!(worst < 2f64.powi(-73), "period 2^{}", worst.log2());
+        assert!(worst_ln < 2f64.powi(-75), "ln 2^{}", worst_ln.log2());
+        eprintln!("period 2^{:.1}, ln 2^{:.1}", worst.log2(), worst_ln.log2());
     }
 
     /// ε = 1 - π/(2K) from the tables against the Newton-refined nome of the accurate tier

@@ -66,6 +66,8 @@ pub mod reference;
 pub mod ulp;
 
 // Internals.
+mod fast_arith;
+mod fast_tables;
 mod jacobi_fast;
 mod piecewise;
 mod poly;

@@ -68,6 +68,8 @@
 //! (π/2) v/P, right to rounding).
 
 use super::dd::{DD, exp_neg, fast_two_sum, mad, two_prod, two_sum};
+use super::fast_arith::Dekker;
+use super::jacobi_fast::imag_period_table;
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
 use super::tables::{QHAT, QHAT_FINE};
@@ -282,6 +284,9 @@ impl Core {
         let omega = t3.sqr().recip();
         let period = match kind {
             Kind::Real => DD::FRAC_PI_2,
+            // the table-driven period of the fast tier (no double-double division or
+            // product in the logarithm) where x is normal enough, else from q itself
+            Kind::Imag if x >= TINY_X => imag_period_table::<Dekker>(x),
             Kind::Imag => imag_period_fine(x, qh),
         };
         let (gamma, k1) = gammas(kind, x, tau3, tau4, sig);
