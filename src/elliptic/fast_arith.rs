@@ -161,11 +161,16 @@ pub(crate) fn eval<A: Arith, const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) 
     DD::new_fast(hi, lo)
 }
 
-/// `poly::eval_fine` with the generic product and `mad`.
+/// Value of a fine table (`tables.rs`, `fast_tables.rs`) at x to about 2^-75 relative, with
+/// shorter chains of dependent steps than `poly::eval_fine` (which runs Horner's scheme in
+/// double-double over the terms of degree 0 to 3): (c0 + c1 t) + t² B with
+/// B = c2 + c3 t + t² R, R = c4 + c5 t + ... by Estrin in double; c0 + c1 t, c2 + c3 t and
+/// t² with exact products, B and t² B in double-double, t² R (below 2^-12 |c4|) in double.
 #[inline(always)]
 pub(crate) fn eval_fine<A: Arith, const N: usize>(tab: &[[[f64; 2]; N]; 16], x: f64) -> DD {
     let (i, t) = locate(x);
     let c = &tab[i];
+    // t = x - c_i is exact except on the first interval (no Sterbenz there): keep its error
     let t_err = if i == 0 {
         two_sum(x, -(1.0 / 64.0)).1
     } else {
@@ -176,13 +181,16 @@ pub(crate) fn eval_fine<A: Arith, const N: usize>(tab: &[[[f64; 2]; N]; 16], x: 
     for j in 0..n {
         a[j] = c[j + 4][0];
     }
-    let a0 = estrin::<A>(&mut a, n, t);
-    let dd = |j: usize| DD::new_fast(c[j][0], c[j][1]);
-    let mut acc = dd(3).add_f64(t * a0);
-    acc = dd(2).add_same_sign(mul_f64::<A>(acc, t));
-    acc = dd(1).add_same_sign(mul_f64::<A>(acc, t));
+    let r = estrin::<A>(&mut a, n, t);
+    let (t2, t2e) = A::two_prod(t, t);
+    let (p3, p3e) = A::two_prod(c[3][0], t);
+    let (bh, bl) = fast_two_sum(c[2][0], p3);
+    let b = DD::new_fast(bh, bl + (c[2][1] + p3e + A::mad(c[3][1], t, t2 * r)));
+    let tb = mul::<A>(b, DD::new_fast(t2, t2e));
+    let (p, pe) = A::two_prod(c[1][0], t);
+    let (s, se) = fast_two_sum(c[0][0], p);
+    // first-order correction P'(t) t_err
     let slope = c[1][0] + t * (2.0 * c[2][0] + t * (3.0 * c[3][0] + 4.0 * t * c[4][0]));
-    dd(0)
-        .add_same_sign(mul_f64::<A>(acc, t))
-        .add_f64(slope * t_err)
+    let lo = se + (pe + A::mad(c[1][1], t, c[0][1]) + slope * t_err);
+    DD::new_fast(s, lo).add_same_sign(tb)
 }

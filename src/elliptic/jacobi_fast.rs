@@ -1,6 +1,6 @@
-//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the Maclaurin
-//! series for small |u|, otherwise the theta quotients of `theta.rs` with everything but the
-//! argument in plain double.
+//! The fast tier of sn, cn, dn from a fresh parameter 0 <= m <= 1: the Maclaurin series for
+//! small |u|, otherwise the theta quotients of `theta.rs` with everything but the argument
+//! and the leads in plain double.
 //!
 //! # Method
 //!
@@ -13,11 +13,16 @@
 //! * the working variable v = u π/(2K(x)) (x = m or m1, x <= 1/2): π/(2K) = 1 - ε with
 //!   ε = x EPSHAT(x) from its own table (`gen_tables.py`, 2^-56 as evaluated), and
 //!   v = u - u ε in double-double;
-//! * when v is beyond half the quarter period P (P = π/2, or ln(1/q)/2 for m > 1/2), the
-//!   reduction v = M P + d: ε and the nome from the finer tables (`EPSHAT_FINE`,
-//!   `QHAT_FINE`, 2^-76), so ω and P carry about 2^-72 and d = v - M P is formed in
-//!   double-double; accepted when
-//!   |d| >= v 2^-14 (relative error of d below 2^-58), otherwise the accurate tier;
+//! * when v is beyond half the quarter period P (P = π/2, or ln(1/q)/2 for m > 1/2; the
+//!   choice for m > 1/2 from a cubic estimate of ln(1/q) to 1e-3, with a margin, so that no
+//!   exponential is formed in vain), the reduction v = M P + d: ε from the finer table
+//!   `EPSHAT_FINE` (2^-76) and, for m > 1/2, P = (LNQ_FINE(x) - ln x)/2 with LNQ_FINE(x) =
+//!   ln(16/QHAT(x)) = ln(1/q) + ln x from its own fine table (`gen_fast_tables.py`) and
+//!   ln x of the double x in double-double without a division (`ln_dd`: Tang's table of
+//!   ln(k/128) with 1/c tabulated and the exact remainder by splitting, ACM TOMS 16 (1990)
+//!   378), so P carries 2^-77 (unit test `imaginary_period_matches_the_refined_nome`) and d
+//!   = v - M P is formed in double-double; accepted when |d| >= v 2^-14 (relative error of
+//!   d below 2^-58), otherwise the accurate tier;
 //! * sin, cos of the reduced argument (FDLIBM kernels, leading part and tail) and e^{-y}
 //!   (`dd::exp_neg`) as double-double leads.
 //!
@@ -25,41 +30,35 @@
 //! in double; each result is lead + (tail + lead η) with η = (1 + γ)(1 + δ) - 1 in double,
 //! one final rounding.
 //!
+//! Exact products: the kernel is generic over how a * b is formed exactly (`fast_arith.rs`):
+//! with one FMA instruction where the CPU has it (detected at run time, once; the kernel is
+//! compiled for it with `target_feature`, as glibc's libm selects its FMA variants), with
+//! Dekker's product otherwise (the default x86-64 target). Both are exact, so the variants
+//! differ only in the roundings of the polynomial steps (unit test
+//! `both_product_variants_are_within_budget`: the same maxima on 20 000 points).
+//!
 //! Short path: for |u| <= `SERIES_U_MAX` (1/16) and 0 < m < 1 the Maclaurin series of sn,
 //! 1 - cn and 1 - dn (DLMF 22.10.1-3, to u^13, coefficients as polynomials in m from
 //! `gen_series.py`), no parameter constant at all: 0.50 ulp at most against `hp.rs`
-//! (unit test `series_path_is_within_one_ulp_of_the_double_double_path`).
+//! (unit test `series_path_is_within_one_ulp_of_the_double_double_path`), within the
+//! accurate tier's 1 ulp, so the accurate tier takes it as well (`series_if_small`).
 //!
 //! Domain and special cases: 0 <= m <= 1 given as (m, m1), finite |u| <= `FAST_U_MAX`
 //! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2 (the series takes any 0 < m < 1); every
 //! other input (m = 0 and m = 1, m < 0, m > 1, NaN, infinities, huge u, subnormal m1 beyond
-//! the series, a reduced argument within v 2^-14 of a zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
-//! values (sin, cos, 1 at m = 0; tanh, sech, sech at m = 1) and the IEEE behaviour are the
-//! accurate tier's. The tables of ω (`EPSHAT`, `EPSHAT_FINE`) are generated with the nome's
-//! by `gen_tables.py`.
+//! the series, a reduced argument within v 2^-14 of a zero) goes to the accurate tier
+//! (`jacobi.rs`, double-double throughout), so the special values (sin, cos, 1 at m = 0;
+//! tanh, sech, sech at m = 1) and the IEEE behaviour are the accurate tier's.
 //!
 //! Accuracy (measured; budgets `SN_ULP`, `CN_ULP`, `DN_ULP` = 2 on the random bulk and
 //! `FAST_HARD_ULP` = 3 on the hard rows, `budget.rs`): on the reference set (1918 rows,
 //! hard cases included) sn 0.95, cn 0.70, dn 0.88 ulp at most; on 300 000 random points
 //! (|u| from 1e-3 to 31.6, negative u, m1 uniform, log-uniform to 1e-12 and to 1e-300)
 //! against `hp.rs` (the accurate tier below m1 = 1e-12) sn 1.59, cn 1.16, dn 1.34
-//! (`examples/fast_sweep.rs`); the largest errors are at x near 1/2, where the constants
-//! and corrections in double reach 0.2-0.35 and their roundings add up.
+//! (`examples/fast_sweep.rs`, FMA variant); the largest errors are at x near 1/2, where
+//! the constants and corrections in double reach 0.2-0.35 and their roundings add up.
 //!
-//! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
-//! every routine in the same interleaved rounds, shared 2-core machine; three consecutive
-//! runs): 154.4-154.5 ns per call against 119.4-119.8 ns for GSL 2.7's `gsl_sf_elljac_e`,
-//! so GSL's time is 0.77-0.78 of ours; the accurate tier 315.6-316.0 ns (ratio 0.38). The target
-//! of issue 13 (1.5 times faster than GSL, about 80 ns on these runs) is not met. By path
-//! (`examples/fast_regions.rs`, one run, GSL on the same points): series (412 of the 1024
-//! points) 31 ns, 3.75 times faster than GSL there; unreduced theta
-//! quotients 82 ns for m <= 1/2 (64 points, GSL/fast 1.06) and 163 ns for m > 1/2 (281,
-//! 0.75); reduced 182 ns for m <= 1/2 (92, 0.52) and 428 ns for m > 1/2 (175, 0.28). The
-//! imaginary case (m > 1/2: e^{-y} in double-double, two double-double quotients, k' as a
-//! double-double square root) takes four fifths of the time, and in its reduced part the
-//! double-double logarithm of the period (`DD::ln_f64_fine`, `imag_period_fine`) 29 %
-//! (perf). The double-double steps form long chains of dependent operations (Dekker's
-//! products without an FMA instruction; a build with `+fma` gained about a fifth).
+//! Cost: COST_PLACEHOLDER
 //!
 //! Why not another method (measured, not assumed): Fukushima's conditional duplication
 //! (Numer. Math. 123 (2013) 585-605) in plain double, its easiest part alone (u <= K/2, K
@@ -67,11 +66,7 @@
 //! off by 4 ulp in sn and 8-103 ulp in cn, dn (`examples/duplication_floor.rs`); a
 //! plain-double theta quotient's easiest case alone costs 3.3-3.9 sin-equivalents at 1.3 ulp
 //! (`examples/theta_floor.rs`). Only the doubling-free end of the first, the series, is
-//! cheap and accurate, and it is the short path here. What remains to try: the imaginary
-//! case's reduction without the double-double logarithm (a table of ln(1/q) + ln x, or the
-//! period from K(m) of `complete.rs` in double-double), e^{-y} and the quotients with
-//! plain-double leads and first-order corrections, tables for the γ, and a run-time FMA
-//! dispatch of the whole kernel.
+//! cheap and accurate, and it is the short path here.
 
 use super::dd::{DD, exp_neg, fast_two_sum, two_sum};
 use super::fast_arith::{
@@ -758,13 +753,21 @@ mod tests {
             let truth = DD::ONE.sub(Core::new(Kind::Real, x).omega);
             let rel = |e: DD| e.sub(truth).to_f64().abs() / truth.hi;
             worst = worst.max(rel(poly::eval(&EPSHAT, x).mul_f64(x)));
-            worst_fine = worst_fine.max(rel(poly::eval_fine(&EPSHAT_FINE, x).mul_f64(x)));
+            worst_fine = worst_fine.max(rel(eval_fine::<Dekker, 12>(&EPSHAT_FINE, x).mul_f64(x)));
         }
         assert!(worst < 2f64.powi(-56), "coarse 2^{}", worst.log2());
         assert!(worst_fine < 2f64.powi(-72), "fine 2^{}", worst_fine.log2());
+        eprintln!(
+            "EPSHAT 2^{:.1}, EPSHAT_FINE 2^{:.1}",
+            worst.log2(),
+            worst_fine.log2()
+        );
         for x in [1e-300, 1e-100, 1e-20, 1e-12] {
             let limit = 0.25 + 5.0 / 64.0 * x;
-            for e in [poly::eval(&EPSHAT, x), poly::eval_fine(&EPSHAT_FINE, x)] {
+            for e in [
+                poly::eval(&EPSHAT, x),
+                eval_fine::<Dekker, 12>(&EPSHAT_FINE, x),
+            ] {
                 assert!((e.to_f64() / limit - 1.0).abs() < 2f64.powi(-56), "x={x:e}");
             }
         }

@@ -243,7 +243,7 @@ pub fn measure_with_peer(rounds: usize, peer: Option<Peer>) -> EllipticReport {
     push(
         "jacobi_sn_cn_dn (fresh m)",
         ("sn_cn_dn", "fast"),
-        "Maclaurin series for u up to 1/16; nome table + theta quotients in double, dd argument (jacobi_fast.rs)",
+        "Maclaurin series for u up to 1/16; nome table + theta quotients in double, dd argument and period tables, FMA products where the CPU has them (jacobi_fast.rs)",
         take(&mut e, &[0, 1, 2]),
         snb,
     );
@@ -261,7 +261,7 @@ pub fn measure_with_peer(rounds: usize, peer: Option<Peer>) -> EllipticReport {
     push(
         "jacobi_sn_cn_dn_accurate (fresh m)",
         ("sn_cn_dn", "accurate"),
-        "nome table + theta quotients, double-double throughout (theta.rs)",
+        "Maclaurin series for u up to 1/16; nome table + theta quotients, double-double throughout (theta.rs)",
         take(&mut e, &[0, 1, 2]),
         accurate_budget,
     );
@@ -560,8 +560,11 @@ pub fn to_markdown(r: &EllipticReport) -> String {
     let _ = writeln!(
         s,
         "\nBuilt for the default x86-64 target (no FMA instruction: double-double products use \
-         Dekker's split); a build with `-C target-cpu=native` runs the same code with fused \
-         multiply-adds and is faster.\n"
+         Dekker's split), except the fast tier's kernel, which selects at run time a variant \
+         compiled with fused multiply-adds where the CPU has them (`jacobi_fast.rs`, \
+         `fast_arith.rs`; {}); a build with `-C target-cpu=native` runs the rest with fused \
+         multiply-adds as well and is faster.\n",
+        fma_note()
     );
     let _ = writeln!(s, "\n## Error by output\n");
     let _ = writeln!(s, "| routine | output | max ulp | median ulp |");
@@ -1081,6 +1084,17 @@ pub fn to_json_with_extended(r: &EllipticReport, ext: &ExtendedReport) -> String
         }
         Err(e) => format!("{{\"error\": \"{e}\"}}"),
     }
+}
+
+/// Whether this run's fast tier used its FMA variant (for the note under the first table).
+fn fma_note() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("fma") {
+            return "this run's CPU has them";
+        }
+    }
+    "this run's CPU has none"
 }
 
 #[cfg(test)]
