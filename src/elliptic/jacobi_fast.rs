@@ -206,11 +206,11 @@ const SERIES_A: [[f64; 6]; 6] = [
 
 /// Σ row[k] m^k for k <= deg (Horner; `rev`: Σ row[deg - k] m^k).
 #[inline(always)]
-fn in_m<const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
+fn in_m<A: Arith, const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
     let at = |k: usize| if rev { row[deg - k] } else { row[k] };
     let mut r = at(deg);
     for k in (0..deg).rev() {
-        r = r * m + at(k);
+        r = A::mad(r, m, at(k));
     }
     r
 }
@@ -220,19 +220,19 @@ fn in_m<const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
 /// 1 - dn (below 0.002) from their own series, so that each result is one rounding of a
 /// leading exact term plus a small correction (about 0.5 ulp).
 #[inline(always)]
-fn series(u: f64, m: f64) -> (f64, f64, f64) {
+fn series<A: Arith>(u: f64, m: f64) -> (f64, f64, f64) {
     let y = u * u;
-    let mut ps = in_m(&SERIES_SN[6], 6, m, false);
+    let mut ps = in_m::<A, 7>(&SERIES_SN[6], 6, m, false);
     for j in (1..6).rev() {
-        ps = ps * y + in_m(&SERIES_SN[j], j, m, false);
+        ps = A::mad(ps, y, in_m::<A, 7>(&SERIES_SN[j], j, m, false));
     }
     let (mut pa, mut pb) = (
-        in_m(&SERIES_A[5], 5, m, false),
-        in_m(&SERIES_A[5], 5, m, true),
+        in_m::<A, 6>(&SERIES_A[5], 5, m, false),
+        in_m::<A, 6>(&SERIES_A[5], 5, m, true),
     );
     for j in (0..5).rev() {
-        pa = pa * y + in_m(&SERIES_A[j], j, m, false);
-        pb = pb * y + in_m(&SERIES_A[j], j, m, true);
+        pa = A::mad(pa, y, in_m::<A, 6>(&SERIES_A[j], j, m, false));
+        pb = A::mad(pb, y, in_m::<A, 6>(&SERIES_A[j], j, m, true));
     }
     (u + u * (y * ps), 1.0 - y * pa, 1.0 - m * (y * pb))
 }
@@ -576,6 +576,27 @@ fn kernel_fma(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
     kernel::<super::fast_arith::Fused>(u, kind, x)
 }
 
+/// The series with fused multiply-adds (compiled for them; called only where the CPU has
+/// the instruction).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn series_fma(u: f64, m: f64) -> (f64, f64, f64) {
+    series::<super::fast_arith::Fused>(u, m)
+}
+
+/// [`series`] with fused multiply-adds where the CPU has them, as [`kernel_dispatch`].
+#[inline(always)]
+fn series_dispatch(u: f64, m: f64) -> (f64, f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the FMA instruction series_fma is compiled for
+            return unsafe { series_fma(u, m) };
+        }
+    }
+    series::<Dekker>(u, m)
+}
+
 /// [`kernel`] with FMA products where the CPU has the instruction (detected at run time,
 /// once), otherwise with Dekker's products.
 #[inline(always)]
@@ -596,7 +617,7 @@ fn kernel_dispatch(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
 pub(crate) fn series_if_small(u: f64, p: Parameter) -> Option<(f64, f64, f64)> {
     let (m, m1) = (p.m(), p.m1());
     if u.abs() <= SERIES_U_MAX && m > 0.0 && m1 > 0.0 && m <= 1.0 && m1 <= 1.0 {
-        let (sn, cn, dn) = series(u.abs(), m);
+        let (sn, cn, dn) = series_dispatch(u.abs(), m);
         return Some((if u.is_sign_negative() { -sn } else { sn }, cn, dn));
     }
     None
@@ -611,7 +632,7 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
     if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) && ua <= FAST_U_MAX {
         let (kind, x) = split(p);
         if x > 0.0 && ua <= SERIES_U_MAX {
-            let (sn, cn, dn) = series(ua, m);
+            let (sn, cn, dn) = series_dispatch(ua, m);
             return (if u.is_sign_negative() { -sn } else { sn }, cn, dn);
         }
         if (kind == Kind::Real || x >= TINY_X)
@@ -633,7 +654,8 @@ mod tests {
     use crate::elliptic::theta::Core;
     use crate::elliptic::ulp::ulp_error;
 
-    /// The Maclaurin path against the independent double-double path of `hp.rs` on random
+    /// The Maclaurin path (both variants: two roundings per step, and fused multiply-adds
+    /// where the CPU has them) against the independent double-double path of `hp.rs` on random
     /// points 0 < u <= `SERIES_U_MAX` (uniform and log-uniform down to 1e-6), m1 uniform and
     /// log-uniform down to 1e-12: within the accurate tier's 1 ulp (it is one rounding of an
     /// exact leading term plus a correction below 0.002).
@@ -652,10 +674,17 @@ mod tests {
             } else {
                 SERIES_U_MAX * next()
             };
-            let got = series(u, 1.0 - m1);
             let (s, c, d) = sn_cn_dn_dd(u, m1);
-            for (w, (v, t)) in worst.iter_mut().zip([(got.0, s), (got.1, c), (got.2, d)]) {
-                *w = w.max(ulp_error(v, t));
+            let mut variants = vec![series::<Dekker>(u, 1.0 - m1)];
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU has the instruction
+                variants.push(unsafe { series_fma(u, 1.0 - m1) });
+            }
+            for got in variants {
+                for (w, (v, t)) in worst.iter_mut().zip([(got.0, s), (got.1, c), (got.2, d)]) {
+                    *w = w.max(ulp_error(v, t));
+                }
             }
         }
         for w in worst {
