@@ -4,10 +4,11 @@
 //! split, as in `dd.rs` for the default x86-64 target).
 //!
 //! The operations are those of `dd.rs` (Joldes, Muller & Popescu, ACM TOMS 44 (2017),
-//! algorithms 4, 9, 11; Hida, Li & Bailey's division with one correction) and the table
-//! evaluation of `poly.rs`, with the same error bounds; only the product differs (exact in
-//! both variants) and, where a polynomial step is written `mad`, whether a * b + c is
-//! rounded once or twice.
+//! algorithms 4, 9, 11; Hida, Li & Bailey's division with one correction) and the coarse
+//! table evaluation of `poly.rs`, with the same error bounds; only the product differs
+//! (exact in both variants) and, where a polynomial step is written `mad`, whether
+//! a * b + c is rounded once or twice. The fine tables are evaluated with shorter chains
+//! than `poly::eval_fine` ([`eval_fine`], 2^-75 as measured on `EPSHAT_FINE`).
 
 // The cosine kernel's constants are written as FDLIBM prints them (`kernels.rs`).
 #![allow(clippy::excessive_precision)]

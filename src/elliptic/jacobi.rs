@@ -5,18 +5,22 @@
 //!
 //! * Fast (the default: [`jacobi_sn_cn_dn`], `_from_m1`, `_param`, `eval jacobi`):
 //!   `jacobi_fast.rs`, the Maclaurin series for |u| <= 1/16 and otherwise the same theta
-//!   quotients with only the argument in double-double, within 2 ulp on the bulk and 3 on
-//!   the hard cases; it hands m outside [0, 1], huge u, subnormal m1 and arguments next to
-//!   a zero to the accurate tier. GSL's `gsl_sf_elljac_e` takes 0.77-0.78 of its time on
-//!   the bulk arguments of `elliptic-report` (same runs; the target of 1.5 is not met, see
-//!   `jacobi_fast.rs`).
+//!   quotients with the argument, the period and the leads in double-double and the rest in
+//!   double (FMA products where the CPU has them, chosen at run time), within 2 ulp on the
+//!   bulk and 3 on the hard cases; it hands m outside [0, 1], huge u, subnormal m1 and
+//!   arguments next to a zero to the accurate tier. GSL's `gsl_sf_elljac_e` takes 1.12-1.24
+//!   times its time on the bulk arguments of `elliptic-report` (six runs, same rounds; the
+//!   target of 1.5 is not met, see `jacobi_fast.rs`).
 //! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_from_m1_accurate`, `_param_accurate`,
-//!   `eval jacobi --tier accurate`): the double-double path below, within 1 ulp.
-//! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. It pays off from about
-//!   1000 calls at one moderate m (construction about 0.28 ms against 0.28 us saved per call
-//!   over the fast tier, `cargo bench --features gsl` on the shared machine, 2026-12-18:
-//!   280 us to build at m = 0.7, 34 ns per call against 317 ns) and from about 6400 near
-//!   m = 1 (1.80 ms to build at m1 = 1e-12, more pieces over the longer quarter period).
+//!   `eval jacobi --tier accurate`): the Maclaurin path of the fast tier for |u| <= 1/16
+//!   (0.50 ulp) and the double-double path below otherwise, within 1 ulp.
+//! * Fixed parameter ([`JacobiFixedM`]): tables built once per m. Construction: 280 us at
+//!   m = 0.7 and 1.80 ms at m1 = 1e-12 (more pieces over the longer quarter period;
+//!   criterion, 2026-12-18, before the fast tier's last changes, which do not touch it); per
+//!   call 21-37 ns against 112-153 ns for the fast tier on the bulk arguments
+//!   (`elliptic-report`, four runs, each pair from one run: 91-115 ns saved per call), so it
+//!   pays off from about 2400-3100 calls at one moderate m and 16 000-20 000 near m = 1 (the
+//!   fast tier timed on the bulk mix).
 //!
 //! # Method (accurate tier)
 //!
@@ -60,11 +64,17 @@
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
-//! tier's in `jacobi_fast.rs`): 315.6-316.0 ns against 119.4-119.8 ns for GSL's
-//! `gsl_sf_elljac_e` in the interleaved rounds of three runs of `elliptic-report --features
-//! gsl` (2026-12-18): 2.6 times GSL's time (the goal of issue 13, no slower than GSL, is not
-//! met). A profile puts half of the time in the error-free sums and products of the
-//! double-double steps (`two_sum`, `fast_two_sum`, `two_prod`); the method's floor in plain
+//! tier's in `jacobi_fast.rs`): GSL's `gsl_sf_elljac_e` takes 0.48-0.55 of its time in the
+//! interleaved rounds of six runs of `elliptic-report --features gsl` (2026-12-18; 243-357
+//! ns per call, moving with the machine's load): the goal of issue 13, no slower than GSL,
+//! is not met. By path (`examples/fast_regions.rs`, GSL/accurate on the same points): the
+//! series points (412 of 1024) 4.1-5.0, unreduced m <= 1/2 0.62-0.64 and m > 1/2 0.57-0.61
+//! (`fast_sn_cn_dn` of `theta.rs`, double-double throughout), reduced m <= 1/2 0.26-0.27
+//! and m > 1/2 0.18-0.21 (`Core::cheap`: per call the fine nome table, θ3(0) and
+//! π/(2K) = 1/θ3² in double-double, and the γ as double-double quotients): the reduced
+//! points, a quarter of the arguments, take about three fifths of its time. A profile puts
+//! half of the time in the error-free sums and products of the double-double steps
+//! (`two_sum`, `fast_two_sum`, Dekker's `two_prod`); the method's floor in plain
 //! double is measured by `examples/theta_floor.rs` (its easiest case alone, m <= 1/2 with
 //! no reduction, 3.3 to 3.9 sin-equivalents at up to 1.3 ulp). [`JacobiFixedM`]: about 1.7
 //! sin-equivalents per call in `elliptic-report`, 1.8 under criterion. Fukushima's

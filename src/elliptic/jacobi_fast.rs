@@ -58,7 +58,29 @@
 //! (`examples/fast_sweep.rs`, FMA variant); the largest errors are at x near 1/2, where
 //! the constants and corrections in double reach 0.2-0.35 and their roundings add up.
 //!
-//! Cost: COST_PLACEHOLDER
+//! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
+//! every routine in the same interleaved rounds, shared 2-core machine under a varying load
+//! from other builds, CPU with FMA; six runs of the same build): GSL 2.7's
+//! `gsl_sf_elljac_e` takes 1.12-1.24 times our time (1.16 in three of the six; 111-153 ns
+//! per call, the absolute figures moving with the load).
+//! The target of issue 13 (1.5 times faster than GSL) is **not met**: for 1.5 the 612 points
+//! off the series path would need about a quarter less time (27 % in the last run below,
+//! where they average 208 ns and the series points 34 ns, GSL 174 ns over all). By path
+//! (`examples/fast_regions.rs`, GSL/fast on the same points in the same run, three runs):
+//! series (412 of the 1024 points) 34 ns, 5.05 (one run with its FMA variant; 4.1-4.9
+//! without); unreduced theta quotients m <= 1/2 (64 points) 1.17-1.19, m > 1/2 (281)
+//! 0.96-1.00; reduced m <= 1/2 (92) 0.83-0.84, m > 1/2 (175) 0.55-0.57. The imaginary
+//! case (m > 1/2) holds about four fifths of the time off the series path: per call one
+//! `dd::exp_neg` (its polynomial in plain mul-add, its y < 1/2 branch with Dekker's
+//! product even on an FMA CPU), the double-double quotients
+//! tanh, sech (or k' sinh, k' cosh with a double-double square root), and seven divisions
+//! in chains (three for the γ, p = q/E, two in the corrections, one for 1/(1 + E)); the
+//! reduced case adds the two fine tables, `ln_dd` and the reduction. A profile of the
+//! unreduced m > 1/2 points shows no single hot spot (the largest, the wait on the first
+//! division, 4 %). What remains to try: γ tables instead of the per-call divisions, a
+//! generic `exp_neg` with fused steps and Estrin's scheme, k'/(2h) as one exponential of
+//! (P - d) - (LNQ_FINE/2 - ln 2) instead of a square root and a division, and branch-free
+//! octant selection.
 //!
 //! Why not another method (measured, not assumed): Fukushima's conditional duplication
 //! (Numer. Math. 123 (2013) 585-605) in plain double, its easiest part alone (u <= K/2, K
@@ -446,10 +468,11 @@ fn octant_signs(j: u32, (a, b, c): (f64, f64, f64)) -> (f64, f64, f64) {
 }
 
 /// ln x for a positive normal double x, as an unnormalised double-double (hi, lo) with
-/// error below 2^-75 max(1, |ln x|) (the roundings of the cubic term and of e ln 2): x = 2^e f, f in [1/sqrt 2, sqrt 2], c = k/128 the nearest
-/// such fraction, ln x = e ln 2 + ln c + ln(1 + t), t = (f - c)/c with |t| < 2^-7.4 formed
-/// exactly as th + tl without a division (1/c from `INV_C`, the remainder f - c - th c exact
-/// by splitting th into a 45-bit head and a tail), ln c from `LN_C` (double-double), and
+/// error below 2^-75 max(1, |ln x|) (the roundings of the cubic term and of e ln 2):
+/// x = 2^e f, f in [1/sqrt 2, sqrt 2], c = k/128 the nearest such fraction,
+/// ln x = e ln 2 + ln c + ln(1 + t), t = (f - c)/c with |t| < 2^-7.4 formed exactly as
+/// th + tl without a division (1/c from `INV_C`; the remainder f - c - th c exact by
+/// splitting th into a 45-bit head and a tail), ln c from `LN_C` (double-double), and
 /// ln(1 + th) = th - th²/2 + th³ (1/3 - th/4 + ... - th^7/10) with th² exact (a 26-bit head
 /// squared plus the rest), + tl (1 - th + th²) (Tang, ACM TOMS 16 (1990) 378).
 #[inline(always)]

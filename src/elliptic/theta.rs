@@ -39,8 +39,10 @@
 //! 1. `fast_sn_cn_dn` / `fast_am` (fresh parameter, |u| <= K/2): no reduction; q, γ and
 //!    π/(2K) from the coarse table `QHAT` (fit 2^-64, evaluated to 2^-56).
 //! 2. `Core::cheap` (fresh parameter, reduction needed): q from the finer table `QHAT_FINE`
-//!    (2^-76), so π/(2K) and P carry 2^-72; accepted when the reduced |d| >= v 2^-16, i.e.
-//!    when the error of d (below v 2^-72) is under 2^-56 of d.
+//!    (2^-76), so π/(2K) carries 2^-72, and P in the imaginary case from the fast tier's
+//!    table of ln(1/q) + ln x and its division-free ln x (`jacobi_fast.rs`,
+//!    `imag_period_table`, 2^-77; from q itself for x below `TINY_X`); accepted when the
+//!    reduced |d| >= v 2^-16, i.e. when the error of d (below v 2^-72) is under 2^-56 of d.
 //! 3. `Core::new` (fixed-parameter form, and path 2's fallback near the zeros): q refined by
 //!    one Newton step on 16q/x = (θ3/Σ q^{n(n+1)})^4 (DLMF 20.9.1, k = θ2²/θ3²) to
 //!    double-double; π/(2K) and P to about 2^-103.
