@@ -9,7 +9,7 @@
 //!   double (FMA products where the CPU has them, chosen at run time), within 2 ulp on the
 //!   bulk and 3 on the hard cases; it hands m outside [0, 1], huge u, subnormal m1 and
 //!   arguments next to a zero to the accurate tier. GSL's `gsl_sf_elljac_e` takes 1.12-1.24
-//!   times its time on the bulk arguments of `elliptic-report` (six runs, same rounds; the
+//!   times its time on the bulk arguments of `elliptic-report` (nine runs, same rounds; the
 //!   target of 1.5 is not met, see `jacobi_fast.rs`).
 //! * Accurate ([`jacobi_sn_cn_dn_accurate`], `_from_m1_accurate`, `_param_accurate`,
 //!   `eval jacobi --tier accurate`): the Maclaurin path of the fast tier for |u| <= 1/16
@@ -64,8 +64,8 @@
 //! method above (budgets `*_OUTSIDE_ULP`).
 //!
 //! Cost of the accurate tier (`ELLIPTIC.md`, no FMA in the default x86-64 target; the fast
-//! tier's in `jacobi_fast.rs`): GSL's `gsl_sf_elljac_e` takes 0.48-0.55 of its time in the
-//! interleaved rounds of six runs of `elliptic-report --features gsl` (2026-12-18; 243-357
+//! tier's in `jacobi_fast.rs`): GSL's `gsl_sf_elljac_e` takes 0.48-0.56 of its time in the
+//! interleaved rounds of nine runs of `elliptic-report --features gsl` (2026-12-18; 243-357
 //! ns per call, moving with the machine's load): the goal of issue 13, no slower than GSL,
 //! is not met. By path (`examples/fast_regions.rs`, GSL/accurate on the same points): the
 //! series points (412 of 1024) 4.1-5.0, unreduced m <= 1/2 0.62-0.64 and m > 1/2 0.57-0.61
