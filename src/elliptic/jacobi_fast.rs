@@ -61,7 +61,7 @@
 //! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
 //! every routine in the same interleaved rounds, shared 2-core machine under a varying load
 //! from other builds, CPU with FMA; nine runs of the same build): GSL 2.7's
-//! `gsl_sf_elljac_e` takes 1.12-1.24 times our time (1.15-1.16 in five of the nine; 111-153 ns
+//! `gsl_sf_elljac_e` takes 1.12-1.24 times our time (median 1.16; 111-153 ns
 //! per call, the absolute figures moving with the load).
 //! The target of issue 13 (1.5 times faster than GSL) is **not met**: for 1.5 the 612 points
 //! off the series path would need about a quarter less time (27 % in the last run below,
