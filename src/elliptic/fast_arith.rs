@@ -26,7 +26,9 @@ pub(crate) trait Arith {
 /// Without an FMA instruction: Dekker's product (Veltkamp's split), two roundings in `mad`.
 pub(crate) struct Dekker;
 
-/// With an FMA instruction (the caller is compiled with `target_feature(enable = "fma")`).
+/// With an FMA instruction (the caller is compiled with `target_feature(enable = "fma")`;
+/// selected on x86-64 only, elsewhere unused).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 pub(crate) struct Fused;
 
 impl Arith for Dekker {
