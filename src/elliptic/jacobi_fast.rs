@@ -1,6 +1,6 @@
-//! The fast tier of sn, cn, dn and am from a fresh parameter 0 <= m <= 1: the Maclaurin
-//! series for small |u|, otherwise the theta quotients of `theta.rs` with everything but the
-//! argument in plain double.
+//! The fast tier of sn, cn, dn from a fresh parameter 0 <= m <= 1: the Maclaurin series for
+//! small |u|, otherwise the theta quotients of `theta.rs` with everything but the argument
+//! and the leads in plain double.
 //!
 //! # Method
 //!
@@ -13,11 +13,16 @@
 //! * the working variable v = u π/(2K(x)) (x = m or m1, x <= 1/2): π/(2K) = 1 - ε with
 //!   ε = x EPSHAT(x) from its own table (`gen_tables.py`, 2^-56 as evaluated), and
 //!   v = u - u ε in double-double;
-//! * when v is beyond half the quarter period P (P = π/2, or ln(1/q)/2 for m > 1/2), the
-//!   reduction v = M P + d: ε and the nome from the finer tables (`EPSHAT_FINE`,
-//!   `QHAT_FINE`, 2^-76), so ω and P carry about 2^-72 and d = v - M P is formed in
-//!   double-double; accepted when
-//!   |d| >= v 2^-14 (relative error of d below 2^-58), otherwise the accurate tier;
+//! * when v is beyond half the quarter period P (P = π/2, or ln(1/q)/2 for m > 1/2; the
+//!   choice for m > 1/2 from a cubic estimate of ln(1/q) to 1e-3, with a margin, so that no
+//!   exponential is formed in vain), the reduction v = M P + d: ε from the finer table
+//!   `EPSHAT_FINE` (2^-76) and, for m > 1/2, P = (LNQ_FINE(x) - ln x)/2 with LNQ_FINE(x) =
+//!   ln(16/QHAT(x)) = ln(1/q) + ln x from its own fine table (`gen_fast_tables.py`) and
+//!   ln x of the double x in double-double without a division (`ln_dd`: Tang's table of
+//!   ln(k/128) with 1/c tabulated and the exact remainder by splitting, ACM TOMS 16 (1990)
+//!   378), so P carries 2^-77 (unit test `imaginary_period_matches_the_refined_nome`) and d
+//!   = v - M P is formed in double-double; accepted when |d| >= v 2^-14 (relative error of
+//!   d below 2^-58), otherwise the accurate tier;
 //! * sin, cos of the reduced argument (FDLIBM kernels, leading part and tail) and e^{-y}
 //!   (`dd::exp_neg`) as double-double leads.
 //!
@@ -25,41 +30,57 @@
 //! in double; each result is lead + (tail + lead η) with η = (1 + γ)(1 + δ) - 1 in double,
 //! one final rounding.
 //!
+//! Exact products: the kernel is generic over how a * b is formed exactly (`fast_arith.rs`):
+//! with one FMA instruction where the CPU has it (detected at run time, once; the kernel is
+//! compiled for it with `target_feature`, as glibc's libm selects its FMA variants), with
+//! Dekker's product otherwise (the default x86-64 target). Both are exact, so the variants
+//! differ only in the roundings of the polynomial steps (unit test
+//! `both_product_variants_are_within_budget`: the same maxima on 20 000 points).
+//!
 //! Short path: for |u| <= `SERIES_U_MAX` (1/16) and 0 < m < 1 the Maclaurin series of sn,
 //! 1 - cn and 1 - dn (DLMF 22.10.1-3, to u^13, coefficients as polynomials in m from
 //! `gen_series.py`), no parameter constant at all: 0.50 ulp at most against `hp.rs`
-//! (unit test `series_path_is_within_one_ulp_of_the_double_double_path`).
+//! (unit test `series_path_is_within_one_ulp_of_the_double_double_path`), within the
+//! accurate tier's 1 ulp, so the accurate tier takes it as well (`series_if_small`).
 //!
 //! Domain and special cases: 0 <= m <= 1 given as (m, m1), finite |u| <= `FAST_U_MAX`
 //! (2^20), m1 >= `TINY_X` (1e-290) for m > 1/2 (the series takes any 0 < m < 1); every
 //! other input (m = 0 and m = 1, m < 0, m > 1, NaN, infinities, huge u, subnormal m1 beyond
-//! the series, a reduced argument within v 2^-14 of a zero) goes to the accurate tier (`jacobi.rs`, double-double throughout), so the special
-//! values (sin, cos, 1 at m = 0; tanh, sech, sech at m = 1) and the IEEE behaviour are the
-//! accurate tier's. The tables of ω (`EPSHAT`, `EPSHAT_FINE`) are generated with the nome's
-//! by `gen_tables.py`.
+//! the series, a reduced argument within v 2^-14 of a zero) goes to the accurate tier
+//! (`jacobi.rs`, double-double throughout), so the special values (sin, cos, 1 at m = 0;
+//! tanh, sech, sech at m = 1) and the IEEE behaviour are the accurate tier's.
 //!
 //! Accuracy (measured; budgets `SN_ULP`, `CN_ULP`, `DN_ULP` = 2 on the random bulk and
 //! `FAST_HARD_ULP` = 3 on the hard rows, `budget.rs`): on the reference set (1918 rows,
 //! hard cases included) sn 0.95, cn 0.70, dn 0.88 ulp at most; on 300 000 random points
 //! (|u| from 1e-3 to 31.6, negative u, m1 uniform, log-uniform to 1e-12 and to 1e-300)
 //! against `hp.rs` (the accurate tier below m1 = 1e-12) sn 1.59, cn 1.16, dn 1.34
-//! (`examples/fast_sweep.rs`); the largest errors are at x near 1/2, where the constants
-//! and corrections in double reach 0.2-0.35 and their roundings add up.
+//! (`examples/fast_sweep.rs`, FMA variant); the largest errors are at x near 1/2, where
+//! the constants and corrections in double reach 0.2-0.35 and their roundings add up.
 //!
 //! Cost (2026-12-18, `elliptic-report` built with `--features gsl`, 1024 bulk arguments,
-//! every routine in the same interleaved rounds, shared 2-core machine; three consecutive
-//! runs): 154.4-154.5 ns per call against 119.4-119.8 ns for GSL 2.7's `gsl_sf_elljac_e`,
-//! so GSL's time is 0.77-0.78 of ours; the accurate tier 315.6-316.0 ns (ratio 0.38). The target
-//! of issue 13 (1.5 times faster than GSL, about 80 ns on these runs) is not met. By path
-//! (`examples/fast_regions.rs`, one run, GSL on the same points): series (412 of the 1024
-//! points) 31 ns, 3.75 times faster than GSL there; unreduced theta
-//! quotients 82 ns for m <= 1/2 (64 points, GSL/fast 1.06) and 163 ns for m > 1/2 (281,
-//! 0.75); reduced 182 ns for m <= 1/2 (92, 0.52) and 428 ns for m > 1/2 (175, 0.28). The
-//! imaginary case (m > 1/2: e^{-y} in double-double, two double-double quotients, k' as a
-//! double-double square root) takes four fifths of the time, and in its reduced part the
-//! double-double logarithm of the period (`DD::ln_f64_fine`, `imag_period_fine`) 29 %
-//! (perf). The double-double steps form long chains of dependent operations (Dekker's
-//! products without an FMA instruction; a build with `+fma` gained about a fifth).
+//! every routine in the same interleaved rounds, shared 2-core machine under a varying load
+//! from other builds, CPU with FMA; nine runs of the same build): GSL 2.7's
+//! `gsl_sf_elljac_e` takes 1.12-1.24 times our time (median 1.16; 111-153 ns
+//! per call, the absolute figures moving with the load).
+//! The target of issue 13 (1.5 times faster than GSL) is **not met**: for 1.5 the 612 points
+//! off the series path would need about a quarter less time (27 % in the last run below,
+//! where they average 208 ns and the series points 34 ns, GSL 174 ns over all). By path
+//! (`examples/fast_regions.rs`, GSL/fast on the same points in the same run, three runs):
+//! series (412 of the 1024 points) 34 ns, 5.05 (one run with its FMA variant; 4.1-4.9
+//! without); unreduced theta quotients m <= 1/2 (64 points) 1.17-1.19, m > 1/2 (281)
+//! 0.96-1.00; reduced m <= 1/2 (92) 0.83-0.84, m > 1/2 (175) 0.55-0.57. The imaginary
+//! case (m > 1/2) holds about four fifths of the time off the series path: per call one
+//! `dd::exp_neg` (its polynomial in plain mul-add, its y < 1/2 branch with Dekker's
+//! product even on an FMA CPU), the double-double quotients
+//! tanh, sech (or k' sinh, k' cosh with a double-double square root), and seven divisions
+//! in chains (three for the γ, p = q/E, two in the corrections, one for 1/(1 + E)); the
+//! reduced case adds the two fine tables, `ln_dd` and the reduction. A profile of the
+//! unreduced m > 1/2 points shows no single hot spot (the largest, the wait on the first
+//! division, 4 %). What remains to try: γ tables instead of the per-call divisions, a
+//! generic `exp_neg` with fused steps and Estrin's scheme, k'/(2h) as one exponential of
+//! (P - d) - (LNQ_FINE/2 - ln 2) instead of a square root and a division, and branch-free
+//! octant selection.
 //!
 //! Why not another method (measured, not assumed): Fukushima's conditional duplication
 //! (Numer. Math. 123 (2013) 585-605) in plain double, its easiest part alone (u <= K/2, K
@@ -67,19 +88,18 @@
 //! off by 4 ulp in sn and 8-103 ulp in cn, dn (`examples/duplication_floor.rs`); a
 //! plain-double theta quotient's easiest case alone costs 3.3-3.9 sin-equivalents at 1.3 ulp
 //! (`examples/theta_floor.rs`). Only the doubling-free end of the first, the series, is
-//! cheap and accurate, and it is the short path here. What remains to try: the imaginary
-//! case's reduction without the double-double logarithm (a table of ln(1/q) + ln x, or the
-//! period from K(m) of `complete.rs` in double-double), e^{-y} and the quotients with
-//! plain-double leads and first-order corrections, tables for the γ, and a run-time FMA
-//! dispatch of the whole kernel.
+//! cheap and accurate, and it is the short path here.
 
-use super::dd::{DD, exp_neg, fast_two_sum, two_prod};
+use super::dd::{DD, exp_neg, fast_two_sum, two_sum};
+use super::fast_arith::{
+    Arith, Dekker, cos_dd, div_lite, eval, eval_fine, mul, mul_f64, sqr, sqrt_f64,
+};
+use super::fast_tables::{INV_C, LN_C, LNQ_FINE};
 use super::jacobi::{sn_cn_dn_param, split};
-use super::kernels::{cos_dd, sin_dd};
+use super::kernels::sin_dd;
 use super::parameter::Parameter;
-use super::poly;
-use super::tables::{EPSHAT, EPSHAT_FINE, QHAT, QHAT_FINE};
-use super::theta::{Kind, TINY_X, imag_n1_d1, imag_period_fine, nearest_integer};
+use super::tables::{EPSHAT, EPSHAT_FINE, QHAT};
+use super::theta::{Kind, TINY_X, imag_n1_d1, nearest_integer};
 
 /// Largest |u| the fast tier takes (beyond it the reduction's 2^-72 would not keep 2^-58
 /// of d near the zeros often enough to pay; the accurate tier takes it).
@@ -208,11 +228,11 @@ const SERIES_A: [[f64; 6]; 6] = [
 
 /// Σ row[k] m^k for k <= deg (Horner; `rev`: Σ row[deg - k] m^k).
 #[inline(always)]
-fn in_m<const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
+fn in_m<A: Arith, const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
     let at = |k: usize| if rev { row[deg - k] } else { row[k] };
     let mut r = at(deg);
     for k in (0..deg).rev() {
-        r = r * m + at(k);
+        r = A::mad(r, m, at(k));
     }
     r
 }
@@ -222,19 +242,19 @@ fn in_m<const W: usize>(row: &[f64; W], deg: usize, m: f64, rev: bool) -> f64 {
 /// 1 - dn (below 0.002) from their own series, so that each result is one rounding of a
 /// leading exact term plus a small correction (about 0.5 ulp).
 #[inline(always)]
-fn series(u: f64, m: f64) -> (f64, f64, f64) {
+fn series<A: Arith>(u: f64, m: f64) -> (f64, f64, f64) {
     let y = u * u;
-    let mut ps = in_m(&SERIES_SN[6], 6, m, false);
+    let mut ps = in_m::<A, 7>(&SERIES_SN[6], 6, m, false);
     for j in (1..6).rev() {
-        ps = ps * y + in_m(&SERIES_SN[j], j, m, false);
+        ps = A::mad(ps, y, in_m::<A, 7>(&SERIES_SN[j], j, m, false));
     }
     let (mut pa, mut pb) = (
-        in_m(&SERIES_A[5], 5, m, false),
-        in_m(&SERIES_A[5], 5, m, true),
+        in_m::<A, 6>(&SERIES_A[5], 5, m, false),
+        in_m::<A, 6>(&SERIES_A[5], 5, m, true),
     );
     for j in (0..5).rev() {
-        pa = pa * y + in_m(&SERIES_A[j], j, m, false);
-        pb = pb * y + in_m(&SERIES_A[j], j, m, true);
+        pa = A::mad(pa, y, in_m::<A, 6>(&SERIES_A[j], j, m, false));
+        pb = A::mad(pb, y, in_m::<A, 6>(&SERIES_A[j], j, m, true));
     }
     (u + u * (y * ps), 1.0 - y * pa, 1.0 - m * (y * pb))
 }
@@ -307,8 +327,8 @@ fn consts(kind: Kind, qd: f64) -> Consts {
 
 /// v = u (1 - ε) for u >= 0, double-double.
 #[inline(always)]
-fn working_variable(u: f64, eps: DD) -> DD {
-    let (p, pe) = two_prod(u, eps.hi);
+fn working_variable<A: Arith>(u: f64, eps: DD) -> DD {
+    let (p, pe) = A::two_prod(u, eps.hi);
     let (h, l) = fast_two_sum(u, -p);
     DD::new_fast(h, l - pe - u * eps.lo)
 }
@@ -321,9 +341,9 @@ fn fin(lead: DD, eta: f64) -> f64 {
 
 /// (sn, cn, dn) in the real case at r in [0, π/4] (`shifted`: cd, k' sd, k' nd).
 #[inline(always)]
-fn real_at(r: DD, c: &Consts, shifted: bool) -> (f64, f64, f64) {
+fn real_at<A: Arith>(r: DD, c: &Consts, shifted: bool) -> (f64, f64, f64) {
     let s = sin_dd(r);
-    let co = cos_dd(r);
+    let co = cos_dd::<A>(r);
     let sh = s.hi + s.lo;
     let w = 1.0 - 2.0 * sh * sh; // cos 2r (enters multiplied by q)
     let (w2, ww) = (2.0 * w, w * w);
@@ -375,11 +395,11 @@ struct Hyp {
 }
 
 #[inline(always)]
-fn hyp(y: DD, c: &Consts) -> Hyp {
+fn hyp<A: Arith>(y: DD, c: &Consts) -> Hyp {
     let (h, a) = exp_neg(y);
-    let big_e = h.sqr();
+    let big_e = sqr::<A>(h);
     let ome = if y.hi < 0.5 {
-        a.mul(a.add_f64(2.0)).neg()
+        mul::<A>(a, a.add_f64(2.0)).neg()
     } else {
         big_e.neg().add_f64(1.0)
     };
@@ -408,15 +428,15 @@ fn hyp(y: DD, c: &Consts) -> Hyp {
 /// (sn, cn, dn) in the imaginary case at y in [0, P/2] from its hyperbolic pieces
 /// (`shifted`: cd, k' sd, k' nd).
 #[inline(always)]
-fn imag_at(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
+fn imag_at<A: Arith>(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
     let eta = |g: f64, e: f64, b: f64, inv: f64| ((g + e + g * e) - b) * inv;
     if shifted {
         let inv = 1.0 / (1.0 + hp.e3);
         // k' sinh y, k' cosh y = (1 ∓ E) k'/(2h): the quotient k'/(2h) once
         let two_h = hp.h.scale(2.0);
-        let k1 = DD::from_f64(x).sqrt().div_lite(two_h, 1.0 / two_h.hi);
-        let ksinh = k1.mul(hp.ome);
-        let kcosh = k1.mul(hp.ope);
+        let k1 = div_lite::<A>(sqrt_f64::<A>(x), two_h, 1.0 / two_h.hi);
+        let ksinh = mul::<A>(k1, hp.ome);
+        let kcosh = mul::<A>(k1, hp.ope);
         (
             1.0 + eta(c.g_sn, hp.e4, hp.e3, inv),
             fin(ksinh, eta(c.g_ksd, hp.n1, hp.e3, inv)),
@@ -425,8 +445,8 @@ fn imag_at(hp: &Hyp, c: &Consts, x: f64, shifted: bool) -> (f64, f64, f64) {
     } else {
         let inv = 1.0 / (1.0 + hp.d1);
         let io = 1.0 / hp.ope.hi;
-        let tanh = hp.ome.div_lite(hp.ope, io);
-        let sech = hp.h.scale(2.0).div_lite(hp.ope, io);
+        let tanh = div_lite::<A>(hp.ome, hp.ope, io);
+        let sech = div_lite::<A>(hp.h.scale(2.0), hp.ope, io);
         (
             fin(tanh, eta(c.g_sn, hp.n1, hp.d1, inv)),
             fin(sech, eta(c.g_cn, hp.e4, hp.d1, inv)),
@@ -447,46 +467,112 @@ fn octant_signs(j: u32, (a, b, c): (f64, f64, f64)) -> (f64, f64, f64) {
     }
 }
 
+/// ln x for a positive normal double x, as an unnormalised double-double (hi, lo) with
+/// error below 2^-75 max(1, |ln x|) (the roundings of the cubic term and of e ln 2):
+/// x = 2^e f, f in [1/sqrt 2, sqrt 2], c = k/128 the nearest such fraction,
+/// ln x = e ln 2 + ln c + ln(1 + t), t = (f - c)/c with |t| < 2^-7.4 formed exactly as
+/// th + tl without a division (1/c from `INV_C`; the remainder f - c - th c exact by
+/// splitting th into a 45-bit head and a tail), ln c from `LN_C` (double-double), and
+/// ln(1 + th) = th - th²/2 + th³ (1/3 - th/4 + ... - th^7/10) with th² exact (a 26-bit head
+/// squared plus the rest), + tl (1 - th + th²) (Tang, ACM TOMS 16 (1990) 378).
+#[inline(always)]
+pub(crate) fn ln_dd(x: f64) -> (f64, f64) {
+    // ln 2 in two parts, the high one with 21 trailing zero bits (FDLIBM's ln2_hi, ln2_lo)
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    let bits = x.to_bits();
+    let mut e = ((bits >> 52) & 0x7ff) as f64 - 1023.0;
+    let mut f = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    if f > std::f64::consts::SQRT_2 {
+        f *= 0.5;
+        e += 1.0;
+    }
+    let k = (f * 128.0 + 0.5) as usize; // 91..=181
+    let c = k as f64 * (1.0 / 128.0);
+    let inv = INV_C[k - 90];
+    let fc = f - c; // exact (Sterbenz)
+    let th = fc * inv;
+    let head = f64::from_bits(th.to_bits() & !0xff);
+    // head c and (th - head) c are exact (c has 8 bits); fc - head c is exact (Sterbenz)
+    let tl = ((fc - head * c) - (th - head) * c) * inv;
+    let ah = f64::from_bits(th.to_bits() & !((1u64 << 27) - 1));
+    let sq_hi = ah * ah;
+    let sq_lo = (th - ah) * (th + ah);
+    let (s, se) = fast_two_sum(th, -0.5 * sq_hi);
+    let poly = th
+        * th
+        * th
+        * (1.0 / 3.0
+            - th * (0.25
+                - th * (0.2
+                    - th * (1.0 / 6.0
+                        - th * (1.0 / 7.0 - th * (0.125 - th * (1.0 / 9.0 - th * 0.1)))))));
+    let tail = se - 0.5 * sq_lo + poly + tl * (1.0 - th + th * th);
+    let lc = LN_C[k - 90];
+    let (h1, l1) = two_sum(e * LN2_HI, lc[0]);
+    let (h2, l2) = two_sum(h1, s);
+    (h2, l1 + l2 + (lc[1] + e * LN2_LO + tail))
+}
+
+/// The quarter period P = ln(1/q)/2 of the imaginary case for a normal x in (0, 1/2], to
+/// about 2^-77 relative (bound tested: 2^-73): P = (LNQ_FINE(x) - ln x)/2 (`fast_tables.rs`).
+#[inline(always)]
+pub(crate) fn imag_period_table<A: Arith>(x: f64) -> DD {
+    let g = eval_fine::<A, 12>(&LNQ_FINE, x);
+    let (lh, ll) = ln_dd(x);
+    let (p, pe) = two_sum(g.hi, -lh);
+    let (p, pe) = fast_two_sum(p, pe + (g.lo - ll));
+    DD::new_fast(0.5 * p, 0.5 * pe)
+}
+
+/// ln(1/q) to within 1e-3 from the exponent of q and a cubic in its mantissa (a fit of
+/// log2 on [1/2, 1), error 0.0014), for q a positive normal double.
+#[inline(always)]
+fn ln_inv_q_estimate(q: f64) -> f64 {
+    let bits = q.to_bits();
+    let k = ((bits >> 52) & 0x7ff) as f64 - 1022.0;
+    let z = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3fe0_0000_0000_0000) - 1.0;
+    let l2 = ((1.231_397_19 * z - 0.424_041_991) * z + 1.479_426_43) * z + 0.000_978_983;
+    -(k + l2) * std::f64::consts::LN_2
+}
+
 /// The fast kernel for u >= 0 (finite, at most `FAST_U_MAX`), 0 <= m <= 1; `None` where the
 /// accurate tier must take over.
 #[inline(always)]
-fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+fn kernel<A: Arith>(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
     // q rounded once from the table's double-double (γ_dn = -4q/(1 + τ3) inherits its error)
-    let c = consts(kind, poly::eval(&QHAT, x).mul_f64(x * 0.0625).hi);
+    let c = consts(kind, mul_f64::<A>(eval::<A, 11>(&QHAT, x), x * 0.0625).hi);
     // ε = 1 - π/(2K) from its own table, independent of the nome's chain
-    let v = working_variable(u, poly::eval(&EPSHAT, x).mul_f64(x));
+    let v = working_variable::<A>(u, mul_f64::<A>(eval::<A, 10>(&EPSHAT, x), x));
     match kind {
         Kind::Real => {
             if v.hi <= std::f64::consts::FRAC_PI_4 {
-                return Some(real_at(v, &c, false));
+                return Some(real_at::<A>(v, &c, false));
             }
         }
         Kind::Imag => {
-            // y <= P/2 = ln(1/q)/4 <=> E² = e^{-4y} >= q; with q = f 2^k, f in [1/2, 1),
-            // ln(1/q) <= (1 - k) ln 2, so beyond that bound the reduction is certain and the
-            // exponential of v is not formed in vain
-            let k = ((c.q.to_bits() >> 52) & 0x7ff) as f64 - 1022.0;
-            if 4.0 * v.hi <= (1.0 - k) * std::f64::consts::LN_2 {
-                let hp = hyp(v, &c);
-                let e = hp.h.hi * hp.h.hi;
-                if e * e >= c.q {
-                    return Some(imag_at(&hp, &c, x, false));
-                }
+            // y <= P/2 = ln(1/q)/4 with a margin over the estimate's error; the band next to
+            // P/2 goes to the reduction (which takes M = 0 as well)
+            if 4.0 * v.hi <= ln_inv_q_estimate(c.q) - 0.004 {
+                return Some(imag_at::<A>(&hyp::<A>(v, &c), &c, x, false));
             }
         }
     }
     // reduction: ω and P to 2^-72 from the finer tables
-    let v = working_variable(u, poly::eval_fine(&EPSHAT_FINE, x).mul_f64(x));
-    let period = match kind {
-        Kind::Real => DD::FRAC_PI_2,
-        Kind::Imag => imag_period_fine(x, poly::eval_fine(&QHAT_FINE, x)),
+    let v = working_variable::<A>(u, mul_f64::<A>(eval_fine::<A, 12>(&EPSHAT_FINE, x), x));
+    let (period, inv) = match kind {
+        Kind::Real => (DD::FRAC_PI_2, std::f64::consts::FRAC_2_PI),
+        Kind::Imag => {
+            let p = imag_period_table::<A>(x);
+            (p, 1.0 / p.hi)
+        }
     };
-    let mut big_m = nearest_integer(v.hi / period.hi);
-    let mut d = v.sub(period.mul_f64(big_m));
-    let corr = nearest_integer(d.hi / period.hi);
+    let mut big_m = nearest_integer(v.hi * inv);
+    let mut d = v.sub(mul_f64::<A>(period, big_m));
+    let corr = nearest_integer(d.hi * inv);
     if corr != 0.0 {
         big_m += corr;
-        d = d.sub(period.mul_f64(corr));
+        d = d.sub(mul_f64::<A>(period, corr));
     }
     if d.hi.abs() < v.hi * SAFE_RATIO {
         return None;
@@ -499,10 +585,65 @@ fn kernel(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
     };
     let shifted = matches!(j, 1 | 2 | 5 | 6);
     let t = match kind {
-        Kind::Real => real_at(r, &c, shifted),
-        Kind::Imag => imag_at(&hyp(r, &c), &c, x, shifted),
+        Kind::Real => real_at::<A>(r, &c, shifted),
+        Kind::Imag => imag_at::<A>(&hyp::<A>(r, &c), &c, x, shifted),
     };
     Some(octant_signs(j, t))
+}
+
+/// The kernel with the exact products of an FMA instruction (compiled for it; called only
+/// where the CPU has it).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn kernel_fma(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+    kernel::<super::fast_arith::Fused>(u, kind, x)
+}
+
+/// The series with fused multiply-adds (compiled for them; called only where the CPU has
+/// the instruction).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn series_fma(u: f64, m: f64) -> (f64, f64, f64) {
+    series::<super::fast_arith::Fused>(u, m)
+}
+
+/// [`series`] with fused multiply-adds where the CPU has them, as [`kernel_dispatch`].
+#[inline(always)]
+fn series_dispatch(u: f64, m: f64) -> (f64, f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the FMA instruction series_fma is compiled for
+            return unsafe { series_fma(u, m) };
+        }
+    }
+    series::<Dekker>(u, m)
+}
+
+/// [`kernel`] with FMA products where the CPU has the instruction (detected at run time,
+/// once), otherwise with Dekker's products.
+#[inline(always)]
+fn kernel_dispatch(u: f64, kind: Kind, x: f64) -> Option<(f64, f64, f64)> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the FMA instruction kernel_fma is compiled for
+            return unsafe { kernel_fma(u, kind, x) };
+        }
+    }
+    kernel::<Dekker>(u, kind, x)
+}
+
+/// The Maclaurin path for |u| <= `SERIES_U_MAX` and 0 < m < 1 (0.50 ulp, within both tiers'
+/// budgets; shared by the accurate tier, `jacobi.rs`), `None` elsewhere (NaN included).
+#[inline(always)]
+pub(crate) fn series_if_small(u: f64, p: Parameter) -> Option<(f64, f64, f64)> {
+    let (m, m1) = (p.m(), p.m1());
+    if u.abs() <= SERIES_U_MAX && m > 0.0 && m1 > 0.0 && m <= 1.0 && m1 <= 1.0 {
+        let (sn, cn, dn) = series_dispatch(u.abs(), m);
+        return Some((if u.is_sign_negative() { -sn } else { sn }, cn, dn));
+    }
+    None
 }
 
 /// Fast-tier (sn, cn, dn) for a [`Parameter`]; the accurate tier outside the fast domain.
@@ -514,12 +655,12 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
     if (0.0..=1.0).contains(&m) && (0.0..=1.0).contains(&m1) && ua <= FAST_U_MAX {
         let (kind, x) = split(p);
         if x > 0.0 && ua <= SERIES_U_MAX {
-            let (sn, cn, dn) = series(ua, m);
+            let (sn, cn, dn) = series_dispatch(ua, m);
             return (if u.is_sign_negative() { -sn } else { sn }, cn, dn);
         }
         if (kind == Kind::Real || x >= TINY_X)
             && x > 0.0
-            && let Some((sn, cn, dn)) = kernel(ua, kind, x)
+            && let Some((sn, cn, dn)) = kernel_dispatch(ua, kind, x)
         {
             return (if u.is_sign_negative() { -sn } else { sn }, cn, dn);
         }
@@ -530,12 +671,14 @@ pub(crate) fn sn_cn_dn_fast(u: f64, p: Parameter) -> (f64, f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::elliptic::budget::SN_ACCURATE_ULP;
+    use crate::elliptic::budget::{CN_ULP, DN_ULP, SN_ACCURATE_ULP, SN_ULP};
     use crate::elliptic::hp::sn_cn_dn_dd;
+    use crate::elliptic::poly;
     use crate::elliptic::theta::Core;
     use crate::elliptic::ulp::ulp_error;
 
-    /// The Maclaurin path against the independent double-double path of `hp.rs` on random
+    /// The Maclaurin path (both variants: two roundings per step, and fused multiply-adds
+    /// where the CPU has them) against the independent double-double path of `hp.rs` on random
     /// points 0 < u <= `SERIES_U_MAX` (uniform and log-uniform down to 1e-6), m1 uniform and
     /// log-uniform down to 1e-12: within the accurate tier's 1 ulp (it is one rounding of an
     /// exact leading term plus a correction below 0.002).
@@ -554,16 +697,100 @@ mod tests {
             } else {
                 SERIES_U_MAX * next()
             };
-            let got = series(u, 1.0 - m1);
             let (s, c, d) = sn_cn_dn_dd(u, m1);
-            for (w, (v, t)) in worst.iter_mut().zip([(got.0, s), (got.1, c), (got.2, d)]) {
-                *w = w.max(ulp_error(v, t));
+            let mut variants = vec![series::<Dekker>(u, 1.0 - m1)];
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU has the instruction
+                variants.push(unsafe { series_fma(u, 1.0 - m1) });
+            }
+            for got in variants {
+                for (w, (v, t)) in worst.iter_mut().zip([(got.0, s), (got.1, c), (got.2, d)]) {
+                    *w = w.max(ulp_error(v, t));
+                }
             }
         }
         for w in worst {
             assert!(w <= SN_ACCURATE_ULP, "{worst:?}");
         }
         eprintln!("series path: sn, cn, dn at most {worst:?} ulp");
+    }
+
+    /// Both variants of the kernel (Dekker's products, and FMA products where the CPU has
+    /// the instruction) against the double-double path of `hp.rs` on random points (|u|
+    /// log-uniform in [0.0625, 31.6], m1 uniform and log-uniform down to 1e-12): within the
+    /// bulk budgets, and where one variant hands a point to the accurate tier so does the
+    /// other (the reduction's test does not depend on the products' rounding beyond 2^-72).
+    #[test]
+    fn both_product_variants_are_within_budget() {
+        let mut next = crate::elliptic::inputs::unit_stream(9);
+        let mut worst = [[0.0f64; 3]; 2];
+        for i in 0..20000 {
+            let m1 = if i % 2 == 0 {
+                next()
+            } else {
+                10f64.powf(-12.0 * next())
+            };
+            let u = 0.0625 * 10f64.powf(2.7 * next());
+            let p = Parameter::from_m1_unchecked(m1);
+            let (kind, x) = split(p);
+            if x <= 0.0 {
+                continue;
+            }
+            let truth = sn_cn_dn_dd(u, m1);
+            let mut got = vec![kernel::<Dekker>(u, kind, x)];
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU has the instruction
+                got.push(unsafe { kernel_fma(u, kind, x) });
+            }
+            for (w, g) in worst.iter_mut().zip(&got) {
+                let Some((s, c, d)) = *g else {
+                    continue;
+                };
+                for (wk, (v, t)) in w.iter_mut().zip([(s, truth.0), (c, truth.1), (d, truth.2)]) {
+                    *wk = wk.max(ulp_error(v, t));
+                }
+            }
+            if got.len() == 2 {
+                assert_eq!(got[0].is_some(), got[1].is_some(), "u={u:e} m1={m1:e}");
+            }
+        }
+        for w in worst {
+            assert!(
+                w[0] <= SN_ULP && w[1] <= CN_ULP && w[2] <= DN_ULP,
+                "{worst:?}"
+            );
+        }
+        eprintln!("kernel (Dekker, FMA): sn, cn, dn at most {worst:?} ulp");
+    }
+
+    /// The quarter period of the imaginary case from `LNQ_FINE` and `ln_dd` against the
+    /// Newton-refined nome of the accurate tier (its period ln(1/q)/2 to about 2^-103):
+    /// within 2^-73 relative, for x from the smallest the fast tier takes to 1/2; and `ln_dd`
+    /// against the double-double logarithm of `dd.rs` within 2^-75 max(1, |ln x|).
+    #[test]
+    fn imaginary_period_matches_the_refined_nome() {
+        let mut next = crate::elliptic::inputs::unit_stream(5);
+        let mut worst = 0.0f64;
+        let mut worst_ln = 0.0f64;
+        for i in 0..20000 {
+            let x = if i % 2 == 0 {
+                0.5 * next()
+            } else {
+                0.5 * 10f64.powf(-290.0 * next())
+            }
+            .max(TINY_X);
+            let truth = Core::new(Kind::Imag, x).period;
+            let p = imag_period_table::<Dekker>(x);
+            worst = worst.max(p.sub(truth).to_f64().abs() / truth.hi);
+            let (h, l) = ln_dd(x);
+            let ln = DD::ln_f64(x);
+            worst_ln = worst_ln.max(DD::new(h, l).sub(ln).to_f64().abs() / ln.hi.abs().max(1.0));
+        }
+        assert!(worst < 2f64.powi(-73), "period 2^{}", worst.log2());
+        assert!(worst_ln < 2f64.powi(-75), "ln 2^{}", worst_ln.log2());
+        eprintln!("period 2^{:.1}, ln 2^{:.1}", worst.log2(), worst_ln.log2());
     }
 
     /// ε = 1 - π/(2K) from the tables against the Newton-refined nome of the accurate tier
@@ -578,13 +805,21 @@ mod tests {
             let truth = DD::ONE.sub(Core::new(Kind::Real, x).omega);
             let rel = |e: DD| e.sub(truth).to_f64().abs() / truth.hi;
             worst = worst.max(rel(poly::eval(&EPSHAT, x).mul_f64(x)));
-            worst_fine = worst_fine.max(rel(poly::eval_fine(&EPSHAT_FINE, x).mul_f64(x)));
+            worst_fine = worst_fine.max(rel(eval_fine::<Dekker, 12>(&EPSHAT_FINE, x).mul_f64(x)));
         }
         assert!(worst < 2f64.powi(-56), "coarse 2^{}", worst.log2());
         assert!(worst_fine < 2f64.powi(-72), "fine 2^{}", worst_fine.log2());
+        eprintln!(
+            "EPSHAT 2^{:.1}, EPSHAT_FINE 2^{:.1}",
+            worst.log2(),
+            worst_fine.log2()
+        );
         for x in [1e-300, 1e-100, 1e-20, 1e-12] {
             let limit = 0.25 + 5.0 / 64.0 * x;
-            for e in [poly::eval(&EPSHAT, x), poly::eval_fine(&EPSHAT_FINE, x)] {
+            for e in [
+                poly::eval(&EPSHAT, x),
+                eval_fine::<Dekker, 12>(&EPSHAT_FINE, x),
+            ] {
                 assert!((e.to_f64() / limit - 1.0).abs() < 2f64.powi(-56), "x={x:e}");
             }
         }

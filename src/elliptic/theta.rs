@@ -39,8 +39,10 @@
 //! 1. `fast_sn_cn_dn` / `fast_am` (fresh parameter, |u| <= K/2): no reduction; q, γ and
 //!    π/(2K) from the coarse table `QHAT` (fit 2^-64, evaluated to 2^-56).
 //! 2. `Core::cheap` (fresh parameter, reduction needed): q from the finer table `QHAT_FINE`
-//!    (2^-76), so π/(2K) and P carry 2^-72; accepted when the reduced |d| >= v 2^-16, i.e.
-//!    when the error of d (below v 2^-72) is under 2^-56 of d.
+//!    (2^-76), so π/(2K) carries 2^-72, and P in the imaginary case from the fast tier's
+//!    table of ln(1/q) + ln x and its division-free ln x (`jacobi_fast.rs`,
+//!    `imag_period_table`, 2^-77; from q itself for x below `TINY_X`); accepted when the
+//!    reduced |d| >= v 2^-16, i.e. when the error of d (below v 2^-72) is under 2^-56 of d.
 //! 3. `Core::new` (fixed-parameter form, and path 2's fallback near the zeros): q refined by
 //!    one Newton step on 16q/x = (θ3/Σ q^{n(n+1)})^4 (DLMF 20.9.1, k = θ2²/θ3²) to
 //!    double-double; π/(2K) and P to about 2^-103.
@@ -68,6 +70,8 @@
 //! (π/2) v/P, right to rounding).
 
 use super::dd::{DD, exp_neg, fast_two_sum, mad, two_prod, two_sum};
+use super::fast_arith::Dekker;
+use super::jacobi_fast::imag_period_table;
 use super::kernels::{cos_dd, sin_dd};
 use super::poly;
 use super::tables::{QHAT, QHAT_FINE};
@@ -282,6 +286,9 @@ impl Core {
         let omega = t3.sqr().recip();
         let period = match kind {
             Kind::Real => DD::FRAC_PI_2,
+            // the table-driven period of the fast tier (no double-double division or
+            // product in the logarithm) where x is normal enough, else from q itself
+            Kind::Imag if x >= TINY_X => imag_period_table::<Dekker>(x),
             Kind::Imag => imag_period_fine(x, qh),
         };
         let (gamma, k1) = gammas(kind, x, tau3, tau4, sig);
