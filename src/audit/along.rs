@@ -10,6 +10,7 @@
 
 use super::engine::{Audit, build_context};
 use super::ledger::Ledger;
+use super::step::First;
 use super::verdict::Verdict;
 use crate::algebra::{Context, Expr, Kind, Pos, Sym, parse_equations, poly::q_to_f64};
 use crate::rod::profiles::TwistProfile;
@@ -170,6 +171,9 @@ struct LedgerNames {
     twist_change: Vec<String>,
     kink_width: Vec<String>,
     modulus: Vec<String>,
+    /// The names of K, E (the declared modulus's complete integrals) and π.
+    complete: (String, String),
+    pi: String,
 }
 
 /// The last argument of each `sn(…, M)` in a printed text, when it is a plain name.
@@ -207,8 +211,15 @@ fn sn_moduli(text: &str) -> Vec<String> {
 }
 
 impl LedgerNames {
-    fn of(ledger: &Ledger) -> LedgerNames {
-        let mut n = LedgerNames::default();
+    /// The names the ledger's steps give (periods, half-lengths, twist changes, kink
+    /// widths, read from the typed steps) and its declarations (moduli, K, E, π).
+    fn of(ledger: &Ledger, audit: &Audit, ctx: &Context) -> LedgerNames {
+        let (k, e) = ctx.complete_integrals();
+        let mut n = LedgerNames {
+            complete: (k.name().to_string(), e.name().to_string()),
+            pi: ctx.pi().name().to_string(),
+            ..LedgerNames::default()
+        };
         for e in &ledger.entries {
             if let Some((text, _)) = &e.printed {
                 for m in sn_moduli(text) {
@@ -217,37 +228,20 @@ impl LedgerNames {
                     }
                 }
             }
-            for (_, step, _) in &e.steps {
-                let mut w: Vec<&str> = step.split_whitespace().collect();
-                if w.first() == Some(&"on") && w.get(1).is_some_and(|x| x.ends_with(':')) {
-                    w.drain(..2);
+        }
+        for (_, step) in audit.entries.iter().flat_map(|e| e.operations.iter()) {
+            match &step.first {
+                First::Period { name, .. } => n.period.push(name.name().to_string()),
+                First::IntegratePeriod {
+                    half_length,
+                    twist_change,
+                    ..
+                } => {
+                    n.half_length.push(half_length.name().to_string());
+                    n.twist_change.push(twist_change.name().to_string());
                 }
-                match w.as_slice() {
-                    ["period", "of", _, "as", d] => n.period.push(d.to_string()),
-                    [
-                        "integrate",
-                        _,
-                        "over",
-                        "period",
-                        "of",
-                        _,
-                        "as",
-                        _,
-                        "with",
-                        "half-length",
-                        l,
-                        "and",
-                        "twist-change",
-                        t,
-                    ] => {
-                        n.half_length.push(l.to_string());
-                        n.twist_change.push(t.to_string());
-                    }
-                    ["solve", square, "of", _, "along", _] => n
-                        .kink_width
-                        .extend(square.strip_suffix("^2").map(str::to_string)),
-                    _ => {}
-                }
+                First::SolveSquare { scale, .. } => n.kink_width.push(scale.name().to_string()),
+                _ => {}
             }
         }
         n
@@ -381,10 +375,10 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<
         ("tau", tau0),
         ("kappa_s", 0.0),
         ("tau_s", 0.0),
-        ("pi", std::f64::consts::PI),
     ] {
         put(n, x);
     }
+    put(&names.pi, std::f64::consts::PI);
     put("sin(phi)", st.sin_phi);
     put("cos(phi)", st.cos_phi);
     for (n, x) in [
@@ -415,8 +409,14 @@ fn point_values(profile: &TwistProfile, s: f64, names: &LedgerNames) -> HashMap<
         for n in &names.modulus {
             put(n, crate::rod::params::modulus(&q));
         }
-        put("K", crate::elliptic::complete_k_from_m1(q.m1()));
-        put("E", crate::elliptic::complete_e_from_m1(q.m1()));
+        put(
+            &names.complete.0,
+            crate::elliptic::complete_k_from_m1(q.m1()),
+        );
+        put(
+            &names.complete.1,
+            crate::elliptic::complete_e_from_m1(q.m1()),
+        );
     }
     // one period of the twist, its half (the half-length of the integrals) and the advance
     // of φ over it; a kink's width (named by the ledger's steps, `LedgerNames`)
@@ -456,7 +456,7 @@ pub fn entry_residuals(
     let Ok((ctx, _)) = build_context(ledger) else {
         return Vec::new();
     };
-    let names = LedgerNames::of(ledger);
+    let names = LedgerNames::of(ledger, audit, &ctx);
     let evaluable = |t: &str| {
         !t.contains("cross(") && !t.contains("arccos") && !t.contains("arctan") && !t.contains("<=")
     };

@@ -388,15 +388,11 @@ fn carry_out(
         return out;
     };
     let k0 = ctx.resolve_alias(Sym::new("k0"));
-    let mut values: HashMap<Sym, f64> = [
-        ("a", r.a),
-        ("b", r.b),
-        ("tau0", r.tau0),
-        ("pi", std::f64::consts::PI),
-    ]
-    .into_iter()
-    .map(|(n, v)| (Sym::new(n), v))
-    .collect();
+    let mut values: HashMap<Sym, f64> = [("a", r.a), ("b", r.b), ("tau0", r.tau0)]
+        .into_iter()
+        .map(|(n, v)| (Sym::new(n), v))
+        .chain(std::iter::once((ctx.pi(), std::f64::consts::PI)))
+        .collect();
     let mut k0s = match solve_entry(ledger, &r.k0_from, &ctx, k0, &values) {
         Ok(v) => v.into_iter().filter(|&x| x > 0.0).collect::<Vec<f64>>(),
         Err(e) => {
