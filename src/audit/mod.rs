@@ -8,6 +8,7 @@ pub mod compare;
 pub mod compat;
 pub mod engine;
 mod env;
+pub mod error;
 pub mod grammar;
 pub mod ledger;
 pub mod limits;

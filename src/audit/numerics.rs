@@ -22,7 +22,7 @@
 //! Every value is validated when it is read (finite, in the range the rod model allows);
 //! an error names the line, the column and what is allowed.
 
-use super::ledger::{Ledger, LedgerError};
+use super::error::LedgerError;
 use crate::rod::params::RodParams;
 use crate::rod::profiles::ProfileKind;
 use std::borrow::Cow;
@@ -108,7 +108,7 @@ pub struct Numerics {
     /// The paper's own recipe.
     pub recipe: Option<Recipe>,
     /// Lines of every label reference, for the check against the entries.
-    label_refs: Vec<(String, usize, usize)>,
+    pub(crate) label_refs: Vec<(String, usize, usize)>,
 }
 
 const ALL_PROFILES: [ProfileKind; 5] = [
@@ -124,7 +124,7 @@ const NAMES: &str = "a, b, k0, tau0 and one of modulus, parameter, complementary
 
 fn at(line: usize, column: usize, message: impl Into<String>) -> LedgerError {
     LedgerError {
-        kind: super::ledger::ErrorKind::Declaration,
+        kind: super::error::ErrorKind::Declaration,
         line,
         column,
         entry: None,
@@ -630,23 +630,6 @@ fn parse_recipe(
         },
         line,
     })
-}
-
-/// Every label the block refers to is an entry of the ledger.
-pub fn check_labels(ledger: &Ledger) -> Result<(), LedgerError> {
-    let Some(n) = &ledger.numerics else {
-        return Ok(());
-    };
-    for (label, line, col) in &n.label_refs {
-        if !ledger.entries.iter().any(|e| &e.label == label) {
-            return Err(at(
-                *line,
-                *col,
-                format!("`{label}` is not the label of an entry of this ledger"),
-            ));
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]
