@@ -13,7 +13,7 @@
 //!
 //! | file | contents |
 //! |------|----------|
-//! | `complete.rs` | K(m), E(m) from m or m1 (piecewise polynomials, logarithmic form near m = 1) |
+//! | `complete.rs` | K(m), E(m) from m or m1 (piecewise polynomials indexed by the bits of m1) |
 //! | `jacobi.rs` | sn, cn, dn for all real m; [`JacobiFixedM`] |
 //! | `piecewise.rs` | the tables behind [`JacobiFixedM`] (Taylor pieces over a quarter period) |
 //! | `amplitude.rs` | am, the smooth lift |
@@ -25,7 +25,7 @@
 //! | `reference.rs` | the embedded reference data |
 //! | `hp.rs` | an independent double-double path, for tests |
 //! | `inputs.rs` | the deterministic arguments of the timing runs, benchmarks and sweeps |
-//! | `dd.rs`, `kernels.rs`, `poly.rs`, `tables.rs` | double-double, trig kernels, generated tables |
+//! | `dd.rs`, `kernels.rs`, `poly.rs`, `tables.rs`, `complete_tables.rs` | double-double, trig kernels, generated tables |
 //!
 //! The public API is the functions and types re-exported here and the modules `amplitude`,
 //! `budget`, `complete`, `complex`, `error`, `jacobi`, `parameter`. `dd`, `hp`, `inputs`,
@@ -66,9 +66,14 @@ pub mod reference;
 pub mod ulp;
 
 // Internals.
+mod complete_tables;
 mod jacobi_fast;
 mod piecewise;
 mod poly;
+// KCOMP, ECOMP, KLOG_A, KLOG_B, ELOG_C, ELOG_D in tables.rs are unused since complete.rs
+// reads complete_tables.rs (gen_complete.py); to be dropped from gen_tables.py and tables.rs
+// (shared with the Jacobi tables, rewritten on another branch) when the two are merged.
+#[allow(dead_code)]
 mod tables;
 mod theta;
 
