@@ -2,7 +2,8 @@
 
 use std::fmt;
 
-/// What was wrong with a value handed to a checked elliptic constructor or to the batch CLI.
+/// What was wrong with a value handed to a checked elliptic constructor (the batch
+/// evaluation's input errors belong to the command line, `src/bin/kirchhoff-audit/`).
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum EllipticError {
@@ -22,17 +23,6 @@ pub enum EllipticError {
         /// The supported range, for people.
         range: &'static str,
     },
-    /// A CSV input row could not be read.
-    MalformedRow {
-        /// 1-based row number in the input (the header is row 1).
-        row: usize,
-        /// Column name, or the column number if the header itself is wrong.
-        column: String,
-        /// What was wrong.
-        reason: String,
-    },
-    /// Reading input or writing output failed.
-    Io(String),
 }
 
 impl fmt::Display for EllipticError {
@@ -50,14 +40,6 @@ impl fmt::Display for EllipticError {
                     "the elliptic parameter {name} = {value} is outside the supported range {range}"
                 )
             }
-            EllipticError::MalformedRow {
-                row,
-                column,
-                reason,
-            } => {
-                write!(f, "input row {row}, column {column}: {reason}")
-            }
-            EllipticError::Io(e) => write!(f, "input/output error: {e}"),
         }
     }
 }

@@ -6,7 +6,7 @@
 //! non-finite values spelled `inf`, `-inf`, `NaN`.
 //!
 //! All output is built in memory and written only when every row has been read: a
-//! malformed row returns `EllipticError::MalformedRow` naming the row (1-based, header =
+//! malformed row returns `CliError::MalformedRow` naming the row (1-based, header =
 //! row 1) and the column, and nothing at all is written, so no partial result can pass for
 //! a complete one. Malformed means any of:
 //!
@@ -27,12 +27,44 @@
 
 use std::io::{BufRead, Write};
 
-use kirchhoff_audit::elliptic::error::EllipticError;
 use kirchhoff_audit::elliptic::parameter::Parameter;
 use kirchhoff_audit::elliptic::{complete_e, complete_e_from_m1, complete_k, complete_k_from_m1};
 use kirchhoff_audit::elliptic::{
     jacobi_am_param, jacobi_sn_cn_dn_param, jacobi_sn_cn_dn_param_accurate,
 };
+
+/// What was wrong with the input of `eval jacobi` or `eval complete`, or with reading it or
+/// writing the output (the batch evaluation's errors; the library's are
+/// `kirchhoff_audit::elliptic::EllipticError`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum CliError {
+    /// A CSV input row could not be read.
+    MalformedRow {
+        /// 1-based row number in the input (the header is row 1).
+        row: usize,
+        /// Column name, or the column number if the header itself is wrong.
+        column: String,
+        /// What was wrong.
+        reason: String,
+    },
+    /// Reading the input or writing the output failed.
+    Io(String),
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CliError::MalformedRow {
+                row,
+                column,
+                reason,
+            } => write!(f, "input row {row}, column {column}: {reason}"),
+            CliError::Io(e) => write!(f, "input/output error: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for CliError {}
 
 /// A value with 17 significant digits, `inf`, `-inf` or `NaN`.
 pub fn format_value(x: f64) -> String {
@@ -88,7 +120,7 @@ pub fn excerpt_bytes(b: &[u8]) -> String {
 ///
 /// A decimal literal that rounds to ±inf (beyond the double range) or, having a non-zero
 /// digit, to zero (below the subnormal range) is an error, not a silent inf or 0.
-fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> {
+fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, CliError> {
     let t = s.trim();
     let v = match t.to_ascii_lowercase().as_str() {
         "inf" | "+inf" | "infinity" | "+infinity" => Some(f64::INFINITY),
@@ -96,7 +128,7 @@ fn parse_field(s: &str, row: usize, column: &str) -> Result<f64, EllipticError> 
         "nan" => Some(f64::NAN),
         _ => t.parse::<f64>().ok(),
     };
-    let malformed = |reason: String| EllipticError::MalformedRow {
+    let malformed = |reason: String| CliError::MalformedRow {
         row,
         column: column.to_string(),
         reason,
@@ -141,8 +173,8 @@ fn decode<'a>(
     row: usize,
     column: &str,
     expected: &str,
-) -> Result<&'a str, EllipticError> {
-    std::str::from_utf8(bytes).map_err(|e| EllipticError::MalformedRow {
+) -> Result<&'a str, CliError> {
+    std::str::from_utf8(bytes).map_err(|e| CliError::MalformedRow {
         row,
         column: column.to_string(),
         reason: format!(
@@ -155,7 +187,7 @@ fn decode<'a>(
 
 /// Reads the next line as raw bytes into `buf`, without its `\n` or `\r\n` (as
 /// `BufRead::lines` strips them, but without requiring UTF-8). `false` at the end of input.
-fn next_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<bool, EllipticError> {
+fn next_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<bool, CliError> {
     buf.clear();
     if input.read_until(b'\n', buf).map_err(io_err)? == 0 {
         return Ok(false);
@@ -169,18 +201,18 @@ fn next_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> Result<bool, Ellipt
     Ok(true)
 }
 
-fn io_err(e: std::io::Error) -> EllipticError {
-    EllipticError::Io(e.to_string())
+fn io_err(e: std::io::Error) -> CliError {
+    CliError::Io(e.to_string())
 }
 
 /// Reads the header and the rows; returns the header columns and the parsed rows.
 fn read_table(
     mut input: impl BufRead,
     allowed: &[&[&str]],
-) -> Result<(Vec<String>, Vec<Vec<f64>>), EllipticError> {
+) -> Result<(Vec<String>, Vec<Vec<f64>>), CliError> {
     let mut line = Vec::new();
     if !next_line(&mut input, &mut line)? {
-        return Err(EllipticError::MalformedRow {
+        return Err(CliError::MalformedRow {
             row: 1,
             column: "header".to_string(),
             reason: "empty input: expected a header line".to_string(),
@@ -197,7 +229,7 @@ fn read_table(
         .iter()
         .any(|a| a.len() == cols.len() && a.iter().zip(&cols).all(|(x, y)| x == y))
     {
-        return Err(EllipticError::MalformedRow {
+        return Err(CliError::MalformedRow {
             row: 1,
             column: "header".to_string(),
             reason: format!(
@@ -219,7 +251,7 @@ fn read_table(
             continue;
         }
         if let Some(b) = blank {
-            return Err(EllipticError::MalformedRow {
+            return Err(CliError::MalformedRow {
                 row: b,
                 column: cols[0].clone(),
                 reason: format!(
@@ -233,7 +265,7 @@ fn read_table(
         }
         let fields: Vec<&[u8]> = line.split(|&b| b == b',').collect();
         if fields.len() != cols.len() {
-            return Err(EllipticError::MalformedRow {
+            return Err(CliError::MalformedRow {
                 row,
                 column: if fields.len() < cols.len() {
                     cols[fields.len()].clone()
@@ -269,7 +301,7 @@ pub enum Tier {
 /// `eval jacobi`: CSV `u,m` or `u,m1` in, CSV `sn,cn,dn,am` out (the fast tier). Writes
 /// nothing on error. (For the tests; the binary names the tier.)
 #[cfg(test)]
-pub fn eval_jacobi(input: impl BufRead, output: impl Write) -> Result<usize, EllipticError> {
+pub fn eval_jacobi(input: impl BufRead, output: impl Write) -> Result<usize, CliError> {
     eval_jacobi_tier(input, output, Tier::Fast)
 }
 
@@ -278,7 +310,7 @@ pub fn eval_jacobi_tier(
     input: impl BufRead,
     mut output: impl Write,
     tier: Tier,
-) -> Result<usize, EllipticError> {
+) -> Result<usize, CliError> {
     let (cols, rows) = read_table(input, &[&["u", "m"], &["u", "m1"]])?;
     let by_m1 = cols[1] == "m1";
     let mut out = String::from("sn,cn,dn,am\n");
@@ -307,7 +339,7 @@ pub fn eval_jacobi_tier(
 }
 
 /// `eval complete`: CSV `m` or `m1` in, CSV `K,E` out. Writes nothing on error.
-pub fn eval_complete(input: impl BufRead, mut output: impl Write) -> Result<usize, EllipticError> {
+pub fn eval_complete(input: impl BufRead, mut output: impl Write) -> Result<usize, CliError> {
     let (cols, rows) = read_table(input, &[&["m"], &["m1"]])?;
     let by_m1 = cols[0] == "m1";
     let mut out = String::from("K,E\n");
@@ -342,7 +374,7 @@ mod tests {
         let err = eval_jacobi("u,m\n1,0.5\n2,abc\n".as_bytes(), &mut out).unwrap_err();
         assert_eq!(
             err,
-            EllipticError::MalformedRow {
+            CliError::MalformedRow {
                 row: 3,
                 column: "m".into(),
                 reason: "`abc` is not a number".into()
@@ -375,13 +407,13 @@ mod tests {
         assert_eq!(rows, [[0.5]]);
         let err = eval_complete("m\n0.5\n\n0.2\n".as_bytes(), &mut out).unwrap_err();
         assert!(
-            matches!(err, EllipticError::MalformedRow { row: 3, .. }),
+            matches!(err, CliError::MalformedRow { row: 3, .. }),
             "{err}"
         );
         let err = eval_jacobi(&b"u,m\n1,\xffa\n"[..], &mut out).unwrap_err();
         assert_eq!(
             err,
-            EllipticError::MalformedRow {
+            CliError::MalformedRow {
                 row: 2,
                 column: "m".into(),
                 reason: "`\\xffa` is not valid UTF-8 (invalid byte at offset 0); expected a \

@@ -375,7 +375,7 @@ pub fn measure_with_peer(rounds: usize, peer: Option<Peer>) -> EllipticReport {
     push(
         "complete_k / complete_k_from_m1",
         ("K", "fast"),
-        "piecewise polynomials; DLMF 19.12.1 split near m = 1",
+        "piecewise polynomials indexed by the bits of m1 (8 per binade, degree 10); DLMF 19.12.1 below m1 = 2^-20",
         vec![("K".to_string(), ek)],
         budget_for("K"),
     );
@@ -383,7 +383,7 @@ pub fn measure_with_peer(rounds: usize, peer: Option<Peer>) -> EllipticReport {
     push(
         "complete_e / complete_e_from_m1",
         ("E", "fast"),
-        "piecewise polynomials; DLMF 19.12.2 split near m = 1",
+        "piecewise polynomials indexed by the bits of m1 (8 per binade, degree 10); DLMF 19.12.2 below m1 = 2^-20",
         vec![("E".to_string(), ee)],
         budget_for("E"),
     );
@@ -789,22 +789,27 @@ fn xml_escape(s: &str) -> String {
 }
 
 /// Measures (with a peer's row, if given: [`measure_with_peer`]) and writes `ELLIPTIC.md`
-/// and `ELLIPTIC.svg` into `dir`, or the JSON to `out`.
+/// and `ELLIPTIC.svg` into `dir`, or the JSON to `out`. The error says which file or stream
+/// could not be written, and why.
 pub fn run_with_peer(
     json: bool,
     dir: &std::path::Path,
     mut out: impl std::io::Write,
     peer: Option<Peer>,
-) -> Result<EllipticReport, kirchhoff_audit::elliptic::EllipticError> {
-    let io = |e: std::io::Error| kirchhoff_audit::elliptic::EllipticError::Io(e.to_string());
+) -> Result<EllipticReport, String> {
+    let io = |e: std::io::Error| format!("cannot write to standard output: {e}");
+    let file = |p: std::path::PathBuf| {
+        move |e: std::io::Error| format!("cannot write {}: {e}", p.display())
+    };
     let r = measure_with_peer(15, peer);
     let ext = measure_extended();
     if json {
         writeln!(out, "{}", to_json_with_extended(&r, &ext)).map_err(io)?;
     } else {
         let md = to_markdown(&r) + &extended_markdown(&ext);
-        std::fs::write(dir.join("ELLIPTIC.md"), md).map_err(io)?;
-        std::fs::write(dir.join("ELLIPTIC.svg"), to_svg(&r)).map_err(io)?;
+        let (md_path, svg_path) = (dir.join("ELLIPTIC.md"), dir.join("ELLIPTIC.svg"));
+        std::fs::write(&md_path, md).map_err(file(md_path.clone()))?;
+        std::fs::write(&svg_path, to_svg(&r)).map_err(file(svg_path.clone()))?;
         writeln!(
             out,
             "wrote {} and {}",
