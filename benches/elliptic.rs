@@ -16,6 +16,13 @@
 //! form) and, with `cargo bench --features gsl`, GSL's `gsl_sf_elljac_e` on the same points
 //! (m = 1 - m1 rounded where the point gives m1: GSL takes m only).
 //!
+//! K and E (`complete_k`, `complete_e`, `_from_m1`) run on the same points, m = 1 - m1 rounded
+//! where the point gives m1; `benches/scipy_complete.py` times SciPy's Cephes `ellipk`,
+//! `ellipe`, `ellipkm1` on the same distribution (m uniform in [0, 1), 1 - m log-uniform in
+//! [1e-12, 1]) per element. Criterion's figure is a mean per iteration; for a like-for-like
+//! comparison in one sitting (fastest and median of interleaved rounds, both sides) run
+//! `examples/complete_timing.rs` and the script back to back (README).
+//!
 //! The inputs are made opaque once per iteration (`black_box(&pts)`), not argument by
 //! argument: `black_box` on each argument, a compiler barrier inside every call, added about
 //! 5.5 ns per call to the fixed-m form (21 against 15.5 ns, measured with both loop shapes)
