@@ -7,25 +7,34 @@ of `numpy.sin` per element on u log-uniform in [1e-3, 30] timed in the same roun
 
 Fair to both sides: the output array is allocated once (`out=`), so a round times the ufunc
 loop alone (a C loop over the elements, no Python per element); each round is one call on
-4096 elements (as many as `examples/complete_timing.rs` uses, 32 KiB in and out), the rounds
-of the routines interleaved; per routine the fastest round (the least disturbed on a shared
-machine) and the median round. The call overhead of a ufunc (about 1 us, 0.25 ns per element
-at 4096) is measured on a 1-element array and subtracted. `ellipkm1(p)` is K(1 - p), the
+1024 elements (as many as `examples/complete_timing.rs` uses, 8 KiB in and out, so that the
+arrays leave room in L1 for the tables of the Rust side), the rounds of the routines
+interleaved; per routine the fastest round (the least disturbed on a shared machine) and the
+median round. The call overhead of a ufunc (about 1 us, 1 ns per element at 1024) is
+measured on a 1-element array and subtracted. `ellipkm1(p)` is K(1 - p), the
 m1 form; SciPy has no m1 form of E.
 
 Usage: python3 benches/scipy_complete.py [rounds]   (numpy and scipy from PyPI)
+       python3 benches/scipy_complete.py --accuracy  (SciPy's error on the reference rows of
+       tests/data/elliptic_complete.csv with 0 <= m <= 1, in the measure of src/elliptic/ulp.rs:
+       ulps of the true value; K from m by ellipk, from m1 by ellipkm1; E from m by ellipe, the
+       rows given as m1 left out: SciPy has no m1 form of E, and ellipe(1 - m1) would count
+       the rounding of 1 - m1 against it)
 Run it right after `cargo run --release --example complete_timing` (same sitting); the
 criterion figures (`cargo bench --bench elliptic -- complete_`) are means per iteration of 512
 calls.
 """
+import math
+import os
 import sys
 import time
+from fractions import Fraction
 
 import numpy as np
 import scipy
 import scipy.special as sp
 
-N = 4096
+N = 1024
 
 
 def main():
@@ -65,5 +74,42 @@ def main():
         print(f"{name:<24} fastest {best:6.2f} ns ({best / unit:.2f} sin)   median {med:6.2f} ns")
 
 
+def ulp_err(computed, truth):
+    """|computed - truth| in ulps of truth (Fraction), as src/elliptic/ulp.rs for |truth| > 1e-8."""
+    if math.isinf(computed) or math.isnan(computed):
+        return math.inf
+    ulp = math.ulp(float(truth))
+    return float(abs(Fraction(computed) - truth) / Fraction(ulp))
+
+
+def accuracy():
+    path = os.path.join(os.path.dirname(__file__), "..", "tests", "data", "elliptic_complete.csv")
+    errs = {}
+    for line in open(path):
+        if line.startswith("#") or line.startswith("kind"):
+            continue
+        kind, v, k, e, tag = line.strip().split(",")
+        v = float(v)
+        if not 0.0 <= v <= 1.0:
+            continue  # m < 0 (or m1 > 1): outside what ellipkm1 and the m1 form of E cover
+        if kind == "m":
+            cases = (("K from m (ellipk)", sp.ellipk(v), k), ("E from m (ellipe)", sp.ellipe(v), e))
+        else:
+            cases = (("K from m1 (ellipkm1)", sp.ellipkm1(v), k),)
+        for name, c, t in cases:
+            if t.lower() in ("inf", "nan"):
+                continue
+            errs.setdefault(name, []).append((ulp_err(c, Fraction(t)), kind, v))
+    print(f"scipy {scipy.__version__}: error on tests/data/elliptic_complete.csv, rows with 0 <= m <= 1")
+    for name, es in errs.items():
+        es.sort()
+        worst = es[-1]
+        print(f"{name}: {len(es)} rows, max {worst[0]:.3g} ulp ({worst[1]} = {worst[2]:.17g}), "
+              f"median {es[len(es) // 2][0]:.3f}")
+
+
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["--accuracy"]:
+        accuracy()
+    else:
+        main()

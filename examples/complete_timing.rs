@@ -1,11 +1,13 @@
 //! ns per call of `complete_k`, `complete_e` and their `_from_m1` forms beside `f64::sin`
 //! on the bulk timing points (`bench_inputs`, as `benches/elliptic.rs` and
-//! `elliptic-report`): each routine in its own loop over 4096 points, the loops run in
-//! interleaved rounds, the fastest round of each counts (the least disturbed on a shared
-//! machine) and the median round is printed beside it. `benches/scipy_complete.py` times
-//! SciPy's Cephes routines the same way, to run right after this one.
+//! `elliptic-report`): each routine in its own loop over 1024 points (8 KiB of arguments;
+//! with 4096, 32 KiB streamed through L1 per round evicted table rows and the figures moved
+//! from run to run), the loops run in interleaved rounds, the fastest round of each counts
+//! (the least disturbed on a shared machine) and the median round is printed beside it.
+//! `benches/scipy_complete.py` times SciPy's Cephes routines the same way, to run right
+//! after this one.
 //!
-//! `cargo run --release --example complete_timing -- 400`
+//! `cargo run --release --example complete_timing -- 3000`
 
 use kirchhoff_audit::elliptic::inputs::bench_inputs;
 use kirchhoff_audit::elliptic::*;
@@ -17,7 +19,7 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(400);
-    let pts = bench_inputs(4096);
+    let pts = bench_inputs(1024);
     let m: Vec<f64> = pts.iter().map(|p| p.param.m()).collect();
     let m1: Vec<f64> = pts.iter().map(|p| p.param.m1()).collect();
     let u: Vec<f64> = pts.iter().map(|p| p.u).collect();

@@ -12,8 +12,8 @@
 //! budget: sn 0.70, cn 0.73, dn 0.58, am 1.25
 //! at most; the fixed-parameter tables (`piecewise.rs`) below 1 ulp on a million points
 //! (`examples/fixed_m_sweep.rs`). For K and E (piecewise polynomials, `complete.rs`),
-//! a million points against the double-double AGMs of `hp.rs` (`examples/complete_sweep.rs`),
-//! m1 down to 1e-300 and m < 0 included: K 0.53, E 0.51 at most. Every point a sweep once found
+//! 10.6 million points against the double-double AGMs of `hp.rs` (`examples/complete_sweep.rs`),
+//! m1 down to 1e-300 and m < 0 included: K 0.54, E 0.52 at most. Every point a sweep once found
 //! over budget is a hard case of the reference data (`tests/data/elliptic_reference.py`).
 //!
 //! Beyond 0 <= m <= 1 and real u (the second group of constants): `tests/elliptic_extended.rs`
@@ -60,9 +60,9 @@ pub const SN_ACCURATE_ULP: f64 = 1.0;
 pub const CN_ACCURATE_ULP: f64 = 1.0;
 /// dn(u|m), the accurate tier. Measured 0.55.
 pub const DN_ACCURATE_ULP: f64 = 1.0;
-/// K(m) from m and from m1 (m < 0 rows included). Measured 0.50 (0.53 on random points).
+/// K(m) from m and from m1 (m < 0 rows included). Measured 0.50 (0.54 on random points).
 pub const K_ULP: f64 = 1.0;
-/// E(m) from m and from m1 (m < 0 rows included). Measured 0.50 (0.51 on random points).
+/// E(m) from m and from m1 (m < 0 rows included). Measured 0.50 (0.52 on random points).
 pub const E_ULP: f64 = 1.0;
 
 /// The baselines of `landen.rs` are measured, not promised: these only guard against

@@ -44,17 +44,26 @@
 //! Accuracy (measured against `tests/data/elliptic_complete.csv`, 640 rows from m and from
 //! m1, m1 down to 1e-300, m < 0 included): K 0.50 ulp, E 0.50 ulp at most (budgets `K_ULP`,
 //! `E_ULP` = 1 in `budget.rs`); against the double-double AGMs of `hp.rs`
-//! (`examples/complete_sweep.rs`, 200 000 points per group, 2026-12-18): m1 uniform in
-//! (0, 1] K 0.53, E 0.51; m1 log-uniform in [1e-300, 1] K 0.51, E 0.51; m uniform in [0, 1)
-//! K 0.53, E 0.51; m = 1 - m1 rounded K 0.52, E 0.51; m < 0 (1 - m up to 1e6) K 0.51, E 0.51.
+//! (`examples/complete_sweep.rs 2500000`: 10.6 million random points, 2026-12-18): m1 uniform
+//! in (0, 1] K 0.530, E 0.518; m1 log-uniform in [1e-300, 1] K 0.518, E 0.511; m uniform in
+//! [0, 1) K 0.537, E 0.516; m = 1 - m1 rounded (m1 in [1e-16, 1]) K 0.527, E 0.515; m < 0
+//! (1 - m log-uniform up to 1e6, from m and from m1) K 0.518, E 0.518. The final rounding is
+//! 0.5 of it; the fit (2^-59.8) and the rounding of the rest (below 1/20 of the value) the rest.
 //!
-//! Cost (2026-12-18, `examples/complete_timing.rs` on the bulk timing points, fastest of
-//! 1000 interleaved rounds of 4096 calls, three runs alternating with `benches/scipy_complete.py`
-//! in the same sitting): K 11.5-11.7 ns (1.22-1.24 sin-equivalents), E 11.4-11.5 ns
-//! (1.21-1.23) from m, against Cephes through SciPy 1.17 `ellipk` 14.1-14.6 ns, `ellipe`
-//! 13.3-13.6 ns on the same points; sin 9.2-9.6 ns. About 110 instructions, no data-dependent
-//! branch; the time is the latency of one chain: m1, its bits, the row's load, then the four
-//! Estrin levels and two additions. m < 0 evaluates both kernels and divides in double-double.
+//! Cost (2026-12-18, shared 2-core machine; `examples/complete_timing.rs` on the bulk timing
+//! points, 1024 per round, fastest of 3000 interleaved rounds, each run followed by
+//! `benches/scipy_complete.py` on the same distribution, three pairs): K 11.6-11.9 ns
+//! (1.24 sin-equivalents), E 11.5-11.8 ns (1.23), K from m1 10.8-11.1 ns, against Cephes
+//! through SciPy 1.17 `ellipk` 13.9-14.3 ns (1.47), `ellipe` 13.0-13.3 ns (1.37), `ellipkm1`
+//! 13.5-13.9 ns (1.43), in the two undisturbed pairs; in the third the Rust run found the
+//! machine slower (its sin 10.8 ns against 9.3-9.6) and K took 16.2 ns (1.49) against
+//! `ellipk`'s 13.7 (1.47). `elliptic-report` (ELLIPTIC.md, same points): K 12.5 ns, E 12.1 ns
+//! (1.28, 1.24). About 115 instructions and no data-dependent branch; the time is the latency
+//! of one chain (m1, its bits, the row's load, four Estrin levels, two additions), about 50
+//! cycles, two calls overlapping. Each table is 17.5 KiB: where other data crowds L1 (the
+//! harness once streamed 32 KiB of arguments per round) rows come from L2 and the figures
+//! rise to 18-19 ns, which Cephes's 22 coefficients do not feel. m < 0 evaluates both
+//! kernels and divides in double-double.
 
 use super::complete_tables::{EM1, KM1, LOG_S, NB};
 use super::dd::{DD, fast_two_sum};
