@@ -20,12 +20,14 @@ the terms of x^3 and beyond below 2^-60 relative for x < 2^-NB, NB = 20):
 (checked against mpmath below).
 
 Fit: interpolation at the Chebyshev nodes of each piece (near-minimax), mpmath at 50 digits;
-the degree is the smallest, common to the table, for which the relative error sampled at 200
-points per piece is below 2^-58 (1/64 ulp). Rows [c0_hi, c0_lo, c1, ..., cD]: the constant
+the degree is the smallest, common to the table, for which the relative error sampled at 201
+points per piece is below 2^-58 (1/64 ulp). `--survey` (2026-12-18): S = 4 needs degree 12,
+S = 8 degree 10 (the tables: 169 rows of 12 doubles, 17.5 KiB each), S = 16 degree 9 (the
+universal rows set it; 337 rows). Rows [c0_hi, c0_lo, c1, ..., cD]: the constant
 term as a double-double, the others in double; the centre c is not stored (complete.rs computes
 it from the bits of x: the piece's lower end with the next significand bit set).
 
-Usage: python3 src/elliptic/gen_complete.py > src/elliptic/complete_tables.rs
+Usage: python3 src/elliptic/gen_complete.py > src/elliptic/complete_tables.rs && cargo fmt
        python3 src/elliptic/gen_complete.py --survey   (degrees for S = 4, 8, 16)
 """
 import sys
