@@ -52,18 +52,21 @@
 //!
 //! Cost (2026-12-18, shared 2-core machine; `examples/complete_timing.rs` on the bulk timing
 //! points, 1024 per round, fastest of 3000 interleaved rounds, each run followed by
-//! `benches/scipy_complete.py` on the same distribution, three pairs): K 11.6-11.9 ns
-//! (1.24 sin-equivalents), E 11.5-11.8 ns (1.23), K from m1 10.8-11.1 ns, against Cephes
-//! through SciPy 1.17 `ellipk` 13.9-14.3 ns (1.47), `ellipe` 13.0-13.3 ns (1.37), `ellipkm1`
-//! 13.5-13.9 ns (1.43), in the two undisturbed pairs; in the third the Rust run found the
-//! machine slower (its sin 10.8 ns against 9.3-9.6) and K took 16.2 ns (1.49) against
-//! `ellipk`'s 13.7 (1.47). `elliptic-report` (ELLIPTIC.md, same points): K 12.5 ns, E 12.1 ns
-//! (1.28, 1.24). About 115 instructions and no data-dependent branch; the time is the latency
-//! of one chain (m1, its bits, the row's load, four Estrin levels, two additions), about 50
-//! cycles, two calls overlapping. Each table is 17.5 KiB: where other data crowds L1 (the
-//! harness once streamed 32 KiB of arguments per round) rows come from L2 and the figures
-//! rise to 18-19 ns, which Cephes's 22 coefficients do not feel. m < 0 evaluates both
-//! kernels and divides in double-double.
+//! `benches/scipy_complete.py` on the same distribution, three pairs at a quiet moment):
+//! K 11.10-11.12 ns (1.24 sin-equivalents), E 11.02-11.08 ns (1.23-1.24), K from m1
+//! 10.33-10.34 ns, E from m1 10.15-10.24 ns, against Cephes through SciPy 1.17 `ellipk`
+//! 13.03-13.39 ns (1.43-1.47), `ellipe` 12.40-12.57 ns (1.36-1.38), `ellipkm1` 13.0-13.2 ns;
+//! sin 8.93 ns. In a busier hour one pair in three found the Rust run on a slower machine
+//! (sin 10.8 ns) and K took 16.2 ns against `ellipk`'s 13.7; criterion's means (512 calls per
+//! iteration) scatter from 13 to 16 ns. `elliptic-report` (ELLIPTIC.md, same points):
+//! K 12.5 ns, E 12.1 ns (1.28, 1.24). About 115 instructions and no data-dependent branch;
+//! the time is the latency of one chain (m1, its bits, the row's load, four Estrin levels,
+//! two additions), about 50 cycles, two calls overlapping. Each table is 17.5 KiB: with 4096
+//! arguments per round (32 KiB streamed through L1) the Rust figures rose to 18-19 ns in
+//! runs where Cephes's (22 coefficients per function) did not, which we take for table rows
+//! evicted to L2. 4 pieces per binade (degree 12, 10 KiB per table) measured the same speed
+//! in the same sitting at 0.58 ulp. m < 0 evaluates both kernels and divides in
+//! double-double.
 
 use super::complete_tables::{EM1, KM1, LOG_S, NB};
 use super::dd::{DD, fast_two_sum};
