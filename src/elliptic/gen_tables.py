@@ -15,18 +15,7 @@ Functions (the parameter x is m for m <= 1/2 and the complementary m1 for m > 1/
       working variable v = u pi/(2K) of the fast tier (jacobi_fast.rs), relative 2^-64
   EPSHAT_FINE(x): the same to 2^-76, for its argument reduction
 
-and, for complete.rs, with L = ln(1/sqrt x) = ln(1/k'):
-  KCOMP(x) = K(x), ECOMP(x) = E(x)                                    (DLMF 19.2.8)
-  KLOG_A(x) = A(x) - 1, KLOG_B(x) = B(x) - ln 4, where K(1-x) = A(x) L + B(x) (DLMF 19.12.1:
-      A = sum ((1/2)_n/n!)^2 x^n = (2/pi) K(x), B = sum ((1/2)_n/n!)^2 d(n) x^n,
-      d(n) = psi(1+n) - psi(1/2+n), d(0) = ln 4)
-  ELOG_C(x) = C(x), ELOG_D(x) = 1 + x D(x), where E(1-x) = 1 + x (C(x) L + D(x))
-      (DLMF 19.12.2 split into its two analytic factors)
-These six are fitted only to 2^-58 (relative for KCOMP, ECOMP; absolute for the others, whose
-values enter a sum of size >= 1; ELOG_C is multiplied by x ln(1/sqrt x) <= 0.19), which is
-1/32 ulp of the result or less, with one common degree per table, and are printed as rows
-[c0_hi, c0_lo, c1, ..., cD]: the constant term as a double-double, the others in double
-(complete.rs evaluates them in double).
+(K and E have their own tables, complete_tables.rs from gen_complete.py.)
 
 Usage: python3 src/elliptic/gen_tables.py > src/elliptic/tables.rs
 """
@@ -215,18 +204,6 @@ def main():
     print(table("QHAT", qhat, "16 q(x) / x, q the nome of parameter x (DLMF 22.2.1)."))
     print()
     print(table("QHAT_FINE", qhat, "16 q(x) / x to 2^-76, for the argument reduction without refinement.", 76))
-    print()
-    print(table_rows("KCOMP", kcomp, "K(x), complete elliptic integral of the first kind (DLMF 19.2.8).", False))
-    print()
-    print(table_rows("KLOG_A", klog_a, "A(x) - 1 of K(1-x) = A(x) ln(1/sqrt x) + B(x) (DLMF 19.12.1).", True))
-    print()
-    print(table_rows("KLOG_B", klog_b, "B(x) - ln 4 of K(1-x) = A(x) ln(1/sqrt x) + B(x) (DLMF 19.12.1).", True))
-    print()
-    print(table_rows("ECOMP", ecomp_m, "E(x), complete elliptic integral of the second kind (DLMF 19.2.8).", False))
-    print()
-    print(table_rows("ELOG_C", elog_c, "C(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2).", True))
-    print()
-    print(table_rows("ELOG_D", elog_dx, "1 + x D(x) of E(1-x) = 1 + x (C(x) ln(1/sqrt x) + D(x)) (DLMF 19.12.2).", True))
     print_new_tables()
 
 
