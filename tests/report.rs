@@ -113,8 +113,17 @@ fn the_central_answer_is_the_obstruction() {
         "{}",
         audit.central_answer
     );
+    // one answer everywhere: the terminal's and the JSON's is the proof sketch's, with its
+    // leading coefficient in the paper's normalisation (the paper's own A = -9(1 - a)^2 k0^4)
+    let proof = audit.central_proof.as_ref().expect("a proof sketch");
     assert!(
-        audit.central_answer.contains("(1 - a)^4"),
+        audit.central_answer.contains(&proof.leading),
+        "{} / {}",
+        audit.central_answer,
+        proof.leading
+    );
+    assert!(
+        audit.central_answer.contains("-9*k0^4*(1 - a)^2"),
         "{}",
         audit.central_answer
     );

@@ -70,6 +70,37 @@ pub struct CentralProof {
     pub constant_twists: Vec<ConstantTwist>,
 }
 
+impl CentralProof {
+    /// The answer in one sentence, from the computed facts only (in the paper's
+    /// normalisation, as the proof sketch), where the leading coefficient is nonzero.
+    pub fn answer(&self) -> Option<String> {
+        if !self.leading_nonzero || self.eliminant.is_empty() {
+            return None;
+        }
+        let assumptions: Vec<String> = self
+            .assumptions
+            .iter()
+            .map(|(x, val)| format!("{x} = {val}"))
+            .collect();
+        let deg = self.eliminant.len() - 1;
+        let all_hold =
+            !self.constant_twists.is_empty() && self.constant_twists.iter().all(|t| t.holds);
+        let tail = if all_hold {
+            "; each satisfies all six equations: these are the only compatible twists, and no twist that varies along the rod is an equilibrium"
+        } else {
+            "; not all of them satisfy the six equations"
+        };
+        Some(format!(
+            "No: with {}, and {} as declared, eliminating the forces, φ_ss and φ_s² leaves a polynomial of degree {deg} in cos 2φ \
+             whose leading coefficient {} is nonzero, so cos 2φ is constant along any compatible twist; {}{tail}",
+            assumptions.join(", "),
+            self.conditions.join(", "),
+            self.leading,
+            self.constant_reason,
+        ))
+    }
+}
+
 fn plain_pairs(pairs: &[(Sym, Expr)]) -> Vec<(String, String)> {
     pairs
         .iter()

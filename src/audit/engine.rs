@@ -660,10 +660,15 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
             .find_map(|e| compatible_of(e).map(|s| (Some(e.label.clone()), Some(s))))
             .unwrap_or((None, None)),
     };
-    let central_answer = ops::central_answer(&st.ctx, &st.global_values, angle, question);
     let central_proof = match question {
         Some(q) => super::central::central_proof(&st.ctx, &st.global_values, angle, q),
         None => Err("the ledger asks no compatibility question".into()),
+    };
+    // one answer for the terminal, the JSON and the report's headline: the proof sketch's
+    // where it gives one, otherwise the direct elimination's account
+    let central_answer = match central_proof.as_ref().ok().and_then(|p| p.answer()) {
+        Some(a) => format!("{a}."),
+        None => ops::central_answer(&st.ctx, &st.global_values, angle, question),
     };
     Ok(Audit {
         title: ledger.title.clone(),

@@ -53,30 +53,7 @@ fn question_entries(audit: &Audit) -> Vec<&AuditedEntry> {
 /// The summary's answer, from the proof sketch (the leading coefficient in the paper's
 /// normalisation); `None` when there is no sketch or it does not decide.
 pub fn central_headline(audit: &Audit, v: &Vocabulary) -> Option<String> {
-    let p = audit.central_proof.as_ref().ok()?;
-    if !p.leading_nonzero {
-        return None;
-    }
-    let assumptions: Vec<String> = p
-        .assumptions
-        .iter()
-        .map(|(x, val)| format!("{x} = {val}"))
-        .collect();
-    let deg = p.eliminant.len() - 1;
-    let all_hold = !p.constant_twists.is_empty() && p.constant_twists.iter().all(|t| t.holds);
-    let tail = if all_hold {
-        "; each satisfies all six equations: these are the only compatible twists, and no twist that varies along the rod is an equilibrium"
-    } else {
-        "; not all of them satisfy the six equations"
-    };
-    let text = format!(
-        "No: with {}, and {} as declared, eliminating the forces, φ_ss and φ_s² leaves a polynomial of degree {deg} in cos 2φ \
-         whose leading coefficient {} is nonzero, so cos 2φ is constant along any compatible twist; {}{tail}",
-        assumptions.join(", "),
-        p.conditions.join(", "),
-        p.leading,
-        p.constant_reason,
-    );
+    let text = audit.central_proof.as_ref().ok()?.answer()?;
     Some(format!(
         "{} ([the proof sketch](#the-central-answer)).",
         prose(&text, v)
