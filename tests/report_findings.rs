@@ -254,3 +254,48 @@ fn smooth_lift_section_cites_the_lattice_entry() {
     assert!(lift.contains("\\operatorname{am}(x)"));
     assert!(linked_labels(lift).contains(&"eq:periodic".to_string()));
 }
+
+#[test]
+fn a_right_conclusion_through_a_false_premise_is_computed_not_remarked() {
+    let (audit, ledger) = seed();
+    let flagged: Vec<(&str, &Vec<String>)> = audit
+        .entries
+        .iter()
+        .filter(|e| !e.false_premises.is_empty())
+        .map(|e| (e.label.as_str(), &e.false_premises))
+        .collect();
+    // kink-incompatible's C0 argument rests on eq:compat-cond3, which fails globally
+    assert!(
+        flagged
+            .iter()
+            .any(|(l, p)| *l == "kink-incompatible" && p.contains(&"eq:compat-cond3".to_string())),
+        "{flagged:?}"
+    );
+    for (label, premises) in &flagged {
+        let e = audit
+            .entries
+            .iter()
+            .find(|e| e.label == *label)
+            .expect("entry");
+        assert_eq!((e.local, e.global), (Verdict::Holds, Verdict::Holds));
+        for p in premises.iter() {
+            assert!(e.references.contains(p));
+            let pe = audit
+                .entries
+                .iter()
+                .find(|x| &x.label == p)
+                .expect("premise");
+            assert_eq!(pe.global, Verdict::Fails, "{p}");
+        }
+    }
+    // fixed premise, no flag: the corrected control ledger has none
+    let control = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations/dandoloff-grahovski-corrected/ledger.txt"
+    ))
+    .expect("control");
+    let c = run(&parse_ledger(&control).expect("ledger")).expect("audit");
+    assert!(c.entries.iter().all(|e| e.false_premises.is_empty()));
+    let md = markdown(&audit, &ledger, &Numbering::seed());
+    assert!(md.contains("the conclusion holds, but the paper reaches it through [`eq:compat-cond3`](#eqcompat-cond3)"));
+}

@@ -67,6 +67,10 @@ pub struct AuditedEntry {
     /// Whether the paper's step is impossible on the printed (local) and on the true
     /// (global) predecessors: a computed finding, its reason in the note.
     pub impossible: (bool, bool),
+    /// Where the entry holds locally and globally but the paper reaches it through
+    /// entries that fail globally: those entries (the conclusion is right, its reason is
+    /// not). Computed from the dependency graph and the verdicts.
+    pub false_premises: Vec<String>,
 }
 
 /// A finished audit.
@@ -613,11 +617,27 @@ pub fn run(ledger: &Ledger) -> Result<Audit, LedgerError> {
             .unwrap_or_default();
         audit_entry(&mut st, &ledger.entries[i], refs)?;
     }
-    let entries: Vec<AuditedEntry> = ledger
+    let mut entries: Vec<AuditedEntry> = ledger
         .entries
         .iter()
         .map(|e| st.results.remove(&e.label).expect("every entry audited"))
         .collect();
+    // a right conclusion reached through a false premise
+    let failing: BTreeSet<String> = entries
+        .iter()
+        .filter(|e| e.global == Verdict::Fails)
+        .map(|e| e.label.clone())
+        .collect();
+    for e in &mut entries {
+        if e.local == Verdict::Holds && e.global == Verdict::Holds {
+            e.false_premises = e
+                .references
+                .iter()
+                .filter(|r| failing.contains(*r))
+                .cloned()
+                .collect();
+        }
+    }
     // the central question is the ledger's: the entry `question:` names, else its last
     // `compatible … on FRAME with …` claim; its frame and assumptions are that step's
     let compatible_of = |e: &Entry| {
@@ -838,6 +858,7 @@ fn audit_entry(st: &mut State, entry: &Entry, refs: Vec<String>) -> Result<(), L
                 .as_ref()
                 .map(|v| ops::value_texts(v, &st.ctx, st.angle).1),
             references: refs,
+            false_premises: Vec::new(),
         },
     );
     Ok(())

@@ -44,6 +44,7 @@ pub fn to_json(audit: &Audit, numerics: Option<Value>) -> Value {
                 "dimension_issue": e.dimension_issue,
                 "step": e.step,
                 "remark": e.remark,
+                "false_premises": e.false_premises,
                 "ledger_line": e.line,
             })
         })

@@ -211,6 +211,18 @@ fn entry_section(
     if let Some(d) = &e.dimension_issue {
         out.push_str(&format!("\n**Dimensions:** {}.\n", prose(d, v)));
     }
+    if !e.false_premises.is_empty() {
+        let links: Vec<String> = e
+            .false_premises
+            .iter()
+            .map(|l| format!("[`{l}`](#{})", github_slug(l)))
+            .collect();
+        out.push_str(&format!(
+            "\n**Reason:** the conclusion holds, but the paper reaches it through {}, which {} globally.\n",
+            links.join(", "),
+            if links.len() == 1 { "fails" } else { "fail" }
+        ));
+    }
     out.push_str(&format!("\nStep: `{}`", e.step));
     if let Some(r) = &e.remark {
         out.push_str(&format!(" — {}", prose(r, v)));
