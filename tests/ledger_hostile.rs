@@ -302,20 +302,14 @@ impl Lcg {
     }
 }
 
-#[test]
-fn generated_mutations_of_a_ledger_never_panic_or_hang() {
-    // a small ledger in the seed's style, mutated line by line: characters dropped,
-    // duplicated or replaced by operators and brackets, words swapped, lines truncated
-    let ledger = format!(
-        "{HEADER}declare constant C0 -2\ndeclare nonzero k0\n\
-         entry e1\nprinted: X = k0^2*sin(phi)^2 + C0\nstep: given\n\
-         entry e2\nprinted: X*k0 = k0^3*sin(phi)^2 + C0*k0\nstep: from e1 then substitute X = k0*tau0\n\
-         entry e3\nprinted: C0 = X - k0^2\nstep: from e2 then solve for C0\n"
-    );
+/// Mutate `ledger` line by line `runs` times (characters dropped, duplicated or replaced by
+/// operators and brackets, words swapped, lines truncated) and audit each: an error must
+/// say where, and nothing may panic or hang.
+fn mutations_never_panic_or_hang(ledger: &str, seed: u64, runs: usize) {
     let lines: Vec<&str> = ledger.lines().collect();
     let junk = ['(', ')', '^', '*', '-', '=', ':', '#', '\r', '9', ' '];
-    let mut rng = Lcg(0x5eed);
-    for _ in 0..300 {
+    let mut rng = Lcg(seed);
+    for _ in 0..runs {
         let mut ls: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
         for _ in 0..1 + rng.below(3) {
             let i = rng.below(ls.len());
@@ -354,6 +348,42 @@ fn generated_mutations_of_a_ledger_never_panic_or_hang() {
             );
         }
     }
+}
+
+#[test]
+fn generated_mutations_of_a_ledger_never_panic_or_hang() {
+    // a small ledger in the seed's style, mutated line by line: characters dropped,
+    // duplicated or replaced by operators and brackets, words swapped, lines truncated
+    let ledger = format!(
+        "{HEADER}declare constant C0 -2\ndeclare nonzero k0\n\
+         entry e1\nprinted: X = k0^2*sin(phi)^2 + C0\nstep: given\n\
+         entry e2\nprinted: X*k0 = k0^3*sin(phi)^2 + C0*k0\nstep: from e1 then substitute X = k0*tau0\n\
+         entry e3\nprinted: C0 = X - k0^2\nstep: from e2 then solve for C0\n"
+    );
+    mutations_never_panic_or_hang(&ledger, 0x5eed, 300);
+}
+
+#[test]
+fn generated_mutations_of_the_typed_constructs_never_panic_or_hang() {
+    // claims on declared domains, named complete integrals and π, conventions, constant
+    // angles, per-equation labels: what is read at load into the syntax tree
+    let ledger = "title: typed\n\
+         declare constant k0 tau0 -1\n\
+         declare constant x p C m KK EE pp 0\n\
+         declare nonzero x\n\
+         declare nonzero m\n\
+         declare modulus m KK EE\n\
+         declare pi pp\n\
+         convention half substitute p = p/2 | the constant written doubled\n\
+         convention sw swap x p | two symbols exchanged\n\
+         entry q\nprinted: x^4 - p*x^2 + 1 = 0\nstep: given\n\
+         entry root\nclaim: a root\nstep: positive-root of q in x^2 for p>2 p<3\n\
+         entry pd-src\nprinted: C = (p - 1)*x^2 + (3 - p)*k0^2\nstep: given\n\
+         entry pd\nclaim: definite\nstep: positive-definite C of pd-src in x k0 for p>1 p<3\n\
+         entry two\nprinted: x = p; C = KK*EE*pp\nstep: given\n\
+         entry one\nprinted: x = p\nstep: from two#1 then divide by 2 * p^0\nconventions: half\n";
+    assert_eq!(audit_text(ledger), Ok(6), "the unmutated ledger audits");
+    mutations_never_panic_or_hang(ledger, 0x7e57, 300);
 }
 
 #[test]

@@ -488,6 +488,14 @@ pub(crate) fn read_condition(w: &str) -> Result<(&str, bool, crate::algebra::Q),
     if name.is_empty() || bound.starts_with('=') {
         return Err(bad());
     }
+    let digits = bound.chars().filter(char::is_ascii_digit).count();
+    if digits > crate::algebra::parser::MAX_DIGITS {
+        return Err(format!(
+            "`{}…`: a bound of {digits} digits passes the limit of {} digits",
+            w.chars().take(24).collect::<String>(),
+            crate::algebra::parser::MAX_DIGITS
+        ));
+    }
     let bound = bound.parse::<crate::algebra::Q>().map_err(|_| bad())?;
     Ok((name, above, bound))
 }
