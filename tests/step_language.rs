@@ -1011,3 +1011,39 @@ fn the_names_of_k_e_and_pi_come_from_the_ledger() {
     });
     assert!(!all_hold, "K's name is read from the ledger, not fixed");
 }
+
+#[test]
+fn dependence_on_a_parameter_is_a_claim_computed_through_the_declarations() {
+    // the lattice's period d = 4K/(k0 w) involves b through w = sqrt((1 - a)/b), and m
+    // through K; it does not involve tau0
+    let text = control_ledger();
+    let extra = "\nentry d-on-b\nclaim: the period depends on b\nstep: depends d of period-d on b\n\
+                 entry d-on-m\nclaim: the period depends on m\nstep: depends d of period-d on m\n\
+                 entry d-not-tau0\nclaim: the period does not depend on tau0\nstep: not depends d of period-d on tau0\n\
+                 entry d-on-tau0\nclaim: the period depends on tau0\nstep: depends d of period-d on tau0\n";
+    let v = verdicts(&format!("{text}{extra}"));
+    for label in ["d-on-b", "d-on-m", "d-not-tau0"] {
+        assert_eq!(get(&v, label), (Verdict::Holds, Verdict::Holds), "{label}");
+    }
+    // a false dependence claim fails
+    assert_eq!(get(&v, "d-on-tau0").1, Verdict::Fails);
+    let note = &v.iter().find(|e| e.0 == "d-not-tau0").expect("entry").3;
+    assert!(note.contains("does not involve tau0"), "{note}");
+    // through a declaration only: w = sqrt((1 - a)/b) involves b, K involves the modulus
+    let through = format!(
+        "{text}\nentry w-twice\nprinted: s0 = 2*w*K(m)\nstep: given\n\
+         entry w-on-b\nclaim: it depends on b\nstep: depends s0 of w-twice on b\n\
+         entry k-on-m\nclaim: it depends on m\nstep: depends s0 of w-twice on m\n"
+    );
+    let v = verdicts(&through);
+    for (label, via) in [("w-on-b", "through w"), ("k-on-m", "through K")] {
+        let e = v.iter().find(|e| e.0 == label).expect("entry");
+        assert_eq!(
+            (e.1, e.2),
+            (Verdict::Holds, Verdict::Holds),
+            "{label}: {}",
+            e.3
+        );
+        assert!(e.3.contains(via), "{label}: {}", e.3);
+    }
+}

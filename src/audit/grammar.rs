@@ -179,6 +179,11 @@ pub const GRAMMAR: &[Form] = &[
         b_compatible,
     ),
     first(
+        "depends NAME of LABEL on NAME",
+        "claim: the value the entry gives for the first symbol involves the second (through declared roots, relations and logarithms too); `not depends …` states independence",
+        b_depends,
+    ),
+    first(
         "inequality at POINTS",
         "claim: the printed inequality (or chain of <, <=, >, >=) at the sample points `NAME=VALUE …; …` (other symbols from the ledger's roots, relations, modulus and true entries)",
         b_inequality,
@@ -217,8 +222,9 @@ pub const GRAMMAR: &[Form] = &[
 ];
 
 /// The operations whose result is a claim (true or false), which `not` may negate.
-pub const CLAIMS: [&str; 4] = [
+pub const CLAIMS: [&str; 5] = [
     "compatible",
+    "depends",
     "positive-root",
     "positive-definite",
     "inequality",

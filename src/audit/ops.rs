@@ -144,6 +144,7 @@ fn first(
         First::PositiveRoot { .. }
         | First::Compatible { .. }
         | First::PositiveDefinite { .. }
-        | First::Inequality(_) => super::op_claims::first(op, entry, printed, mode, env),
+        | First::Inequality(_)
+        | First::Depends { .. } => super::op_claims::first(op, entry, printed, mode, env),
     }
 }

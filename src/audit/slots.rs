@@ -731,6 +731,14 @@ pub(crate) fn b_compatible(s: &Slots) -> Built {
     })
 }
 
+pub(crate) fn b_depends(s: &Slots) -> Built {
+    f(First::Depends {
+        quantity: s.name(0)?,
+        of: s.label(1)?,
+        parameter: s.name(2)?,
+    })
+}
+
 pub(crate) fn b_inequality(s: &Slots) -> Built {
     f(First::Inequality(s.points(0)?))
 }

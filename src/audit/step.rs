@@ -325,6 +325,15 @@ pub enum First {
     },
     /// `inequality at POINTS`.
     Inequality(Vec<SamplePoint>),
+    /// `depends NAME of LABEL on NAME`.
+    Depends {
+        /// The quantity.
+        quantity: Sym,
+        /// The entry that gives it.
+        of: LabelRef,
+        /// The parameter.
+        parameter: Sym,
+    },
 }
 
 impl First {
@@ -354,6 +363,7 @@ impl First {
             First::PositiveDefinite { .. } => "positive-definite",
             First::Compatible { .. } => "compatible",
             First::Inequality(_) => "inequality",
+            First::Depends { .. } => "depends",
         }
     }
 
@@ -365,6 +375,7 @@ impl First {
                 | First::PositiveDefinite { .. }
                 | First::Compatible { .. }
                 | First::Inequality(_)
+                | First::Depends { .. }
         )
     }
 }
