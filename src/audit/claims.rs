@@ -48,6 +48,61 @@ pub(crate) fn sample_grid(domain: &[Condition]) -> Result<Vec<(Sym, Vec<Q>)>, St
     Ok(grid)
 }
 
+/// One point of a sampling grid: each conditioned symbol's value, in the grid's order.
+pub(crate) struct GridPoint {
+    /// (symbol, value) pairs.
+    pub values: Vec<(Sym, Q)>,
+}
+
+impl GridPoint {
+    /// The point as `a = -1, b = 1/20`.
+    pub fn describe(&self) -> String {
+        self.values
+            .iter()
+            .map(|(s, v)| format!("{} = {v}", s.name()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The values as a map, for exact evaluation.
+    pub fn map(&self) -> std::collections::HashMap<Sym, Q> {
+        self.values.iter().cloned().collect()
+    }
+}
+
+/// Every point of a grid, the first symbol varying slowest.
+pub(crate) fn grid_points(grid: &[(Sym, Vec<Q>)]) -> impl Iterator<Item = GridPoint> + '_ {
+    let mut index = vec![0usize; grid.len()];
+    let mut done = grid.iter().any(|g| g.1.is_empty());
+    std::iter::from_fn(move || {
+        if done {
+            return None;
+        }
+        let point = GridPoint {
+            values: grid
+                .iter()
+                .zip(&index)
+                .map(|((s, values), &i)| (*s, values[i].clone()))
+                .collect(),
+        };
+        // advance, the last symbol fastest
+        let mut k = grid.len();
+        loop {
+            if k == 0 {
+                done = true;
+                break;
+            }
+            k -= 1;
+            index[k] += 1;
+            if index[k] < grid[k].1.len() {
+                break;
+            }
+            index[k] = 0;
+        }
+        Some(point)
+    })
+}
+
 /// A rational as a short decimal (exact where it terminates), with a true minus sign.
 fn short(v: &Q) -> String {
     let f = v.numer().to_string().parse::<f64>().unwrap_or(f64::NAN)
@@ -107,67 +162,40 @@ pub(crate) fn positive_root_claim(
     let unit_note = unit
         .map(|u| format!(", {} = 1", u.name()))
         .unwrap_or_default();
-    // every point of the grid, the first symbol varying slowest
-    let mut index = vec![0usize; grid.len()];
-    loop {
-        let mut vals = std::collections::HashMap::new();
-        for (k, (s, values)) in grid.iter().enumerate() {
-            vals.insert(*s, values[index[k]].clone());
-        }
+    for point in grid_points(&grid) {
+        let mut vals = point.map();
         if let Some(u) = unit {
             vals.insert(u, Q::one());
         }
         let at = |p: &Poly| p.eval_exact(&vals).ok_or("a coefficient did not evaluate");
         let (al, be, ga) = (at(&alpha)?, at(&beta)?, at(&gamma)?);
         if !positive_root_exists(&al, &be, &ga) {
-            let point = grid
-                .iter()
-                .enumerate()
-                .map(|(k, (s, values))| format!("{} = {}", s.name(), values[index[k]]))
-                .collect::<Vec<_>>()
-                .join(", ");
             return Ok(Value::Claim {
                 truth: false,
                 detail: format!(
-                    "at {point}{unit_note} the quadratic {al}·X² + {be}·X + {ga} in X = {xn}² has no positive root (discriminant {})",
+                    "at {}{unit_note} the quadratic {al}·X² + {be}·X + {ga} in X = {xn}² has no positive root (discriminant {})",
+                    point.describe(),
                     &be * &be - q(4, 1) * &al * &ga
                 ),
             });
         }
-        // next point
-        let mut k = grid.len();
-        loop {
-            if k == 0 {
-                let ranges = grid
-                    .iter()
-                    .map(|(s, v)| {
-                        let (lo, hi) = (v.iter().min(), v.iter().max());
-                        match (lo, hi) {
-                            (Some(lo), Some(hi)) => {
-                                format!("{} ∈ [{}, {}]", s.name(), short(lo), short(hi))
-                            }
-                            _ => s.name().to_string(),
-                        }
-                    })
-                    .collect::<Vec<_>>()
-                    .join(", ");
-                return Ok(Value::Claim {
-                    truth: true,
-                    detail: format!(
-                        "a positive root {xn}² exists at every sampled {ranges}{}",
-                        unit.map(|u| format!(" ({} = 1)", u.name()))
-                            .unwrap_or_default()
-                    ),
-                });
-            }
-            k -= 1;
-            index[k] += 1;
-            if index[k] < grid[k].1.len() {
-                break;
-            }
-            index[k] = 0;
-        }
     }
+    let ranges = grid
+        .iter()
+        .map(|(s, v)| match (v.iter().min(), v.iter().max()) {
+            (Some(lo), Some(hi)) => format!("{} ∈ [{}, {}]", s.name(), short(lo), short(hi)),
+            _ => s.name().to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join(", ");
+    Ok(Value::Claim {
+        truth: true,
+        detail: format!(
+            "a positive root {xn}² exists at every sampled {ranges}{}",
+            unit.map(|u| format!(" ({} = 1)", u.name()))
+                .unwrap_or_default()
+        ),
+    })
 }
 
 pub(crate) fn positive_root_exists(a: &Q, b: &Q, c: &Q) -> bool {
@@ -288,37 +316,18 @@ pub(crate) fn positive_on(
         ));
     }
     // look for a point of the grid where it is not positive
-    let mut index = vec![0usize; grid.len()];
-    loop {
-        let mut vals = std::collections::HashMap::new();
-        for (k, (s, values)) in grid.iter().enumerate() {
-            vals.insert(*s, values[index[k]].clone());
-        }
-        if let Some(v) = c.eval_exact(&vals)
+    for point in grid_points(&grid) {
+        if let Some(v) = c.eval_exact(&point.map())
             && !v.is_positive()
         {
-            let point = grid
-                .iter()
-                .enumerate()
-                .map(|(k, (s, values))| format!("{} = {}", s.name(), values[index[k]]))
-                .collect::<Vec<_>>()
-                .join(", ");
-            return Ok(Positivity::Refuted(format!("{point} (value {v})")));
-        }
-        let mut k = grid.len();
-        loop {
-            if k == 0 {
-                return Err(format!(
-                    "cannot decide the sign of {}: positive at every sample point of the domain, but no proof found (not every term is positive in the domain's positive variables)",
-                    crate::algebra::print::plain(c)
-                ));
-            }
-            k -= 1;
-            index[k] += 1;
-            if index[k] < grid[k].1.len() {
-                break;
-            }
-            index[k] = 0;
+            return Ok(Positivity::Refuted(format!(
+                "{} (value {v})",
+                point.describe()
+            )));
         }
     }
+    Err(format!(
+        "cannot decide the sign of {}: positive at every sample point of the domain, but no proof found (not every term is positive in the domain's positive variables)",
+        crate::algebra::print::plain(c)
+    ))
 }
