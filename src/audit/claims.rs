@@ -105,8 +105,7 @@ pub(crate) fn grid_points(grid: &[(Sym, Vec<Q>)]) -> impl Iterator<Item = GridPo
 
 /// A rational as a short decimal (exact where it terminates), with a true minus sign.
 fn short(v: &Q) -> String {
-    let f = v.numer().to_string().parse::<f64>().unwrap_or(f64::NAN)
-        / v.denom().to_string().parse::<f64>().unwrap_or(f64::NAN);
+    let f = num_traits::ToPrimitive::to_f64(v).unwrap_or(f64::NAN);
     let t = format!("{}", (f * 1e6).round() / 1e6);
     t.replace('-', "−")
 }

@@ -664,3 +664,20 @@ pub fn read_subs(text: &str, col: usize, scope: &Scope) -> Result<Vec<Subst>, St
 pub fn step_column(entry: &Entry, index: usize) -> usize {
     entry.step_columns.get(index).copied().unwrap_or(1)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::BTreeSet;
+
+    #[test]
+    fn the_claims_that_not_may_negate_are_the_forms_that_give_a_claim() {
+        let from_grammar: BTreeSet<&str> = GRAMMAR
+            .iter()
+            .filter(|f| f.meaning.starts_with("claim:"))
+            .filter_map(|f| f.pattern.split_whitespace().next())
+            .collect();
+        let listed: BTreeSet<&str> = CLAIMS.iter().copied().collect();
+        assert_eq!(from_grammar, listed);
+    }
+}

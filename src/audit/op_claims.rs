@@ -133,12 +133,8 @@ fn depends_through(
     // breadth-first from the expression's symbols through the definitions
     let mut seen: BTreeSet<Sym> = direct.clone();
     let mut frontier: Vec<(Sym, Sym)> = direct.iter().map(|s| (*s, *s)).collect();
-    let mut rounds = 0;
+    // each symbol enters the frontier once (`seen`), so the search ends
     while let Some((s, from)) = frontier.pop() {
-        rounds += 1;
-        if rounds > 10_000 {
-            break;
-        }
         for (d, deps) in &defined {
             if *d != s {
                 continue;
